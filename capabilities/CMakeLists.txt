@@ -1,0 +1,1 @@
+# capabilities: see docs/architecture.md

@@ -1,0 +1,31 @@
+// The six DEMiR-CF timing parameters (seed report 3.2.3), in turns.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "collbing/core/types.h"
+
+namespace collbing::core {
+
+struct TimingConfig {
+  /// Turns an auction opened by another agent has to produce a valid Execution message before
+  /// the task is considered Uncertain. Must be >= bid_timeout + confirm_timeout + exec_msg_cycle.
+  Turn auction_timeout = 25;
+  /// Turns this agent collects bids in its own auction before awarding the task.
+  Turn bid_timeout = 10;
+  /// Turns this agent waits for the winner's Confirm before cancelling its auction.
+  Turn confirm_timeout = 5;
+  /// Period of the bucket-brigade broadcast of every achieved task this agent knows.
+  Turn achieved_task_cycle = 15;
+  /// Period of Execution (while committed to a task) or MyLocation (otherwise) broadcasts.
+  Turn exec_msg_cycle = 5;
+  /// Turns of silence after which another agent is taken as failed. Must exceed exec_msg_cycle.
+  Turn comms_timeout = 10;
+};
+
+/// Every violated constraint, one sentence each ("commsTimeout (5) must be greater than
+/// execMsgCycle (5)"). Empty when the configuration is valid. Parameter names are the seed's.
+std::vector<std::string> validate(const TimingConfig& config);
+
+}  // namespace collbing::core

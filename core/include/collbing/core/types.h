@@ -1,0 +1,79 @@
+// Basic value types shared by every DEMiR-CF module: time, identifiers, locations and
+// capabilities. Everything here is a plain value: cheap to copy, ordered, hashable.
+#pragma once
+
+#include <compare>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace collbing::core {
+
+/// Simulation time in turns. One turn is one control step of every robot.
+using Turn = std::int64_t;
+
+/// A robot's name. Names are unique within a team and every message carries its sender's.
+struct AgentId {
+  std::string value;
+  auto operator<=>(const AgentId&) const = default;
+  bool empty() const { return value.empty(); }
+};
+
+/// A task's identity, agreed on by every robot: it is built from what all robots know about
+/// the task (for goal-model tasks: the specification goal and the parameters that matter),
+/// never from a robot-local counter.
+struct TaskId {
+  std::string value;
+  auto operator<=>(const TaskId&) const = default;
+  bool empty() const { return value.empty(); }
+};
+
+/// A point in the plane, in metres.
+struct Vec2 {
+  double x = 0.0;
+  double y = 0.0;
+  auto operator<=>(const Vec2&) const = default;
+};
+
+double distance(Vec2 a, Vec2 b);
+
+/// A named capability. Create one with DEMiRCF::createCapability (or makeCapability): the name
+/// is hashed once, so agents and tasks compare capabilities by a 64-bit key. Two capabilities
+/// with the same name are equal in every robot, with no shared registry.
+class Capability {
+ public:
+  Capability() = default;
+  const std::string& name() const { return name_; }
+  std::uint64_t key() const { return key_; }
+  bool operator==(const Capability& o) const { return key_ == o.key_; }
+  auto operator<=>(const Capability& o) const { return key_ <=> o.key_; }
+
+ private:
+  friend Capability makeCapability(std::string_view name);
+  std::uint64_t key_ = 0;
+  std::string name_;
+};
+
+/// Creates the capability called `name` (FNV-1a of the name is its key).
+Capability makeCapability(std::string_view name);
+
+/// A set of capabilities, kept sorted by key and free of duplicates.
+class CapabilitySet {
+ public:
+  CapabilitySet() = default;
+  CapabilitySet(std::initializer_list<Capability> caps);
+  void insert(const Capability& c);
+  bool contains(const Capability& c) const;
+  /// True when every capability of `required` is in this set.
+  bool containsAll(const CapabilitySet& required) const;
+  const std::vector<Capability>& items() const { return items_; }
+  std::size_t size() const { return items_.size(); }
+  bool empty() const { return items_.empty(); }
+  bool operator==(const CapabilitySet&) const = default;
+
+ private:
+  std::vector<Capability> items_;
+};
+
+}  // namespace collbing::core

@@ -1,0 +1,1 @@
+# organization: see docs/architecture.md

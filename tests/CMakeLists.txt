@@ -1,0 +1,22 @@
+# doctest's main is compiled once, here; every suite links it.
+add_library(collbing_test_main STATIC test_main.cpp)
+target_link_libraries(collbing_test_main PUBLIC doctest::doctest)
+collbing_target_defaults(collbing_test_main)
+
+# collbing_add_test_suite(<name> <sources...>): one executable per module; every TEST_CASE
+# becomes its own ctest entry, named "<name>: <test case>".
+function(collbing_add_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE collbing_test_main)
+  collbing_target_defaults(${name})
+  doctest_discover_tests(${name} TEST_PREFIX "${name}: "
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+foreach(module core organization physics capabilities plans apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    if(module STREQUAL "core" OR module STREQUAL "organization" OR COLLBING_BUILD_SIMULATOR)
+      add_subdirectory(${module})
+    endif()
+  endif()
+endforeach()
