@@ -1,0 +1,139 @@
+// DEMiRCF: one robot's instance of the Distributed Efficient Multi-Robot Cooperation Framework
+// (Sariel 2007; seed report section 2). It allocates single-robot tasks among robots by
+// auctions, keeps finite-state models of tasks and of the other robots, repairs inconsistent
+// knowledge with the Plan-B precaution rules, and picks this robot's task with DPTSS.
+//
+// Every robot owns one instance. It knows the world only through setLocation() and the
+// messages passed to receive(); it speaks only through MessageOutput. There is no global state.
+//
+// Calling order each turn (see docs/architecture.md): setLocation(), receive() for every
+// message delivered this turn, then tick(), which runs due timeouts and cycles and lets DPTSS
+// choose. Task updates (taskAchieved, ...) may be called whenever the execution side has news.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <spdlog/common.h>
+
+#include "collbing/core/config.h"
+#include "collbing/core/interfaces.h"
+#include "collbing/core/message.h"
+#include "collbing/core/states.h"
+#include "collbing/core/task.h"
+#include "collbing/core/types.h"
+
+namespace spdlog::sinks {
+class sink;
+}
+
+namespace collbing::core {
+
+/// Logging for one instance. Loggers are named after the seed's packages
+/// ("demircf.allocation", "demircf.dptss", ...) with the agent's name appended.
+struct LogConfig {
+  /// Where log lines go; null means no logging at all (the default; costs one branch per site).
+  std::shared_ptr<spdlog::sinks::sink> sink;
+  spdlog::level::level_enum level = spdlog::level::info;
+};
+
+/// What this instance has sent, by message type, plus warnings and auctions.
+struct Counters {
+  std::array<std::int64_t, 9> sent_by_type{};  ///< indexed by MessageType
+  std::int64_t sent = 0;
+  std::int64_t received = 0;
+  std::int64_t warnings = 0;
+  std::int64_t auctions_started = 0;
+  std::int64_t auctions_awarded = 0;
+  std::int64_t auctions_canceled = 0;
+};
+
+/// One task as this agent's model holds it.
+struct TaskView {
+  Task task;
+  TaskState state = TaskState::kAvailable;
+  AgentId executor;  ///< Executor or auctioneer, when the state names one.
+  double executor_cost = 0.0;
+  bool local = false;  ///< Added with addTask: executed by every agent, never auctioned.
+};
+
+class DEMiRCF {
+ public:
+  struct Dependencies {
+    Agent& agent;
+    MessageOutput& output;
+    const Clock& clock;
+    const CostFunction& costs;
+    Observer* observer = nullptr;
+  };
+
+  /// REQUIRES: validate(timing) is empty (asserted).
+  DEMiRCF(AgentId self, CapabilitySet capabilities, TimingConfig timing, Dependencies deps,
+          LogConfig log = {});
+  ~DEMiRCF();
+  DEMiRCF(const DEMiRCF&) = delete;
+  DEMiRCF& operator=(const DEMiRCF&) = delete;
+
+  /// Creates the capability called `name`; equal names give equal capabilities everywhere.
+  static Capability createCapability(std::string_view name) { return makeCapability(name); }
+
+  // --- Initialization: no allocation is triggered -------------------------------------------
+  /// A task every agent executes itself, without auction (e.g. Load-scenario). It is passed
+  /// straight back to Agent::changeTask unless this agent is busy, then as soon as it is idle.
+  void addTask(const Task& task);
+  /// Makes another agent known before any message from it arrives.
+  void addAgent(const AgentId& id, const CapabilitySet& capabilities, Vec2 location);
+
+  // --- Agent updates ------------------------------------------------------------------------
+  /// This robot has failed: the instance sends nothing and ignores messages and events.
+  void agentFailed();
+  /// This robot works again. Its old commitments are dropped (others have taken them over);
+  /// it listens for commsTimeout turns to repair its knowledge before it selects tasks.
+  void agentRecovered();
+
+  // --- Task updates -------------------------------------------------------------------------
+  /// A task to be allocated by auction. Known tasks are ignored (the same task may be learned
+  /// from a message first).
+  void newTask(const Task& task);
+  /// This agent achieved `id` (it must be its current task or a local task).
+  void taskAchieved(const TaskId& id);
+  /// The execution side has started `id` after changeTask.
+  void taskReadyForExec(const TaskId& id);
+  /// The execution side found `id` infeasible for this agent; other agents may take it.
+  void taskUnachievable(const TaskId& id);
+  /// The execution side stopped `id` on its own (e.g. for a higher-priority task).
+  void taskExecutionCanceled(const TaskId& id);
+
+  // --- Message input and sensors ------------------------------------------------------------
+  void receive(const Message& message);
+  void setLocation(Vec2 location);
+
+  /// Runs every event due at clock.now(), then task selection if something changed.
+  /// Call once per turn, after this turn's messages.
+  void tick();
+
+  // --- Queries (for the client, traces and tests) ------------------------------------------
+  const AgentId& id() const;
+  const CapabilitySet& capabilities() const;
+  SelfState selfState() const;
+  /// The task this agent executes now, if any.
+  std::optional<TaskId> currentTask() const;
+  std::optional<TaskState> taskState(const TaskId& id) const;
+  std::optional<TaskView> task(const TaskId& id) const;
+  /// Every task this agent knows, in id order.
+  std::vector<TaskView> tasks() const;
+  /// Every other agent this agent knows, in id order.
+  std::vector<AgentView> agents() const;
+  const Counters& counters() const;
+  const TimingConfig& timing() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace collbing::core

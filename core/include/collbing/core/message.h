@@ -1,0 +1,59 @@
+// The nine DEMiR-CF messages for single-robot tasks (seed 2.3.3.2). A message is a value: the
+// radio copies or shares it, and every receiver sees the same fields.
+#pragma once
+
+#include <string_view>
+
+#include "collbing/core/task.h"
+#include "collbing/core/types.h"
+
+namespace collbing::core {
+
+enum class MessageType {
+  kAuction,          ///< An auctioneer offers `task`; `cost` is its own bid.
+  kBid,              ///< A bidder's `cost` for `task`, addressed to `recipient` (the auctioneer).
+  kAwardCoalLeader,  ///< The auctioneer awards `task` to `recipient` at `cost`.
+  kConfirm,          ///< The winner accepts `task`; addressed to `recipient` (the auctioneer).
+  kExecution,        ///< The sender executes (or is committed to) `task` at `cost`.
+  kAchievedTask,     ///< `task` is achieved (sent by its executor and re-broadcast by others).
+  kCancelExec,       ///< The sender stops executing, or cancels its auction of, `task`.
+  kWarning,          ///< The sender's model contradicts a message it received; see `warning`.
+  kMyLocation,       ///< Heartbeat of an agent that is not executing; carries no task.
+};
+
+/// What a Warning says about its task.
+enum class WarningKind {
+  kNone,
+  kAchieved,      ///< The task is already achieved.
+  kExecutedBy,    ///< The task is executed by `subject` at `cost`.
+  kAuctionedBy,   ///< The task is under auction by `subject`, who knows `known_agents` agents.
+};
+
+struct Message {
+  MessageType type = MessageType::kMyLocation;
+  /// Every message names its sender and the sender's capabilities and position, so that any
+  /// message lets the receiver discover the sender.
+  AgentId sender;
+  CapabilitySet sender_capabilities;
+  Vec2 sender_location;
+  Turn sent_at = 0;
+  /// The task the message is about; empty id for MyLocation.
+  Task task;
+  /// Auction: the auctioneer's own cost. Bid: the bid. Award: the winning cost.
+  /// Execution: the executor's current cost. Warning kExecutedBy/kAuctionedBy: the subject's.
+  double cost = 0.0;
+  /// Bid, Confirm: the auctioneer. AwardCoalLeader: the winner. Empty for broadcasts.
+  AgentId recipient;
+  /// Execution: the turn at which the executor expects to achieve the task.
+  Turn estimated_achievement = 0;
+  /// Auction and Warning kAuctionedBy: how many agent models the auctioneer holds.
+  int known_agents = 0;
+  WarningKind warning = WarningKind::kNone;
+  /// Warning: the agent the warning is about (the executor or auctioneer).
+  AgentId subject;
+};
+
+std::string_view toString(MessageType type);
+std::string_view toString(WarningKind kind);
+
+}  // namespace collbing::core
