@@ -1,1 +1,23 @@
-# physics: see docs/architecture.md
+# collbing_physics: the Box2D world, structure geometry and the environment loader.
+# Box2D is a private dependency: no public header includes it.
+
+# Until core provides its library target, build against core's headers only.
+if(NOT TARGET collbing::core)
+  add_library(collbing_core_headers_fallback INTERFACE)
+  target_include_directories(collbing_core_headers_fallback
+                             INTERFACE ${PROJECT_SOURCE_DIR}/core/include)
+  add_library(collbing::core ALIAS collbing_core_headers_fallback)
+endif()
+
+add_library(collbing_physics STATIC
+  src/environment.cpp
+  src/geometry.cpp
+  src/world.cpp)
+add_library(collbing::physics ALIAS collbing_physics)
+target_include_directories(collbing_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# pugixml is PUBLIC only because collbing/physics/detail/xml_reader.h (shared with the agents
+# loader) exposes it.
+target_link_libraries(collbing_physics
+  PUBLIC collbing::core pugixml::pugixml
+  PRIVATE box2d::box2d)
+collbing_target_defaults(collbing_physics)

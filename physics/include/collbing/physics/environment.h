@@ -1,0 +1,90 @@
+// The simulated environment (arena, physics settings, blocks, structures) and its XML loader.
+// The file format is described in docs/configs.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "collbing/core/diagnostics.h"
+#include "collbing/physics/geometry.h"
+#include "collbing/physics/ids.h"
+#include "collbing/physics/structure.h"
+
+namespace collbing::physics {
+
+/// Box2D stepping. One turn lasts `turn_seconds` and is split into `steps_per_turn` steps.
+struct PhysicsSettings {
+  double turn_seconds = 0.1;  ///< Simulated seconds per turn (> 0).
+  int steps_per_turn = 6;     ///< Box2D steps per turn (>= 1); default step 1/60 s.
+  int velocity_iterations = 8;
+  int position_iterations = 3;
+  double gravity = 9.81;  ///< m/s^2, only used for the top-down friction model.
+};
+
+struct RobotSettings {
+  double radius = 0.25;    ///< m (> 0).
+  double max_speed = 1.0;  ///< m/s (> 0); commanded velocities are clamped to it.
+  double density = 10.0;   ///< kg/m^2 (> 0).
+  double friction = 0.3;   ///< Contact friction coefficient (>= 0).
+};
+
+struct BlockSettings {
+  double size = 0.4;             ///< Side of the square, m (> 0).
+  double density = 5.0;          ///< kg/m^2 (> 0).
+  double ground_friction = 0.6;  ///< Top-down friction coefficient mu against the floor (>= 0).
+  double friction = 0.3;         ///< Contact friction coefficient (>= 0).
+};
+
+/// One block in its initial pose.
+struct BlockDef {
+  BlockType type = BlockType::A;
+  Vec2 position;       ///< Centre, m.
+  double angle = 0.0;  ///< rad.
+};
+
+struct EnvironmentDef {
+  std::string name = "CollBing";
+  /// Seed that placed the <random> blocks (and the default seed of the run).
+  std::uint64_t seed = 1;
+  /// The floor, from (0, 0) to (width, height), enclosed by static box walls.
+  double arena_width = 20.0;
+  double arena_height = 20.0;
+  double wall_thickness = 0.5;
+  PhysicsSettings physics;
+  RobotSettings robots;
+  BlockSettings block_settings;
+  /// Every block, fixed ones first in file order, then the randomly placed ones. Block i of the
+  /// World created from this definition has BlockId{i}.
+  std::vector<BlockDef> blocks;
+  /// Where blocks may be found; searchers explore it.
+  Rect search_area{{0.0, 0.0}, {20.0, 20.0}};
+  StructureDef building;
+  StructureDef b_tower;
+  StructureDef c_tower;
+
+  Rect arena() const { return {{0.0, 0.0}, {arena_width, arena_height}}; }
+  const StructureDef& structure(StructureKind kind) const;
+  /// Number of blocks of `type`.
+  int count(BlockType type) const;
+};
+
+struct EnvironmentLoad {
+  /// Set only when `diagnostics` is empty.
+  std::optional<EnvironmentDef> environment;
+  core::Diagnostics diagnostics;
+};
+
+/// Parses an environment file. `filename` is used in diagnostics only. `seed`, when given,
+/// overrides the root's seed attribute (it places the <random> blocks). Never throws on bad
+/// input: every problem found becomes a "file:line: ..." diagnostic.
+EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename,
+                                 std::optional<std::uint64_t> seed = std::nullopt);
+
+/// Reads and parses the file at `path`. A missing or unreadable file is a diagnostic.
+EnvironmentLoad loadEnvironment(const std::string& path,
+                                std::optional<std::uint64_t> seed = std::nullopt);
+
+}  // namespace collbing::physics

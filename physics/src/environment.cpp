@@ -1,0 +1,423 @@
+#include "collbing/physics/environment.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include "collbing/core/random.h"
+#include "collbing/physics/detail/xml_reader.h"
+
+namespace collbing::physics {
+namespace {
+
+using detail::Bounds;
+using detail::XmlReader;
+
+constexpr int kMaxPlacementAttempts = 10000;
+/// Free space kept around randomly placed blocks, m.
+constexpr double kRandomClearance = 0.1;
+
+struct PlacedBlock {
+  BlockDef def;
+  int line = 0;
+};
+
+void readArena(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env) {
+  r.onlyAttributes(node, {"width", "height", "wallThickness"});
+  env.arena_width = r.real(node, "width", Bounds::positive()).value_or(env.arena_width);
+  env.arena_height = r.real(node, "height", Bounds::positive()).value_or(env.arena_height);
+  env.wall_thickness = r.real(node, "wallThickness", env.wall_thickness, Bounds::positive());
+}
+
+void readPhysics(XmlReader& r, const pugi::xml_node& node, PhysicsSettings& p) {
+  r.onlyAttributes(
+      node, {"turnSeconds", "stepsPerTurn", "velocityIterations", "positionIterations", "gravity"});
+  p.turn_seconds = r.real(node, "turnSeconds", p.turn_seconds, Bounds::positive());
+  p.steps_per_turn = static_cast<int>(r.integer(node, "stepsPerTurn", p.steps_per_turn, 1, 1000));
+  p.velocity_iterations =
+      static_cast<int>(r.integer(node, "velocityIterations", p.velocity_iterations, 1, 100));
+  p.position_iterations =
+      static_cast<int>(r.integer(node, "positionIterations", p.position_iterations, 1, 100));
+  p.gravity = r.real(node, "gravity", p.gravity, Bounds::nonNegative());
+}
+
+void readRobots(XmlReader& r, const pugi::xml_node& node, RobotSettings& s) {
+  r.onlyAttributes(node, {"radius", "maxSpeed", "density", "friction"});
+  s.radius = r.real(node, "radius", s.radius, Bounds::positive());
+  s.max_speed = r.real(node, "maxSpeed", s.max_speed, Bounds::positive());
+  s.density = r.real(node, "density", s.density, Bounds::positive());
+  s.friction = r.real(node, "friction", s.friction, Bounds::nonNegative());
+}
+
+std::optional<BlockType> readType(XmlReader& r, const pugi::xml_node& node) {
+  const std::optional<std::string> name = r.text(node, "type");
+  if (!name) {
+    return std::nullopt;
+  }
+  const std::optional<BlockType> type = parseBlockType(*name);
+  if (!type) {
+    r.error(node, "unknown block type '" + *name + "' (expected A, B or C)");
+  }
+  return type;
+}
+
+struct RandomRequest {
+  BlockType type;
+  int count;
+  int line;
+};
+
+void readBlocks(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env,
+                std::vector<PlacedBlock>& fixed, std::vector<RandomRequest>& random) {
+  r.onlyAttributes(node, {"size", "density", "groundFriction", "friction"});
+  BlockSettings& s = env.block_settings;
+  s.size = r.real(node, "size", s.size, Bounds::positive());
+  s.density = r.real(node, "density", s.density, Bounds::positive());
+  s.ground_friction = r.real(node, "groundFriction", s.ground_friction, Bounds::nonNegative());
+  s.friction = r.real(node, "friction", s.friction, Bounds::nonNegative());
+  for (const pugi::xml_node child : node.children()) {
+    if (child.type() != pugi::node_element) {
+      continue;
+    }
+    const std::string_view name = child.name();
+    if (name == "block") {
+      r.onlyAttributes(child, {"type", "x", "y", "angle"});
+      const std::optional<BlockType> type = readType(r, child);
+      const std::optional<double> x = r.real(child, "x", Bounds::any());
+      const std::optional<double> y = r.real(child, "y", Bounds::any());
+      const double angle = r.real(child, "angle", 0.0, Bounds::any());
+      if (type && x && y) {
+        fixed.push_back({{*type, {*x, *y}, angle}, r.line(child)});
+      }
+    } else if (name == "random") {
+      r.onlyAttributes(child, {"type", "count"});
+      const std::optional<BlockType> type = readType(r, child);
+      const std::optional<std::int64_t> count = r.integer(child, "count", 1, 1000);
+      if (type && count) {
+        random.push_back({*type, static_cast<int>(*count), r.line(child)});
+      }
+    } else {
+      r.error(child, "unknown element inside <blocks> (expected <block> or <random>)");
+    }
+  }
+}
+
+void readSearchArea(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env) {
+  r.onlyAttributes(node, {"x", "y", "width", "height"});
+  const std::optional<double> x = r.real(node, "x", Bounds::any());
+  const std::optional<double> y = r.real(node, "y", Bounds::any());
+  const std::optional<double> w = r.real(node, "width", Bounds::positive());
+  const std::optional<double> h = r.real(node, "height", Bounds::positive());
+  if (x && y && w && h) {
+    env.search_area = {{*x, *y}, {*x + *w, *y + *h}};
+  }
+}
+
+/// Reads one structure; `default_cells` is used when the cells attribute is absent.
+bool readStructure(XmlReader& r, const pugi::xml_node& node, StructureDef& s) {
+  r.onlyAttributes(
+      node, {"x", "y", "directionX", "directionY", "normalX", "normalY", "cellSize", "cells"});
+  bool ok = true;
+  const std::optional<double> x = r.real(node, "x", Bounds::any());
+  const std::optional<double> y = r.real(node, "y", Bounds::any());
+  ok = ok && x && y;
+  if (x && y) {
+    s.origin = {*x, *y};
+  }
+  const Vec2 dir{r.real(node, "directionX", 1.0, Bounds::any()),
+                 r.real(node, "directionY", 0.0, Bounds::any())};
+  if (length(dir) < 1e-9) {
+    r.error(node, "direction (directionX, directionY) must not be zero");
+    ok = false;
+  } else {
+    s.direction = normalized(dir);
+  }
+  // Default normal: the direction turned -90 degrees.
+  const Vec2 normal{r.real(node, "normalX", s.direction.y, Bounds::any()),
+                    r.real(node, "normalY", -s.direction.x, Bounds::any())};
+  if (length(normal) < 1e-9) {
+    r.error(node, "approach normal (normalX, normalY) must not be zero");
+    ok = false;
+  } else {
+    s.approach_normal = normalized(normal);
+    if (std::abs(dot(s.approach_normal, s.direction)) > 1e-6) {
+      r.error(node, "approach normal must be perpendicular to the row direction");
+      ok = false;
+    }
+  }
+  s.cell_size = r.real(node, "cellSize", s.cell_size, Bounds::positive());
+  s.cell_count = static_cast<int>(r.integer(node, "cells", 0, 1, 10000));
+  return ok;
+}
+
+bool overlapsAny(const Square& sq, const std::vector<PlacedBlock>& blocks, double size,
+                 double clearance) {
+  for (const PlacedBlock& b : blocks) {
+    if (overlaps(sq, {b.def.position, size + 2.0 * clearance, b.def.angle})) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool overlapsStructures(const Square& sq, const EnvironmentDef& env) {
+  for (const StructureDef* s : {&env.building, &env.b_tower, &env.c_tower}) {
+    for (int i = 0; i < s->cell_count; ++i) {
+      if (overlaps(sq, s->cellSquare(i))) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+const StructureDef& EnvironmentDef::structure(StructureKind kind) const {
+  switch (kind) {
+    case StructureKind::BTower:
+      return b_tower;
+    case StructureKind::CTower:
+      return c_tower;
+    case StructureKind::Building:
+      break;
+  }
+  return building;
+}
+
+int EnvironmentDef::count(BlockType type) const {
+  int n = 0;
+  for (const BlockDef& b : blocks) {
+    n += b.type == type ? 1 : 0;
+  }
+  return n;
+}
+
+EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename,
+                                 std::optional<std::uint64_t> seed) {
+  EnvironmentLoad out;
+  XmlReader r(xml, filename, out.diagnostics);
+  pugi::xml_document doc;
+  if (!r.load(doc)) {
+    return out;
+  }
+  const pugi::xml_node root = doc.document_element();
+  if (std::string_view(root.name()) != "environment") {
+    r.error(root, "the root element must be <environment>");
+    return out;
+  }
+  r.onlyAttributes(root, {"name", "seed"});
+  EnvironmentDef env;
+  if (const pugi::xml_attribute name = root.attribute("name")) {
+    env.name = name.value();
+  }
+  env.seed = r.unsigned64(root, "seed").value_or(env.seed);
+  if (seed) {
+    env.seed = *seed;
+  }
+
+  std::vector<PlacedBlock> fixed;
+  std::vector<RandomRequest> random;
+  bool have_arena = false;
+  bool have_search_area = false;
+  struct StructureSlot {
+    const char* element = "";
+    StructureDef* def = nullptr;
+    bool seen = false;
+    bool ok = false;
+    int line = 0;
+    pugi::xml_node node;
+  };
+  std::vector<StructureSlot> slots(3);
+  slots[0].element = "building";
+  slots[0].def = &env.building;
+  slots[1].element = "bTower";
+  slots[1].def = &env.b_tower;
+  slots[2].element = "cTower";
+  slots[2].def = &env.c_tower;
+
+  for (const pugi::xml_node child : root.children()) {
+    if (child.type() != pugi::node_element) {
+      continue;
+    }
+    const std::string_view name = child.name();
+    if (name == "arena") {
+      readArena(r, child, env);
+      have_arena = true;
+    } else if (name == "physics") {
+      readPhysics(r, child, env.physics);
+    } else if (name == "robots") {
+      readRobots(r, child, env.robots);
+    } else if (name == "blocks") {
+      readBlocks(r, child, env, fixed, random);
+    } else if (name == "searchArea") {
+      readSearchArea(r, child, env);
+      have_search_area = true;
+    } else {
+      bool known = false;
+      for (StructureSlot& slot : slots) {
+        if (name == slot.element) {
+          known = true;
+          if (slot.seen) {
+            r.error(child, "duplicate element");
+          }
+          slot.seen = true;
+          slot.ok = readStructure(r, child, *slot.def);
+          slot.line = r.line(child);
+          slot.node = child;
+        }
+      }
+      if (!known) {
+        r.error(child, "unknown element");
+      }
+    }
+  }
+  if (!have_arena) {
+    r.error(root, "missing element <arena>");
+  }
+  for (const StructureSlot& slot : slots) {
+    if (!slot.seen) {
+      r.error(root, std::string("missing element <") + slot.element + ">");
+    }
+  }
+  if (!have_search_area) {
+    env.search_area = env.arena();
+  }
+
+  const Rect arena = env.arena();
+  const double size = env.block_settings.size;
+  if (have_search_area &&
+      !(arena.contains(env.search_area.min) && arena.contains(env.search_area.max))) {
+    r.error(root.child("searchArea"), "search area must lie inside the arena");
+  }
+
+  // Fixed blocks: inside the arena, no overlap with an earlier block.
+  std::vector<PlacedBlock> placed;
+  for (const PlacedBlock& b : fixed) {
+    const Square sq{b.def.position, size, b.def.angle};
+    bool ok = true;
+    if (!insideRect(sq, arena)) {
+      out.diagnostics.add(r.file(), b.line,
+                          "<block>: block at (" + detail::formatNumber(b.def.position.x) + ", " +
+                              detail::formatNumber(b.def.position.y) +
+                              ") is not entirely inside the arena");
+      ok = false;
+    }
+    for (const PlacedBlock& other : placed) {
+      if (overlaps(sq, {other.def.position, size, other.def.angle})) {
+        out.diagnostics.add(
+            r.file(), b.line,
+            "<block>: block overlaps the block at line " + std::to_string(other.line));
+        ok = false;
+        break;
+      }
+    }
+    if (ok) {
+      placed.push_back(b);
+    }
+  }
+
+  // Structures: the cell counts default to the number of blocks each one must hold.
+  int counts[3] = {0, 0, 0};
+  for (const PlacedBlock& b : fixed) {
+    ++counts[static_cast<int>(b.def.type)];
+  }
+  for (const RandomRequest& q : random) {
+    counts[static_cast<int>(q.type)] += q.count;
+  }
+  const int needed[3] = {counts[0] + counts[1] + counts[2], counts[1], counts[2]};
+  bool structures_ok = true;
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    StructureSlot& slot = slots[k];
+    if (!slot.seen) {
+      structures_ok = false;
+      continue;
+    }
+    if (slot.def->cell_count == 0) {
+      slot.def->cell_count = std::max(needed[k], 1);
+    } else if (slot.def->cell_count < needed[k]) {
+      r.error(slot.node, "has " + std::to_string(slot.def->cell_count) + " cells but " +
+                             std::to_string(needed[k]) + " blocks must fit in it");
+    }
+    if (!slot.ok) {
+      structures_ok = false;
+      continue;
+    }
+    for (int i = 0; i < slot.def->cell_count; ++i) {
+      if (!insideRect(slot.def->cellSquare(i), arena)) {
+        r.error(slot.node, "cell " + std::to_string(i) + " lies outside the arena");
+        break;
+      }
+    }
+  }
+  if (structures_ok) {
+    for (std::size_t a = 0; a < slots.size(); ++a) {
+      for (std::size_t b = a + 1; b < slots.size(); ++b) {
+        bool hit = false;
+        for (int i = 0; i < slots[a].def->cell_count && !hit; ++i) {
+          for (int j = 0; j < slots[b].def->cell_count && !hit; ++j) {
+            hit = overlaps(slots[a].def->cellSquare(i), slots[b].def->cellSquare(j));
+          }
+        }
+        if (hit) {
+          r.error(slots[b].node, std::string("cells overlap those of <") + slots[a].element + ">");
+        }
+      }
+    }
+  }
+
+  // Random blocks: inside the search area, clear of other blocks and of structure cells.
+  if (out.diagnostics.ok()) {
+    core::Rng rng(core::Rng::deriveSeed(env.seed, "environment.blocks"));
+    const Rect& area = env.search_area;
+    const double h = 0.5 * size;
+    for (const RandomRequest& q : random) {
+      if (area.width() < size || area.height() < size) {
+        out.diagnostics.add(r.file(), q.line, "<random>: the search area is smaller than a block");
+        break;
+      }
+      for (int n = 0; n < q.count; ++n) {
+        bool done = false;
+        for (int attempt = 0; attempt < kMaxPlacementAttempts && !done; ++attempt) {
+          const Vec2 p{rng.uniform(area.min.x + h, area.max.x - h),
+                       rng.uniform(area.min.y + h, area.max.y - h)};
+          const Square sq{p, size + 2.0 * kRandomClearance, 0.0};
+          if (!overlapsAny(sq, placed, size, 0.0) && !overlapsStructures(sq, env)) {
+            placed.push_back({{q.type, p, 0.0}, q.line});
+            done = true;
+          }
+        }
+        if (!done) {
+          out.diagnostics.add(r.file(), q.line,
+                              "<random>: could not place block " + std::to_string(n + 1) + " of " +
+                                  std::to_string(q.count) + " in the search area without overlap");
+          break;
+        }
+      }
+    }
+  }
+
+  if (!out.diagnostics.ok()) {
+    return out;
+  }
+  for (const PlacedBlock& b : placed) {
+    env.blocks.push_back(b.def);
+  }
+  out.environment = std::move(env);
+  return out;
+}
+
+EnvironmentLoad loadEnvironment(const std::string& path, std::optional<std::uint64_t> seed) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    EnvironmentLoad out;
+    out.diagnostics.add(path, 0, "cannot open the environment file");
+    return out;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseEnvironment(text.str(), path, seed);
+}
+
+}  // namespace collbing::physics

@@ -1,0 +1,476 @@
+#include "collbing/physics/world.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace collbing::physics {
+namespace {
+
+// b2BodyUserData::pointer = (kind << 32) | index. Ground (no fixtures) is 0.
+std::uintptr_t encode(HitKind kind, std::uint32_t index) {
+  return (static_cast<std::uintptr_t>(kind) << 32) | index;
+}
+HitKind kindOf(std::uintptr_t tag) {
+  return static_cast<HitKind>((tag >> 32) & 0xff);
+}
+std::uint32_t indexOf(std::uintptr_t tag) {
+  return static_cast<std::uint32_t>(tag & 0xffffffffu);
+}
+
+b2Vec2 toB2(Vec2 v) {
+  return {static_cast<float>(v.x), static_cast<float>(v.y)};
+}
+Vec2 fromB2(b2Vec2 v) {
+  return {v.x, v.y};
+}
+
+class Fnv1a {
+ public:
+  void bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      hash_ = (hash_ ^ p[i]) * 0x100000001b3ull;
+    }
+  }
+  void f32(float v) {
+    const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
+    bytes(&bits, sizeof bits);
+  }
+  void u64(std::uint64_t v) { bytes(&v, sizeof v); }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 0xcbf29ce484222325ull;
+};
+
+struct ClosestRay : b2RayCastCallback {
+  const b2Body* skip_a = nullptr;
+  const b2Body* skip_b = nullptr;
+  b2Fixture* fixture = nullptr;
+  b2Vec2 point{0.0f, 0.0f};
+  float fraction = 1.0f;
+
+  float ReportFixture(b2Fixture* f, const b2Vec2& p, const b2Vec2&, float frac) override {
+    const b2Body* body = f->GetBody();
+    if (body == skip_a || body == skip_b) {
+      return -1.0f;  // filter: ignore and continue
+    }
+    fixture = f;
+    point = p;
+    fraction = frac;
+    return frac;  // clip the ray: only closer hits are reported from now on
+  }
+};
+
+}  // namespace
+
+struct World::Impl {
+  struct Robot {
+    b2Body* body = nullptr;
+    Vec2 command;
+    double heading = 0.0;
+    bool failed = false;
+    std::optional<BlockId> held;
+    b2Joint* weld = nullptr;
+  };
+  struct Block {
+    b2Body* body = nullptr;
+    BlockType type = BlockType::A;
+    b2FrictionJoint* friction = nullptr;
+    float max_force = 0.0f;
+    float max_torque = 0.0f;
+    std::optional<RobotId> holder;
+    bool identified = false;
+  };
+
+  explicit Impl(const EnvironmentDef& e) : env(e), world(b2Vec2(0.0f, 0.0f)) {}
+
+  EnvironmentDef env;
+  b2World world;
+  b2Body* ground = nullptr;
+  std::vector<b2Body*> bodies;  // creation order: walls, blocks, robots
+  std::vector<Robot> robots;
+  std::vector<Block> blocks;
+  core::Turn turn = 0;
+
+  Robot& robot(RobotId id) {
+    assert(id.value < robots.size());
+    return robots[id.value];
+  }
+  const Robot& robot(RobotId id) const {
+    assert(id.value < robots.size());
+    return robots[id.value];
+  }
+  Block& block(BlockId id) {
+    assert(id.value < blocks.size());
+    return blocks[id.value];
+  }
+  const Block& block(BlockId id) const {
+    assert(id.value < blocks.size());
+    return blocks[id.value];
+  }
+
+  void addWall(std::uint32_t index, Vec2 centre, Vec2 half) {
+    b2BodyDef bd;
+    bd.type = b2_staticBody;
+    bd.position = toB2(centre);
+    bd.userData.pointer = encode(HitKind::Wall, index);
+    b2Body* body = world.CreateBody(&bd);
+    b2PolygonShape box;
+    box.SetAsBox(static_cast<float>(half.x), static_cast<float>(half.y));
+    b2FixtureDef fd;
+    fd.shape = &box;
+    fd.friction = 0.3f;
+    body->CreateFixture(&fd);
+    bodies.push_back(body);
+  }
+
+  void addBlock(const BlockDef& def) {
+    const BlockSettings& s = env.block_settings;
+    const auto index = static_cast<std::uint32_t>(blocks.size());
+    b2BodyDef bd;
+    bd.type = b2_dynamicBody;
+    bd.position = toB2(def.position);
+    bd.angle = static_cast<float>(def.angle);
+    bd.userData.pointer = encode(HitKind::Block, index);
+    b2Body* body = world.CreateBody(&bd);
+    b2PolygonShape box;
+    const auto half = static_cast<float>(0.5 * s.size);
+    box.SetAsBox(half, half);
+    b2FixtureDef fd;
+    fd.shape = &box;
+    fd.density = static_cast<float>(s.density);
+    fd.friction = static_cast<float>(s.friction);
+    body->CreateFixture(&fd);
+
+    // Top-down floor friction: a friction joint to the static ground body whose force limit
+    // is the Coulomb force mu*m*g. The torque limit mu*m*g*0.383*size is the friction torque
+    // of a uniformly loaded square spinning about its centre (mean distance 0.383*side).
+    Block b;
+    b.body = body;
+    b.type = def.type;
+    const double weight = body->GetMass() * env.physics.gravity;
+    b.max_force = static_cast<float>(s.ground_friction * weight);
+    b.max_torque = static_cast<float>(s.ground_friction * weight * 0.383 * s.size);
+    b2FrictionJointDef fj;
+    fj.Initialize(ground, body, body->GetWorldCenter());
+    fj.maxForce = b.max_force;
+    fj.maxTorque = b.max_torque;
+    b.friction = static_cast<b2FrictionJoint*>(world.CreateJoint(&fj));
+    blocks.push_back(b);
+    bodies.push_back(body);
+  }
+};
+
+World::World(const EnvironmentDef& env) : impl_(std::make_unique<Impl>(env)) {
+  Impl& m = *impl_;
+  b2BodyDef gd;
+  gd.type = b2_staticBody;
+  m.ground = m.world.CreateBody(&gd);  // no fixtures: never hit, not in the hash
+
+  const double w = env.arena_width;
+  const double h = env.arena_height;
+  const double t = env.wall_thickness;
+  m.addWall(0, {0.5 * w, -0.5 * t}, {0.5 * w + t, 0.5 * t});
+  m.addWall(1, {0.5 * w, h + 0.5 * t}, {0.5 * w + t, 0.5 * t});
+  m.addWall(2, {-0.5 * t, 0.5 * h}, {0.5 * t, 0.5 * h});
+  m.addWall(3, {w + 0.5 * t, 0.5 * h}, {0.5 * t, 0.5 * h});
+  for (const BlockDef& b : env.blocks) {
+    m.addBlock(b);
+  }
+}
+
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+const EnvironmentDef& World::environment() const {
+  return impl_->env;
+}
+
+RobotId World::addRobot(Vec2 position, double heading) {
+  Impl& m = *impl_;
+  const auto index = static_cast<std::uint32_t>(m.robots.size());
+  b2BodyDef bd;
+  bd.type = b2_dynamicBody;
+  bd.position = toB2(position);
+  bd.fixedRotation = true;
+  bd.userData.pointer = encode(HitKind::Robot, index);
+  b2Body* body = m.world.CreateBody(&bd);
+  b2CircleShape disc;
+  disc.m_radius = static_cast<float>(m.env.robots.radius);
+  b2FixtureDef fd;
+  fd.shape = &disc;
+  fd.density = static_cast<float>(m.env.robots.density);
+  fd.friction = static_cast<float>(m.env.robots.friction);
+  body->CreateFixture(&fd);
+  Impl::Robot r;
+  r.body = body;
+  r.heading = heading;
+  m.robots.push_back(r);
+  m.bodies.push_back(body);
+  return RobotId{index};
+}
+
+void World::step() {
+  Impl& m = *impl_;
+  const PhysicsSettings& p = m.env.physics;
+  const auto dt = static_cast<float>(p.turn_seconds / p.steps_per_turn);
+  for (int s = 0; s < p.steps_per_turn; ++s) {
+    for (Impl::Robot& r : m.robots) {
+      const Vec2 v = r.failed ? Vec2{} : r.command;
+      r.body->SetLinearVelocity(toB2(v));
+    }
+    m.world.Step(dt, p.velocity_iterations, p.position_iterations);
+  }
+  ++m.turn;
+}
+
+core::Turn World::turn() const {
+  return impl_->turn;
+}
+
+std::size_t World::robotCount() const {
+  return impl_->robots.size();
+}
+
+std::vector<RobotId> World::robots() const {
+  std::vector<RobotId> out;
+  for (std::uint32_t i = 0; i < impl_->robots.size(); ++i) {
+    out.push_back(RobotId{i});
+  }
+  return out;
+}
+
+void World::commandVelocity(RobotId robot, Vec2 velocity) {
+  Impl::Robot& r = impl_->robot(robot);
+  if (r.failed) {
+    return;
+  }
+  if (!std::isfinite(velocity.x)) {
+    velocity.x = 0.0;
+  }
+  if (!std::isfinite(velocity.y)) {
+    velocity.y = 0.0;
+  }
+  const double speed = length(velocity);
+  const double max_speed = impl_->env.robots.max_speed;
+  if (speed > max_speed) {
+    velocity = velocity * (max_speed / speed);
+  }
+  r.command = velocity;
+  if (speed > 1e-9) {
+    r.heading = std::atan2(velocity.y, velocity.x);
+  }
+}
+
+Vec2 World::commandedVelocity(RobotId robot) const {
+  return impl_->robot(robot).command;
+}
+Vec2 World::robotPosition(RobotId robot) const {
+  return fromB2(impl_->robot(robot).body->GetPosition());
+}
+Vec2 World::robotVelocity(RobotId robot) const {
+  return fromB2(impl_->robot(robot).body->GetLinearVelocity());
+}
+double World::robotHeading(RobotId robot) const {
+  return impl_->robot(robot).heading;
+}
+
+void World::setFailed(RobotId robot, bool failed) {
+  Impl::Robot& r = impl_->robot(robot);
+  if (failed) {
+    release(robot);
+    r.command = {};
+    r.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  }
+  r.failed = failed;
+}
+
+bool World::failed(RobotId robot) const {
+  return impl_->robot(robot).failed;
+}
+
+std::size_t World::blockCount() const {
+  return impl_->blocks.size();
+}
+
+std::vector<BlockId> World::blocks() const {
+  std::vector<BlockId> out;
+  for (std::uint32_t i = 0; i < impl_->blocks.size(); ++i) {
+    out.push_back(BlockId{i});
+  }
+  return out;
+}
+
+BlockType World::blockType(BlockId block) const {
+  return impl_->block(block).type;
+}
+Vec2 World::blockPosition(BlockId block) const {
+  return fromB2(impl_->block(block).body->GetPosition());
+}
+double World::blockAngle(BlockId block) const {
+  return impl_->block(block).body->GetAngle();
+}
+std::optional<RobotId> World::holder(BlockId block) const {
+  return impl_->block(block).holder;
+}
+bool World::identified(BlockId block) const {
+  return impl_->block(block).identified;
+}
+void World::markIdentified(BlockId block) {
+  impl_->block(block).identified = true;
+}
+
+std::optional<BlockId> World::blockAt(Vec2 p, double tolerance) const {
+  std::optional<BlockId> best;
+  double best_distance = tolerance;
+  for (std::uint32_t i = 0; i < impl_->blocks.size(); ++i) {
+    const double d = dist(p, blockPosition(BlockId{i}));
+    if (d <= best_distance) {
+      best = BlockId{i};
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
+double World::gap(RobotId robot, BlockId block) const {
+  const Square sq{blockPosition(block), impl_->env.block_settings.size, blockAngle(block)};
+  return distanceToSquare(robotPosition(robot), sq) - impl_->env.robots.radius;
+}
+
+bool World::grab(RobotId robot, BlockId block, double reach) {
+  Impl& m = *impl_;
+  Impl::Robot& r = m.robot(robot);
+  Impl::Block& b = m.block(block);
+  if (r.failed || r.held || b.holder || gap(robot, block) > reach) {
+    return false;
+  }
+  b2WeldJointDef wd;
+  wd.Initialize(r.body, b.body, b.body->GetWorldCenter());
+  wd.stiffness = 0.0f;  // rigid
+  wd.damping = 0.0f;
+  r.weld = m.world.CreateJoint(&wd);
+  r.held = block;
+  b.holder = robot;
+  b.friction->SetMaxForce(0.0f);
+  b.friction->SetMaxTorque(0.0f);
+  return true;
+}
+
+std::optional<BlockId> World::release(RobotId robot) {
+  Impl& m = *impl_;
+  Impl::Robot& r = m.robot(robot);
+  if (!r.held) {
+    return std::nullopt;
+  }
+  const BlockId id = *r.held;
+  Impl::Block& b = m.block(id);
+  m.world.DestroyJoint(r.weld);
+  r.weld = nullptr;
+  r.held.reset();
+  b.holder.reset();
+  b.friction->SetMaxForce(b.max_force);
+  b.friction->SetMaxTorque(b.max_torque);
+  // The prod sets the block down: it keeps its place instead of sliding on.
+  b.body->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  b.body->SetAngularVelocity(0.0f);
+  return id;
+}
+
+std::optional<BlockId> World::held(RobotId robot) const {
+  return impl_->robot(robot).held;
+}
+
+RayHit World::castRay(Vec2 from, Vec2 direction, double range,
+                      std::optional<RobotId> ignore) const {
+  const Impl& m = *impl_;
+  const Vec2 to = from + normalized(direction) * range;
+  ClosestRay cb;
+  if (ignore) {
+    const Impl::Robot& r = m.robot(*ignore);
+    cb.skip_a = r.body;
+    if (r.held) {
+      cb.skip_b = m.block(*r.held).body;
+    }
+  }
+  m.world.RayCast(&cb, toB2(from), toB2(to));
+  RayHit hit;
+  if (cb.fixture == nullptr) {
+    hit.distance = range;
+    hit.point = to;
+    return hit;
+  }
+  const std::uintptr_t tag = cb.fixture->GetBody()->GetUserData().pointer;
+  hit.kind = kindOf(tag);
+  hit.id = indexOf(tag);
+  hit.point = fromB2(cb.point);
+  hit.distance = dist(from, hit.point);
+  return hit;
+}
+
+const StructureDef& World::structure(StructureKind kind) const {
+  return impl_->env.structure(kind);
+}
+
+std::optional<BlockId> World::cellOccupant(StructureKind kind, int cell) const {
+  const StructureDef& s = structure(kind);
+  if (cell < 0 || cell >= s.cell_count) {
+    return std::nullopt;
+  }
+  for (std::uint32_t i = 0; i < impl_->blocks.size(); ++i) {
+    const Impl::Block& b = impl_->blocks[i];
+    if (!b.holder && s.cellOf(fromB2(b.body->GetPosition())) == cell) {
+      return BlockId{i};
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<std::optional<BlockId>> World::occupancy(StructureKind kind) const {
+  const StructureDef& s = structure(kind);
+  std::vector<std::optional<BlockId>> out(static_cast<std::size_t>(s.cell_count));
+  for (std::uint32_t i = 0; i < impl_->blocks.size(); ++i) {
+    const Impl::Block& b = impl_->blocks[i];
+    if (b.holder) {
+      continue;
+    }
+    const std::optional<int> cell = s.cellOf(fromB2(b.body->GetPosition()));
+    if (cell && !out[static_cast<std::size_t>(*cell)]) {
+      out[static_cast<std::size_t>(*cell)] = BlockId{i};
+    }
+  }
+  return out;
+}
+
+std::uint64_t World::stateHash() const {
+  const Impl& m = *impl_;
+  Fnv1a h;
+  for (const b2Body* body : m.bodies) {
+    const b2Vec2 p = body->GetPosition();
+    const b2Vec2 v = body->GetLinearVelocity();
+    h.f32(p.x);
+    h.f32(p.y);
+    h.f32(body->GetAngle());
+    h.f32(v.x);
+    h.f32(v.y);
+    h.f32(body->GetAngularVelocity());
+  }
+  for (const Impl::Robot& r : m.robots) {
+    h.u64(r.held ? r.held->value : std::numeric_limits<std::uint64_t>::max());
+    h.u64(r.failed ? 1 : 0);
+  }
+  for (const Impl::Block& b : m.blocks) {
+    h.u64(b.identified ? 1 : 0);
+  }
+  h.u64(static_cast<std::uint64_t>(m.turn));
+  return h.value();
+}
+
+}  // namespace collbing::physics
