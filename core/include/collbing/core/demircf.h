@@ -111,6 +111,9 @@ class DEMiRCF {
   // --- Message input and sensors ------------------------------------------------------------
   void receive(const Message& message);
   void setLocation(Vec2 location);
+  /// The resource capacity this agent offers (seed 2.2.5). Tasks with a non-zero
+  /// required_capacity are eligible only up to it. Default 0: no resource.
+  void setResourceCapacity(double capacity);
 
   /// Runs every event due at clock.now(), then task selection if something changed.
   /// Call once per turn, after this turn's messages.

@@ -80,8 +80,8 @@ class CostFunction {
 class Observer {
  public:
   virtual ~Observer() = default;
-  virtual void taskStateChanged(const AgentId& /*agent*/, const Task& /*task*/,
-                                TaskState /*from*/, TaskState /*to*/, Turn /*now*/) {}
+  virtual void taskStateChanged(const AgentId& /*agent*/, const Task& /*task*/, TaskState /*from*/,
+                                TaskState /*to*/, Turn /*now*/) {}
   virtual void messageSent(const Message& /*message*/) {}
   virtual void warningIssued(const AgentId& /*agent*/, const Message& /*warning*/) {}
 };

@@ -24,9 +24,9 @@ enum class MessageType {
 /// What a Warning says about its task.
 enum class WarningKind {
   kNone,
-  kAchieved,      ///< The task is already achieved.
-  kExecutedBy,    ///< The task is executed by `subject` at `cost`.
-  kAuctionedBy,   ///< The task is under auction by `subject`, who knows `known_agents` agents.
+  kAchieved,     ///< The task is already achieved.
+  kExecutedBy,   ///< The task is executed by `subject` at `cost`.
+  kAuctionedBy,  ///< The task is under auction by `subject`, who knows `known_agents` agents.
 };
 
 struct Message {

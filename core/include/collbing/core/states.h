@@ -26,11 +26,11 @@ enum class AgentState {
 
 /// The state of this agent itself (ThisAgentModel).
 enum class SelfState {
-  kIdle,       ///< No task; broadcasts MyLocation every execMsgCycle.
-  kAuctioning, ///< Idle with an auction of its own open.
-  kExecuting,  ///< Executing a task; broadcasts Execution every execMsgCycle.
-  kListening,  ///< Just recovered: listens for commsTimeout turns before selecting tasks.
-  kFailed,     ///< Silenced by agentFailed(): sends nothing, ignores messages and events.
+  kIdle,        ///< No task; broadcasts MyLocation every execMsgCycle.
+  kAuctioning,  ///< Idle with an auction of its own open.
+  kExecuting,   ///< Executing a task; broadcasts Execution every execMsgCycle.
+  kListening,   ///< Just recovered: listens for commsTimeout turns before selecting tasks.
+  kFailed,      ///< Silenced by agentFailed(): sends nothing, ignores messages and events.
 };
 
 std::string_view toString(TaskState s);

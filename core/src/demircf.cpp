@@ -1,0 +1,380 @@
+#include "collbing/core/demircf.h"
+
+#include <cassert>
+#include <deque>
+
+#include <spdlog/sinks/sink.h>
+
+#include "allocation.h"
+#include "consistency.h"
+#include "context.h"
+#include "dptss.h"
+#include "event_manager.h"
+#include "model.h"
+#include "model_update.h"
+
+namespace collbing::core {
+namespace detail {
+
+Loggers Loggers::create(const AgentId& self, const LogConfig& config) {
+  Loggers l;
+  if (!config.sink) {
+    return l;
+  }
+  const auto make = [&](const char* module) {
+    auto logger =
+        std::make_shared<spdlog::logger>(std::string(module) + "[" + self.value + "]", config.sink);
+    logger->set_level(config.level);
+    return logger;
+  };
+  l.root = make("demircf");
+  l.allocation = make("demircf.allocation");
+  l.consistency = make("demircf.consistency");
+  l.dptss = make("demircf.dptss");
+  l.model = make("demircf.model");
+  l.modelupdate = make("demircf.modelupdate");
+  l.event = make("demircf.event");
+  return l;
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+struct DEMiRCF::Impl {
+  Impl(AgentId self, CapabilitySet caps, TimingConfig timing, Dependencies deps,
+       const LogConfig& log)
+      : ctx(std::move(self), std::move(caps), timing, deps, log),
+        models(ctx, events),
+        auctions(ctx, events, models),
+        consistency(ctx, models, auctions, [this](const TaskId& id) { stopExecution(id); }),
+        update(
+            ctx, models, auctions, consistency,
+            {[this](const TaskId& id) { stopExecution(id); }, [this] { return canAcceptMore(); }}),
+        dptss(ctx, models, auctions) {
+    models.setChangeHook([this](const TaskModel&, TaskState) { selection_needed = true; });
+    startCycles();
+  }
+
+  Context ctx;
+  EventManager events;
+  ModelManager models;
+  AuctionManager auctions;
+  SystemConsistencyMgr consistency;
+  ModelUpdateMgr update;
+  Dptss dptss;
+  bool selection_needed = true;
+  bool listening = false;
+  std::deque<TaskId> local_queue;  ///< addTask tasks waiting for this agent to be free
+
+  void startCycles() {
+    const Turn now = ctx.now();
+    events.scheduleCyclic(now, ctx.timing.exec_msg_cycle, EventType::kStatusCycle, "",
+                          [this] { models.broadcastStatus(); });
+    events.scheduleCyclic(now + ctx.timing.achieved_task_cycle, ctx.timing.achieved_task_cycle,
+                          EventType::kAchievedTaskCycle, "",
+                          [this] { update.broadcastAchievedTasks(); });
+  }
+
+  SelfState selfState() const {
+    if (ctx.silenced) {
+      return SelfState::kFailed;
+    }
+    if (listening) {
+      return SelfState::kListening;
+    }
+    if (models.current) {
+      return SelfState::kExecuting;
+    }
+    return auctions.hasSelectedAuction() ? SelfState::kAuctioning : SelfState::kIdle;
+  }
+
+  /// At most one task waits in Awarded: an agent that has one bids on nothing more.
+  bool canAcceptMore() const {
+    for (const auto& [id, t] : models.tasks()) {
+      if (t.state == TaskState::kAwarded && models.current != id) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void stopExecution(const TaskId& id) {
+    if (models.current == id) {
+      models.current.reset();
+      const TaskModel* t = models.find(id);
+      assert(t != nullptr);
+      CB_INFO(ctx.log.root, "stopping execution of '{}'", id.value);
+      ctx.agent.cancelTaskExecution(t->task);
+    }
+    selection_needed = true;
+  }
+
+  void startExecution(const TaskModel& t) {
+    models.current = t.task.id;
+    CB_INFO(ctx.log.dptss, "executing '{}'", t.task.id.value);
+    ctx.agent.changeTask(t.task);
+  }
+
+  /// Picks and starts this agent's next task when it is free to (DPTSS).
+  void select() {
+    if (ctx.silenced || listening || models.current) {
+      return;
+    }
+    while (!local_queue.empty()) {
+      const TaskId id = local_queue.front();
+      local_queue.pop_front();
+      TaskModel* t = models.find(id);
+      if (t != nullptr && models.apply(id, TaskEvent::kAddedLocal)) {
+        startExecution(*t);
+        return;
+      }
+    }
+    if (!selection_needed) {
+      return;
+    }
+    selection_needed = false;
+    const Selection s = dptss.selectTask();
+    switch (s.kind) {
+      case Selection::Kind::kNone:
+      case Selection::Kind::kKeep:
+        break;
+      case Selection::Kind::kExecuteAwarded:
+        startExecution(*s.task);
+        break;
+      case Selection::Kind::kAuction:
+        if (!auctions.hasSelectedAuction()) {
+          CB_DEBUG(ctx.log.dptss, "selected '{}' at cost {}: auctioning", s.task->task.id.value,
+                   s.cost);
+          auctions.start(s.task->task, s.cost, /*selected=*/true);
+        }
+        break;
+    }
+  }
+
+  /// Auctions tasks this agent introduced but will not take soon, so that others learn them.
+  void announce() {
+    std::vector<const TaskModel*> pending;
+    const bool free_agent = !models.current && !listening;
+    for (const auto& [id, t] : models.tasks()) {
+      if (!t.introduced || t.local || t.state != TaskState::kAvailable || auctions.isOpen(id) ||
+          events.isScheduled(EventType::kReannounce, id.value)) {
+        continue;
+      }
+      const bool would_take = free_agent && !t.excluded && ctx.canExecute(t.task);
+      if (!would_take) {
+        pending.push_back(&t);
+      }
+    }
+    for (const TaskModel* t : pending) {
+      std::optional<double> own;
+      if (!t->excluded && ctx.canExecute(t->task) && canAcceptMore()) {
+        own = ctx.ownCost(t->task, models.currentTask(), &models.agentViews());
+      }
+      const TaskId id = t->task.id;
+      auctions.start(t->task, own, /*selected=*/false);
+      // Whatever happens to this auction, do not announce the task again for a while.
+      events.schedule(ctx.now() + ctx.timing.auction_timeout, EventType::kReannounce, id.value,
+                      [] {});
+    }
+  }
+
+  void restartAfterRecovery() {
+    events.cancelAll();
+    auctions.cancelAll();
+    models.current.reset();
+    std::vector<TaskId> dropped;
+    for (const auto& [id, t] : models.tasks()) {
+      if (t.state == TaskState::kSelfInexec || t.state == TaskState::kAwarded) {
+        dropped.push_back(id);
+      }
+    }
+    for (const auto& id : dropped) {
+      TaskModel* t = models.find(id);
+      models.apply(id, TaskEvent::kSelfCanceled);
+      if (t->local) {
+        local_queue.push_back(id);
+      } else {
+        ctx.send(ctx.makeMessage(MessageType::kCancelExec, &t->task));
+      }
+    }
+    for (const auto& [id, t] : models.tasks()) {
+      if (t.state == TaskState::kOthersAuctioned) {
+        const TaskId tid = id;
+        events.schedule(ctx.now() + ctx.timing.auction_timeout, EventType::kAuctionTimeout,
+                        id.value, [this, tid] { models.apply(tid, TaskEvent::kAuctionTimeout); });
+      }
+    }
+    models.restartCommsTimeouts();
+    startCycles();
+    listening = true;
+    events.schedule(ctx.now() + ctx.timing.comms_timeout, EventType::kListenEnd, "", [this] {
+      listening = false;
+      selection_needed = true;
+    });
+  }
+
+  TaskModel& expectTask(const TaskId& id) {
+    TaskModel* t = models.find(id);
+    assert(t != nullptr && "task update for a task DEMiR-CF does not know");
+    return *t;
+  }
+
+  /// The execution side gave up `id` (cancelled or unachievable).
+  void dropOwn(const TaskId& id) {
+    TaskModel& t = expectTask(id);
+    if (models.current == id) {
+      models.current.reset();
+    }
+    if (models.apply(id, TaskEvent::kSelfCanceled) && !t.local) {
+      ctx.send(ctx.makeMessage(MessageType::kCancelExec, &t.task));
+    }
+    selection_needed = true;
+  }
+};
+
+DEMiRCF::DEMiRCF(AgentId self, CapabilitySet capabilities, TimingConfig timing, Dependencies deps,
+                 LogConfig log) {
+  assert(validate(timing).empty() && "invalid DEMiR-CF timing configuration");
+  impl_ = std::make_unique<Impl>(std::move(self), std::move(capabilities), timing, deps, log);
+}
+
+DEMiRCF::~DEMiRCF() = default;
+
+void DEMiRCF::addTask(const Task& task) {
+  TaskModel& t = impl_->models.learn(task, false);
+  if (t.local || t.state != TaskState::kAvailable) {
+    return;
+  }
+  t.local = true;
+  impl_->local_queue.push_back(task.id);
+  impl_->select();
+}
+
+void DEMiRCF::addAgent(const AgentId& id, const CapabilitySet& capabilities, Vec2 location) {
+  if (id != impl_->ctx.self) {
+    impl_->models.addAgent(id, capabilities, location);
+  }
+}
+
+void DEMiRCF::agentFailed() {
+  CB_INFO(impl_->ctx.log.root, "agent failed: silenced");
+  impl_->ctx.silenced = true;
+}
+
+void DEMiRCF::agentRecovered() {
+  if (!impl_->ctx.silenced) {
+    return;
+  }
+  CB_INFO(impl_->ctx.log.root, "agent recovered: listening for {} turns",
+          impl_->ctx.timing.comms_timeout);
+  impl_->ctx.silenced = false;
+  impl_->restartAfterRecovery();
+}
+
+void DEMiRCF::newTask(const Task& task) {
+  if (impl_->models.find(task.id) != nullptr) {
+    return;
+  }
+  impl_->models.learn(task, false).introduced = true;
+}
+
+void DEMiRCF::taskAchieved(const TaskId& id) {
+  TaskModel& t = impl_->expectTask(id);
+  if (t.state == TaskState::kAchieved) {
+    return;
+  }
+  if (impl_->models.current == id) {
+    impl_->models.current.reset();
+  }
+  impl_->auctions.cancel(id);
+  impl_->models.apply(id, TaskEvent::kAchieved);
+  if (!t.local) {
+    impl_->ctx.send(impl_->ctx.makeMessage(MessageType::kAchievedTask, &t.task));
+  }
+  impl_->selection_needed = true;
+}
+
+void DEMiRCF::taskReadyForExec(const TaskId& id) {
+  TaskModel& t = impl_->expectTask(id);
+  if (t.state == TaskState::kAwarded && impl_->models.apply(id, TaskEvent::kReadyForExec)) {
+    impl_->models.sendExecution(t);
+  }
+}
+
+void DEMiRCF::taskUnachievable(const TaskId& id) {
+  impl_->expectTask(id).excluded = true;
+  impl_->dropOwn(id);
+}
+
+void DEMiRCF::taskExecutionCanceled(const TaskId& id) {
+  impl_->dropOwn(id);
+}
+
+void DEMiRCF::receive(const Message& message) {
+  impl_->update.receive(message);
+}
+
+void DEMiRCF::setLocation(Vec2 location) {
+  impl_->ctx.location = location;
+}
+
+void DEMiRCF::setResourceCapacity(double capacity) {
+  impl_->ctx.resource_capacity = capacity;
+}
+
+void DEMiRCF::tick() {
+  if (impl_->ctx.silenced) {
+    return;
+  }
+  impl_->events.runDue(impl_->ctx.now());
+  impl_->select();
+  impl_->announce();
+}
+
+const AgentId& DEMiRCF::id() const {
+  return impl_->ctx.self;
+}
+const CapabilitySet& DEMiRCF::capabilities() const {
+  return impl_->ctx.capabilities;
+}
+SelfState DEMiRCF::selfState() const {
+  return impl_->selfState();
+}
+std::optional<TaskId> DEMiRCF::currentTask() const {
+  return impl_->models.current;
+}
+
+std::optional<TaskState> DEMiRCF::taskState(const TaskId& id) const {
+  const TaskModel* t = impl_->models.find(id);
+  return t == nullptr ? std::nullopt : std::optional(t->state);
+}
+
+static TaskView viewOf(const TaskModel& t) {
+  return TaskView{t.task, t.state, t.executor, t.executor_cost, t.local};
+}
+
+std::optional<TaskView> DEMiRCF::task(const TaskId& id) const {
+  const TaskModel* t = impl_->models.find(id);
+  return t == nullptr ? std::nullopt : std::optional(viewOf(*t));
+}
+
+std::vector<TaskView> DEMiRCF::tasks() const {
+  std::vector<TaskView> out;
+  for (const auto& [id, t] : impl_->models.tasks()) {
+    out.push_back(viewOf(t));
+  }
+  return out;
+}
+
+std::vector<AgentView> DEMiRCF::agents() const {
+  return impl_->models.agentViews();
+}
+const Counters& DEMiRCF::counters() const {
+  return impl_->ctx.counters;
+}
+const TimingConfig& DEMiRCF::timing() const {
+  return impl_->ctx.timing;
+}
+
+}  // namespace collbing::core

@@ -1,0 +1,172 @@
+#include "dptss.h"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+#include <tuple>
+
+namespace collbing::core::detail {
+
+Dptss::Dptss(const Context& ctx, const ModelManager& models, const AuctionManager& auctions)
+    : ctx_(ctx), models_(models), auctions_(auctions) {}
+
+std::vector<EligibleTask> Dptss::getEligibleTasks() const {
+  std::vector<EligibleTask> out;
+  const auto& views = models_.agentViews();
+  for (const auto& [id, t] : models_.tasks()) {
+    if (t.local || t.excluded || !ctx_.canExecute(t.task)) {
+      continue;
+    }
+    const bool own_auction = t.state == TaskState::kSelfAuctioned && auctions_.isOpen(id);
+    if (!isFree(t.state) && t.state != TaskState::kAwarded && !own_auction) {
+      continue;
+    }
+    out.push_back({&t, ctx_.ownCost(t.task, nullptr, &views)});
+  }
+  return out;
+}
+
+std::vector<CriticalTask> Dptss::generateCriticalTaskList(
+    const std::vector<EligibleTask>& eligible) const {
+  std::vector<CriticalTask> out;
+  for (const auto& e : eligible) {
+    if (!isFree(e.model->state)) {
+      continue;
+    }
+    bool someone_else = false;
+    for (const auto& [id, a] : models_.agents()) {
+      if (a.state != AgentState::kFailed && a.capabilities.containsAll(e.model->task.required)) {
+        someone_else = true;
+        break;
+      }
+    }
+    if (!someone_else) {
+      out.push_back({e.model, e.cost});
+    }
+  }
+  return out;
+}
+
+std::vector<ScheduledTask> Dptss::generateRoughSchedule(
+    const std::vector<EligibleTask>& eligible, const std::vector<CriticalTask>& critical) const {
+  std::vector<ScheduledTask> schedule;
+  std::set<TaskId> taken;
+  // Critical tasks: only this agent can do them; the cheapest goes to it first.
+  bool self_busy = false;
+  if (!critical.empty()) {
+    const auto best = std::min_element(critical.begin(), critical.end(), [](auto& a, auto& b) {
+      return std::tie(a.cost, a.model->task.id) < std::tie(b.cost, b.model->task.id);
+    });
+    schedule.push_back({best->model, ctx_.self, best->cost, true});
+    taken.insert(best->model->task.id);
+    self_busy = true;
+  }
+  // Every (task, agent) pair of free eligible tasks and idle capable agents, cheapest first.
+  struct Pair {
+    double cost;
+    TaskId task;
+    AgentId agent;
+    const TaskModel* model;
+    auto key() const { return std::tie(cost, task, agent); }
+  };
+  std::vector<Pair> pairs;
+  const auto& views = models_.agentViews();
+  for (const auto& e : eligible) {
+    if (!isFree(e.model->state) || taken.count(e.model->task.id) != 0) {
+      continue;
+    }
+    if (!self_busy) {
+      pairs.push_back({e.cost, e.model->task.id, ctx_.self, e.model});
+    }
+    for (const auto& v : views) {
+      if (v.state != AgentState::kIdle || !v.capabilities.containsAll(e.model->task.required)) {
+        continue;
+      }
+      CostContext c;
+      c.agent = v.id;
+      c.location = v.location;
+      c.others = &views;
+      c.now = ctx_.now();
+      pairs.push_back({ctx_.costs.getCost(e.model->task, c), e.model->task.id, v.id, e.model});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(),
+            [](const Pair& a, const Pair& b) { return a.key() < b.key(); });
+  std::set<AgentId> busy;
+  if (self_busy) {
+    busy.insert(ctx_.self);
+  }
+  for (const auto& p : pairs) {
+    if (taken.count(p.task) != 0 || busy.count(p.agent) != 0) {
+      continue;
+    }
+    schedule.push_back({p.model, p.agent, p.cost, false});
+    taken.insert(p.task);
+    busy.insert(p.agent);
+  }
+  return schedule;
+}
+
+std::vector<ScheduledTask> Dptss::generatePriorityList(
+    const std::vector<EligibleTask>& eligible, const std::vector<ScheduledTask>& schedule) const {
+  std::set<TaskId> mine;
+  for (const auto& s : schedule) {
+    if (s.agent == ctx_.self) {
+      mine.insert(s.model->task.id);
+    }
+  }
+  struct Ranked {
+    int group;  // 0 awarded, 1 under own auction, 2 scheduled for this agent, 3 other free
+    ScheduledTask entry;
+  };
+  std::vector<Ranked> ranked;
+  for (const auto& e : eligible) {
+    int group = 3;
+    if (e.model->state == TaskState::kAwarded) {
+      group = 0;
+    } else if (e.model->state == TaskState::kSelfAuctioned) {
+      group = 1;
+    } else if (mine.count(e.model->task.id) != 0) {
+      group = 2;
+    }
+    ranked.push_back({group, {e.model, ctx_.self, e.cost, false}});
+  }
+  std::sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+    return std::tie(a.group, a.entry.cost, a.entry.model->task.id) <
+           std::tie(b.group, b.entry.cost, b.entry.model->task.id);
+  });
+  std::vector<ScheduledTask> out;
+  out.reserve(ranked.size());
+  for (auto& r : ranked) {
+    out.push_back(r.entry);
+  }
+  return out;
+}
+
+Selection Dptss::selectTask() const {
+  const auto eligible = getEligibleTasks();
+  if (eligible.empty()) {
+    return {};
+  }
+  const auto critical = generateCriticalTaskList(eligible);
+  const auto schedule = generateRoughSchedule(eligible, critical);
+  const auto priority = generatePriorityList(eligible, schedule);
+  const ScheduledTask& best = priority.front();
+  Selection s;
+  s.task = best.model;
+  s.cost = best.cost;
+  switch (best.model->state) {
+    case TaskState::kAwarded:
+      s.kind = Selection::Kind::kExecuteAwarded;
+      break;
+    case TaskState::kSelfAuctioned:
+      s.kind = Selection::Kind::kKeep;
+      break;
+    default:
+      s.kind = Selection::Kind::kAuction;
+      break;
+  }
+  return s;
+}
+
+}  // namespace collbing::core::detail

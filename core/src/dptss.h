@@ -1,0 +1,71 @@
+// DPTSS module (seed 2.3.3.5): Dynamic Priority-based Task Selection. Four steps:
+// getEligibleTasks, generateCriticalTaskList, generateRoughSchedule, generatePriorityList.
+// The first entry of the priority list is this agent's optimum task.
+#pragma once
+
+#include <vector>
+
+#include "allocation.h"
+#include "context.h"
+#include "model.h"
+
+namespace collbing::core::detail {
+
+struct EligibleTask {
+  const TaskModel* model = nullptr;
+  double cost = 0.0;  ///< This agent's cost.
+};
+
+struct CriticalTask {
+  const TaskModel* model = nullptr;
+  double cost = 0.0;
+};
+
+struct ScheduledTask {
+  const TaskModel* model = nullptr;
+  AgentId agent;      ///< Tentative executor in the rough schedule.
+  double cost = 0.0;  ///< That agent's estimated cost.
+  bool critical = false;
+};
+
+struct Selection {
+  enum class Kind {
+    kNone,            ///< Nothing eligible.
+    kKeep,            ///< The optimum is the task already under this agent's auction.
+    kExecuteAwarded,  ///< The optimum was awarded to this agent: execute without auction.
+    kAuction,         ///< The optimum is free: auction it.
+  };
+  Kind kind = Kind::kNone;
+  const TaskModel* task = nullptr;
+  double cost = 0.0;
+};
+
+class Dptss {
+ public:
+  Dptss(const Context& ctx, const ModelManager& models, const AuctionManager& auctions);
+
+  /// Tasks this agent may take: not achieved, not local, not excluded, capable, enough
+  /// resource capacity, and free (Available/Uncertain), awarded to it, or under its auction.
+  std::vector<EligibleTask> getEligibleTasks() const;
+  /// Eligible free tasks that no other live agent this agent knows is capable of: only this
+  /// agent can do them, so the rough schedule gives them to it first.
+  std::vector<CriticalTask> generateCriticalTaskList(const std::vector<EligibleTask>& e) const;
+  /// A tentative one-task-per-agent allocation of the free eligible tasks among this agent and
+  /// the idle agents it knows, by estimated cost (cost functions see each agent's reported
+  /// location), critical tasks first.
+  std::vector<ScheduledTask> generateRoughSchedule(const std::vector<EligibleTask>& e,
+                                                   const std::vector<CriticalTask>& c) const;
+  /// This agent's candidates, best first: AWARDED tasks before FREE ones; among FREE, tasks the
+  /// rough schedule gives this agent before the others; within each group, lowest cost, then id.
+  std::vector<ScheduledTask> generatePriorityList(const std::vector<EligibleTask>& e,
+                                                  const std::vector<ScheduledTask>& s) const;
+  /// Runs the four steps and says what to do.
+  Selection selectTask() const;
+
+ private:
+  const Context& ctx_;
+  const ModelManager& models_;
+  const AuctionManager& auctions_;
+};
+
+}  // namespace collbing::core::detail

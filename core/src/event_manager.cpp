@@ -1,0 +1,90 @@
+#include "event_manager.h"
+
+#include <cassert>
+#include <memory>
+
+namespace collbing::core::detail {
+
+std::string_view toString(EventType t) {
+  switch (t) {
+    case EventType::kAward:
+      return "Award";
+    case EventType::kConfirmTimeout:
+      return "ConfirmTimeout";
+    case EventType::kAuctionTimeout:
+      return "AuctionTimeout";
+    case EventType::kCommsTimeout:
+      return "CommsTimeout";
+    case EventType::kStatusCycle:
+      return "StatusCycle";
+    case EventType::kAchievedTaskCycle:
+      return "AchievedTaskCycle";
+    case EventType::kListenEnd:
+      return "ListenEnd";
+    case EventType::kReannounce:
+      return "Reannounce";
+  }
+  return "?";
+}
+
+void EventManager::schedule(Turn at, EventType type, const std::string& key, Callback fn) {
+  cancel(type, key);
+  Name name{type, key};
+  Slot slot{at, next_seq_++};
+  queue_.emplace(slot, Entry{name, std::move(fn)});
+  by_id_.emplace(std::move(name), slot);
+}
+
+void EventManager::scheduleCyclic(Turn first, Turn period, EventType type, const std::string& key,
+                                  Callback fn) {
+  assert(period > 0);
+  // The callback reschedules itself before running, so it may cancel itself from inside.
+  auto shared = std::make_shared<Callback>(std::move(fn));
+  auto self = std::make_shared<std::function<void(Turn)>>();
+  *self = [this, period, type, key, shared, weak = std::weak_ptr(self)](Turn at) {
+    auto again = weak.lock();
+    schedule(at + period, type, key, [again, at, period] { (*again)(at + period); });
+    (*shared)();
+  };
+  schedule(first, type, key, [self, first] { (*self)(first); });
+}
+
+bool EventManager::cancel(EventType type, const std::string& key) {
+  auto it = by_id_.find(Name{type, key});
+  if (it == by_id_.end()) {
+    return false;
+  }
+  queue_.erase(it->second);
+  by_id_.erase(it);
+  return true;
+}
+
+void EventManager::cancelAll() {
+  queue_.clear();
+  by_id_.clear();
+}
+
+bool EventManager::isScheduled(EventType type, const std::string& key) const {
+  return by_id_.count(Name{type, key}) != 0;
+}
+
+std::optional<Turn> EventManager::dueAt(EventType type, const std::string& key) const {
+  auto it = by_id_.find(Name{type, key});
+  if (it == by_id_.end()) {
+    return std::nullopt;
+  }
+  return it->second.first;
+}
+
+int EventManager::runDue(Turn now) {
+  int ran = 0;
+  while (!queue_.empty() && queue_.begin()->first.first <= now) {
+    auto node = queue_.extract(queue_.begin());
+    by_id_.erase(node.mapped().name);
+    node.mapped().fn();
+    ++ran;
+  }
+  return ran;
+}
+
+}  // namespace collbing::core::detail

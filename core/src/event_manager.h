@@ -1,0 +1,61 @@
+// Event module (seed 2.3.3.1): timed and cyclic events off the turn clock. Every event has a
+// type and a key (a task or agent id, or empty), and (type, key) names at most one pending
+// event, so every event can be cancelled.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "collbing/core/types.h"
+
+namespace collbing::core::detail {
+
+enum class EventType {
+  kAward,              ///< Bidding in an own auction ends (bidTimeout).
+  kConfirmTimeout,     ///< The winner of an own auction did not confirm (confirmTimeout).
+  kAuctionTimeout,     ///< Another agent's auction produced no Execution (auctionTimeout).
+  kCommsTimeout,       ///< Another agent has been silent (commsTimeout).
+  kStatusCycle,        ///< Execution / MyLocation broadcast (execMsgCycle).
+  kAchievedTaskCycle,  ///< Bucket-brigade broadcast of achieved tasks (achievedTaskCycle).
+  kListenEnd,          ///< End of the listening period after recovery.
+  kReannounce,         ///< Back-off before re-auctioning a task nobody bid on.
+};
+
+std::string_view toString(EventType t);
+
+class EventManager {
+ public:
+  using Callback = std::function<void()>;
+
+  /// Schedules `fn` at turn `at`, replacing a pending event of the same (type, key).
+  void schedule(Turn at, EventType type, const std::string& key, Callback fn);
+  /// Schedules `fn` at `first`, then every `period` turns until cancelled. REQUIRES: period > 0.
+  void scheduleCyclic(Turn first, Turn period, EventType type, const std::string& key, Callback fn);
+  /// Cancels the pending event (type, key). Returns whether there was one.
+  bool cancel(EventType type, const std::string& key);
+  void cancelAll();
+  bool isScheduled(EventType type, const std::string& key) const;
+  std::optional<Turn> dueAt(EventType type, const std::string& key) const;
+  std::size_t size() const { return by_id_.size(); }
+
+  /// Runs every event due at or before `now` in (turn, scheduling order). Events that the
+  /// callbacks schedule for `now` or earlier run in the same call. Returns how many ran.
+  int runDue(Turn now);
+
+ private:
+  using Name = std::pair<EventType, std::string>;
+  using Slot = std::pair<Turn, std::uint64_t>;  // (due turn, sequence number)
+  struct Entry {
+    Name name;
+    Callback fn;
+  };
+  std::map<Slot, Entry> queue_;
+  std::map<Name, Slot> by_id_;
+  std::uint64_t next_seq_ = 0;
+};
+
+}  // namespace collbing::core::detail

@@ -1,0 +1,378 @@
+#include "model.h"
+
+#include <cassert>
+
+namespace collbing::core::detail {
+
+std::string_view toString(TaskEvent e) {
+  switch (e) {
+    case TaskEvent::kSelectedForAuction:
+      return "SelectedForAuction";
+    case TaskEvent::kAuctionReceived:
+      return "AuctionReceived";
+    case TaskEvent::kAwardedToSelf:
+      return "AwardedToSelf";
+    case TaskEvent::kAwardedToOther:
+      return "AwardedToOther";
+    case TaskEvent::kAuctionCanceled:
+      return "AuctionCanceled";
+    case TaskEvent::kReadyForExec:
+      return "ReadyForExec";
+    case TaskEvent::kAddedLocal:
+      return "AddedLocal";
+    case TaskEvent::kExecutionReceived:
+      return "ExecutionReceived";
+    case TaskEvent::kAchieved:
+      return "Achieved";
+    case TaskEvent::kCancelExecReceived:
+      return "CancelExecReceived";
+    case TaskEvent::kSelfCanceled:
+      return "SelfCanceled";
+    case TaskEvent::kAuctionTimeout:
+      return "AuctionTimeout";
+    case TaskEvent::kExecutorFailed:
+      return "ExecutorFailed";
+  }
+  return "?";
+}
+
+std::optional<TaskState> transition(TaskState from, TaskEvent event) {
+  using S = TaskState;
+  using E = TaskEvent;
+  switch (from) {
+    case S::kAvailable:
+    case S::kUncertain:
+      switch (event) {
+        case E::kSelectedForAuction:
+          return S::kSelfAuctioned;
+        case E::kAuctionReceived:
+          return S::kOthersAuctioned;
+        case E::kAwardedToSelf:
+          return S::kAwarded;
+        case E::kExecutionReceived:
+          return S::kOthersInexec;
+        case E::kAddedLocal:
+          return S::kSelfInexec;
+        case E::kAchieved:
+          return S::kAchieved;
+        case E::kCancelExecReceived:
+          return S::kAvailable;  // seed 2.2.4
+        default:
+          return std::nullopt;
+      }
+    case S::kSelfAuctioned:
+      switch (event) {
+        case E::kAwardedToSelf:
+          return S::kAwarded;
+        case E::kAwardedToOther:
+          return S::kOthersInexec;
+        case E::kAuctionCanceled:
+          return S::kAvailable;
+        case E::kSelfCanceled:
+          return S::kAvailable;
+        case E::kAuctionReceived:
+          return S::kOthersAuctioned;
+        case E::kExecutionReceived:
+          return S::kOthersInexec;
+        case E::kAchieved:
+          return S::kAchieved;
+        default:
+          return std::nullopt;
+      }
+    case S::kOthersAuctioned:
+      switch (event) {
+        case E::kAuctionReceived:
+          return S::kOthersAuctioned;
+        case E::kAwardedToSelf:
+          return S::kAwarded;
+        case E::kExecutionReceived:
+          return S::kOthersInexec;
+        case E::kAuctionTimeout:
+          return S::kUncertain;
+        case E::kExecutorFailed:
+          return S::kUncertain;
+        case E::kCancelExecReceived:
+          return S::kAvailable;
+        case E::kAchieved:
+          return S::kAchieved;
+        default:
+          return std::nullopt;
+      }
+    case S::kAwarded:
+      switch (event) {
+        case E::kReadyForExec:
+          return S::kSelfInexec;
+        case E::kAwardedToSelf:
+          return S::kAwarded;
+        case E::kExecutionReceived:
+          return S::kOthersInexec;
+        case E::kSelfCanceled:
+          return S::kAvailable;
+        case E::kAchieved:
+          return S::kAchieved;
+        default:
+          return std::nullopt;
+      }
+    case S::kSelfInexec:
+      switch (event) {
+        case E::kAchieved:
+          return S::kAchieved;
+        case E::kExecutionReceived:
+          return S::kOthersInexec;
+        case E::kSelfCanceled:
+          return S::kAvailable;
+        default:
+          return std::nullopt;
+      }
+    case S::kOthersInexec:
+      switch (event) {
+        case E::kExecutionReceived:
+          return S::kOthersInexec;
+        case E::kAuctionReceived:
+          return S::kOthersAuctioned;
+        case E::kAwardedToSelf:
+          return S::kAwarded;
+        case E::kExecutorFailed:
+          return S::kUncertain;
+        case E::kCancelExecReceived:
+          return S::kAvailable;
+        case E::kAchieved:
+          return S::kAchieved;
+        default:
+          return std::nullopt;
+      }
+    case S::kAchieved:
+      return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+ModelManager::ModelManager(Context& ctx, EventManager& events) : ctx_(ctx), events_(events) {}
+
+TaskModel* ModelManager::find(const TaskId& id) {
+  auto it = tasks_.find(id);
+  return it == tasks_.end() ? nullptr : &it->second;
+}
+
+const TaskModel* ModelManager::find(const TaskId& id) const {
+  auto it = tasks_.find(id);
+  return it == tasks_.end() ? nullptr : &it->second;
+}
+
+TaskModel& ModelManager::learn(const Task& task, bool discovered) {
+  assert(!task.id.empty());
+  auto [it, inserted] = tasks_.try_emplace(task.id);
+  if (inserted) {
+    it->second.task = task;
+    it->second.last_update = ctx_.now();
+    CB_DEBUG(ctx_.log.model, "learned task '{}' ({})", task.id.value,
+             discovered ? "from a message" : "from the client");
+    if (discovered) {
+      ctx_.agent.taskDiscovered(task);
+    }
+    if (on_change_) {
+      on_change_(it->second, TaskState::kAvailable);
+    }
+  }
+  return it->second;
+}
+
+bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, double cost) {
+  TaskModel* t = find(id);
+  assert(t != nullptr);
+  const TaskState from = t->state;
+  const auto to = transition(from, event);
+  if (!to) {
+    CB_DEBUG(ctx_.log.model, "task '{}': {} ignored in {}", id.value, toString(event),
+             toString(from));
+    return false;
+  }
+  t->state = *to;
+  t->last_update = ctx_.now();
+  switch (*to) {
+    case TaskState::kOthersAuctioned:
+    case TaskState::kOthersInexec:
+      t->executor = who;
+      t->executor_cost = cost;
+      break;
+    case TaskState::kAwarded:
+    case TaskState::kSelfInexec:
+    case TaskState::kSelfAuctioned:
+      t->executor = ctx_.self;
+      break;
+    default:
+      t->executor = {};
+      t->executor_cost = 0.0;
+      break;
+  }
+  if (*to == TaskState::kOthersAuctioned) {
+    events_.schedule(ctx_.now() + ctx_.timing.auction_timeout, EventType::kAuctionTimeout, id.value,
+                     [this, id] { apply(id, TaskEvent::kAuctionTimeout); });
+  } else if (from == TaskState::kOthersAuctioned) {
+    events_.cancel(EventType::kAuctionTimeout, id.value);
+  }
+  if (from != *to) {
+    CB_DEBUG(ctx_.log.model, "task '{}': {} -> {} on {}{}", id.value, toString(from), toString(*to),
+             toString(event), who.empty() ? "" : " (" + who.value + ")");
+    if (ctx_.observer != nullptr) {
+      ctx_.observer->taskStateChanged(ctx_.self, t->task, from, *to, ctx_.now());
+    }
+  }
+  if (on_change_) {
+    on_change_(*t, from);
+  }
+  return true;
+}
+
+void ModelManager::scheduleCommsTimeout(AgentModel& a) {
+  const AgentId id = a.id;
+  events_.schedule(a.last_heard + ctx_.timing.comms_timeout, EventType::kCommsTimeout, id.value,
+                   [this, id] { agentSilent(id); });
+}
+
+AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps, Vec2 location) {
+  auto [it, inserted] = agents_.try_emplace(id);
+  AgentModel& a = it->second;
+  if (inserted) {
+    a.id = id;
+    CB_DEBUG(ctx_.log.model, "discovered agent '{}'", id.value);
+  }
+  a.capabilities = caps;
+  a.location = location;
+  a.last_heard = ctx_.now();
+  scheduleCommsTimeout(a);
+  views_dirty_ = true;
+  return a;
+}
+
+AgentModel& ModelManager::heard(const Message& m) {
+  AgentModel& a = addAgent(m.sender, m.sender_capabilities, m.sender_location);
+  const AgentState before = a.state;
+  switch (m.type) {
+    case MessageType::kExecution:
+      a.state = AgentState::kExecuting;
+      a.task = m.task.id;
+      break;
+    case MessageType::kMyLocation:
+      a.state = AgentState::kIdle;
+      a.task = {};
+      break;
+    case MessageType::kAchievedTask:
+    case MessageType::kCancelExec:
+      if (a.task == m.task.id) {
+        a.state = AgentState::kIdle;
+        a.task = {};
+      } else if (a.state == AgentState::kFailed) {
+        a.state = AgentState::kIdle;
+      }
+      break;
+    default:
+      if (a.state == AgentState::kFailed) {
+        a.state = a.task.empty() ? AgentState::kIdle : AgentState::kExecuting;
+      }
+      break;
+  }
+  if (before == AgentState::kFailed && a.state != AgentState::kFailed) {
+    CB_INFO(ctx_.log.model, "agent '{}' is heard again", a.id.value);
+  }
+  return a;
+}
+
+void ModelManager::agentSilent(const AgentId& id) {
+  auto it = agents_.find(id);
+  if (it == agents_.end() || it->second.state == AgentState::kFailed) {
+    return;
+  }
+  CB_INFO(ctx_.log.model, "agent '{}' silent for {} turns: taken as failed", id.value,
+          ctx_.timing.comms_timeout);
+  it->second.state = AgentState::kFailed;
+  it->second.task = {};
+  views_dirty_ = true;
+  std::vector<TaskId> affected;
+  for (const auto& [tid, t] : tasks_) {
+    if (t.executor == id &&
+        (t.state == TaskState::kOthersInexec || t.state == TaskState::kOthersAuctioned)) {
+      affected.push_back(tid);
+    }
+  }
+  for (const auto& tid : affected) {
+    apply(tid, TaskEvent::kExecutorFailed);
+  }
+}
+
+const AgentModel* ModelManager::agent(const AgentId& id) const {
+  auto it = agents_.find(id);
+  return it == agents_.end() ? nullptr : &it->second;
+}
+
+bool ModelManager::alive(const AgentId& id) const {
+  const AgentModel* a = agent(id);
+  return a != nullptr && a->state != AgentState::kFailed;
+}
+
+int ModelManager::liveAgentCount() const {
+  int n = 0;
+  for (const auto& [id, a] : agents_) {
+    n += a.state != AgentState::kFailed ? 1 : 0;
+  }
+  return n;
+}
+
+const std::vector<AgentView>& ModelManager::agentViews() const {
+  if (views_dirty_) {
+    views_.clear();
+    views_.reserve(agents_.size());
+    for (const auto& [id, a] : agents_) {
+      views_.push_back(AgentView{a.id, a.location, a.capabilities, a.state, a.task, a.last_heard});
+    }
+    views_dirty_ = false;
+  }
+  return views_;
+}
+
+void ModelManager::restartCommsTimeouts() {
+  for (auto& [id, a] : agents_) {
+    if (a.state != AgentState::kFailed) {
+      a.last_heard = ctx_.now();
+      scheduleCommsTimeout(a);
+    }
+  }
+}
+
+std::vector<const TaskModel*> ModelManager::commitments() const {
+  std::vector<const TaskModel*> out;
+  for (const auto& [id, t] : tasks_) {
+    if (!t.local && (t.state == TaskState::kSelfInexec || t.state == TaskState::kAwarded)) {
+      out.push_back(&t);
+    }
+  }
+  return out;
+}
+
+const Task* ModelManager::currentTask() const {
+  if (!current) {
+    return nullptr;
+  }
+  const TaskModel* t = find(*current);
+  return t == nullptr ? nullptr : &t->task;
+}
+
+void ModelManager::broadcastStatus() {
+  const auto committed = commitments();
+  if (committed.empty()) {
+    ctx_.send(ctx_.makeMessage(MessageType::kMyLocation));
+    return;
+  }
+  for (const TaskModel* t : committed) {
+    sendExecution(*t);
+  }
+}
+
+void ModelManager::sendExecution(const TaskModel& t) {
+  Message m = ctx_.makeMessage(MessageType::kExecution, &t.task);
+  m.cost = ctx_.ownCost(t.task, nullptr, &agentViews());
+  m.estimated_achievement = ctx_.agent.estimateAchievementTime(t.task);
+  ctx_.send(m);
+}
+
+}  // namespace collbing::core::detail

@@ -1,0 +1,118 @@
+// Model module (seed 2.3.3.3): this agent's knowledge of tasks and of the other agents, as
+// finite-state machines. The task FSM is one table (transition()), mirrored in docs/demircf.md.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "collbing/core/demircf.h"
+#include "context.h"
+#include "event_manager.h"
+
+namespace collbing::core::detail {
+
+/// What happens to a task, as its model sees it.
+enum class TaskEvent {
+  kSelectedForAuction,  ///< This agent opens an auction for it.
+  kAuctionReceived,     ///< Another agent's Auction arrives (and wins any conflict).
+  kAwardedToSelf,       ///< This agent wins: its own auction, or another's AwardCoalLeader.
+  kAwardedToOther,      ///< The winner of this agent's auction confirmed.
+  kAuctionCanceled,     ///< This agent's auction ended without a winner.
+  kReadyForExec,        ///< The execution side started it (taskReadyForExec).
+  kAddedLocal,          ///< A task every agent executes (addTask) is started.
+  kExecutionReceived,   ///< Another agent's Execution arrives (and wins any conflict).
+  kAchieved,            ///< Achieved here or elsewhere.
+  kCancelExecReceived,  ///< Its executor or auctioneer cancelled.
+  kSelfCanceled,        ///< This agent stopped it (cancel, unachievable, lost conflict, reset).
+  kAuctionTimeout,      ///< Another agent's auction produced no Execution in time.
+  kExecutorFailed,      ///< Its executor or auctioneer went silent.
+};
+
+std::string_view toString(TaskEvent e);
+
+/// The task FSM: the next state, or nullopt when `event` does not apply in `from` (ignored).
+std::optional<TaskState> transition(TaskState from, TaskEvent event);
+
+struct TaskModel {
+  Task task;
+  TaskState state = TaskState::kAvailable;
+  AgentId executor;  ///< Executor or auctioneer named by the state (Others*, Awarded via msg).
+  double executor_cost = 0.0;
+  Turn estimated_achievement = 0;
+  Turn last_update = 0;
+  bool local = false;       ///< addTask: every agent executes it, never auctioned or broadcast.
+  bool introduced = false;  ///< Given to this agent by newTask (not learned from a message).
+  bool excluded = false;    ///< This agent found it unachievable: never selects or bids on it.
+  int auctions_without_bids = 0;
+};
+
+struct AgentModel {
+  AgentId id;
+  CapabilitySet capabilities;
+  Vec2 location;
+  AgentState state = AgentState::kIdle;
+  TaskId task;
+  Turn last_heard = 0;
+};
+
+/// Called on every task state change: DPTSS uses it to know when to select again.
+using TaskChangeHook = std::function<void(const TaskModel&, TaskState from)>;
+
+class ModelManager {
+ public:
+  ModelManager(Context& ctx, EventManager& events);
+
+  // --- tasks -------------------------------------------------------------------------------
+  TaskModel* find(const TaskId& id);
+  const TaskModel* find(const TaskId& id) const;
+  /// Adds `task` if unknown. `discovered`: learned from a message (the Agent is told).
+  TaskModel& learn(const Task& task, bool discovered);
+  /// Applies `event` to the task's FSM. Returns whether the state changed or was refreshed.
+  /// `who` and `cost` record the executor or auctioneer for the Others* states.
+  bool apply(const TaskId& id, TaskEvent event, const AgentId& who = {}, double cost = 0.0);
+  const std::map<TaskId, TaskModel>& tasks() const { return tasks_; }
+  std::map<TaskId, TaskModel>& tasks() { return tasks_; }
+
+  // --- other agents -------------------------------------------------------------------------
+  /// Any message is a sign of life: discovers or refreshes its sender, resets its comms timeout.
+  AgentModel& heard(const Message& m);
+  AgentModel& addAgent(const AgentId& id, const CapabilitySet& caps, Vec2 location);
+  /// The comms timeout of `id` fired: the agent is taken as failed and its tasks are Uncertain.
+  void agentSilent(const AgentId& id);
+  const std::map<AgentId, AgentModel>& agents() const { return agents_; }
+  const AgentModel* agent(const AgentId& id) const;
+  bool alive(const AgentId& id) const;
+  int liveAgentCount() const;
+  /// Every agent model as cost functions see it, in id order (cached until a model changes).
+  const std::vector<AgentView>& agentViews() const;
+  /// Restarts every comms timeout from now (after this agent recovers).
+  void restartCommsTimeouts();
+
+  // --- this agent (ThisAgentModel) ----------------------------------------------------------
+  /// The task this agent executes (after changeTask), if any.
+  std::optional<TaskId> current;
+  /// Sends Execution for every task this agent is committed to, or MyLocation when it has none.
+  void broadcastStatus();
+  /// Sends one Execution message for `t` (this agent executes or was awarded it).
+  void sendExecution(const TaskModel& t);
+  /// Tasks this agent executes or has been awarded (non-local), in id order.
+  std::vector<const TaskModel*> commitments() const;
+  /// The task of `current`, when there is one.
+  const Task* currentTask() const;
+
+  void setChangeHook(TaskChangeHook hook) { on_change_ = std::move(hook); }
+
+ private:
+  void scheduleCommsTimeout(AgentModel& a);
+  Context& ctx_;
+  EventManager& events_;
+  std::map<TaskId, TaskModel> tasks_;
+  std::map<AgentId, AgentModel> agents_;
+  mutable std::vector<AgentView> views_;
+  mutable bool views_dirty_ = true;
+  TaskChangeHook on_change_;
+};
+
+}  // namespace collbing::core::detail

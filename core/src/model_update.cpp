@@ -1,0 +1,151 @@
+#include "model_update.h"
+
+namespace collbing::core::detail {
+
+ModelUpdateMgr::ModelUpdateMgr(Context& ctx, ModelManager& models, AuctionManager& auctions,
+                               SystemConsistencyMgr& consistency, Hooks hooks)
+    : ctx_(ctx),
+      models_(models),
+      auctions_(auctions),
+      consistency_(consistency),
+      hooks_(std::move(hooks)) {}
+
+void ModelUpdateMgr::receive(const Message& m) {
+  if (ctx_.silenced || m.sender == ctx_.self) {
+    return;
+  }
+  ++ctx_.counters.received;
+  models_.heard(m);
+  if (m.type == MessageType::kMyLocation || m.task.id.empty()) {
+    return;
+  }
+  // Any message that carries a task teaches it.
+  models_.learn(m.task, /*discovered=*/true);
+  if (consistency_.check(m) == Verdict::kInconsistent) {
+    CB_DEBUG(ctx_.log.modelupdate, "{} from '{}' about '{}' inconsistent: not applied",
+             toString(m.type), m.sender.value, m.task.id.value);
+    return;
+  }
+  TaskModel& t = *models_.find(m.task.id);
+  switch (m.type) {
+    case MessageType::kAuction:
+      onAuction(m, t);
+      break;
+    case MessageType::kBid:
+      if (m.recipient == ctx_.self) {
+        auctions_.onBid(m);
+      }
+      break;
+    case MessageType::kAwardCoalLeader:
+      onAward(m, t);
+      break;
+    case MessageType::kConfirm:
+      if (m.recipient == ctx_.self) {
+        auctions_.onConfirm(m);
+      }
+      break;
+    case MessageType::kExecution:
+      onExecution(m, t, m.sender);
+      t.estimated_achievement = m.estimated_achievement;
+      break;
+    case MessageType::kAchievedTask:
+      onAchieved(t);
+      break;
+    case MessageType::kCancelExec:
+      models_.apply(t.task.id, TaskEvent::kCancelExecReceived);
+      break;
+    case MessageType::kWarning:
+      switch (m.warning) {
+        case WarningKind::kAchieved:
+          onAchieved(t);
+          break;
+        case WarningKind::kExecutedBy:
+          onExecution(m, t, m.subject);
+          break;
+        case WarningKind::kAuctionedBy:
+          if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.subject)) {
+            bidIfCapable(t);
+          }
+          break;
+        case WarningKind::kNone:
+          break;
+      }
+      break;
+    case MessageType::kMyLocation:
+      break;
+  }
+}
+
+void ModelUpdateMgr::bidIfCapable(const TaskModel& t) {
+  if (t.state != TaskState::kOthersAuctioned || t.excluded || !ctx_.canExecute(t.task) ||
+      !hooks_.can_accept_more()) {
+    return;
+  }
+  Message bid = ctx_.makeMessage(MessageType::kBid, &t.task);
+  bid.recipient = t.executor;
+  bid.cost = ctx_.ownCost(t.task, models_.currentTask(), &models_.agentViews());
+  ctx_.send(bid);
+}
+
+void ModelUpdateMgr::onAuction(const Message& m, TaskModel& t) {
+  if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.sender, m.cost)) {
+    bidIfCapable(t);
+  }
+}
+
+void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
+  if (m.recipient != ctx_.self) {
+    // Someone else won: the auction is still settling; keep the task off the free list.
+    if (isFree(t.state)) {
+      models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.sender, m.cost);
+    }
+    return;
+  }
+  const bool already = t.state == TaskState::kAwarded || t.state == TaskState::kSelfInexec;
+  if (!already) {
+    if (t.excluded || !ctx_.canExecute(t.task) || !hooks_.can_accept_more() ||
+        !models_.apply(t.task.id, TaskEvent::kAwardedToSelf)) {
+      CB_DEBUG(ctx_.log.modelupdate, "award of '{}' declined", t.task.id.value);
+      return;
+    }
+  }
+  Message confirm = ctx_.makeMessage(MessageType::kConfirm, &t.task);
+  confirm.recipient = m.sender;
+  confirm.cost = m.cost;
+  ctx_.send(confirm);
+}
+
+void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& executor) {
+  // A bystander that hears two executors keeps the cheaper one (the two settle it themselves).
+  if (t.state == TaskState::kOthersInexec && t.executor != executor && models_.alive(t.executor) &&
+      beats(t.executor_cost, t.executor, m.cost, executor)) {
+    return;
+  }
+  models_.apply(t.task.id, TaskEvent::kExecutionReceived, executor, m.cost);
+}
+
+void ModelUpdateMgr::onAchieved(TaskModel& t) {
+  if (t.state == TaskState::kAchieved) {
+    return;
+  }
+  const TaskId id = t.task.id;
+  if (t.state == TaskState::kSelfInexec || t.state == TaskState::kAwarded) {
+    hooks_.stop_execution(id);
+    ctx_.send(ctx_.makeMessage(MessageType::kCancelExec, &t.task));
+  }
+  if (auctions_.isOpen(id)) {
+    auctions_.cancel(id);
+  }
+  models_.apply(id, TaskEvent::kAchieved);
+  ctx_.agent.taskAchievedByOther(t.task);
+}
+
+void ModelUpdateMgr::broadcastAchievedTasks() {
+  for (const auto& [id, t] : models_.tasks()) {
+    if (t.state == TaskState::kAchieved && !t.local) {
+      ctx_.send(ctx_.makeMessage(MessageType::kAchievedTask, &t.task));
+    }
+  }
+}
+
+}  // namespace collbing::core::detail

@@ -1,0 +1,43 @@
+// Model Update module (seed 2.3.3.7): every received message first refreshes the sender's
+// agent model, then passes the consistency check, then updates the task models. Also the
+// bucket-brigade broadcast of achieved tasks.
+#pragma once
+
+#include <functional>
+
+#include "allocation.h"
+#include "consistency.h"
+#include "context.h"
+#include "model.h"
+
+namespace collbing::core::detail {
+
+class ModelUpdateMgr {
+ public:
+  struct Hooks {
+    /// Stop executing `id` (lost a conflict, or achieved elsewhere).
+    std::function<void(const TaskId&)> stop_execution;
+    /// Whether this agent may take on another task (bid on it, accept an award).
+    std::function<bool()> can_accept_more;
+  };
+  ModelUpdateMgr(Context& ctx, ModelManager& models, AuctionManager& auctions,
+                 SystemConsistencyMgr& consistency, Hooks hooks);
+
+  void receive(const Message& m);
+  /// BroadcastAchievedTasksEvent: one AchievedTask message per achieved, non-local task.
+  void broadcastAchievedTasks();
+
+ private:
+  void onAuction(const Message& m, TaskModel& t);
+  void onAward(const Message& m, TaskModel& t);
+  void onExecution(const Message& m, TaskModel& t, const AgentId& executor);
+  void onAchieved(TaskModel& t);
+  void bidIfCapable(const TaskModel& t);
+  Context& ctx_;
+  ModelManager& models_;
+  AuctionManager& auctions_;
+  SystemConsistencyMgr& consistency_;
+  Hooks hooks_;
+};
+
+}  // namespace collbing::core::detail

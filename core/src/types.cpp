@@ -1,0 +1,165 @@
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "collbing/core/config.h"
+#include "collbing/core/message.h"
+#include "collbing/core/states.h"
+#include "collbing/core/types.h"
+
+namespace collbing::core {
+
+double distance(Vec2 a, Vec2 b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+Capability makeCapability(std::string_view name) {
+  Capability c;
+  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a, 64 bit
+  for (unsigned char ch : name) {
+    h = (h ^ ch) * 0x100000001b3ull;
+  }
+  c.key_ = h;
+  c.name_ = std::string(name);
+  return c;
+}
+
+CapabilitySet::CapabilitySet(std::initializer_list<Capability> caps) {
+  for (const auto& c : caps) {
+    insert(c);
+  }
+}
+
+void CapabilitySet::insert(const Capability& c) {
+  auto it = std::lower_bound(items_.begin(), items_.end(), c);
+  if (it == items_.end() || !(*it == c)) {
+    items_.insert(it, c);
+  }
+}
+
+bool CapabilitySet::contains(const Capability& c) const {
+  return std::binary_search(items_.begin(), items_.end(), c);
+}
+
+bool CapabilitySet::containsAll(const CapabilitySet& required) const {
+  return std::includes(items_.begin(), items_.end(), required.items_.begin(),
+                       required.items_.end());
+}
+
+std::vector<std::string> validate(const TimingConfig& c) {
+  std::vector<std::string> errors;
+  const auto positive = [&](Turn v, const char* name) {
+    if (v <= 0) {
+      errors.push_back(std::string(name) + " (" + std::to_string(v) +
+                       ") must be a positive number of turns");
+    }
+  };
+  positive(c.auction_timeout, "auctionTimeout");
+  positive(c.bid_timeout, "bidTimeout");
+  positive(c.confirm_timeout, "confirmTimeout");
+  positive(c.achieved_task_cycle, "achievedTaskCycle");
+  positive(c.exec_msg_cycle, "execMsgCycle");
+  positive(c.comms_timeout, "commsTimeout");
+  const Turn needed = c.bid_timeout + c.confirm_timeout + c.exec_msg_cycle;
+  if (c.auction_timeout < needed) {
+    errors.push_back("auctionTimeout (" + std::to_string(c.auction_timeout) +
+                     ") must be at least bidTimeout + confirmTimeout + execMsgCycle (" +
+                     std::to_string(needed) + ")");
+  }
+  if (c.comms_timeout <= c.exec_msg_cycle) {
+    errors.push_back("commsTimeout (" + std::to_string(c.comms_timeout) +
+                     ") must be greater than execMsgCycle (" + std::to_string(c.exec_msg_cycle) +
+                     ")");
+  }
+  return errors;
+}
+
+std::string_view toString(MessageType type) {
+  switch (type) {
+    case MessageType::kAuction:
+      return "Auction";
+    case MessageType::kBid:
+      return "Bid";
+    case MessageType::kAwardCoalLeader:
+      return "AwardCoalLeader";
+    case MessageType::kConfirm:
+      return "Confirm";
+    case MessageType::kExecution:
+      return "Execution";
+    case MessageType::kAchievedTask:
+      return "AchievedTask";
+    case MessageType::kCancelExec:
+      return "CancelExec";
+    case MessageType::kWarning:
+      return "Warning";
+    case MessageType::kMyLocation:
+      return "MyLocation";
+  }
+  return "?";
+}
+
+std::string_view toString(WarningKind kind) {
+  switch (kind) {
+    case WarningKind::kNone:
+      return "None";
+    case WarningKind::kAchieved:
+      return "Achieved";
+    case WarningKind::kExecutedBy:
+      return "ExecutedBy";
+    case WarningKind::kAuctionedBy:
+      return "AuctionedBy";
+  }
+  return "?";
+}
+
+std::string_view toString(TaskState s) {
+  switch (s) {
+    case TaskState::kAvailable:
+      return "Available";
+    case TaskState::kSelfAuctioned:
+      return "SelfAuctioned";
+    case TaskState::kOthersAuctioned:
+      return "OthersAuctioned";
+    case TaskState::kAwarded:
+      return "Awarded";
+    case TaskState::kSelfInexec:
+      return "SelfInexec";
+    case TaskState::kOthersInexec:
+      return "OthersInexec";
+    case TaskState::kUncertain:
+      return "Uncertain";
+    case TaskState::kAchieved:
+      return "Achieved";
+  }
+  return "?";
+}
+
+std::string_view toString(AgentState s) {
+  switch (s) {
+    case AgentState::kIdle:
+      return "Idle";
+    case AgentState::kExecuting:
+      return "Executing";
+    case AgentState::kFailed:
+      return "Failed";
+  }
+  return "?";
+}
+
+std::string_view toString(SelfState s) {
+  switch (s) {
+    case SelfState::kIdle:
+      return "Idle";
+    case SelfState::kAuctioning:
+      return "Auctioning";
+    case SelfState::kExecuting:
+      return "Executing";
+    case SelfState::kListening:
+      return "Listening";
+    case SelfState::kFailed:
+      return "Failed";
+  }
+  return "?";
+}
+
+}  // namespace collbing::core
