@@ -11,14 +11,20 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(CollbingTarget)
 
 option(COLLBING_BUILD_TESTS "Build the doctest suites" ${PROJECT_IS_TOP_LEVEL})
+option(COLLBING_BUILD_ORGANIZATION "Build the GMoDS/OMACS organization layer" ON)
 option(COLLBING_BUILD_SIMULATOR "Build physics, capabilities, plans and apps (needs Box2D)" ON)
+if(COLLBING_BUILD_SIMULATOR AND NOT COLLBING_BUILD_ORGANIZATION)
+  message(FATAL_ERROR "COLLBING_BUILD_SIMULATOR needs COLLBING_BUILD_ORGANIZATION")
+endif()
 
 # core needs only the standard library and spdlog.
 find_package(spdlog 1.10 REQUIRED CONFIG)
 find_package(pugixml 1.11 REQUIRED CONFIG)
 
 add_subdirectory(core)
-add_subdirectory(organization)
+if(COLLBING_BUILD_ORGANIZATION)
+  add_subdirectory(organization)
+endif()
 if(COLLBING_BUILD_SIMULATOR)
   find_package(box2d 2.4 REQUIRED CONFIG)
   find_package(CLI11 2.1 REQUIRED CONFIG)

@@ -33,7 +33,7 @@ void SystemConsistencyMgr::warn(const Message& about, WarningKind kind, const Ag
   w.recipient = about.sender;
   w.known_agents = models_.liveAgentCount();
   CB_INFO(ctx_.log.consistency, "warning '{}' about '{}': {} {}", about.sender.value,
-          about.task.id.value, toString(kind), subject.value);
+          about.task.id.value, nameOf(kind), subject.value);
   ctx_.send(w);
 }
 

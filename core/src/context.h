@@ -88,7 +88,7 @@ struct Context {
     if (observer != nullptr) {
       observer->messageSent(m);
     }
-    CB_DEBUG(log.root, "send {} task='{}' to='{}' cost={}", toString(m.type), m.task.id.value,
+    CB_DEBUG(log.root, "send {} task='{}' to='{}' cost={}", nameOf(m.type), m.task.id.value,
              m.recipient.value, m.cost);
     output.broadcast(m);
   }

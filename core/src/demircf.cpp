@@ -154,8 +154,11 @@ struct DEMiRCF::Impl {
 
   /// Auctions tasks this agent introduced but will not take soon, so that others learn them.
   void announce() {
+    if (listening) {
+      return;
+    }
     std::vector<const TaskModel*> pending;
-    const bool free_agent = !models.current && !listening;
+    const bool free_agent = !models.current;
     for (const auto& [id, t] : models.tasks()) {
       if (!t.introduced || t.local || t.state != TaskState::kAvailable || auctions.isOpen(id) ||
           events.isScheduled(EventType::kReannounce, id.value)) {

@@ -5,7 +5,7 @@
 
 namespace collbing::core::detail {
 
-std::string_view toString(EventType t) {
+std::string_view nameOf(EventType t) {
   switch (t) {
     case EventType::kAward:
       return "Award";

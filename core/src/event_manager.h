@@ -25,7 +25,7 @@ enum class EventType {
   kReannounce,         ///< Back-off before re-auctioning a task nobody bid on.
 };
 
-std::string_view toString(EventType t);
+std::string_view nameOf(EventType t);
 
 class EventManager {
  public:

@@ -4,7 +4,7 @@
 
 namespace collbing::core::detail {
 
-std::string_view toString(TaskEvent e) {
+std::string_view nameOf(TaskEvent e) {
   switch (e) {
     case TaskEvent::kSelectedForAuction:
       return "SelectedForAuction";
@@ -183,8 +183,7 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
   const TaskState from = t->state;
   const auto to = transition(from, event);
   if (!to) {
-    CB_DEBUG(ctx_.log.model, "task '{}': {} ignored in {}", id.value, toString(event),
-             toString(from));
+    CB_DEBUG(ctx_.log.model, "task '{}': {} ignored in {}", id.value, nameOf(event), nameOf(from));
     return false;
   }
   t->state = *to;
@@ -212,8 +211,8 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
     events_.cancel(EventType::kAuctionTimeout, id.value);
   }
   if (from != *to) {
-    CB_DEBUG(ctx_.log.model, "task '{}': {} -> {} on {}{}", id.value, toString(from), toString(*to),
-             toString(event), who.empty() ? "" : " (" + who.value + ")");
+    CB_DEBUG(ctx_.log.model, "task '{}': {} -> {} on {}{}", id.value, nameOf(from), nameOf(*to),
+             nameOf(event), who.empty() ? "" : " (" + who.value + ")");
     if (ctx_.observer != nullptr) {
       ctx_.observer->taskStateChanged(ctx_.self, t->task, from, *to, ctx_.now());
     }

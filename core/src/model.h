@@ -30,7 +30,7 @@ enum class TaskEvent {
   kExecutorFailed,      ///< Its executor or auctioneer went silent.
 };
 
-std::string_view toString(TaskEvent e);
+std::string_view nameOf(TaskEvent e);
 
 /// The task FSM: the next state, or nullopt when `event` does not apply in `from` (ignored).
 std::optional<TaskState> transition(TaskState from, TaskEvent event);

@@ -23,7 +23,7 @@ void ModelUpdateMgr::receive(const Message& m) {
   models_.learn(m.task, /*discovered=*/true);
   if (consistency_.check(m) == Verdict::kInconsistent) {
     CB_DEBUG(ctx_.log.modelupdate, "{} from '{}' about '{}' inconsistent: not applied",
-             toString(m.type), m.sender.value, m.task.id.value);
+             nameOf(m.type), m.sender.value, m.task.id.value);
     return;
   }
   TaskModel& t = *models_.find(m.task.id);

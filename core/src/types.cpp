@@ -74,7 +74,7 @@ std::vector<std::string> validate(const TimingConfig& c) {
   return errors;
 }
 
-std::string_view toString(MessageType type) {
+std::string_view nameOf(MessageType type) {
   switch (type) {
     case MessageType::kAuction:
       return "Auction";
@@ -98,7 +98,7 @@ std::string_view toString(MessageType type) {
   return "?";
 }
 
-std::string_view toString(WarningKind kind) {
+std::string_view nameOf(WarningKind kind) {
   switch (kind) {
     case WarningKind::kNone:
       return "None";
@@ -112,7 +112,7 @@ std::string_view toString(WarningKind kind) {
   return "?";
 }
 
-std::string_view toString(TaskState s) {
+std::string_view nameOf(TaskState s) {
   switch (s) {
     case TaskState::kAvailable:
       return "Available";
@@ -134,7 +134,7 @@ std::string_view toString(TaskState s) {
   return "?";
 }
 
-std::string_view toString(AgentState s) {
+std::string_view nameOf(AgentState s) {
   switch (s) {
     case AgentState::kIdle:
       return "Idle";
@@ -146,7 +146,7 @@ std::string_view toString(AgentState s) {
   return "?";
 }
 
-std::string_view toString(SelfState s) {
+std::string_view nameOf(SelfState s) {
   switch (s) {
     case SelfState::kIdle:
       return "Idle";

@@ -53,7 +53,7 @@ struct Message {
   AgentId subject;
 };
 
-std::string_view toString(MessageType type);
-std::string_view toString(WarningKind kind);
+std::string_view nameOf(MessageType type);
+std::string_view nameOf(WarningKind kind);
 
 }  // namespace collbing::core

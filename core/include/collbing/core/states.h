@@ -33,9 +33,9 @@ enum class SelfState {
   kFailed,      ///< Silenced by agentFailed(): sends nothing, ignores messages and events.
 };
 
-std::string_view toString(TaskState s);
-std::string_view toString(AgentState s);
-std::string_view toString(SelfState s);
+std::string_view nameOf(TaskState s);
+std::string_view nameOf(AgentState s);
+std::string_view nameOf(SelfState s);
 
 /// True for Available and Uncertain: the states DPTSS calls FREE.
 constexpr bool isFree(TaskState s) {

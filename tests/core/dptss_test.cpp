@@ -1,0 +1,148 @@
+// The DPTSS module: the four steps of task selection, on a model built by hand.
+#include "dptss.h"
+
+#include <doctest/doctest.h>
+
+#include "test_support.h"
+
+using namespace collbing::core;
+using namespace collbing::core::detail;
+using namespace collbing::core::testing;
+
+namespace {
+
+struct DptssHarness {
+  ManualClock clock;
+  RecordingOutput out;
+  FakeAgent agent;
+  DistanceCost cost;
+  Context ctx{AgentId{"me"}, caps({"Move"}), TimingConfig{}, {agent, out, clock, cost}, {}};
+  EventManager events;
+  ModelManager models{ctx, events};
+  AuctionManager auctions{ctx, events, models};
+  Dptss dptss{ctx, models, auctions};
+
+  TaskModel& add(const std::string& id, double x, double y,
+                 std::initializer_list<const char*> req = {"Move"}) {
+    return models.learn(makeTask(id, x, y, req), false);
+  }
+  void other(const std::string& id, double x, double y, std::initializer_list<const char*> c) {
+    models.addAgent(AgentId{id}, caps(c), Vec2{x, y});
+  }
+};
+
+}  // namespace
+
+TEST_CASE("an awarded task is selected before a cheaper free task and needs no auction") {
+  DptssHarness h;
+  h.add("near", 1, 0);
+  h.add("far", 9, 0);
+  h.models.apply(TaskId{"far"}, TaskEvent::kAwardedToSelf);
+  const Selection s = h.dptss.selectTask();
+  CHECK(s.kind == Selection::Kind::kExecuteAwarded);
+  REQUIRE(s.task != nullptr);
+  CHECK(s.task->task.id == TaskId{"far"});
+}
+
+TEST_CASE("the cheapest free task is selected for auction") {
+  DptssHarness h;
+  h.add("b", 5, 0);
+  h.add("a", 2, 0);
+  h.add("c", 3, 0);
+  const Selection s = h.dptss.selectTask();
+  CHECK(s.kind == Selection::Kind::kAuction);
+  CHECK(s.task->task.id == TaskId{"a"});
+  CHECK(s.cost == doctest::Approx(2.0));
+}
+
+TEST_CASE("nothing is selected when no task is eligible") {
+  DptssHarness h;
+  h.add("needs-prod", 1, 0, {"Move", "Prod"});
+  h.add("done", 1, 0);
+  h.models.apply(TaskId{"done"}, TaskEvent::kAchieved);
+  h.add("taken", 1, 0);
+  h.models.apply(TaskId{"taken"}, TaskEvent::kExecutionReceived, AgentId{"r2"}, 1.0);
+  h.add("excluded", 1, 0).excluded = true;
+  CHECK(h.dptss.getEligibleTasks().empty());
+  CHECK(h.dptss.selectTask().kind == Selection::Kind::kNone);
+}
+
+TEST_CASE("the task under this agent's own auction is selected again without a new auction") {
+  DptssHarness h;
+  h.add("a", 2, 0);
+  h.auctions.start(h.models.find(TaskId{"a"})->task, 2.0, true);
+  h.add("b", 9, 0);
+  const Selection s = h.dptss.selectTask();
+  CHECK(s.kind == Selection::Kind::kKeep);
+  CHECK(s.task->task.id == TaskId{"a"});
+}
+
+TEST_CASE("uncertain tasks are free and can be selected") {
+  DptssHarness h;
+  h.add("u", 1, 0);
+  h.models.apply(TaskId{"u"}, TaskEvent::kAuctionReceived, AgentId{"r2"});
+  h.models.apply(TaskId{"u"}, TaskEvent::kAuctionTimeout);
+  REQUIRE(h.models.find(TaskId{"u"})->state == TaskState::kUncertain);
+  CHECK(h.dptss.selectTask().kind == Selection::Kind::kAuction);
+}
+
+TEST_CASE("a task only this agent can do is critical and comes first in the rough schedule") {
+  DptssHarness h;
+  h.other("r2", 0, 0, {"Move"});
+  h.ctx.capabilities = caps({"Move", "Prod"});
+  h.add("anyone", 1, 0);
+  h.add("only-me", 8, 0, {"Move", "Prod"});
+  const auto eligible = h.dptss.getEligibleTasks();
+  const auto critical = h.dptss.generateCriticalTaskList(eligible);
+  REQUIRE(critical.size() == 1);
+  CHECK(critical[0].model->task.id == TaskId{"only-me"});
+  const auto schedule = h.dptss.generateRoughSchedule(eligible, critical);
+  REQUIRE(schedule.size() == 2);
+  CHECK(schedule[0].model->task.id == TaskId{"only-me"});
+  CHECK(schedule[0].agent == AgentId{"me"});
+  CHECK(schedule[1].agent == AgentId{"r2"});
+  CHECK(h.dptss.selectTask().task->task.id == TaskId{"only-me"});
+}
+
+TEST_CASE("the rough schedule gives a task to the idle agent nearest to it") {
+  DptssHarness h;
+  h.ctx.location = Vec2{0, 0};
+  h.other("r2", 10, 0, {"Move"});
+  h.add("east", 9, 0);   // r2 is 1 away, this agent 9
+  h.add("west", -4, 0);  // this agent is 4 away, r2 14
+  const auto eligible = h.dptss.getEligibleTasks();
+  const auto schedule = h.dptss.generateRoughSchedule(eligible, {});
+  REQUIRE(schedule.size() == 2);
+  CHECK(schedule[0].model->task.id == TaskId{"east"});
+  CHECK(schedule[0].agent == AgentId{"r2"});
+  CHECK(schedule[1].model->task.id == TaskId{"west"});
+  CHECK(schedule[1].agent == AgentId{"me"});
+  const auto priority = h.dptss.generatePriorityList(eligible, schedule);
+  CHECK(priority.front().model->task.id == TaskId{"west"});
+}
+
+TEST_CASE("busy agents take no part in the rough schedule") {
+  DptssHarness h;
+  h.other("r2", 10, 0, {"Move"});
+  Message busy = message(MessageType::kExecution, "r2", makeTask("x", 0, 0));
+  busy.sender_location = Vec2{10, 0};
+  h.models.heard(busy);
+  h.add("east", 9, 0);
+  h.add("west", -4, 0);
+  const auto eligible = h.dptss.getEligibleTasks();
+  const auto schedule = h.dptss.generateRoughSchedule(eligible, {});
+  REQUIRE(schedule.size() == 1);
+  CHECK(schedule[0].model->task.id == TaskId{"west"});
+  CHECK(schedule[0].agent == AgentId{"me"});
+}
+
+TEST_CASE("resource capacity limits eligibility only when a task needs some") {
+  DptssHarness h;
+  h.add("light", 1, 0);
+  h.add("heavy", 1, 0).task.required_capacity = 5.0;
+  CHECK(h.dptss.getEligibleTasks().size() == 1);
+  h.ctx.resource_capacity = 4.0;
+  CHECK(h.dptss.getEligibleTasks().size() == 1);
+  h.ctx.resource_capacity = 5.0;
+  CHECK(h.dptss.getEligibleTasks().size() == 2);
+}

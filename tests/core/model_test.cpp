@@ -1,0 +1,217 @@
+// The Model module: the task FSM table, agent models, the model manager and this agent's model.
+#include "model.h"
+
+#include <doctest/doctest.h>
+
+#include "test_support.h"
+
+using namespace collbing::core;
+using namespace collbing::core::detail;
+using namespace collbing::core::testing;
+
+namespace {
+
+struct ModelHarness {
+  ManualClock clock;
+  RecordingOutput out;
+  FakeAgent agent;
+  DistanceCost cost;
+  Context ctx{AgentId{"me"}, caps({"Move"}), TimingConfig{}, {agent, out, clock, cost}, {}};
+  EventManager events;
+  ModelManager models{ctx, events};
+  int changes = 0;
+  ModelHarness() {
+    models.setChangeHook([this](const TaskModel&, TaskState) { ++changes; });
+  }
+  void runTo(Turn t) {
+    for (; clock.t < t;) {
+      ++clock.t;
+      events.runDue(clock.t);
+    }
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the task state machine has exactly the documented transitions") {
+  using S = TaskState;
+  using E = TaskEvent;
+  struct Row {
+    S from;
+    E event;
+    S to;
+  };
+  const std::vector<Row> table = {
+      {S::kAvailable, E::kSelectedForAuction, S::kSelfAuctioned},
+      {S::kAvailable, E::kAuctionReceived, S::kOthersAuctioned},
+      {S::kAvailable, E::kAwardedToSelf, S::kAwarded},
+      {S::kAvailable, E::kExecutionReceived, S::kOthersInexec},
+      {S::kAvailable, E::kAddedLocal, S::kSelfInexec},
+      {S::kAvailable, E::kAchieved, S::kAchieved},
+      {S::kAvailable, E::kCancelExecReceived, S::kAvailable},
+      {S::kUncertain, E::kSelectedForAuction, S::kSelfAuctioned},
+      {S::kUncertain, E::kAuctionReceived, S::kOthersAuctioned},
+      {S::kUncertain, E::kAwardedToSelf, S::kAwarded},
+      {S::kUncertain, E::kExecutionReceived, S::kOthersInexec},
+      {S::kUncertain, E::kAddedLocal, S::kSelfInexec},
+      {S::kUncertain, E::kAchieved, S::kAchieved},
+      {S::kUncertain, E::kCancelExecReceived, S::kAvailable},
+      {S::kSelfAuctioned, E::kAwardedToSelf, S::kAwarded},
+      {S::kSelfAuctioned, E::kAwardedToOther, S::kOthersInexec},
+      {S::kSelfAuctioned, E::kAuctionCanceled, S::kAvailable},
+      {S::kSelfAuctioned, E::kSelfCanceled, S::kAvailable},
+      {S::kSelfAuctioned, E::kAuctionReceived, S::kOthersAuctioned},
+      {S::kSelfAuctioned, E::kExecutionReceived, S::kOthersInexec},
+      {S::kSelfAuctioned, E::kAchieved, S::kAchieved},
+      {S::kOthersAuctioned, E::kAuctionReceived, S::kOthersAuctioned},
+      {S::kOthersAuctioned, E::kAwardedToSelf, S::kAwarded},
+      {S::kOthersAuctioned, E::kExecutionReceived, S::kOthersInexec},
+      {S::kOthersAuctioned, E::kAuctionTimeout, S::kUncertain},
+      {S::kOthersAuctioned, E::kExecutorFailed, S::kUncertain},
+      {S::kOthersAuctioned, E::kCancelExecReceived, S::kAvailable},
+      {S::kOthersAuctioned, E::kAchieved, S::kAchieved},
+      {S::kAwarded, E::kReadyForExec, S::kSelfInexec},
+      {S::kAwarded, E::kAwardedToSelf, S::kAwarded},
+      {S::kAwarded, E::kExecutionReceived, S::kOthersInexec},
+      {S::kAwarded, E::kSelfCanceled, S::kAvailable},
+      {S::kAwarded, E::kAchieved, S::kAchieved},
+      {S::kSelfInexec, E::kAchieved, S::kAchieved},
+      {S::kSelfInexec, E::kExecutionReceived, S::kOthersInexec},
+      {S::kSelfInexec, E::kSelfCanceled, S::kAvailable},
+      {S::kOthersInexec, E::kExecutionReceived, S::kOthersInexec},
+      {S::kOthersInexec, E::kAuctionReceived, S::kOthersAuctioned},
+      {S::kOthersInexec, E::kAwardedToSelf, S::kAwarded},
+      {S::kOthersInexec, E::kExecutorFailed, S::kUncertain},
+      {S::kOthersInexec, E::kCancelExecReceived, S::kAvailable},
+      {S::kOthersInexec, E::kAchieved, S::kAchieved},
+  };
+  const std::vector<S> states = {S::kAvailable, S::kSelfAuctioned, S::kOthersAuctioned,
+                                 S::kAwarded,   S::kSelfInexec,    S::kOthersInexec,
+                                 S::kUncertain, S::kAchieved};
+  const std::vector<E> events = {E::kSelectedForAuction, E::kAuctionReceived,   E::kAwardedToSelf,
+                                 E::kAwardedToOther,     E::kAuctionCanceled,   E::kReadyForExec,
+                                 E::kAddedLocal,         E::kExecutionReceived, E::kAchieved,
+                                 E::kCancelExecReceived, E::kSelfCanceled,      E::kAuctionTimeout,
+                                 E::kExecutorFailed};
+  int checked = 0;
+  for (S from : states) {
+    for (E ev : events) {
+      std::optional<S> expected;
+      for (const auto& r : table) {
+        if (r.from == from && r.event == ev) {
+          expected = r.to;
+        }
+      }
+      const std::string from_name(nameOf(from));
+      CAPTURE(from_name);
+      const std::string event_name(nameOf(ev));
+      CAPTURE(event_name);
+      CHECK(transition(from, ev) == expected);
+      ++checked;
+    }
+  }
+  CHECK(checked == 8 * 13);
+}
+
+TEST_CASE("an achieved task ignores every event") {
+  for (int e = 0; e <= static_cast<int>(TaskEvent::kExecutorFailed); ++e) {
+    CHECK_FALSE(transition(TaskState::kAchieved, static_cast<TaskEvent>(e)).has_value());
+  }
+}
+
+TEST_CASE("every task state change notifies the task selector and an ignored event does not") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  const int after_learn = h.changes;
+  CHECK(after_learn == 1);
+  CHECK(h.models.apply(TaskId{"t"}, TaskEvent::kAuctionReceived, AgentId{"r2"}, 3.0));
+  CHECK(h.changes == 2);
+  CHECK_FALSE(h.models.apply(TaskId{"t"}, TaskEvent::kReadyForExec));
+  CHECK(h.changes == 2);
+  CHECK(h.models.find(TaskId{"t"})->executor == AgentId{"r2"});
+}
+
+TEST_CASE("a task learned from a message is reported to the agent once") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), true);
+  h.models.learn(makeTask("t", 1, 1), true);
+  h.models.learn(makeTask("u", 1, 1), false);
+  CHECK(h.agent.discovered == std::vector<std::string>{"t"});
+}
+
+TEST_CASE("another agent's auction that yields no execution makes the task uncertain") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.apply(TaskId{"t"}, TaskEvent::kAuctionReceived, AgentId{"r2"});
+  h.runTo(24);
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kOthersAuctioned);
+  h.runTo(25);
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kUncertain);
+}
+
+TEST_CASE("an agent model goes through idle, executing and failed") {
+  ModelHarness h;
+  Message loc = message(MessageType::kMyLocation, "r2", Task{});
+  loc.sender_location = Vec2{3, 4};
+  h.models.heard(loc);
+  REQUIRE(h.models.agent(AgentId{"r2"}) != nullptr);
+  CHECK(h.models.agent(AgentId{"r2"})->state == AgentState::kIdle);
+  CHECK(h.models.agent(AgentId{"r2"})->location == Vec2{3, 4});
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.heard(message(MessageType::kExecution, "r2", makeTask("t", 1, 1)));
+  CHECK(h.models.agent(AgentId{"r2"})->state == AgentState::kExecuting);
+  CHECK(h.models.agent(AgentId{"r2"})->task == TaskId{"t"});
+  h.models.heard(message(MessageType::kAchievedTask, "r2", makeTask("t", 1, 1)));
+  CHECK(h.models.agent(AgentId{"r2"})->state == AgentState::kIdle);
+  h.runTo(10);
+  CHECK(h.models.agent(AgentId{"r2"})->state == AgentState::kFailed);
+  h.models.heard(loc);
+  CHECK(h.models.agent(AgentId{"r2"})->state == AgentState::kIdle);
+}
+
+TEST_CASE("any message from an agent resets its communication timeout") {
+  ModelHarness h;
+  h.models.heard(message(MessageType::kMyLocation, "r2", Task{}));
+  h.runTo(8);
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.heard(message(MessageType::kBid, "r2", makeTask("t", 1, 1)));
+  h.runTo(17);
+  CHECK(h.models.alive(AgentId{"r2"}));
+  h.runTo(18);
+  CHECK_FALSE(h.models.alive(AgentId{"r2"}));
+}
+
+TEST_CASE("a silent executor leaves its tasks uncertain") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.learn(makeTask("u", 1, 1), false);
+  h.models.heard(message(MessageType::kExecution, "r2", makeTask("t", 1, 1)));
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, AgentId{"r2"}, 1.0);
+  h.models.apply(TaskId{"u"}, TaskEvent::kExecutionReceived, AgentId{"r3"}, 1.0);
+  h.runTo(10);
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kUncertain);
+  CHECK(h.models.find(TaskId{"u"})->state == TaskState::kOthersInexec);
+}
+
+TEST_CASE("this agent broadcasts Execution for its task while executing and MyLocation when idle") {
+  Single s;
+  s.step(1);
+  CHECK(s.out.count(MessageType::kMyLocation) == 1);
+  CHECK(s.out.count(MessageType::kExecution) == 0);
+  // Award a task to this agent directly; it executes it and reports it every execMsgCycle.
+  const Task t = makeTask("t", 2, 0);
+  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 2.0, s.clock.t);
+  award.recipient = AgentId{"r1"};
+  s.framework.receive(award);
+  s.step(1);
+  CHECK(s.agent.changed == std::vector<std::string>{"t"});
+  CHECK(s.state("t") == TaskState::kSelfInexec);
+  s.out.clear();
+  s.step(10);
+  CHECK(s.out.count(MessageType::kExecution, "t") == 2);
+  CHECK(s.out.count(MessageType::kMyLocation) == 0);
+  const Message* e = s.out.last(MessageType::kExecution);
+  REQUIRE(e != nullptr);
+  CHECK(e->cost == doctest::Approx(2.0));
+  CHECK(e->estimated_achievement == e->sent_at + 100);
+}
