@@ -1,0 +1,93 @@
+// The agents file: the team (names, types, start poses, capabilities with scores), the six
+// DEMiR-CF timing parameters, and radio and sensor settings. Format: docs/configs.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "collbing/core/config.h"
+#include "collbing/core/diagnostics.h"
+#include "collbing/core/types.h"
+#include "collbing/physics/environment.h"
+
+namespace collbing::caps {
+
+/// The seed's agent classes.
+enum class AgentType : std::uint8_t { Searcher, AC, B };
+
+/// "SearcherAgent", "ACAgent" or "BAgent".
+std::string_view agentTypeName(AgentType type);
+std::optional<AgentType> parseAgentType(std::string_view name);
+
+/// Every capability name an agents file may use (the seed's role-model names).
+std::span<const std::string_view> knownCapabilities();
+
+struct CapabilityScore {
+  std::string name;
+  double score = 1.0;  ///< In [0, 1].
+  bool operator==(const CapabilityScore&) const = default;
+};
+
+/// The capabilities an agent type has by default, each with score 1: the ten base capabilities
+/// for every type, plus ACProd (ACAgent) or BProd (BAgent).
+std::vector<CapabilityScore> defaultCapabilities(AgentType type);
+
+struct AgentDef {
+  std::string name;
+  AgentType type = AgentType::Searcher;
+  core::Vec2 position;   ///< Start position, m.
+  double heading = 0.0;  ///< Start heading, rad.
+  /// Type defaults first (in defaultCapabilities order), then added ones in file order; a
+  /// <capability> naming a default overrides its score in place.
+  std::vector<CapabilityScore> capabilities;
+  int line = 0;  ///< Line of the <agent> element (for later diagnostics).
+
+  bool has(std::string_view capability) const;
+  std::optional<double> score(std::string_view capability) const;
+};
+
+struct RadioSettings {
+  double range = 0.0;  ///< m; 0 = unlimited.
+  double loss = 0.0;   ///< Per-receiver loss probability in [0, 1].
+};
+
+struct SensorSettings {
+  int sonar_rays = 16;
+  double sonar_range = 3.0;     ///< m
+  double blob_range = 3.0;      ///< m
+  double blob_tolerance = 0.3;  ///< m, between the asked position and a block centre
+  double prod_reach = 0.35;     ///< m, robot edge to block edge
+  double location_noise = 0.0;  ///< Standard deviation per axis, m
+  double heading_noise = 0.0;   ///< Standard deviation, rad
+};
+
+struct AgentsConfig {
+  core::TimingConfig timing;
+  RadioSettings radio;
+  SensorSettings sensors;
+  /// In file order; robot i of the run is agents[i].
+  std::vector<AgentDef> agents;
+};
+
+struct AgentsLoad {
+  /// Set only when `diagnostics` is empty.
+  std::optional<AgentsConfig> agents;
+  core::Diagnostics diagnostics;
+};
+
+/// Parses an agents file; `filename` is used in diagnostics only. Never throws on bad input.
+AgentsLoad parseAgents(std::string_view xml, std::string_view filename);
+/// Reads and parses the file at `path`; a missing file is a diagnostic.
+AgentsLoad loadAgents(const std::string& path);
+
+/// Checks the start poses against an environment: each robot's disc must lie inside the arena
+/// and overlap no block and no other robot. Diagnostics carry `filename` and the agent's line.
+core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,
+                                          const physics::EnvironmentDef& environment,
+                                          std::string_view filename);
+
+}  // namespace collbing::caps

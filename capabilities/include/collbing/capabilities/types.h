@@ -1,0 +1,15 @@
+// Value types shared by the capability interfaces. Box2D-free: plans include only these headers.
+#pragma once
+
+#include "collbing/core/types.h"
+#include "collbing/physics/ids.h"
+
+namespace collbing::caps {
+
+using core::Vec2;
+using physics::BlockId;
+using physics::BlockType;
+using physics::HitKind;
+using physics::RobotId;
+
+}  // namespace collbing::caps

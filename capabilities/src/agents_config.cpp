@@ -1,0 +1,278 @@
+#include "collbing/capabilities/agents_config.h"
+
+#include <algorithm>
+#include <array>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "collbing/physics/detail/xml_reader.h"
+
+namespace collbing::caps {
+namespace {
+
+using physics::detail::Bounds;
+using physics::detail::XmlReader;
+
+constexpr std::array<std::string_view, 12> kCapabilities = {
+    "Sonar",      "BlobFinder",     "CBMovement",         "CBCommunication",    "AgentStatus",
+    "CBLocation", "BuildingStatus", "ObjectBTowerStatus", "ObjectCTowerStatus", "Clock",
+    "ACProd",     "BProd"};
+constexpr std::size_t kBaseCapabilityCount = 10;
+
+constexpr core::Turn kMaxTurns = 1'000'000;
+
+bool isKnownCapability(std::string_view name) {
+  return std::find(kCapabilities.begin(), kCapabilities.end(), name) != kCapabilities.end();
+}
+
+void readTiming(XmlReader& r, const pugi::xml_node& node, core::TimingConfig& t) {
+  r.onlyAttributes(node, {"auctionTimeout", "bidTimeout", "confirmTimeout", "achievedTaskCycle",
+                          "execMsgCycle", "commsTimeout"});
+  t.auction_timeout = r.integer(node, "auctionTimeout", t.auction_timeout, 1, kMaxTurns);
+  t.bid_timeout = r.integer(node, "bidTimeout", t.bid_timeout, 1, kMaxTurns);
+  t.confirm_timeout = r.integer(node, "confirmTimeout", t.confirm_timeout, 1, kMaxTurns);
+  t.achieved_task_cycle = r.integer(node, "achievedTaskCycle", t.achieved_task_cycle, 1, kMaxTurns);
+  t.exec_msg_cycle = r.integer(node, "execMsgCycle", t.exec_msg_cycle, 1, kMaxTurns);
+  t.comms_timeout = r.integer(node, "commsTimeout", t.comms_timeout, 1, kMaxTurns);
+  for (const std::string& problem : core::validate(t)) {
+    r.error(node, problem);
+  }
+}
+
+void readRadio(XmlReader& r, const pugi::xml_node& node, RadioSettings& s) {
+  r.onlyAttributes(node, {"range", "loss"});
+  s.range = r.real(node, "range", s.range, Bounds::nonNegative());
+  s.loss = r.real(node, "loss", s.loss, Bounds::unit());
+}
+
+void readSensors(XmlReader& r, const pugi::xml_node& node, SensorSettings& s) {
+  r.onlyAttributes(node, {"sonarRays", "sonarRange", "blobFinderRange", "blobFinderTolerance",
+                          "prodReach", "locationNoise", "headingNoise"});
+  s.sonar_rays = static_cast<int>(r.integer(node, "sonarRays", s.sonar_rays, 1, 360));
+  s.sonar_range = r.real(node, "sonarRange", s.sonar_range, Bounds::positive());
+  s.blob_range = r.real(node, "blobFinderRange", s.blob_range, Bounds::positive());
+  s.blob_tolerance = r.real(node, "blobFinderTolerance", s.blob_tolerance, Bounds::positive());
+  s.prod_reach = r.real(node, "prodReach", s.prod_reach, Bounds::nonNegative());
+  s.location_noise = r.real(node, "locationNoise", s.location_noise, Bounds::nonNegative());
+  s.heading_noise = r.real(node, "headingNoise", s.heading_noise, Bounds::nonNegative());
+}
+
+std::optional<AgentDef> readAgent(XmlReader& r, const pugi::xml_node& node) {
+  r.onlyAttributes(node, {"name", "type", "x", "y", "heading"});
+  AgentDef a;
+  a.line = r.line(node);
+  const std::optional<std::string> name = r.text(node, "name");
+  const std::optional<std::string> type_name = r.text(node, "type");
+  std::optional<AgentType> type;
+  if (type_name) {
+    type = parseAgentType(*type_name);
+    if (!type) {
+      r.error(node, "unknown agent type '" + *type_name +
+                        "' (expected SearcherAgent, ACAgent or BAgent)");
+    }
+  }
+  const std::optional<double> x = r.real(node, "x", Bounds::any());
+  const std::optional<double> y = r.real(node, "y", Bounds::any());
+  a.heading = r.real(node, "heading", 0.0, Bounds::any());
+  if (type) {
+    a.capabilities = defaultCapabilities(*type);
+  }
+  bool ok = name && type && x && y;
+  for (const pugi::xml_node child : node.children()) {
+    if (child.type() != pugi::node_element) {
+      continue;
+    }
+    if (std::string_view(child.name()) != "capability") {
+      r.error(child, "unknown element inside <agent> (expected <capability>)");
+      ok = false;
+      continue;
+    }
+    r.onlyAttributes(child, {"name", "score"});
+    const std::optional<std::string> cap = r.text(child, "name");
+    const std::optional<double> score = [&]() -> std::optional<double> {
+      if (!child.attribute("score")) {
+        return 1.0;
+      }
+      return r.real(child, "score", Bounds::unit());
+    }();
+    if (!cap || !score) {
+      ok = false;
+      continue;
+    }
+    if (!isKnownCapability(*cap)) {
+      r.error(child, "unknown capability '" + *cap + "'");
+      ok = false;
+      continue;
+    }
+    auto it = std::find_if(a.capabilities.begin(), a.capabilities.end(),
+                           [&](const CapabilityScore& c) { return c.name == *cap; });
+    if (it != a.capabilities.end()) {
+      it->score = *score;
+    } else {
+      a.capabilities.push_back({*cap, *score});
+    }
+  }
+  if (!ok) {
+    return std::nullopt;
+  }
+  a.name = *name;
+  a.type = *type;
+  a.position = {*x, *y};
+  return a;
+}
+
+}  // namespace
+
+std::string_view agentTypeName(AgentType type) {
+  switch (type) {
+    case AgentType::AC:
+      return "ACAgent";
+    case AgentType::B:
+      return "BAgent";
+    case AgentType::Searcher:
+      break;
+  }
+  return "SearcherAgent";
+}
+
+std::optional<AgentType> parseAgentType(std::string_view name) {
+  for (const AgentType t : {AgentType::Searcher, AgentType::AC, AgentType::B}) {
+    if (name == agentTypeName(t)) {
+      return t;
+    }
+  }
+  return std::nullopt;
+}
+
+std::span<const std::string_view> knownCapabilities() {
+  return kCapabilities;
+}
+
+std::vector<CapabilityScore> defaultCapabilities(AgentType type) {
+  std::vector<CapabilityScore> out;
+  for (std::size_t i = 0; i < kBaseCapabilityCount; ++i) {
+    out.push_back({std::string(kCapabilities[i]), 1.0});
+  }
+  if (type == AgentType::AC) {
+    out.push_back({"ACProd", 1.0});
+  } else if (type == AgentType::B) {
+    out.push_back({"BProd", 1.0});
+  }
+  return out;
+}
+
+bool AgentDef::has(std::string_view capability) const {
+  return score(capability).has_value();
+}
+
+std::optional<double> AgentDef::score(std::string_view capability) const {
+  for (const CapabilityScore& c : capabilities) {
+    if (c.name == capability) {
+      return c.score;
+    }
+  }
+  return std::nullopt;
+}
+
+AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
+  AgentsLoad out;
+  XmlReader r(xml, filename, out.diagnostics);
+  pugi::xml_document doc;
+  if (!r.load(doc)) {
+    return out;
+  }
+  const pugi::xml_node root = doc.document_element();
+  if (std::string_view(root.name()) != "agents") {
+    r.error(root, "the root element must be <agents>");
+    return out;
+  }
+  r.onlyAttributes(root, {});
+  AgentsConfig config;
+  std::map<std::string, int> names;  // name -> line of first use
+  bool seen_timing = false;
+  for (const pugi::xml_node child : root.children()) {
+    if (child.type() != pugi::node_element) {
+      continue;
+    }
+    const std::string_view name = child.name();
+    if (name == "timing") {
+      if (seen_timing) {
+        r.error(child, "duplicate element");
+      }
+      seen_timing = true;
+      readTiming(r, child, config.timing);
+    } else if (name == "communication") {
+      readRadio(r, child, config.radio);
+    } else if (name == "sensors") {
+      readSensors(r, child, config.sensors);
+    } else if (name == "agent") {
+      std::optional<AgentDef> agent = readAgent(r, child);
+      if (!agent) {
+        continue;
+      }
+      const auto [it, inserted] = names.emplace(agent->name, agent->line);
+      if (!inserted) {
+        r.error(child, "duplicate agent name '" + agent->name + "' (first used at line " +
+                           std::to_string(it->second) + ")");
+        continue;
+      }
+      config.agents.push_back(std::move(*agent));
+    } else {
+      r.error(child, "unknown element");
+    }
+  }
+  if (config.agents.empty() && out.diagnostics.ok()) {
+    r.error(root, "no <agent> element");
+  }
+  if (out.diagnostics.ok()) {
+    out.agents = std::move(config);
+  }
+  return out;
+}
+
+AgentsLoad loadAgents(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    AgentsLoad out;
+    out.diagnostics.add(path, 0, "cannot open the agents file");
+    return out;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseAgents(text.str(), path);
+}
+
+core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,
+                                          const physics::EnvironmentDef& env,
+                                          std::string_view filename) {
+  core::Diagnostics d;
+  const double radius = env.robots.radius;
+  const std::string file(filename);
+  for (std::size_t i = 0; i < agents.agents.size(); ++i) {
+    const AgentDef& a = agents.agents[i];
+    const core::Vec2 p = a.position;
+    if (p.x - radius < 0.0 || p.y - radius < 0.0 || p.x + radius > env.arena_width ||
+        p.y + radius > env.arena_height) {
+      d.add(file, a.line, "<agent>: '" + a.name + "' starts outside the arena");
+    }
+    for (const physics::BlockDef& b : env.blocks) {
+      const physics::Square sq{b.position, env.block_settings.size, b.angle};
+      if (physics::distanceToSquare(p, sq) < radius) {
+        d.add(file, a.line,
+              "<agent>: '" + a.name + "' starts on a block " + std::string(blockTypeName(b.type)) +
+                  " at (" + physics::detail::formatNumber(b.position.x) + ", " +
+                  physics::detail::formatNumber(b.position.y) + ")");
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const AgentDef& o = agents.agents[j];
+      if (physics::dist(p, o.position) < 2.0 * radius) {
+        d.add(file, a.line, "<agent>: '" + a.name + "' starts on '" + o.name + "'");
+      }
+    }
+  }
+  return d;
+}
+
+}  // namespace collbing::caps

@@ -1,0 +1,344 @@
+#include "collbing/capabilities/simulated.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+#include <utility>
+
+#include "collbing/core/random.h"
+
+namespace collbing::caps {
+namespace {
+
+using physics::World;
+
+class WorldMovement final : public Movement {
+ public:
+  WorldMovement(World& world, RobotId robot) : world_(world), robot_(robot) {}
+  void setVelocity(Vec2 velocity) override { world_.commandVelocity(robot_, velocity); }
+  double moveToward(Vec2 target, double speed) override {
+    const Vec2 to = physics::operator-(target, world_.robotPosition(robot_));
+    const double d = physics::length(to);
+    if (d < 1e-9 || !(speed > 0.0)) {
+      stop();
+      return d;
+    }
+    const double turn_seconds = world_.environment().physics.turn_seconds;
+    const double v = std::min({speed, maxSpeed(), d / turn_seconds});
+    world_.commandVelocity(robot_, physics::operator*(to, v / d));
+    return d;
+  }
+  void stop() override { world_.commandVelocity(robot_, {}); }
+  double maxSpeed() const override { return world_.environment().robots.max_speed; }
+
+ private:
+  World& world_;
+  RobotId robot_;
+};
+
+/// Standard normal deviates by the Box-Muller transform on core::Rng (platform independent).
+class Gaussian {
+ public:
+  explicit Gaussian(std::uint64_t seed) : rng_(seed) {}
+  double next() {
+    if (spare_) {
+      const double v = *spare_;
+      spare_.reset();
+      return v;
+    }
+    const double u1 = 1.0 - rng_.uniform();  // (0, 1]
+    const double u2 = rng_.uniform();
+    const double r = std::sqrt(-2.0 * std::log(u1));
+    const double a = 2.0 * std::numbers::pi * u2;
+    spare_ = r * std::sin(a);
+    return r * std::cos(a);
+  }
+
+ private:
+  core::Rng rng_;
+  std::optional<double> spare_;
+};
+
+class WorldLocation final : public Location {
+ public:
+  WorldLocation(const World& world, RobotId robot, double position_noise, double heading_noise,
+                std::uint64_t seed)
+      : world_(world),
+        robot_(robot),
+        position_noise_(position_noise),
+        heading_noise_(heading_noise),
+        noise_(seed) {}
+  Vec2 position() override {
+    Vec2 p = world_.robotPosition(robot_);
+    if (position_noise_ > 0.0) {
+      p.x += position_noise_ * noise_.next();
+      p.y += position_noise_ * noise_.next();
+    }
+    return p;
+  }
+  double heading() override {
+    double h = world_.robotHeading(robot_);
+    if (heading_noise_ > 0.0) {
+      h += heading_noise_ * noise_.next();
+    }
+    return h;
+  }
+
+ private:
+  const World& world_;
+  RobotId robot_;
+  double position_noise_;
+  double heading_noise_;
+  Gaussian noise_;
+};
+
+class WorldSonar final : public Sonar {
+ public:
+  WorldSonar(const World& world, RobotId robot, int rays, double range)
+      : world_(world), robot_(robot), rays_(std::max(rays, 1)), range_(range) {}
+  std::vector<SonarReading> scan() const override {
+    std::vector<SonarReading> out;
+    out.reserve(static_cast<std::size_t>(rays_));
+    const Vec2 from = world_.robotPosition(robot_);
+    for (int i = 0; i < rays_; ++i) {
+      const double angle = 2.0 * std::numbers::pi * i / rays_;
+      const physics::RayHit hit = world_.castRay(from, physics::unitAt(angle), range_, robot_);
+      out.push_back({angle, hit.distance, hit.kind, hit.id, hit.point});
+    }
+    return out;
+  }
+  int rayCount() const override { return rays_; }
+  double range() const override { return range_; }
+
+ private:
+  const World& world_;
+  RobotId robot_;
+  int rays_;
+  double range_;
+};
+
+class WorldBlobFinder final : public BlobFinder {
+ public:
+  WorldBlobFinder(World& world, RobotId robot, double range, double tolerance)
+      : world_(world), robot_(robot), range_(range), tolerance_(tolerance) {}
+  std::optional<Identification> identify(Vec2 position, BlockType desired) override {
+    if (physics::dist(world_.robotPosition(robot_), position) > range_) {
+      return std::nullopt;
+    }
+    const std::optional<BlockId> block = world_.blockAt(position, tolerance_);
+    if (!block) {
+      return std::nullopt;
+    }
+    Identification id{*block, world_.blockType(*block), false};
+    if (id.type == desired && !world_.identified(*block)) {
+      world_.markIdentified(*block);
+      id.newly_identified = true;
+    }
+    return id;
+  }
+  double range() const override { return range_; }
+  double tolerance() const override { return tolerance_; }
+
+ private:
+  World& world_;
+  RobotId robot_;
+  double range_;
+  double tolerance_;
+};
+
+class WorldProd final : public Prod {
+ public:
+  /// Tolerance of grabAt between the asked position and a block centre, m.
+  static constexpr double kGrabAtTolerance = 0.3;
+
+  WorldProd(World& world, RobotId robot, std::vector<BlockType> allowed, double reach)
+      : world_(world), robot_(robot), allowed_(std::move(allowed)), reach_(reach) {}
+  bool allows(BlockType type) const override {
+    return std::find(allowed_.begin(), allowed_.end(), type) != allowed_.end();
+  }
+  std::optional<BlockId> grab() override {
+    std::optional<BlockId> best;
+    double best_gap = reach_;
+    for (const BlockId b : world_.blocks()) {
+      if (!candidate(b)) {
+        continue;
+      }
+      const double g = world_.gap(robot_, b);
+      if (g <= best_gap) {
+        if (!best || g < best_gap) {
+          best = b;
+          best_gap = g;
+        }
+      }
+    }
+    return best ? attach(*best) : std::nullopt;
+  }
+  std::optional<BlockId> grabAt(Vec2 position) override {
+    const std::optional<BlockId> b = world_.blockAt(position, kGrabAtTolerance);
+    if (!b || !candidate(*b)) {
+      return std::nullopt;
+    }
+    return attach(*b);
+  }
+  std::optional<BlockId> drop() override { return world_.release(robot_); }
+  std::optional<BlockId> held() const override { return world_.held(robot_); }
+  std::optional<Vec2> heldBlockPosition() const override {
+    const std::optional<BlockId> b = world_.held(robot_);
+    if (!b) {
+      return std::nullopt;
+    }
+    return world_.blockPosition(*b);
+  }
+  double reach() const override { return reach_; }
+
+ private:
+  bool candidate(BlockId b) const { return allows(world_.blockType(b)) && !world_.holder(b); }
+  std::optional<BlockId> attach(BlockId b) {
+    if (world_.grab(robot_, b, reach_)) {
+      return b;
+    }
+    return std::nullopt;
+  }
+
+  World& world_;
+  RobotId robot_;
+  std::vector<BlockType> allowed_;
+  double reach_;
+};
+
+class WorldStructureStatus final : public StructureStatus {
+ public:
+  WorldStructureStatus(const World& world, physics::StructureKind kind)
+      : world_(world), kind_(kind) {}
+  std::string_view name() const override {
+    switch (kind_) {
+      case physics::StructureKind::BTower:
+        return "ObjectBTowerStatus";
+      case physics::StructureKind::CTower:
+        return "ObjectCTowerStatus";
+      case physics::StructureKind::Building:
+        break;
+    }
+    return "BuildingStatus";
+  }
+  const physics::StructureDef& geometry() const override { return world_.structure(kind_); }
+  std::vector<std::optional<Occupant>> occupancy() const override {
+    std::vector<std::optional<Occupant>> out;
+    for (const std::optional<BlockId>& b : world_.occupancy(kind_)) {
+      if (b) {
+        out.push_back(Occupant{*b, world_.blockType(*b)});
+      } else {
+        out.emplace_back();
+      }
+    }
+    return out;
+  }
+
+ private:
+  const World& world_;
+  physics::StructureKind kind_;
+};
+
+class WorldClock final : public Clock {
+ public:
+  explicit WorldClock(const World& world) : world_(world) {}
+  core::Turn turns() const override { return world_.turn(); }
+
+ private:
+  const World& world_;
+};
+
+class WorldAgentStatus final : public AgentStatus {
+ public:
+  WorldAgentStatus(const World& world, RobotId robot) : world_(world), robot_(robot) {}
+  RobotId robot() const override { return robot_; }
+  bool failed() const override { return world_.failed(robot_); }
+
+ private:
+  const World& world_;
+  RobotId robot_;
+};
+
+}  // namespace
+
+std::unique_ptr<Movement> makeMovement(World& world, RobotId robot) {
+  return std::make_unique<WorldMovement>(world, robot);
+}
+std::unique_ptr<Location> makeLocation(const World& world, RobotId robot, double position_noise,
+                                       double heading_noise, std::uint64_t seed) {
+  return std::make_unique<WorldLocation>(world, robot, position_noise, heading_noise, seed);
+}
+std::unique_ptr<Sonar> makeSonar(const World& world, RobotId robot, int rays, double range) {
+  return std::make_unique<WorldSonar>(world, robot, rays, range);
+}
+std::unique_ptr<BlobFinder> makeBlobFinder(World& world, RobotId robot, double range,
+                                           double tolerance) {
+  return std::make_unique<WorldBlobFinder>(world, robot, range, tolerance);
+}
+std::unique_ptr<Prod> makeProd(World& world, RobotId robot, std::vector<BlockType> allowed,
+                               double reach) {
+  return std::make_unique<WorldProd>(world, robot, std::move(allowed), reach);
+}
+std::unique_ptr<Prod> makeACProd(World& world, RobotId robot, double reach) {
+  return makeProd(world, robot, {BlockType::A, BlockType::C}, reach);
+}
+std::unique_ptr<Prod> makeBProd(World& world, RobotId robot, double reach) {
+  return makeProd(world, robot, {BlockType::B}, reach);
+}
+std::unique_ptr<StructureStatus> makeStructureStatus(const World& world,
+                                                     physics::StructureKind kind) {
+  return std::make_unique<WorldStructureStatus>(world, kind);
+}
+std::unique_ptr<Clock> makeClock(const World& world) {
+  return std::make_unique<WorldClock>(world);
+}
+std::unique_ptr<AgentStatus> makeAgentStatus(const World& world, RobotId robot) {
+  return std::make_unique<WorldAgentStatus>(world, robot);
+}
+
+RobotCapabilities makeRobotCapabilities(World& world, RobotId robot, const AgentDef& agent,
+                                        const SensorSettings& sensors, std::uint64_t seed) {
+  RobotCapabilities c;
+  if (agent.has("CBMovement")) {
+    c.movement = makeMovement(world, robot);
+  }
+  if (agent.has("CBLocation")) {
+    c.location = makeLocation(world, robot, sensors.location_noise, sensors.heading_noise,
+                              core::Rng::deriveSeed(seed, "location", robot.value));
+  }
+  if (agent.has("Sonar")) {
+    c.sonar = makeSonar(world, robot, sensors.sonar_rays, sensors.sonar_range);
+  }
+  if (agent.has("BlobFinder")) {
+    c.blob_finder = makeBlobFinder(world, robot, sensors.blob_range, sensors.blob_tolerance);
+  }
+  std::vector<BlockType> allowed;
+  if (agent.has("ACProd")) {
+    allowed = {BlockType::A, BlockType::C};
+  }
+  if (agent.has("BProd")) {
+    allowed.push_back(BlockType::B);
+  }
+  if (!allowed.empty()) {
+    c.prod = makeProd(world, robot, std::move(allowed), sensors.prod_reach);
+  }
+  if (agent.has("BuildingStatus")) {
+    c.building = makeStructureStatus(world, physics::StructureKind::Building);
+  }
+  if (agent.has("ObjectBTowerStatus")) {
+    c.b_tower = makeStructureStatus(world, physics::StructureKind::BTower);
+  }
+  if (agent.has("ObjectCTowerStatus")) {
+    c.c_tower = makeStructureStatus(world, physics::StructureKind::CTower);
+  }
+  if (agent.has("Clock")) {
+    c.clock = makeClock(world);
+  }
+  if (agent.has("AgentStatus")) {
+    c.status = makeAgentStatus(world, robot);
+  }
+  return c;
+}
+
+}  // namespace collbing::caps

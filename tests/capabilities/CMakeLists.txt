@@ -1,0 +1,11 @@
+collbing_add_test_suite(capabilities_tests
+  test_movement.cpp
+  test_location.cpp
+  test_sonar.cpp
+  test_blob_finder.cpp
+  test_prod.cpp
+  test_structure_status.cpp
+  test_radio.cpp
+  test_agents_config.cpp
+  test_default_configs.cpp)
+target_link_libraries(capabilities_tests PRIVATE collbing::capabilities)

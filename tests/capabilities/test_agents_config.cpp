@@ -1,0 +1,182 @@
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include "collbing/capabilities/agents_config.h"
+
+using namespace collbing;
+using namespace collbing::caps;
+
+namespace {
+
+std::string join(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const std::string& l : lines) {
+    out += l;
+    out += '\n';
+  }
+  return out;
+}
+
+/// Line 2 is the timing element, lines 3 and 4 are agents.
+std::string agentsFile(
+    const std::string& timing = R"(<timing auctionTimeout="25" commsTimeout="10"/>)",
+    const std::string& agent3 = R"(<agent name="s1" type="SearcherAgent" x="1" y="1"/>)",
+    const std::string& agent4 =
+        R"(<agent name="ac1" type="ACAgent" x="2" y="1"><capability name="Sonar" score="0.5"/></agent>)") {
+  return join({"<agents>", "  " + timing, "  " + agent3, "  " + agent4, "</agents>"});
+}
+
+}  // namespace
+
+TEST_CASE("the shipped agents file loads without diagnostics") {
+  const AgentsLoad load = loadAgents("configs/CollBing-Agents.xml");
+  INFO(load.diagnostics.str());
+  REQUIRE(load.agents.has_value());
+  const AgentsConfig& c = *load.agents;
+  REQUIRE(c.agents.size() == 6);
+  const char* names[] = {"searcher1", "searcher2", "ac1", "ac2", "b1", "b2"};
+  const AgentType types[] = {AgentType::Searcher, AgentType::Searcher, AgentType::AC,
+                             AgentType::AC,       AgentType::B,        AgentType::B};
+  for (int i = 0; i < 6; ++i) {
+    CHECK(c.agents[i].name == names[i]);
+    CHECK(c.agents[i].type == types[i]);
+  }
+  CHECK(c.timing.auction_timeout == 25);
+  CHECK(c.timing.bid_timeout == 10);
+  CHECK(c.timing.confirm_timeout == 5);
+  CHECK(c.timing.achieved_task_cycle == 15);
+  CHECK(c.timing.exec_msg_cycle == 5);
+  CHECK(c.timing.comms_timeout == 10);
+  CHECK(c.agents[2].has("ACProd"));
+  CHECK_FALSE(c.agents[2].has("BProd"));
+  CHECK(c.agents[4].has("BProd"));
+  CHECK_FALSE(c.agents[0].has("ACProd"));
+  CHECK(c.agents[0].capabilities.size() == 10);
+
+  const auto env = physics::loadEnvironment("configs/CollBingEnvironment.xml");
+  REQUIRE(env.environment.has_value());
+  const core::Diagnostics fit =
+      checkAgainstEnvironment(c, *env.environment, "configs/CollBing-Agents.xml");
+  INFO(fit.str());
+  CHECK(fit.ok());
+}
+
+TEST_CASE("agent types give default capabilities and capability elements override scores") {
+  const AgentsLoad load = parseAgents(agentsFile(), "a.xml");
+  INFO(load.diagnostics.str());
+  REQUIRE(load.agents.has_value());
+  const AgentDef& ac = load.agents->agents[1];
+  CHECK(ac.capabilities.size() == 11);
+  CHECK(ac.score("Sonar") == 0.5);
+  CHECK(ac.score("Clock") == 1.0);
+  CHECK(ac.score("ACProd") == 1.0);
+  CHECK(ac.line == 4);
+  CHECK(load.agents->timing.bid_timeout == 10);  // seed default when absent
+}
+
+TEST_CASE("a capability can be added to an agent type") {
+  const AgentsLoad load = parseAgents(
+      agentsFile(
+          R"(<timing/>)",
+          R"(<agent name="s1" type="SearcherAgent" x="1" y="1"><capability name="BProd" score="0.25"/></agent>)"),
+      "a.xml");
+  REQUIRE(load.agents.has_value());
+  CHECK(load.agents->agents[0].score("BProd") == 0.25);
+}
+
+TEST_CASE("a missing agent attribute is reported at the agent's line") {
+  const AgentsLoad load = parseAgents(
+      agentsFile(R"(<timing/>)", R"(<agent name="s1" type="SearcherAgent" x="1"/>)"), "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.size() == 1);
+  CHECK(load.diagnostics.mentions("a.xml:3: <agent>: missing attribute 'y'"));
+}
+
+TEST_CASE("a bad number in the agents file is reported") {
+  const AgentsLoad load =
+      parseAgents(agentsFile(R"(<timing bidTimeout="ten"/>)",
+                             R"(<agent name="s1" type="SearcherAgent" x="1" y="inf"/>)"),
+                  "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.mentions("a.xml:2: <timing>: attribute 'bidTimeout' = \"ten\" is not an"));
+  CHECK(load.diagnostics.mentions("a.xml:3: <agent>: attribute 'y' = \"inf\" is not a finite"));
+}
+
+TEST_CASE("an unknown agent type or capability is reported") {
+  const AgentsLoad load = parseAgents(
+      agentsFile(
+          R"(<timing/>)", R"(<agent name="s1" type="FlyingAgent" x="1" y="1"/>)",
+          R"(<agent name="s2" type="BAgent" x="2" y="1"><capability name="Laser"/></agent>)"),
+      "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.mentions("a.xml:3: <agent>: unknown agent type 'FlyingAgent'"));
+  CHECK(load.diagnostics.mentions("a.xml:4: <capability>: unknown capability 'Laser'"));
+}
+
+TEST_CASE("a capability score outside 0 to 1 is reported") {
+  const AgentsLoad load = parseAgents(
+      agentsFile(
+          R"(<timing/>)",
+          R"(<agent name="s1" type="SearcherAgent" x="1" y="1"><capability name="Sonar" score="1.5"/></agent>)"),
+      "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.mentions(
+      "a.xml:3: <capability>: attribute 'score' = 1.5 must be in [0, 1]"));
+}
+
+TEST_CASE("duplicate agent names are reported") {
+  const AgentsLoad load = parseAgents(
+      agentsFile(R"(<timing/>)", R"(<agent name="x" type="SearcherAgent" x="1" y="1"/>)",
+                 R"(<agent name="x" type="BAgent" x="2" y="1"/>)"),
+      "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.mentions(
+      "a.xml:4: <agent>: duplicate agent name 'x' (first used at line 3)"));
+}
+
+TEST_CASE("a timing constraint violation is reported at the timing line") {
+  const AgentsLoad load =
+      parseAgents(agentsFile(R"(<timing execMsgCycle="5" commsTimeout="5"/>)"), "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  REQUIRE(load.diagnostics.size() == 1);
+  CHECK(load.diagnostics.items()[0].line == 2);
+  CHECK(load.diagnostics.mentions("a.xml:2: <timing>:"));
+  CHECK(load.diagnostics.mentions("commsTimeout"));
+}
+
+TEST_CASE("a non-positive timing value is reported") {
+  const AgentsLoad load = parseAgents(agentsFile(R"(<timing confirmTimeout="-1"/>)"), "a.xml");
+  CHECK(load.diagnostics.mentions(
+      "a.xml:2: <timing>: attribute 'confirmTimeout' = -1 must be in [1,"));
+}
+
+TEST_CASE("malformed agents XML is reported with its line") {
+  const AgentsLoad load =
+      parseAgents("<agents>\n  <agent name=\"a\" type=\"BAgent\n</agents>\n", "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  REQUIRE(load.diagnostics.size() == 1);
+  CHECK(load.diagnostics.mentions("a.xml:"));
+  CHECK(load.diagnostics.mentions("malformed XML"));
+  CHECK(load.diagnostics.items()[0].line >= 2);
+}
+
+TEST_CASE("a missing agents file is a diagnostic") {
+  const AgentsLoad load = loadAgents("no/such/agents.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.mentions("no/such/agents.xml: cannot open"));
+}
+
+TEST_CASE("robots starting outside the arena or on a block are reported") {
+  const AgentsLoad load = parseAgents(
+      agentsFile(R"(<timing/>)", R"(<agent name="s1" type="SearcherAgent" x="0.1" y="1"/>)",
+                 R"(<agent name="s2" type="BAgent" x="3.1" y="6"/>)"),
+      "a.xml");
+  REQUIRE(load.agents.has_value());
+  const auto env = physics::loadEnvironment("configs/CollBingEnvironment.xml");
+  REQUIRE(env.environment.has_value());
+  const core::Diagnostics d = checkAgainstEnvironment(*load.agents, *env.environment, "a.xml");
+  CHECK(d.mentions("a.xml:3: <agent>: 's1' starts outside the arena"));
+  CHECK(d.mentions("a.xml:4: <agent>: 's2' starts on a block A at (3, 6)"));
+}
