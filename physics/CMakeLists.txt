@@ -1,14 +1,6 @@
 # collbing_physics: the Box2D world, structure geometry and the environment loader.
 # Box2D is a private dependency: no public header includes it.
 
-# Until core provides its library target, build against core's headers only.
-if(NOT TARGET collbing::core)
-  add_library(collbing_core_headers_fallback INTERFACE)
-  target_include_directories(collbing_core_headers_fallback
-                             INTERFACE ${PROJECT_SOURCE_DIR}/core/include)
-  add_library(collbing::core ALIAS collbing_core_headers_fallback)
-endif()
-
 add_library(collbing_physics STATIC
   src/environment.cpp
   src/geometry.cpp

@@ -221,3 +221,23 @@ TEST_CASE("the state hash changes when the world moves") {
   world.step();
   CHECK(world.stateHash() != before);
 }
+
+TEST_CASE("a pushed block slides to a stop on the floor once the robot stops") {
+  World world(testEnvironment());
+  const RobotId r = world.addRobot({4.0, 5.0});
+  for (int t = 0; t < 15; ++t) {  // drive into block A at (5,5) and push it east
+    world.commandVelocity(r, {1.0, 0.0});
+    world.step();
+  }
+  const double pushed_to = world.blockPosition(BlockId{0}).x;
+  CHECK(pushed_to > 5.2);
+  world.commandVelocity(r, {});
+  for (int t = 0; t < 20; ++t) {
+    world.step();
+  }
+  const double stopped_at = world.blockPosition(BlockId{0}).x;
+  // Coulomb friction mu = 0.6 stops a 1 m/s block within v^2/(2 mu g) = 0.085 m.
+  CHECK(stopped_at - pushed_to < 0.09);
+  world.step();
+  CHECK(world.blockPosition(BlockId{0}).x == doctest::Approx(stopped_at).epsilon(1e-6));
+}
