@@ -1,1 +1,17 @@
-# organization: see docs/architecture.md
+# organization: GMoDS goal models, OMACS roles, their XML loaders and the bridge to DEMiR-CF
+# (docs/organization.md).
+add_library(collbing_organization
+  src/goal_model.cpp
+  src/goal_tree.cpp
+  src/role_model.cpp
+  src/model_io.cpp
+  src/render.cpp
+  src/task_identity.cpp
+)
+add_library(collbing::organization ALIAS collbing_organization)
+target_include_directories(collbing_organization PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(collbing_organization
+  PUBLIC collbing::core
+  PRIVATE pugixml::pugixml)
+collbing_target_defaults(collbing_organization)

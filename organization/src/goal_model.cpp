@@ -1,0 +1,503 @@
+#include "collbing/organization/goal_model.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+#include <set>
+
+namespace collbing::org {
+
+namespace {
+
+void report(core::Diagnostics& diags, const SourceRef& where, std::string message) {
+  diags.add(where.file, where.line, std::move(message));
+}
+
+std::string quoted(const std::string& s) {
+  return "'" + s + "'";
+}
+
+}  // namespace
+
+// --- GoalModel -------------------------------------------------------------------------------
+
+std::optional<SpecId> GoalModel::find(const std::string& name) const {
+  for (SpecId i = 0; i < goals_.size(); ++i) {
+    if (goals_[i].name == name) {
+      return i;
+    }
+  }
+  return std::nullopt;
+}
+
+bool GoalModel::isAncestorOrSelf(SpecId anc, SpecId id) const {
+  std::optional<SpecId> cur = id;
+  while (cur) {
+    if (*cur == anc) {
+      return true;
+    }
+    cur = goals_[*cur].parent;
+  }
+  return false;
+}
+
+SpecId GoalModel::commonAncestor(SpecId a, SpecId b) const {
+  std::optional<SpecId> cur = a;
+  while (cur) {
+    if (isAncestorOrSelf(*cur, b)) {
+      return *cur;
+    }
+    cur = goals_[*cur].parent;
+  }
+  return root();
+}
+
+std::vector<const TriggerSpec*> GoalModel::triggersFor(SpecId raiser, const std::string& event,
+                                                       bool positive) const {
+  std::vector<const TriggerSpec*> out;
+  for (const auto& t : triggers_) {
+    if (t.positive == positive && t.event == event && isAncestorOrSelf(t.from, raiser)) {
+      out.push_back(&t);
+    }
+  }
+  return out;
+}
+
+bool GoalModel::declaresEvent(SpecId raiser, const std::string& event) const {
+  return std::any_of(triggers_.begin(), triggers_.end(), [&](const TriggerSpec& t) {
+    return t.event == event && isAncestorOrSelf(t.from, raiser);
+  });
+}
+
+std::vector<SpecId> GoalModel::leaves() const {
+  std::vector<SpecId> out;
+  for (SpecId i = 0; i < goals_.size(); ++i) {
+    if (goals_[i].isLeaf()) {
+      out.push_back(i);
+    }
+  }
+  return out;
+}
+
+std::size_t GoalModel::positiveTriggerCount() const {
+  return static_cast<std::size_t>(std::count_if(triggers_.begin(), triggers_.end(),
+                                                [](const TriggerSpec& t) { return t.positive; }));
+}
+
+std::size_t GoalModel::negativeTriggerCount() const {
+  return triggers_.size() - positiveTriggerCount();
+}
+
+void GoalModel::computeDerived() {
+  const std::size_t n = goals_.size();
+  triggered_.assign(n, false);
+  preceded_by_.assign(n, {});
+  for (const auto& t : triggers_) {
+    if (t.positive) {
+      triggered_[t.to] = true;
+    }
+  }
+  for (const auto& p : precedes_) {
+    auto& v = preceded_by_[p.to];
+    if (std::find(v.begin(), v.end(), p.from) == v.end()) {
+      v.push_back(p.from);
+    }
+  }
+  for (auto& v : preceded_by_) {
+    std::sort(v.begin(), v.end());
+  }
+  // trigDeps as a least fixpoint (trigger cycles are allowed):
+  //   deps(s) = U over triggers t->s of {t} U deps(t) U deps(a) for every positively-triggered
+  //             proper ancestor a of t strictly below the common ancestor of t and s.
+  std::vector<std::set<SpecId>> deps(n);
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (const auto& t : triggers_) {
+      if (!t.positive) {
+        continue;
+      }
+      std::set<SpecId> add{t.from};
+      add.insert(deps[t.from].begin(), deps[t.from].end());
+      const SpecId stop = commonAncestor(t.from, t.to);
+      for (auto a = goals_[t.from].parent; a && *a != stop && !isAncestorOrSelf(*a, stop);
+           a = goals_[*a].parent) {
+        if (triggered_[*a]) {
+          add.insert(deps[*a].begin(), deps[*a].end());
+        }
+      }
+      for (SpecId d : add) {
+        if (deps[t.to].insert(d).second) {
+          changed = true;
+        }
+      }
+    }
+  }
+  trig_deps_.assign(n, {});
+  for (SpecId i = 0; i < n; ++i) {
+    trig_deps_[i].assign(deps[i].begin(), deps[i].end());
+  }
+}
+
+// --- GoalModelBuilder ------------------------------------------------------------------------
+
+void GoalModelBuilder::addGoal(std::string name, std::string parent, Decomposition decomposition,
+                               std::vector<std::string> params, SourceRef where, bool auctioned,
+                               double preference) {
+  if (!parent.empty()) {
+    edges_.push_back({parent, name, where});
+  }
+  goals_.push_back(
+      {std::move(name), decomposition, std::move(params), std::move(where), auctioned, preference});
+}
+
+void GoalModelBuilder::addChild(std::string parent, std::string child, SourceRef where) {
+  edges_.push_back({std::move(parent), std::move(child), std::move(where)});
+}
+
+void GoalModelBuilder::setDecomposition(const std::string& goal, Decomposition decomposition) {
+  decompositions_.emplace_back(goal, decomposition);
+}
+
+void GoalModelBuilder::addTrigger(std::string from, std::string event, std::string to,
+                                  std::vector<std::string> params, SourceRef where) {
+  triggers_.push_back({std::move(from), std::move(event), std::move(to), std::move(params), true,
+                       std::move(where)});
+}
+
+void GoalModelBuilder::addNegativeTrigger(std::string from, std::string event, std::string to,
+                                          std::vector<std::string> params, SourceRef where) {
+  triggers_.push_back({std::move(from), std::move(event), std::move(to), std::move(params), false,
+                       std::move(where)});
+}
+
+void GoalModelBuilder::addPrecedes(std::string from, std::string to, SourceRef where) {
+  precedes_.push_back({std::move(from), std::move(to), std::move(where)});
+}
+
+void GoalModelBuilder::setRoot(std::string name, SourceRef where) {
+  root_ = std::move(name);
+  root_where_ = std::move(where);
+}
+
+std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const {
+  const std::size_t before = diags.size();
+  const SourceRef model_where{goals_.empty() ? root_where_.file : goals_.front().where.file, 0};
+
+  // Names.
+  std::map<std::string, std::size_t> index;  // name -> position in goals_
+  for (std::size_t i = 0; i < goals_.size(); ++i) {
+    const auto& g = goals_[i];
+    if (g.name.empty()) {
+      report(diags, g.where, "goal without a name");
+      continue;
+    }
+    auto [it, fresh] = index.emplace(g.name, i);
+    if (!fresh) {
+      report(diags, g.where,
+             "goal " + quoted(g.name) + " is declared twice (first at line " +
+                 std::to_string(goals_[it->second].where.line) + ")");
+    }
+  }
+  if (goals_.empty()) {
+    report(diags, root_where_.file.empty() ? model_where : root_where_,
+           "the goal model has no goals");
+    return std::nullopt;
+  }
+
+  // Parents.
+  std::map<std::string, std::string> parent_of;
+  std::map<std::string, std::vector<std::string>> children_of;
+  for (const auto& e : edges_) {
+    bool bad = false;
+    if (!index.count(e.parent)) {
+      report(diags, e.where,
+             "unknown goal " + quoted(e.parent) + " (parent of " + quoted(e.child) + ")");
+      bad = true;
+    }
+    if (!index.count(e.child)) {
+      report(diags, e.where,
+             "unknown goal " + quoted(e.child) + " (child of " + quoted(e.parent) + ")");
+      bad = true;
+    }
+    if (bad) {
+      continue;
+    }
+    auto [it, fresh] = parent_of.emplace(e.child, e.parent);
+    if (!fresh && it->second != e.parent) {
+      report(diags, e.where,
+             "goal " + quoted(e.child) + " has two parents, " + quoted(it->second) + " and " +
+                 quoted(e.parent));
+      continue;
+    }
+    if (fresh) {
+      children_of[e.parent].push_back(e.child);
+    }
+  }
+
+  // Root.
+  std::string root = root_;
+  if (!root.empty()) {
+    if (!index.count(root)) {
+      report(diags, root_where_, "the root goal " + quoted(root) + " is not declared");
+      root.clear();
+    } else if (parent_of.count(root)) {
+      report(diags, root_where_,
+             "the root goal " + quoted(root) + " has a parent, " + quoted(parent_of[root]));
+      root.clear();
+    }
+  } else {
+    std::vector<std::size_t> tops;
+    for (std::size_t i = 0; i < goals_.size(); ++i) {
+      if (!goals_[i].name.empty() && !parent_of.count(goals_[i].name) &&
+          index[goals_[i].name] == i) {
+        tops.push_back(i);
+      }
+    }
+    if (tops.empty()) {
+      report(diags, model_where, "no root goal: every goal has a parent");
+    } else if (tops.size() > 1) {
+      for (std::size_t k = 1; k < tops.size(); ++k) {
+        report(diags, goals_[tops[k]].where,
+               "goal " + quoted(goals_[tops[k]].name) + " has no parent, but " +
+                   quoted(goals_[tops[0]].name) + " is already the root");
+      }
+    } else {
+      root = goals_[tops[0]].name;
+    }
+  }
+
+  // Pre-order from the root; goals left over are outside the tree.
+  std::vector<std::string> order;
+  if (!root.empty()) {
+    std::set<std::string> seen;
+    std::function<void(const std::string&)> visit = [&](const std::string& name) {
+      if (!seen.insert(name).second) {
+        return;
+      }
+      order.push_back(name);
+      for (const auto& c : children_of[name]) {
+        visit(c);
+      }
+    };
+    visit(root);
+    for (std::size_t i = 0; i < goals_.size(); ++i) {
+      const auto& g = goals_[i];
+      if (g.name.empty() || index[g.name] != i || seen.count(g.name)) {
+        continue;
+      }
+      if (parent_of.count(g.name)) {
+        report(diags, g.where,
+               "goal " + quoted(g.name) + " is not under the root goal " + quoted(root) +
+                   " (cycle of parents?)");
+      } else {
+        report(diags, g.where,
+               "goal " + quoted(g.name) + " has no parent, but " + quoted(root) + " is the root");
+      }
+    }
+  }
+
+  // Resolve relations.
+  auto resolve = [&](const std::string& name, const SourceRef& where,
+                     const std::string& what) -> std::optional<std::string> {
+    if (!index.count(name)) {
+      report(diags, where, what + " refers to unknown goal " + quoted(name));
+      return std::nullopt;
+    }
+    return name;
+  };
+  for (const auto& t : triggers_) {
+    const std::string what =
+        std::string(t.positive ? "trigger" : "negative trigger") + " " + quoted(t.event);
+    if (t.event.empty()) {
+      report(diags, t.where,
+             std::string(t.positive ? "trigger" : "negative trigger") + " without an event name");
+    }
+    resolve(t.from, t.where, what);
+    resolve(t.to, t.where, what);
+  }
+  for (const auto& p : precedes_) {
+    resolve(p.from, p.where, "precedes");
+    resolve(p.to, p.where, "precedes");
+  }
+  if (diags.size() != before || root.empty()) {
+    return std::nullopt;
+  }
+
+  // Assemble the model in pre-order.
+  GoalModel model;
+  model.name_ = name_;
+  std::map<std::string, SpecId> id_of;
+  for (SpecId i = 0; i < order.size(); ++i) {
+    id_of[order[i]] = i;
+  }
+  for (const auto& name : order) {
+    const auto& src = goals_[index[name]];
+    GoalSpec g;
+    g.name = src.name;
+    g.decomposition = src.decomposition;
+    for (const auto& [goal, d] : decompositions_) {
+      if (goal == name) {
+        g.decomposition = d;
+      }
+    }
+    g.auctioned = src.auctioned;
+    g.preference = src.preference;
+    g.params = src.params;
+    g.where = src.where;
+    if (auto it = parent_of.find(name); it != parent_of.end()) {
+      g.parent = id_of.at(it->second);
+    }
+    for (const auto& c : children_of[name]) {
+      g.children.push_back(id_of.at(c));
+    }
+    model.goals_.push_back(std::move(g));
+  }
+  for (const auto& t : triggers_) {
+    model.triggers_.push_back(
+        {t.event, id_of.at(t.from), id_of.at(t.to), t.positive, t.params, t.where});
+  }
+  for (const auto& p : precedes_) {
+    model.precedes_.push_back({id_of.at(p.from), id_of.at(p.to), p.where});
+  }
+  model.computeDerived();
+  const auto& goals = model.goals_;
+  auto nameOf = [&](SpecId s) { return quoted(goals[s].name); };
+
+  // Root neither triggered nor preceded.
+  for (const auto& t : model.triggers_) {
+    if (t.to == model.root()) {
+      report(diags, t.where,
+             "the root goal " + nameOf(t.to) + " may not be " +
+                 (t.positive ? "triggered" : "negatively triggered") + " (event " +
+                 quoted(t.event) + " of " + nameOf(t.from) + ")");
+    }
+  }
+  for (const auto& p : model.precedes_) {
+    if (p.to == model.root()) {
+      report(diags, p.where,
+             "the root goal " + nameOf(p.to) + " may not be preceded (by " + nameOf(p.from) + ")");
+    }
+  }
+
+  // Cross-tree triggers.
+  for (const auto& t : model.triggers_) {
+    if (!t.positive || t.to == model.root()) {
+      continue;
+    }
+    SpecId scope = model.root();
+    for (auto a = goals[t.to].parent; a; a = goals[*a].parent) {
+      if (model.triggered_[*a]) {
+        scope = *a;
+        break;
+      }
+    }
+    if (!model.isAncestorOrSelf(scope, t.from)) {
+      report(diags, t.where,
+             "cross-tree trigger: " + nameOf(t.from) + " raises " + quoted(t.event) + " creating " +
+                 nameOf(t.to) + ", but lies outside the subtree of " + nameOf(scope) +
+                 ", the nearest triggered ancestor of " + nameOf(t.to));
+    }
+  }
+
+  // Precedes: not along one branch, no cycle.
+  for (const auto& p : model.precedes_) {
+    if (p.from != p.to &&
+        (model.isAncestorOrSelf(p.from, p.to) || model.isAncestorOrSelf(p.to, p.from))) {
+      report(diags, p.where,
+             nameOf(p.from) + " precedes " + nameOf(p.to) +
+                 ", but one is an ancestor of the other, so neither could ever finish");
+    }
+  }
+  {
+    const std::size_t n = goals.size();
+    std::vector<std::vector<std::size_t>> out(n);  // precedes edge indices by source
+    for (std::size_t e = 0; e < model.precedes_.size(); ++e) {
+      out[model.precedes_[e].from].push_back(e);
+    }
+    std::vector<int> color(n, 0);  // 0 new, 1 on stack, 2 done
+    std::vector<SpecId> stack;
+    std::function<void(SpecId)> dfs = [&](SpecId u) {
+      color[u] = 1;
+      stack.push_back(u);
+      for (std::size_t e : out[u]) {
+        const SpecId v = model.precedes_[e].to;
+        if (color[v] == 1) {
+          std::string cycle;
+          auto it = std::find(stack.begin(), stack.end(), v);
+          for (; it != stack.end(); ++it) {
+            cycle += goals[*it].name + " -> ";
+          }
+          cycle += goals[v].name;
+          report(diags, model.precedes_[e].where, "precedes cycle: " + cycle);
+        } else if (color[v] == 0) {
+          dfs(v);
+        }
+      }
+      stack.pop_back();
+      color[u] = 2;
+    };
+    for (SpecId u = 0; u < n; ++u) {
+      if (color[u] == 0) {
+        dfs(u);
+      }
+    }
+  }
+
+  // Reachability (least fixpoint): a goal can be instantiated when its parent can, and it is
+  // untriggered or has a triggerer that can, and every goal preceding it can.
+  {
+    const std::size_t n = goals.size();
+    std::vector<bool> reach(n, false);
+    reach[model.root()] = true;
+    bool changed = true;
+    while (changed) {
+      changed = false;
+      for (SpecId s = 1; s < n; ++s) {
+        if (reach[s] || !reach[*goals[s].parent]) {
+          continue;
+        }
+        bool by_trigger = !model.triggered_[s];
+        for (const auto& t : model.triggers_) {
+          if (t.positive && t.to == s && reach[t.from]) {
+            by_trigger = true;
+          }
+        }
+        const auto& preds = model.preceded_by_[s];
+        const bool preds_ok =
+            std::all_of(preds.begin(), preds.end(), [&](SpecId q) { return reach[q]; });
+        if (by_trigger && preds_ok) {
+          reach[s] = true;
+          changed = true;
+        }
+      }
+    }
+    for (SpecId s = 1; s < n; ++s) {
+      if (reach[s] || !reach[*goals[s].parent]) {
+        continue;  // only the topmost unreachable goal of a branch is reported
+      }
+      bool by_trigger = !model.triggered_[s];
+      for (const auto& t : model.triggers_) {
+        if (t.positive && t.to == s && reach[t.from]) {
+          by_trigger = true;
+        }
+      }
+      std::string why = by_trigger ? "it is preceded by a goal that is never instantiated"
+                                   : "every goal that triggers it is unreachable";
+      for (SpecId q : model.preceded_by_[s]) {
+        if (!reach[q]) {
+          why = "it is preceded by unreachable goal " + nameOf(q);
+          break;
+        }
+      }
+      report(diags, goals[s].where, "goal " + nameOf(s) + " is unreachable: " + why);
+    }
+  }
+
+  if (diags.size() != before) {
+    return std::nullopt;
+  }
+  return model;
+}
+
+}  // namespace collbing::org
