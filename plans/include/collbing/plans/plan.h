@@ -1,0 +1,117 @@
+// Plans: one preemptable state machine per leaf goal of the object construction application.
+// A plan sees the world only through the robot's capability interfaces (never Box2D), raises
+// goal events through GoalEvents, and asks MissionKnowledge what the robot knows of the mission.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "collbing/capabilities/blob_finder.h"
+#include "collbing/capabilities/clock.h"
+#include "collbing/capabilities/location.h"
+#include "collbing/capabilities/movement.h"
+#include "collbing/capabilities/prod.h"
+#include "collbing/capabilities/sonar.h"
+#include "collbing/capabilities/structure_status.h"
+#include "collbing/core/random.h"
+#include "collbing/core/task.h"
+#include "collbing/physics/geometry.h"
+
+namespace collbing::plans {
+
+using core::Vec2;
+using physics::BlockType;
+
+enum class PlanStatus {
+  kRunning,       ///< Not done yet: tick again next turn.
+  kAchieved,      ///< The goal is achieved.
+  kUnachievable,  ///< This robot cannot achieve the goal (e.g. its prod cannot hold the block).
+};
+
+std::string_view nameOf(PlanStatus s);
+
+/// The capabilities a plan may use; a null member means the robot lacks it.
+struct PlanCapabilities {
+  caps::Movement* movement = nullptr;
+  caps::Location* location = nullptr;
+  caps::Sonar* sonar = nullptr;
+  caps::BlobFinder* blob_finder = nullptr;
+  caps::Prod* prod = nullptr;
+  caps::StructureStatus* building = nullptr;
+  caps::StructureStatus* b_tower = nullptr;
+  caps::StructureStatus* c_tower = nullptr;
+  caps::Clock* clock = nullptr;
+};
+
+/// What the robot knows about the mission: the scenario's object counts (the seed's
+/// LoadScenarioPlan reads them from the environment) and, from its own organization replica,
+/// how many distinct objects of a type the team has found so far.
+class MissionKnowledge {
+ public:
+  virtual ~MissionKnowledge() = default;
+  virtual int total(BlockType type) const = 0;
+  virtual int found(BlockType type) const = 0;
+};
+
+/// Where plans raise goal events (foundA, adjacentB, loadA, ...) for the task they execute.
+class GoalEvents {
+ public:
+  virtual ~GoalEvents() = default;
+  virtual void raise(std::string_view event, const core::TaskParams& params) = 0;
+};
+
+/// Numbers plans need about the body and the world. Units: m, m/s, turns.
+struct PlanSettings {
+  double turn_seconds = 0.1;
+  double robot_radius = 0.25;
+  double block_size = 0.4;
+  double cruise_speed = 0.8;   ///< Travel speed, m/s.
+  double dock_speed = 0.25;    ///< Speed of the last approach to a block or a cell, m/s.
+  double avoid_radius = 0.6;   ///< Obstacles closer than this (edge to edge) push the robot away.
+  int stall_turns = 60;        ///< No progress for this long: take a detour.
+  int detour_turns = 15;       ///< Length of a detour.
+  int give_up_turns = 6000;    ///< A push not done after this long is reported unachievable.
+  physics::Rect search_area;   ///< Where searchers wander.
+  physics::Rect arena;         ///< Where robots may go.
+};
+
+/// Everything a plan is built with. Pointers must outlive the plan.
+struct PlanEnv {
+  PlanCapabilities caps;
+  MissionKnowledge* knowledge = nullptr;
+  GoalEvents* events = nullptr;
+  core::Rng* rng = nullptr;  ///< This robot's plan random stream (wander targets).
+  PlanSettings settings;
+};
+
+/// One leaf goal's behaviour. Lifecycle: start(task) once, tick() once per turn until it
+/// returns something other than kRunning, halt() when DEMiR-CF cancels or reassigns the task.
+class Plan {
+ public:
+  virtual ~Plan() = default;
+  /// Begins work on `task` (its parameters are the instance goal's).
+  virtual void start(const core::Task& task) = 0;
+  virtual PlanStatus tick() = 0;
+  /// Stops at once: motion stops and a held block is dropped where it is.
+  virtual void halt() = 0;
+  /// Turns still needed, by the plan's own reckoning.
+  virtual core::Turn estimateRemaining() const = 0;
+  /// A short label of what the plan is doing (for traces and frames).
+  virtual std::string_view phase() const = 0;
+};
+
+/// A plan factory and a one-line description, registered under the goal's name.
+struct PlanInfo {
+  std::string goal;
+  std::string description;
+  std::unique_ptr<Plan> (*make)(const PlanEnv&);
+};
+
+/// The plans of the object construction application, one per leaf goal:
+/// Load-scenario, Find-object-A/B/C, Push-object-A/B/C, Add-object-B/C.
+const std::vector<PlanInfo>& builtinPlans();
+/// The plan for `goal`, or null when no plan achieves it.
+std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env);
+
+}  // namespace collbing::plans

@@ -1,0 +1,98 @@
+#include "navigator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace collbing::plans::detail {
+
+using physics::length;
+using physics::normalized;
+using physics::perpendicular;
+
+Vec2 clampInto(Vec2 p, const physics::Rect& r, double margin) {
+  return Vec2{std::clamp(p.x, r.min.x + margin, std::max(r.min.x + margin, r.max.x - margin)),
+              std::clamp(p.y, r.min.y + margin, std::max(r.min.y + margin, r.max.y - margin))};
+}
+
+void Navigator::reset() {
+  best_ = 1e18;
+  since_best_ = 0;
+  detour_left_ = 0;
+  stalled_ = false;
+}
+
+void Navigator::stop() {
+  if (env_.caps.movement != nullptr) {
+    env_.caps.movement->stop();
+  }
+}
+
+double Navigator::drive(Vec2 target, double speed, bool avoid,
+                        std::optional<std::uint32_t> ignore_block) {
+  const auto& s = env_.settings;
+  const Vec2 pos = env_.caps.location->position();
+  const Vec2 to = target - pos;
+  const double d = length(to);
+
+  // Progress: the best distance so far must shrink by 2 cm within stall_turns.
+  if (d < best_ - 0.02) {
+    best_ = d;
+    since_best_ = 0;
+    stalled_ = false;
+  } else if (++since_best_ >= s.stall_turns) {
+    stalled_ = true;
+    since_best_ = 0;
+    best_ = d;
+    detour_left_ = s.detour_turns;
+    // Sideways, alternating by the robot's random stream so that two robots stuck on each other
+    // part ways.
+    const double side = env_.rng != nullptr && env_.rng->chance(0.5) ? 1.0 : -1.0;
+    detour_dir_ = normalized(perpendicular(d > 1e-9 ? to : Vec2{1, 0})) * side;
+  }
+  if (detour_left_ > 0) {
+    --detour_left_;
+    env_.caps.movement->setVelocity(detour_dir_ * s.cruise_speed);
+    return d;
+  }
+
+  if (!avoid || env_.caps.sonar == nullptr || d < 1e-9) {
+    env_.caps.movement->moveToward(target, speed);
+    return d;
+  }
+  Vec2 heading = to * (1.0 / d);
+  Vec2 push{0, 0};
+  for (const auto& r : env_.caps.sonar->scan()) {
+    if (r.kind == physics::HitKind::None) {
+      continue;
+    }
+    if (ignore_block && r.kind == physics::HitKind::Block && r.id == *ignore_block) {
+      continue;
+    }
+    const double gap = r.distance - s.robot_radius;
+    if (gap >= s.avoid_radius) {
+      continue;
+    }
+    const Vec2 away = normalized(pos - r.point);
+    // Only obstacles ahead matter; the closer, the stronger.
+    if (physics::dot(away, heading) > 0.3) {
+      continue;
+    }
+    const double w = (s.avoid_radius - std::max(gap, 0.0)) / s.avoid_radius;
+    push = push + away * w;
+  }
+  Vec2 v = heading;
+  if (length(push) > 1e-9) {
+    // Slide along the obstacle: add the repulsion and a tangential part on the target's side.
+    Vec2 tangent = perpendicular(push);
+    if (physics::dot(tangent, heading) < 0) {
+      tangent = tangent * -1.0;
+    }
+    v = normalized(heading + push * 1.5 + normalized(tangent) * std::min(1.0, length(push)));
+  }
+  const double step = speed * s.turn_seconds;
+  const double sp = d < step ? d / s.turn_seconds : speed;
+  env_.caps.movement->setVelocity(v * sp);
+  return d;
+}
+
+}  // namespace collbing::plans::detail

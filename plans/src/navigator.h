@@ -1,0 +1,45 @@
+// Reactive navigation shared by the plans: head for a target, steer around what the sonar sees,
+// and take a short detour when no progress is made for a while.
+#pragma once
+
+#include <optional>
+#include <set>
+
+#include "collbing/plans/plan.h"
+
+namespace collbing::plans {
+// Vec2 arithmetic lives in physics/geometry.h; core::Vec2's own namespace does not have it.
+using physics::operator+;
+using physics::operator-;
+using physics::operator*;
+}  // namespace collbing::plans
+
+namespace collbing::plans::detail {
+
+class Navigator {
+ public:
+  explicit Navigator(const PlanEnv& env) : env_(env) {}
+
+  /// Forget progress tracking (a new target, or a new phase).
+  void reset();
+  /// One turn toward `target` at `speed`. `avoid`: steer around sonar obstacles, except what
+  /// `ignore` names. Returns the distance to the target before this turn's motion.
+  double drive(Vec2 target, double speed, bool avoid,
+               std::optional<std::uint32_t> ignore_block = std::nullopt);
+  /// True when the last drive() calls made no progress for stall_turns.
+  bool stalled() const { return stalled_; }
+  void stop();
+
+ private:
+  const PlanEnv& env_;
+  double best_ = 1e18;
+  int since_best_ = 0;
+  int detour_left_ = 0;
+  Vec2 detour_dir_;
+  bool stalled_ = false;
+};
+
+/// Clamp a point into `r` shrunk by `margin`.
+Vec2 clampInto(Vec2 p, const physics::Rect& r, double margin);
+
+}  // namespace collbing::plans::detail

@@ -1,0 +1,484 @@
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include "collbing/plans/plan.h"
+#include "navigator.h"
+#include "params.h"
+
+namespace collbing::plans {
+
+std::string_view nameOf(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kRunning: return "running";
+    case PlanStatus::kAchieved: return "achieved";
+    case PlanStatus::kUnachievable: return "unachievable";
+  }
+  return "?";
+}
+
+namespace {
+
+using detail::formatNumber;
+using detail::Navigator;
+using detail::numberParam;
+using physics::dist;
+using physics::HitKind;
+using physics::normalized;
+
+char letter(BlockType t) { return static_cast<char>('A' + static_cast<int>(t)); }
+
+// ---------------------------------------------------------------------------------------------
+/// Load-scenario (every robot executes it): raises loadA(n), loadB(n), loadC(n) once per object
+/// of each type, which creates one Find-object-X goal per object, then is achieved.
+class LoadScenarioPlan final : public Plan {
+ public:
+  explicit LoadScenarioPlan(const PlanEnv& env) : env_(env) {}
+  void start(const core::Task&) override { done_ = false; }
+  PlanStatus tick() override {
+    if (!done_) {
+      for (BlockType t : {BlockType::A, BlockType::B, BlockType::C}) {
+        const std::string event = std::string("load") + letter(t);
+        for (int n = 1; n <= env_.knowledge->total(t); ++n) {
+          env_.events->raise(event, {{"n", std::to_string(n)}});
+        }
+      }
+      done_ = true;
+    }
+    return PlanStatus::kAchieved;
+  }
+  void halt() override {}
+  core::Turn estimateRemaining() const override { return 1; }
+  std::string_view phase() const override { return "load"; }
+
+ private:
+  const PlanEnv& env_;
+  bool done_ = false;
+};
+
+// ---------------------------------------------------------------------------------------------
+/// Find-object-X: wander to random points of the search area, look at every block the sonar
+/// sees with the blob finder, and raise foundX(object, x, y) for the first block of type X that
+/// nobody has identified yet. Achieved then, or as soon as this robot knows that every object of
+/// type X has been found (by anyone), since no more can be.
+class FindObjectPlan final : public Plan {
+ public:
+  FindObjectPlan(const PlanEnv& env, BlockType type) : env_(env), type_(type), nav_(env) {}
+  void start(const core::Task&) override {
+    started_ = env_.caps.clock->turns();
+    target_.reset();
+    nav_.reset();
+  }
+  PlanStatus tick() override {
+    if (env_.knowledge->found(type_) >= env_.knowledge->total(type_)) {
+      nav_.stop();
+      return PlanStatus::kAchieved;
+    }
+    for (const auto& r : env_.caps.sonar->scan()) {
+      if (r.kind != HitKind::Block) {
+        continue;
+      }
+      // The ray hits the block's face: its centre lies about half a block further on.
+      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+      const Vec2 centre = r.point + dir * (env_.settings.block_size * 0.5);
+      const auto seen = env_.caps.blob_finder->identify(centre, type_);
+      if (seen && seen->newly_identified) {
+        env_.events->raise(std::string("found") + letter(type_),
+                           {{"object", std::to_string(seen->block.value)},
+                            {"x", formatNumber(centre.x)},
+                            {"y", formatNumber(centre.y)}});
+        nav_.stop();
+        return PlanStatus::kAchieved;
+      }
+    }
+    const Vec2 pos = env_.caps.location->position();
+    if (!target_ || dist(pos, *target_) < 0.3 || nav_.stalled()) {
+      const auto& a = env_.settings.search_area;
+      target_ = detail::clampInto(
+          Vec2{env_.rng->uniform(a.min.x, a.max.x), env_.rng->uniform(a.min.y, a.max.y)},
+          env_.settings.arena, 1.0);
+      nav_.reset();
+    }
+    nav_.drive(*target_, env_.settings.cruise_speed, true);
+    return PlanStatus::kRunning;
+  }
+  void halt() override { nav_.stop(); }
+  core::Turn estimateRemaining() const override {
+    // Searching has no known end: a fixed horizon, shrinking as the search goes on.
+    const core::Turn elapsed = env_.caps.clock->turns() - started_;
+    return std::max<core::Turn>(50, 400 - elapsed);
+  }
+  std::string_view phase() const override { return "search"; }
+
+ private:
+  const PlanEnv& env_;
+  BlockType type_;
+  Navigator nav_;
+  core::Turn started_ = 0;
+  std::optional<Vec2> target_;
+};
+
+// ---------------------------------------------------------------------------------------------
+/// Push-object-A/B/C and Add-object-B/C: fetch a block and deliver it to the next free cell of a
+/// structure. Seek (go to where the block was last seen; search by id if it is not there),
+/// approach it from the destination's open side, grab it, carry it to a staging point in front
+/// of the cell, wait for the gate (Add: the layers below are complete on the building), dock it
+/// onto the cell, drop it, raise the drop event (adjacentB/C for towers), and back off.
+class DeliverPlan final : public Plan {
+ public:
+  struct Config {
+    BlockType type;
+    caps::StructureStatus* PlanCapabilities::*destination;
+    const char* drop_event;  ///< Event raised on drop, or null.
+    bool gate;               ///< Wait until every lower layer is complete on the building.
+  };
+
+  DeliverPlan(const PlanEnv& env, Config config) : env_(env), cfg_(config), nav_(env) {}
+
+  void start(const core::Task& task) override {
+    task_ = task;
+    started_ = env_.caps.clock->turns();
+    phase_ = Phase::kSeek;
+    nav_.reset();
+    const auto x = numberParam(task, "x");
+    const auto y = numberParam(task, "y");
+    const auto object = numberParam(task, "object");
+    block_id_ = object ? static_cast<std::uint32_t>(*object) : ~0u;
+    estimate_ = Vec2{x.value_or(0.0), y.value_or(0.0)};
+    valid_ = x && y && object;
+    grab_attempts_ = 0;
+    cell_.reset();
+    search_target_.reset();
+  }
+
+  PlanStatus tick() override {
+    if (!valid_ || env_.caps.prod == nullptr || !env_.caps.prod->allows(cfg_.type)) {
+      return PlanStatus::kUnachievable;
+    }
+    if (env_.caps.clock->turns() - started_ > env_.settings.give_up_turns) {
+      halt();
+      return PlanStatus::kUnachievable;
+    }
+    if (phase_ != Phase::kCarry && phase_ != Phase::kDock && phase_ != Phase::kBackOff) {
+      look();
+    }
+    switch (phase_) {
+      case Phase::kSeek: return seek();
+      case Phase::kSearch: return search();
+      case Phase::kApproach: return approach();
+      case Phase::kGrab: return grab();
+      case Phase::kCarry: return carry();
+      case Phase::kDock: return dock();
+      case Phase::kBackOff: return backOff();
+    }
+    return PlanStatus::kRunning;
+  }
+
+  void halt() override {
+    nav_.stop();
+    if (env_.caps.prod != nullptr && env_.caps.prod->held()) {
+      env_.caps.prod->drop();
+    }
+  }
+
+  core::Turn estimateRemaining() const override {
+    const Vec2 pos = env_.caps.location->position();
+    const Vec2 dest = destination().cellCentre(cell_.value_or(0));
+    double metres = 0.0;
+    switch (phase_) {
+      case Phase::kSeek:
+      case Phase::kSearch:
+      case Phase::kApproach:
+      case Phase::kGrab: metres = dist(pos, estimate_) + dist(estimate_, dest); break;
+      case Phase::kCarry:
+      case Phase::kDock: metres = dist(pos, dest); break;
+      case Phase::kBackOff: metres = 1.0; break;
+    }
+    const double turns = metres / (env_.settings.cruise_speed * env_.settings.turn_seconds);
+    return static_cast<core::Turn>(std::ceil(turns)) + 30;
+  }
+
+  std::string_view phase() const override {
+    switch (phase_) {
+      case Phase::kSeek: return "to block";
+      case Phase::kSearch: return "search block";
+      case Phase::kApproach: return "approach";
+      case Phase::kGrab: return "grab";
+      case Phase::kCarry: return "carry";
+      case Phase::kDock: return "dock";
+      case Phase::kBackOff: return "back off";
+    }
+    return "?";
+  }
+
+ private:
+  enum class Phase { kSeek, kSearch, kApproach, kGrab, kCarry, kDock, kBackOff };
+
+  caps::StructureStatus& destination() const { return *(env_.caps.*cfg_.destination); }
+  Vec2 normal() const { return destination().approachNormal(); }
+  double standOff() const {
+    return env_.settings.robot_radius + env_.settings.block_size * 0.5 + 0.04;
+  }
+
+  void to(Phase p) {
+    phase_ = p;
+    nav_.reset();
+  }
+
+  /// Updates the block's estimated centre from sonar rays that hit it. Returns whether seen.
+  bool look() {
+    int hits = 0;
+    Vec2 sum{0, 0};
+    for (const auto& r : env_.caps.sonar->scan()) {
+      if (r.kind == HitKind::Block && r.id == block_id_) {
+        const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+        sum = sum + r.point + dir * (env_.settings.block_size * 0.5);
+        ++hits;
+      }
+    }
+    if (hits > 0) {
+      estimate_ = sum * (1.0 / hits);
+      seen_ = true;
+    }
+    return hits > 0;
+  }
+
+  PlanStatus seek() {
+    const Vec2 waypoint = estimate_ + normal() * (standOff() + 0.6);
+    const double d = nav_.drive(waypoint, env_.settings.cruise_speed, true, block_id_);
+    if (d < 0.15) {
+      if (!look()) {
+        to(Phase::kSearch);  // not where it was: look for it
+      } else {
+        to(Phase::kApproach);
+      }
+    }
+    return PlanStatus::kRunning;
+  }
+
+  PlanStatus search() {
+    if (look()) {
+      to(Phase::kSeek);
+      return PlanStatus::kRunning;
+    }
+    const Vec2 pos = env_.caps.location->position();
+    if (!search_target_ || dist(pos, *search_target_) < 0.3 || nav_.stalled()) {
+      const auto& a = env_.settings.arena;
+      search_target_ = detail::clampInto(
+          Vec2{env_.rng->uniform(a.min.x, a.max.x), env_.rng->uniform(a.min.y, a.max.y)}, a,
+          1.0);
+      nav_.reset();
+    }
+    nav_.drive(*search_target_, env_.settings.cruise_speed, true);
+    return PlanStatus::kRunning;
+  }
+
+  PlanStatus approach() {
+    const Vec2 grab_point = estimate_ + normal() * standOff();
+    const double d = nav_.drive(grab_point, env_.settings.dock_speed, false);
+    if (d < 0.05 || nav_.stalled()) {
+      nav_.stop();
+      to(Phase::kGrab);
+    }
+    return PlanStatus::kRunning;
+  }
+
+  PlanStatus grab() {
+    nav_.stop();
+    const auto got = env_.caps.prod->grabAt(estimate_);
+    if (got && got->value == block_id_) {
+      choose();
+      to(Phase::kCarry);
+      return PlanStatus::kRunning;
+    }
+    if (got) {
+      env_.caps.prod->drop();  // someone else's block: put it back
+    }
+    if (++grab_attempts_ >= 5) {
+      grab_attempts_ = 0;
+      to(Phase::kSeek);
+    } else {
+      to(Phase::kApproach);
+    }
+    return PlanStatus::kRunning;
+  }
+
+  /// The number of blocks of lower layers (A below B below C) the building holds first.
+  int lowerLayers() const {
+    int needed = 0;
+    for (BlockType t : {BlockType::A, BlockType::B}) {
+      if (t < cfg_.type) {
+        needed += env_.knowledge->total(t);
+      }
+    }
+    return needed;
+  }
+
+  /// The lowest free cell of the destination; on the building, above the lower layers.
+  void choose() {
+    cell_.reset();
+    const auto cells = destination().occupancy();
+    const int first = cfg_.gate ? lowerLayers() : 0;
+    for (int i = first; i < static_cast<int>(cells.size()); ++i) {
+      if (!cells[static_cast<std::size_t>(i)]) {
+        cell_ = i;
+        return;
+      }
+    }
+  }
+
+  Vec2 staging() const { return destination().cellCentre(*cell_) + normal() * 1.2; }
+
+  PlanStatus carry() {
+    if (!env_.caps.prod->held()) {
+      to(Phase::kSeek);  // lost it (knocked away): fetch it again
+      return PlanStatus::kRunning;
+    }
+    if (!cell_) {
+      choose();
+      if (!cell_) {
+        nav_.stop();  // structure full: wait for a free cell
+        return PlanStatus::kRunning;
+      }
+    }
+    const double d = nav_.drive(staging(), env_.settings.cruise_speed, true);
+    if (d < 0.1) {
+      nav_.stop();
+      to(Phase::kDock);
+    }
+    return PlanStatus::kRunning;
+  }
+
+  /// Whether every layer below this block's is complete on the building.
+  bool gateOpen() const {
+    if (!cfg_.gate) {
+      return true;
+    }
+    const int needed = lowerLayers();
+    const auto cells = env_.caps.building->occupancy();
+    for (int i = 0; i < needed; ++i) {
+      if (i >= static_cast<int>(cells.size()) || !cells[static_cast<std::size_t>(i)] ||
+          cells[static_cast<std::size_t>(i)]->type >= cfg_.type) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  PlanStatus dock() {
+    const auto held = env_.caps.prod->heldBlockPosition();
+    if (!held) {
+      to(Phase::kSeek);
+      return PlanStatus::kRunning;
+    }
+    if (destination().occupant(*cell_)) {
+      cell_.reset();  // taken meanwhile: back to staging for the next free cell
+      to(Phase::kCarry);
+      return PlanStatus::kRunning;
+    }
+    if (!gateOpen()) {
+      nav_.stop();
+      return PlanStatus::kRunning;
+    }
+    const Vec2 target = destination().cellCentre(*cell_);
+    const Vec2 err = target - *held;
+    const double e = physics::length(err);
+    if (e < 0.04 || nav_.stalled()) {
+      nav_.stop();
+      env_.caps.prod->drop();
+      if (cfg_.drop_event != nullptr) {
+        env_.events->raise(cfg_.drop_event, {{"object", std::to_string(block_id_)},
+                                             {"x", formatNumber(target.x)},
+                                             {"y", formatNumber(target.y)},
+                                             {"cell", std::to_string(*cell_)}});
+      }
+      to(Phase::kBackOff);
+      return PlanStatus::kRunning;
+    }
+    // Steer the block itself onto the cell centre.
+    const Vec2 pos = env_.caps.location->position();
+    nav_.drive(pos + err, std::min(env_.settings.dock_speed, e / env_.settings.turn_seconds),
+               false);
+    return PlanStatus::kRunning;
+  }
+
+  PlanStatus backOff() {
+    const double d = nav_.drive(staging(), env_.settings.cruise_speed, false);
+    if (d < 0.15 || nav_.stalled()) {
+      nav_.stop();
+      return PlanStatus::kAchieved;
+    }
+    return PlanStatus::kRunning;
+  }
+
+  const PlanEnv& env_;
+  Config cfg_;
+  Navigator nav_;
+  core::Task task_;
+  Phase phase_ = Phase::kSeek;
+  core::Turn started_ = 0;
+  std::uint32_t block_id_ = ~0u;
+  Vec2 estimate_;
+  bool valid_ = false;
+  bool seen_ = false;
+  int grab_attempts_ = 0;
+  std::optional<int> cell_;
+  std::optional<Vec2> search_target_;
+};
+
+template <BlockType T>
+std::unique_ptr<Plan> makeFind(const PlanEnv& env) {
+  return std::make_unique<FindObjectPlan>(env, T);
+}
+
+template <BlockType T, caps::StructureStatus* PlanCapabilities::*Dest, bool Gate>
+std::unique_ptr<Plan> makeDeliver(const PlanEnv& env) {
+  const char* event = nullptr;
+  if (Dest == &PlanCapabilities::b_tower) {
+    event = "adjacentB";
+  } else if (Dest == &PlanCapabilities::c_tower) {
+    event = "adjacentC";
+  }
+  return std::make_unique<DeliverPlan>(env, DeliverPlan::Config{T, Dest, event, Gate});
+}
+
+std::unique_ptr<Plan> makeLoad(const PlanEnv& env) {
+  return std::make_unique<LoadScenarioPlan>(env);
+}
+
+}  // namespace
+
+const std::vector<PlanInfo>& builtinPlans() {
+  using P = PlanCapabilities;
+  static const std::vector<PlanInfo> plans = {
+      {"Load-scenario", "raises loadA/B/C(n) once per object of each type", &makeLoad},
+      {"Find-object-A", "wanders the search area until it identifies an unclaimed A",
+       &makeFind<BlockType::A>},
+      {"Find-object-B", "wanders the search area until it identifies an unclaimed B",
+       &makeFind<BlockType::B>},
+      {"Find-object-C", "wanders the search area until it identifies an unclaimed C",
+       &makeFind<BlockType::C>},
+      {"Push-object-A", "pushes an A to the next free building cell",
+       &makeDeliver<BlockType::A, &P::building, false>},
+      {"Push-object-B", "pushes a B to the B tower; raises adjacentB",
+       &makeDeliver<BlockType::B, &P::b_tower, false>},
+      {"Push-object-C", "pushes a C to the C tower; raises adjacentC",
+       &makeDeliver<BlockType::C, &P::c_tower, false>},
+      {"Add-object-B", "moves a B from its tower onto the building once every A is placed",
+       &makeDeliver<BlockType::B, &P::building, true>},
+      {"Add-object-C", "moves a C from its tower onto the building once every A and B is placed",
+       &makeDeliver<BlockType::C, &P::building, true>},
+  };
+  return plans;
+}
+
+std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env) {
+  for (const auto& p : builtinPlans()) {
+    if (p.goal == goal) {
+      return p.make(env);
+    }
+  }
+  return nullptr;
+}
+
+}  // namespace collbing::plans
