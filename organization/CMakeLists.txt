@@ -7,6 +7,8 @@ add_library(collbing_organization
   src/model_io.cpp
   src/render.cpp
   src/task_identity.cpp
+  src/control_component.cpp
+  src/validate.cpp
 )
 add_library(collbing::organization ALIAS collbing_organization)
 target_include_directories(collbing_organization PUBLIC
@@ -15,3 +17,10 @@ target_link_libraries(collbing_organization
   PUBLIC collbing::core
   PRIVATE pugixml::pugixml)
 collbing_target_defaults(collbing_organization)
+
+# collbing-org: validate models and print goal trees (the application's `collbing validate`
+# calls the same library functions).
+add_executable(collbing_org tools/collbing_org.cpp)
+set_target_properties(collbing_org PROPERTIES OUTPUT_NAME collbing-org)
+target_link_libraries(collbing_org PRIVATE collbing::organization)
+collbing_target_defaults(collbing_org)

@@ -5,5 +5,6 @@ collbing_add_test_suite(organization_tests
   test_role_model.cpp
   test_model_io.cpp
   test_render.cpp
+  test_control_component.cpp
 )
 target_link_libraries(organization_tests PRIVATE collbing::organization)

@@ -50,3 +50,31 @@ std::optional<RoleModel> parseRoleModel(std::string_view text, const std::string
 std::optional<RoleModel> loadRoleModel(const std::filesystem::path& path, core::Diagnostics& diags);
 
 }  // namespace collbing::org
+
+namespace collbing::org {
+
+/// What one model file holds, for `validate` commands.
+struct ModelSummary {
+  std::string file;
+  ModelFormat format = ModelFormat::kUnknown;
+  std::string name;
+  std::size_t goals = 0;  ///< Goals (for a role model: goals it refers to).
+  std::size_t leaves = 0;
+  std::size_t triggers = 0;  ///< Positive triggers.
+  std::size_t negative_triggers = 0;
+  std::size_t precedes = 0;
+  std::size_t roles = 0;
+  std::size_t capabilities = 0;
+  std::size_t agents = 0;
+  /// One line: "file: goal model 'name': 13 goals (9 leaves), 8 triggers, ...".
+  std::string str() const;
+};
+
+/// Loads every file as a goal or role model, chosen by its root element, and returns a summary
+/// for each one that is valid. Every problem goes to `diags`. When exactly one goal model and
+/// one role model are given and both are valid, they are also checked against each other
+/// (checkModels).
+std::vector<ModelSummary> validateModelFiles(const std::vector<std::filesystem::path>& files,
+                                             core::Diagnostics& diags);
+
+}  // namespace collbing::org

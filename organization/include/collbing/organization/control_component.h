@@ -1,0 +1,162 @@
+// The bridge between a robot's organization (its own GMoDS goal tree and OMACS view) and its
+// DEMiR-CF instance (seed report 2.4). One ControlComponent per robot; no robot reads
+// another's replica: robots learn each other's goals only through DEMiR-CF's messages.
+//
+// Wiring (two-phase, because DEMiRCF takes its core::Agent in its constructor):
+//
+//   ControlComponent control(id, goals, roles, scores, execution);
+//   core::DEMiRCF demircf(id, control.capabilities(), timing,
+//                         {control, radio, clock, costs});
+//   control.attach(demircf);
+//   control.initialize();              // hands the first active leaves to DEMiR-CF
+//   each turn: control.step(location, inbox)   // or setLocation/receive/tick + flush()
+//   plans:     control.raiseEvent(task, "foundA", {{"object","A2"},{"x","3.5"},{"y","7"}});
+//              control.achieved(task);
+#pragma once
+
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "collbing/core/demircf.h"
+#include "collbing/core/interfaces.h"
+#include "collbing/organization/goal_tree.h"
+#include "collbing/organization/role_model.h"
+#include "collbing/organization/task_identity.h"
+
+namespace collbing::org {
+
+/// The execution side of a robot (the application's plan runner). ControlComponent relays
+/// DEMiR-CF's task decisions to it.
+class ExecutionComponent {
+ public:
+  virtual ~ExecutionComponent() = default;
+  /// Start executing `task`; `params` are the instance goal's parameters (the same as
+  /// task.params unless the local replica knows more). The control component reports the
+  /// task ready for execution to DEMiR-CF right after this returns.
+  virtual void start(const core::Task& task, const Params& params) = 0;
+  /// Stop executing `task` now (another robot continues it, or it was achieved elsewhere).
+  virtual void stop(const core::Task& task) = 0;
+  /// The turn at which this robot expects to achieve `task`. For a task it is not executing,
+  /// the seed's convention is now + 100.
+  virtual core::Turn estimate(const core::Task& task) = 0;
+};
+
+struct ControlConfig {
+  RcfKind rcf = RcfKind::kGeometricMean;
+  /// Turns (step() calls) an achievement may be held back while the goals its events created
+  /// are not yet announced to the team (see docs/organization.md, "Bridge").
+  int hold_limit = 5;
+};
+
+/// Prefix of the ids of notice tasks: a held-back (Triggered) leaf created by one of our
+/// events is announced to the team as a task nobody can execute, so that other replicas create
+/// the instance goal too.
+inline constexpr std::string_view kNoticePrefix = "held:";
+/// The capability a notice task requires (no robot has it).
+inline constexpr std::string_view kNoticeCapability = "collbing.org.held-back";
+
+class ControlComponent final : public core::Agent {
+ public:
+  /// `scores`: this robot's possesses scores (e.g. RoleModel::possesses("ACAgent")).
+  ControlComponent(core::AgentId self, GoalModel goals, RoleModel roles, Possesses scores,
+                   ExecutionComponent& execution, ControlConfig config = {});
+
+  /// Connects the DEMiR-CF instance built with this object as its core::Agent. Required
+  /// before initialize() and every other call that talks to DEMiR-CF.
+  void attach(core::DEMiRCF& demircf);
+
+  /// Starts the goal tree and hands its active leaves to DEMiR-CF: non-auctioned goals with
+  /// addTask (every robot executes them), others with newTask. Returns the tree's changes.
+  TreeChanges initialize(const Params& root_params = {});
+
+  /// A plan raised `event(params)` while pursuing `from`: new goals are created in the local
+  /// tree and their active leaves handed to DEMiR-CF (other robots learn them from its
+  /// messages). False, with a problem recorded, when the tree refuses the event.
+  bool raiseEvent(const core::TaskId& from, const std::string& event, const Params& params);
+  /// A plan achieved `id`: ACHIEVED in the local tree, then DEMiRCF::taskAchieved.
+  bool achieved(const core::TaskId& id);
+  /// Relays of the execution side's task updates to DEMiR-CF.
+  void readyForExec(const core::TaskId& id);
+  void unachievable(const core::TaskId& id);
+  void executionCanceled(const core::TaskId& id);
+
+  /// One turn: DEMiRCF::setLocation, receive() for every message of `inbox`, tick(), with
+  /// flush() after receiving and after ticking.
+  void step(core::Vec2 location, const std::vector<core::Message>& inbox);
+  /// Performs the DEMiR-CF calls deferred while DEMiR-CF was calling this object (new tasks
+  /// learned while receiving, ready-for-execution reports). Call it after DEMiRCF::receive and
+  /// DEMiRCF::tick when not using step().
+  void flush();
+
+  // --- core::Agent (called by DEMiR-CF) ---------------------------------------------------
+  void changeTask(const core::Task& task) override;
+  void cancelTaskExecution(const core::Task& task) override;
+  core::Turn estimateAchievementTime(const core::Task& task) override;
+  void taskDiscovered(const core::Task& task) override;
+  void taskAchievedByOther(const core::Task& task) override;
+
+  // --- Queries ----------------------------------------------------------------------------
+  const core::AgentId& id() const { return self_; }
+  /// The capabilities this robot possesses (score > 0), for the DEMiRCF constructor.
+  core::CapabilitySet capabilities() const;
+  const GoalTree& goalTree() const { return tree_; }
+  const Organization& organization() const { return org_; }
+  /// The instance goal of a task, if the local tree has it.
+  std::optional<InstanceId> instanceOf(const core::TaskId& id) const;
+  /// The task of a leaf instance goal.
+  core::Task taskOf(InstanceId goal) const;
+  /// The task being executed, if any.
+  const std::optional<core::TaskId>& executing() const { return executing_; }
+  /// Leaves handed to DEMiR-CF that later left the active set without being achieved
+  /// (obviated or removed), in order.
+  const std::vector<core::TaskId>& withdrawn() const { return withdrawn_; }
+  /// Refused events and inconsistencies met so far, one sentence each.
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  enum class Op { kNewTask, kAddTask, kReady, kAchieved, kUnachievable, kCanceled };
+  struct Pending {
+    Op op;
+    core::Task task;
+  };
+  struct Hold {
+    core::Task task;                    ///< The achieved task whose report waits.
+    std::vector<core::TaskId> created;  ///< Tasks its events created, handed to DEMiR-CF.
+    int waited = 0;
+  };
+  /// Applies tree changes (DEMiR-CF calls are deferred until it is done) and returns the ids
+  /// of the tasks (and notices) created and handed to DEMiR-CF.
+  std::vector<core::TaskId> handle(const TreeChanges& changes, bool announce_held = false);
+  std::vector<core::TaskId> handleChanges(const TreeChanges& changes, bool announce_held);
+  void index(const TreeChanges& changes);
+  std::optional<InstanceId> learn(const core::Task& task, bool from_notice = false);
+  void retireNotices();
+  void releaseHolds(bool count_turn);
+  void defer(Op op, const core::Task& task);
+  void maybeFlush();
+  bool isWithdrawn(const core::TaskId& id) const;
+
+  core::AgentId self_;
+  GoalTree tree_;
+  Organization org_;
+  ExecutionComponent& execution_;
+  core::DEMiRCF* demircf_ = nullptr;
+  std::map<core::TaskId, InstanceId> by_task_;
+  std::set<core::TaskId> known_to_core_;
+  std::optional<core::TaskId> executing_;
+  std::vector<core::TaskId> withdrawn_;
+  std::vector<std::string> problems_;
+  std::deque<Pending> pending_;
+  std::map<core::TaskId, InstanceId> notices_;  ///< Our notice tasks not yet retired.
+  std::map<core::TaskId, std::vector<core::TaskId>> created_by_;  ///< Raiser -> tasks given.
+  std::vector<Hold> holds_;
+  int hold_limit_ = 5;
+  int in_callback_ = 0;
+  bool flushing_ = false;
+};
+
+}  // namespace collbing::org

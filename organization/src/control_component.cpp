@@ -1,0 +1,433 @@
+#include "collbing/organization/control_component.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace collbing::org {
+
+namespace {
+/// Marks a DEMiR-CF callback in progress: DEMiR-CF calls are deferred until it returns.
+class CallbackScope {
+ public:
+  explicit CallbackScope(int& depth) : depth_(depth) { ++depth_; }
+  ~CallbackScope() { --depth_; }
+  CallbackScope(const CallbackScope&) = delete;
+  CallbackScope& operator=(const CallbackScope&) = delete;
+
+ private:
+  int& depth_;
+};
+
+core::Task withId(const core::TaskId& id) {
+  core::Task t;
+  t.id = id;
+  return t;
+}
+
+bool isNotice(const core::TaskId& id) {
+  return id.value.starts_with(kNoticePrefix);
+}
+
+core::Task noticeOf(const core::Task& real) {
+  core::Task n = real;
+  n.id = core::TaskId{std::string(kNoticePrefix) + real.id.value};
+  n.role.clear();
+  n.required = core::CapabilitySet{core::makeCapability(kNoticeCapability)};
+  return n;
+}
+
+core::Task realOf(const core::Task& notice) {
+  core::Task r = notice;
+  r.id = core::TaskId{notice.id.value.substr(kNoticePrefix.size())};
+  return r;
+}
+}  // namespace
+
+ControlComponent::ControlComponent(core::AgentId self, GoalModel goals, RoleModel roles,
+                                   Possesses scores, ExecutionComponent& execution,
+                                   ControlConfig config)
+    : self_(std::move(self)),
+      tree_(std::move(goals), GoalTree::Options{.merge_duplicates = true}),
+      org_(std::move(roles), config.rcf),
+      execution_(execution),
+      hold_limit_(config.hold_limit) {
+  org_.setAgent(self_.value, std::move(scores));
+}
+
+void ControlComponent::attach(core::DEMiRCF& demircf) {
+  demircf_ = &demircf;
+}
+
+core::CapabilitySet ControlComponent::capabilities() const {
+  return capabilitySet(*org_.agent(self_.value));
+}
+
+std::optional<InstanceId> ControlComponent::instanceOf(const core::TaskId& id) const {
+  auto it = by_task_.find(id);
+  return it == by_task_.end() ? std::nullopt : std::optional(it->second);
+}
+
+core::Task ControlComponent::taskOf(InstanceId goal) const {
+  return makeTask(tree_, goal, org_.roleModel());
+}
+
+bool ControlComponent::isWithdrawn(const core::TaskId& id) const {
+  return std::find(withdrawn_.begin(), withdrawn_.end(), id) != withdrawn_.end();
+}
+
+// --- Tree changes ----------------------------------------------------------------------------
+
+void ControlComponent::index(const TreeChanges& changes) {
+  for (InstanceId i : changes.created) {
+    if (!tree_.isLeaf(i)) {
+      continue;
+    }
+    const core::TaskId id = taskOf(i).id;
+    auto it = by_task_.find(id);
+    if (it == by_task_.end() || tree_.instance(it->second).state == GoalState::kRemoved) {
+      by_task_[id] = i;
+    }
+  }
+}
+
+std::vector<core::TaskId> ControlComponent::handle(const TreeChanges& changes, bool announce_held) {
+  std::vector<core::TaskId> created;
+  {
+    CallbackScope scope(in_callback_);
+    created = handleChanges(changes, announce_held);
+  }
+  maybeFlush();
+  return created;
+}
+
+std::vector<core::TaskId> ControlComponent::handleChanges(const TreeChanges& changes,
+                                                          bool announce_held) {
+  std::vector<core::TaskId> created;
+  index(changes);
+  for (InstanceId i : changes.added) {
+    const core::Task task = taskOf(i);
+    if (std::find(changes.created.begin(), changes.created.end(), i) != changes.created.end()) {
+      created.push_back(task.id);
+    }
+    if (!known_to_core_.insert(task.id).second) {
+      continue;  // DEMiR-CF already has it (we gave it, or it came in a message)
+    }
+    defer(tree_.model().goal(tree_.instance(i).spec).auctioned ? Op::kNewTask : Op::kAddTask, task);
+  }
+  if (announce_held) {
+    for (InstanceId i : changes.created) {
+      if (!tree_.isLeaf(i) || tree_.instance(i).state != GoalState::kTriggered) {
+        continue;
+      }
+      const core::Task notice = noticeOf(taskOf(i));
+      if (notices_.emplace(notice.id, i).second) {
+        created.push_back(notice.id);
+        defer(Op::kNewTask, notice);
+      }
+    }
+  }
+  retireNotices();
+  for (InstanceId i : changes.removed) {
+    const GoalState s = tree_.instance(i).state;
+    if (s != GoalState::kObviated && s != GoalState::kRemoved) {
+      continue;
+    }
+    const core::Task task = taskOf(i);
+    if (!known_to_core_.count(task.id) || isWithdrawn(task.id)) {
+      continue;
+    }
+    withdrawn_.push_back(task.id);
+    // DEMiR-CF cannot withdraw a task: one we execute is stopped and reported achieved so the
+    // team stops allocating it; one assigned to us later is reported achieved unexecuted.
+    if (executing_ == task.id) {
+      execution_.stop(task);
+      executing_.reset();
+      defer(Op::kAchieved, task);
+    }
+  }
+  return created;
+}
+
+std::optional<InstanceId> ControlComponent::learn(const core::Task& task, bool from_notice) {
+  if (auto i = instanceOf(task.id)) {
+    return i;
+  }
+  const auto spec = tree_.model().find(task.kind);
+  if (!spec) {
+    problems_.push_back("task " + task.id.value + " is of unknown goal " + task.kind);
+    return std::nullopt;
+  }
+  if (!from_notice) {
+    known_to_core_.insert(task.id);  // it came from DEMiR-CF: never hand it back
+  }
+  const TreeChanges changes = tree_.create(*spec, task.params);
+  if (!changes.ok()) {
+    problems_.push_back("cannot create " + task.id.value + ": " + changes.error);
+    return std::nullopt;
+  }
+  handle(changes);
+  if (auto i = instanceOf(task.id)) {
+    return i;
+  }
+  // The local instance got other parameters (e.g. the parent's differ): map it anyway.
+  if (auto i = tree_.find(*spec, task.params)) {
+    by_task_[task.id] = *i;
+    return i;
+  }
+  for (InstanceId c : changes.created) {
+    if (tree_.instance(c).spec == *spec) {
+      problems_.push_back("task " + task.id.value + " became " + taskOf(c).id.value +
+                          " in the local tree");
+      by_task_[task.id] = c;
+      return c;
+    }
+  }
+  problems_.push_back("task " + task.id.value + " has no instance in the local tree");
+  return std::nullopt;
+}
+
+// A notice is retired (reported achieved, which stops its re-auctions) once its goal is no
+// longer held back here: it is active (and handed to DEMiR-CF as itself) or final.
+void ControlComponent::retireNotices() {
+  for (auto it = notices_.begin(); it != notices_.end();) {
+    if (tree_.instance(it->second).state != GoalState::kTriggered) {
+      core::Task t = withId(it->first);
+      it = notices_.erase(it);
+      defer(Op::kAchieved, t);
+    } else {
+      ++it;
+    }
+  }
+}
+
+// An achievement is reported once every task the achieved goal's events created has left
+// Available in DEMiR-CF (it was auctioned, so the team heard of it before hearing that its
+// creator is achieved), or after hold_limit turns.
+void ControlComponent::releaseHolds(bool count_turn) {
+  if (demircf_ == nullptr) {
+    return;
+  }
+  for (auto it = holds_.begin(); it != holds_.end();) {
+    if (count_turn) {
+      ++it->waited;
+    }
+    const bool heard = std::all_of(it->created.begin(), it->created.end(), [&](const auto& id) {
+      const auto st = demircf_->taskState(id);
+      return !st || *st != core::TaskState::kAvailable;
+    });
+    if (heard || it->waited >= hold_limit_) {
+      pending_.push_back({Op::kAchieved, it->task});
+      it = holds_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+}
+
+// --- Deferred DEMiR-CF calls -----------------------------------------------------------------
+
+void ControlComponent::defer(Op op, const core::Task& task) {
+  pending_.push_back({op, task});
+  maybeFlush();
+}
+
+void ControlComponent::maybeFlush() {
+  if (in_callback_ == 0) {
+    flush();
+  }
+}
+
+void ControlComponent::flush() {
+  if (flushing_ || demircf_ == nullptr) {
+    return;
+  }
+  flushing_ = true;
+  releaseHolds(false);
+  while (!pending_.empty()) {
+    const Pending p = pending_.front();
+    pending_.pop_front();
+    const bool known = demircf_->task(p.task.id).has_value();
+    switch (p.op) {
+      case Op::kNewTask:
+        demircf_->newTask(p.task);
+        break;
+      case Op::kAddTask:
+        demircf_->addTask(p.task);
+        break;
+      case Op::kReady:
+        if (known) {
+          demircf_->taskReadyForExec(p.task.id);
+        }
+        break;
+      case Op::kAchieved:
+        if (known) {
+          demircf_->taskAchieved(p.task.id);
+        }
+        break;
+      case Op::kUnachievable:
+        if (known) {
+          demircf_->taskUnachievable(p.task.id);
+        }
+        break;
+      case Op::kCanceled:
+        if (known) {
+          demircf_->taskExecutionCanceled(p.task.id);
+        }
+        break;
+    }
+  }
+  flushing_ = false;
+}
+
+// --- Client calls ----------------------------------------------------------------------------
+
+TreeChanges ControlComponent::initialize(const Params& root_params) {
+  assert(demircf_ != nullptr && "attach() the DEMiRCF instance first");
+  TreeChanges changes = tree_.initialize(root_params);
+  if (!changes.ok()) {
+    problems_.push_back(changes.error);
+    return changes;
+  }
+  handle(changes);
+  return changes;
+}
+
+bool ControlComponent::raiseEvent(const core::TaskId& from, const std::string& event,
+                                  const Params& params) {
+  const auto i = instanceOf(from);
+  if (!i) {
+    problems_.push_back("event " + event + " from unknown task " + from.value);
+    return false;
+  }
+  const TreeChanges changes = tree_.raise(*i, event, params);
+  if (!changes.ok()) {
+    problems_.push_back("event " + event + " from " + from.value + " refused: " + changes.error);
+    return false;
+  }
+  const bool auctioned = tree_.model().goal(tree_.instance(*i).spec).auctioned;
+  const auto created = handle(changes, auctioned);
+  if (auctioned) {
+    auto& list = created_by_[from];
+    list.insert(list.end(), created.begin(), created.end());
+  }
+  return true;
+}
+
+bool ControlComponent::achieved(const core::TaskId& id) {
+  const auto i = instanceOf(id);
+  if (executing_ == id) {
+    executing_.reset();
+  }
+  if (!i) {
+    problems_.push_back("achieved unknown task " + id.value);
+    return false;
+  }
+  const core::Task task = taskOf(*i);
+  const GoalState s = tree_.instance(*i).state;
+  if (s == GoalState::kActive) {
+    handle(tree_.achieve(*i));
+  } else if (s == GoalState::kTriggered) {
+    // Executed although the local replica still holds it back: the fact stands.
+    handle(tree_.markAchieved(*i));
+  }
+  auto created = created_by_.find(id);
+  if (created != created_by_.end()) {
+    holds_.push_back({task, created->second, 0});
+    created_by_.erase(created);
+    maybeFlush();  // releases it at once when the team already heard of everything
+  } else {
+    defer(Op::kAchieved, task);
+  }
+  return true;
+}
+
+void ControlComponent::readyForExec(const core::TaskId& id) {
+  defer(Op::kReady, withId(id));
+}
+
+void ControlComponent::unachievable(const core::TaskId& id) {
+  if (executing_ == id) {
+    executing_.reset();
+  }
+  defer(Op::kUnachievable, withId(id));
+}
+
+void ControlComponent::executionCanceled(const core::TaskId& id) {
+  if (executing_ == id) {
+    executing_.reset();
+  }
+  defer(Op::kCanceled, withId(id));
+}
+
+void ControlComponent::step(core::Vec2 location, const std::vector<core::Message>& inbox) {
+  assert(demircf_ != nullptr && "attach() the DEMiRCF instance first");
+  demircf_->setLocation(location);
+  for (const auto& m : inbox) {
+    demircf_->receive(m);
+  }
+  flush();
+  demircf_->tick();
+  releaseHolds(true);
+  flush();
+}
+
+// --- core::Agent -----------------------------------------------------------------------------
+
+void ControlComponent::changeTask(const core::Task& task) {
+  CallbackScope scope(in_callback_);
+  if (isNotice(task.id) || isWithdrawn(task.id)) {
+    defer(Op::kAchieved, task);  // no longer a goal here: do not execute it
+    return;
+  }
+  executing_ = task.id;
+  Params params = task.params;
+  if (auto i = instanceOf(task.id)) {
+    params = tree_.instance(*i).params;
+  }
+  execution_.start(task, params);
+  if (executing_ == task.id) {
+    defer(Op::kReady, task);
+  }
+}
+
+void ControlComponent::cancelTaskExecution(const core::Task& task) {
+  CallbackScope scope(in_callback_);
+  if (executing_ == task.id) {
+    executing_.reset();
+  }
+  execution_.stop(task);
+}
+
+core::Turn ControlComponent::estimateAchievementTime(const core::Task& task) {
+  CallbackScope scope(in_callback_);
+  return execution_.estimate(task);
+}
+
+void ControlComponent::taskDiscovered(const core::Task& task) {
+  CallbackScope scope(in_callback_);
+  if (isNotice(task.id)) {
+    learn(realOf(task), /*from_notice=*/true);
+  } else {
+    learn(task);
+  }
+}
+
+void ControlComponent::taskAchievedByOther(const core::Task& task) {
+  CallbackScope scope(in_callback_);
+  if (isNotice(task.id)) {
+    return;  // a notice retired by its creator: nothing happened to the goal
+  }
+  const auto i = learn(task);
+  if (!i) {
+    return;
+  }
+  if (!tree_.model().goal(tree_.instance(*i).spec).auctioned) {
+    return;  // every robot executes its own copy of a non-auctioned goal
+  }
+  if (executing_ == task.id) {
+    executing_.reset();
+  }
+  handle(tree_.markAchieved(*i));  // no change for an instance that is already final
+}
+
+}  // namespace collbing::org
