@@ -320,9 +320,11 @@ std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const
     resolve(p.from, p.where, "precedes");
     resolve(p.to, p.where, "precedes");
   }
-  if (diags.size() != before || root.empty()) {
+  if (root.empty()) {
     return std::nullopt;
   }
+  // Go on with the goals under the root and the relations that resolve, so that the semantic
+  // problems are reported together with the structural ones.
 
   // Assemble the model in pre-order.
   GoalModel model;
@@ -354,11 +356,15 @@ std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const
     model.goals_.push_back(std::move(g));
   }
   for (const auto& t : triggers_) {
-    model.triggers_.push_back(
-        {t.event, id_of.at(t.from), id_of.at(t.to), t.positive, t.params, t.where});
+    if (id_of.count(t.from) && id_of.count(t.to) && !t.event.empty()) {
+      model.triggers_.push_back(
+          {t.event, id_of.at(t.from), id_of.at(t.to), t.positive, t.params, t.where});
+    }
   }
   for (const auto& p : precedes_) {
-    model.precedes_.push_back({id_of.at(p.from), id_of.at(p.to), p.where});
+    if (id_of.count(p.from) && id_of.count(p.to)) {
+      model.precedes_.push_back({id_of.at(p.from), id_of.at(p.to), p.where});
+    }
   }
   model.computeDerived();
   const auto& goals = model.goals_;
