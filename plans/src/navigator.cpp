@@ -5,6 +5,11 @@
 
 namespace collbing::plans::detail {
 
+namespace {
+/// Travelling robots keep this far (m) from the rows of cells, beyond their own reach.
+constexpr double kStructureClearance = 0.25;
+}  // namespace
+
 using physics::length;
 using physics::normalized;
 using physics::perpendicular;
@@ -79,6 +84,26 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
     }
     const double w = (s.avoid_radius - std::max(gap, 0.0)) / s.avoid_radius;
     push = push + away * w;
+  }
+  // Structures: stay clear of every row of cells (placed blocks must not be bumped), carrying
+  // or not. The row is a segment of half-width cell_size / 2.
+  const bool carrying = env_.caps.prod != nullptr && env_.caps.prod->held().has_value();
+  for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
+    if (st == nullptr || st->cellCount() == 0) {
+      continue;
+    }
+    const Vec2 a = st->cellCentre(0);
+    const Vec2 b = st->cellCentre(st->cellCount() - 1);
+    const Vec2 ab = b - a;
+    const double len2 = physics::dot(ab, ab);
+    const double t = len2 > 0 ? std::clamp(physics::dot(pos - a, ab) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 closest = a + ab * t;
+    const double reach_out = s.robot_radius + (carrying ? s.block_size + 0.05 : 0.0);
+    const double gap = length(pos - closest) - st->cellSize() * 0.5 - reach_out;
+    if (gap < kStructureClearance) {
+      const double w = (kStructureClearance - std::max(gap, 0.0)) / kStructureClearance;
+      push = push + normalized(pos - closest) * (2.0 * w);
+    }
   }
   Vec2 v = heading;
   if (length(push) > 1e-9) {

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -10,9 +11,12 @@ namespace collbing::plans {
 
 std::string_view nameOf(PlanStatus s) {
   switch (s) {
-    case PlanStatus::kRunning: return "running";
-    case PlanStatus::kAchieved: return "achieved";
-    case PlanStatus::kUnachievable: return "unachievable";
+    case PlanStatus::kRunning:
+      return "running";
+    case PlanStatus::kAchieved:
+      return "achieved";
+    case PlanStatus::kUnachievable:
+      return "unachievable";
   }
   return "?";
 }
@@ -26,7 +30,9 @@ using physics::dist;
 using physics::HitKind;
 using physics::normalized;
 
-char letter(BlockType t) { return static_cast<char>('A' + static_cast<int>(t)); }
+char letter(BlockType t) {
+  return static_cast<char>('A' + static_cast<int>(t));
+}
 
 // ---------------------------------------------------------------------------------------------
 /// Load-scenario (every robot executes it): raises loadA(n), loadB(n), loadC(n) once per object
@@ -147,6 +153,7 @@ class DeliverPlan final : public Plan {
     estimate_ = Vec2{x.value_or(0.0), y.value_or(0.0)};
     valid_ = x && y && object;
     grab_attempts_ = 0;
+    regrips_ = 0;
     cell_.reset();
     search_target_.reset();
   }
@@ -163,13 +170,22 @@ class DeliverPlan final : public Plan {
       look();
     }
     switch (phase_) {
-      case Phase::kSeek: return seek();
-      case Phase::kSearch: return search();
-      case Phase::kApproach: return approach();
-      case Phase::kGrab: return grab();
-      case Phase::kCarry: return carry();
-      case Phase::kDock: return dock();
-      case Phase::kBackOff: return backOff();
+      case Phase::kSeek:
+        return seek();
+      case Phase::kSearch:
+        return search();
+      case Phase::kApproach:
+        return approach();
+      case Phase::kGrab:
+        return grab();
+      case Phase::kLift:
+        return lift();
+      case Phase::kCarry:
+        return carry();
+      case Phase::kDock:
+        return dock();
+      case Phase::kBackOff:
+        return backOff();
     }
     return PlanStatus::kRunning;
   }
@@ -189,10 +205,17 @@ class DeliverPlan final : public Plan {
       case Phase::kSeek:
       case Phase::kSearch:
       case Phase::kApproach:
-      case Phase::kGrab: metres = dist(pos, estimate_) + dist(estimate_, dest); break;
+      case Phase::kGrab:
+        metres = dist(pos, estimate_) + dist(estimate_, dest);
+        break;
+      case Phase::kLift:
       case Phase::kCarry:
-      case Phase::kDock: metres = dist(pos, dest); break;
-      case Phase::kBackOff: metres = 1.0; break;
+      case Phase::kDock:
+        metres = dist(pos, dest);
+        break;
+      case Phase::kBackOff:
+        metres = 1.0;
+        break;
     }
     const double turns = metres / (env_.settings.cruise_speed * env_.settings.turn_seconds);
     return static_cast<core::Turn>(std::ceil(turns)) + 30;
@@ -200,19 +223,28 @@ class DeliverPlan final : public Plan {
 
   std::string_view phase() const override {
     switch (phase_) {
-      case Phase::kSeek: return "to block";
-      case Phase::kSearch: return "search block";
-      case Phase::kApproach: return "approach";
-      case Phase::kGrab: return "grab";
-      case Phase::kCarry: return "carry";
-      case Phase::kDock: return "dock";
-      case Phase::kBackOff: return "back off";
+      case Phase::kSeek:
+        return "to block";
+      case Phase::kSearch:
+        return "search block";
+      case Phase::kApproach:
+        return "approach";
+      case Phase::kGrab:
+        return "grab";
+      case Phase::kLift:
+        return "lift";
+      case Phase::kCarry:
+        return "carry";
+      case Phase::kDock:
+        return "dock";
+      case Phase::kBackOff:
+        return "back off";
     }
     return "?";
   }
 
  private:
-  enum class Phase { kSeek, kSearch, kApproach, kGrab, kCarry, kDock, kBackOff };
+  enum class Phase { kSeek, kSearch, kApproach, kGrab, kLift, kCarry, kDock, kBackOff };
 
   caps::StructureStatus& destination() const { return *(env_.caps.*cfg_.destination); }
   Vec2 normal() const { return destination().approachNormal(); }
@@ -245,7 +277,8 @@ class DeliverPlan final : public Plan {
 
   PlanStatus seek() {
     const Vec2 waypoint = estimate_ + normal() * (standOff() + 0.6);
-    const double d = nav_.drive(waypoint, env_.settings.cruise_speed, true, block_id_);
+    // The block itself is an obstacle here: the robot goes around it to its open side.
+    const double d = nav_.drive(waypoint, env_.settings.cruise_speed, true);
     if (d < 0.15) {
       if (!look()) {
         to(Phase::kSearch);  // not where it was: look for it
@@ -265,8 +298,7 @@ class DeliverPlan final : public Plan {
     if (!search_target_ || dist(pos, *search_target_) < 0.3 || nav_.stalled()) {
       const auto& a = env_.settings.arena;
       search_target_ = detail::clampInto(
-          Vec2{env_.rng->uniform(a.min.x, a.max.x), env_.rng->uniform(a.min.y, a.max.y)}, a,
-          1.0);
+          Vec2{env_.rng->uniform(a.min.x, a.max.x), env_.rng->uniform(a.min.y, a.max.y)}, a, 1.0);
       nav_.reset();
     }
     nav_.drive(*search_target_, env_.settings.cruise_speed, true);
@@ -287,8 +319,9 @@ class DeliverPlan final : public Plan {
     nav_.stop();
     const auto got = env_.caps.prod->grabAt(estimate_);
     if (got && got->value == block_id_) {
+      lift_from_ = env_.caps.location->position();
       choose();
-      to(Phase::kCarry);
+      to(Phase::kLift);
       return PlanStatus::kRunning;
     }
     if (got) {
@@ -301,6 +334,38 @@ class DeliverPlan final : public Plan {
       to(Phase::kApproach);
     }
     return PlanStatus::kRunning;
+  }
+
+  /// Backs straight out along the destination's normal before travelling, so that a block taken
+  /// from a tower does not sweep along the row of cells it came from.
+  PlanStatus lift() {
+    const Vec2 out = lift_from_ + normal() * 0.8;
+    const double d = nav_.drive(out, env_.settings.dock_speed * 2.0, false);
+    if (d < 0.1 || nav_.stalled()) {
+      nav_.stop();
+      if (!aligned() && regrips_ < 3) {
+        // The block sits askew on the prod: docking it would sweep the neighbouring cells.
+        // Put it down here, in the open, and take it again from the right side.
+        ++regrips_;
+        env_.caps.prod->drop();
+        to(Phase::kSeek);
+        return PlanStatus::kRunning;
+      }
+      to(Phase::kCarry);
+    }
+    return PlanStatus::kRunning;
+  }
+
+  /// Whether the held block sits straight in front of the robot as seen from the destination's
+  /// open side (so the robot can push it into a cell without touching the neighbours).
+  bool aligned() const {
+    const auto held = env_.caps.prod->heldBlockPosition();
+    if (!held) {
+      return false;
+    }
+    const Vec2 o = *held - env_.caps.location->position();
+    const Vec2 along = destination().geometry().direction;
+    return physics::dot(o, normal()) < -0.4 && std::abs(physics::dot(o, along)) < 0.06;
   }
 
   /// The number of blocks of lower layers (A below B below C) the building holds first.
@@ -327,7 +392,7 @@ class DeliverPlan final : public Plan {
     }
   }
 
-  Vec2 staging() const { return destination().cellCentre(*cell_) + normal() * 1.2; }
+  Vec2 staging() const { return destination().cellCentre(*cell_) + normal() * 1.3; }
 
   PlanStatus carry() {
     if (!env_.caps.prod->held()) {
@@ -365,6 +430,8 @@ class DeliverPlan final : public Plan {
     return true;
   }
 
+  /// Docks the held block: first line it up with the cell (moving along the row only), then
+  /// push it straight in along the approach normal.
   PlanStatus dock() {
     const auto held = env_.caps.prod->heldBlockPosition();
     if (!held) {
@@ -381,9 +448,11 @@ class DeliverPlan final : public Plan {
       return PlanStatus::kRunning;
     }
     const Vec2 target = destination().cellCentre(*cell_);
-    const Vec2 err = target - *held;
-    const double e = physics::length(err);
-    if (e < 0.04 || nav_.stalled()) {
+    const Vec2 along = destination().geometry().direction;
+    const Vec2 e = *held - target;
+    const double lat = physics::dot(e, along);
+    const double out = physics::dot(e, normal());
+    if ((std::abs(lat) < 0.04 && std::abs(out) < 0.03) || (nav_.stalled() && out < 0.12)) {
       nav_.stop();
       env_.caps.prod->drop();
       if (cfg_.drop_event != nullptr) {
@@ -395,15 +464,26 @@ class DeliverPlan final : public Plan {
       to(Phase::kBackOff);
       return PlanStatus::kRunning;
     }
-    // Steer the block itself onto the cell centre.
+    if (nav_.stalled()) {
+      to(Phase::kCarry);  // blocked on the way in: back to staging and try again
+      return PlanStatus::kRunning;
+    }
+    const double dt = env_.settings.turn_seconds;
+    const double v_max = env_.settings.dock_speed;
+    // Lateral correction always; inward motion only once lined up.
+    const double v_lat = std::clamp(-lat / dt, -v_max, v_max);
+    const double v_in = std::abs(lat) < 0.03 ? std::clamp(out / dt, 0.0, v_max) : 0.0;
     const Vec2 pos = env_.caps.location->position();
-    nav_.drive(pos + err, std::min(env_.settings.dock_speed, e / env_.settings.turn_seconds),
-               false);
+    const Vec2 step = (along * v_lat - normal() * v_in) * dt;
+    nav_.drive(pos + step, std::max(std::abs(v_lat), v_in), false);
     return PlanStatus::kRunning;
   }
 
+  /// Leaves the delivery lane: back out well past the staging point, so that the next robot
+  /// delivering to this structure finds the way clear.
   PlanStatus backOff() {
-    const double d = nav_.drive(staging(), env_.settings.cruise_speed, false);
+    const Vec2 clear = destination().cellCentre(*cell_) + normal() * 2.4;
+    const double d = nav_.drive(clear, env_.settings.cruise_speed, false);
     if (d < 0.15 || nav_.stalled()) {
       nav_.stop();
       return PlanStatus::kAchieved;
@@ -424,6 +504,45 @@ class DeliverPlan final : public Plan {
   int grab_attempts_ = 0;
   std::optional<int> cell_;
   std::optional<Vec2> search_target_;
+  Vec2 lift_from_;
+  int regrips_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+/// What a robot does with no task: stay out of the way. Within 3 m of a structure it moves
+/// away from it along the structure's approach normal; elsewhere it stands still.
+class IdlePlan final : public Plan {
+ public:
+  explicit IdlePlan(const PlanEnv& env) : env_(env), nav_(env) {}
+  void start(const core::Task&) override { nav_.reset(); }
+  PlanStatus tick() override {
+    const Vec2 pos = env_.caps.location->position();
+    for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
+      if (st == nullptr) {
+        continue;
+      }
+      const Vec2 a = st->cellCentre(0);
+      const Vec2 b = st->cellCentre(st->cellCount() - 1);
+      const double t = std::clamp(
+          physics::dot(pos - a, b - a) / std::max(1e-9, physics::dot(b - a, b - a)), 0.0, 1.0);
+      const Vec2 closest = a + (b - a) * t;
+      if (dist(pos, closest) < kClearance) {
+        nav_.drive(closest + st->approachNormal() * (kClearance + 0.2),
+                   env_.settings.cruise_speed * 0.5, true);
+        return PlanStatus::kRunning;
+      }
+    }
+    nav_.stop();
+    return PlanStatus::kRunning;
+  }
+  void halt() override { nav_.stop(); }
+  core::Turn estimateRemaining() const override { return 0; }
+  std::string_view phase() const override { return "idle"; }
+
+ private:
+  static constexpr double kClearance = 3.0;
+  const PlanEnv& env_;
+  Navigator nav_;
 };
 
 template <BlockType T>
@@ -472,13 +591,22 @@ const std::vector<PlanInfo>& builtinPlans() {
   return plans;
 }
 
-std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env) {
+std::unique_ptr<Plan> makeIdlePlan(const PlanEnv& env) {
+  return std::make_unique<IdlePlan>(env);
+}
+
+const PlanInfo* findPlan(std::string_view goal) {
   for (const auto& p : builtinPlans()) {
     if (p.goal == goal) {
-      return p.make(env);
+      return &p;
     }
   }
   return nullptr;
+}
+
+std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env) {
+  const PlanInfo* p = findPlan(goal);
+  return p == nullptr ? nullptr : p->make(env);
 }
 
 }  // namespace collbing::plans

@@ -66,14 +66,14 @@ struct PlanSettings {
   double turn_seconds = 0.1;
   double robot_radius = 0.25;
   double block_size = 0.4;
-  double cruise_speed = 0.8;   ///< Travel speed, m/s.
-  double dock_speed = 0.25;    ///< Speed of the last approach to a block or a cell, m/s.
-  double avoid_radius = 0.6;   ///< Obstacles closer than this (edge to edge) push the robot away.
-  int stall_turns = 60;        ///< No progress for this long: take a detour.
-  int detour_turns = 15;       ///< Length of a detour.
-  int give_up_turns = 6000;    ///< A push not done after this long is reported unachievable.
-  physics::Rect search_area;   ///< Where searchers wander.
-  physics::Rect arena;         ///< Where robots may go.
+  double cruise_speed = 0.8;  ///< Travel speed, m/s.
+  double dock_speed = 0.25;   ///< Speed of the last approach to a block or a cell, m/s.
+  double avoid_radius = 0.6;  ///< Obstacles closer than this (edge to edge) push the robot away.
+  int stall_turns = 60;       ///< No progress for this long: take a detour.
+  int detour_turns = 15;      ///< Length of a detour.
+  int give_up_turns = 6000;   ///< A push not done after this long is reported unachievable.
+  physics::Rect search_area;  ///< Where searchers wander.
+  physics::Rect arena;        ///< Where robots may go.
 };
 
 /// Everything a plan is built with. Pointers must outlive the plan.
@@ -111,6 +111,10 @@ struct PlanInfo {
 /// The plans of the object construction application, one per leaf goal:
 /// Load-scenario, Find-object-A/B/C, Push-object-A/B/C, Add-object-B/C.
 const std::vector<PlanInfo>& builtinPlans();
+/// What a robot runs while it has no task: it keeps clear of the structures' delivery lanes.
+std::unique_ptr<Plan> makeIdlePlan(const PlanEnv& env);
+/// The registered plan for `goal`, or null.
+const PlanInfo* findPlan(std::string_view goal);
 /// The plan for `goal`, or null when no plan achieves it.
 std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env);
 

@@ -1,0 +1,98 @@
+// The object construction application's DEMiR-CF cost functions (seed 3.2.4), a registry of
+// them by name, and the cost-function file (the seed's CollBing-CostFunctions.xml) that maps
+// each specification goal to one.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "collbing/core/diagnostics.h"
+#include "collbing/core/interfaces.h"
+
+namespace collbing::app {
+
+/// What a cost function may know about the scenario.
+struct CostSettings {
+  core::Vec2 building;         ///< Centre of the building site's first cell, m.
+  std::uint64_t seed = 1;      ///< The run's seed (RandomCost).
+  double busy_penalty = 10.0;  ///< Added (m) when the agent is busy with a task of unknown extent.
+};
+
+/// Distance (m) from the agent to the task's pickup location, the (x, y) parameters. An agent
+/// already committed to a delivery pays for finishing it first: its way to that pickup, on to
+/// the building, then to this pickup.
+class DistanceToObjectCost final : public core::CostFunction {
+ public:
+  explicit DistanceToObjectCost(CostSettings s) : s_(s) {}
+  double getCost(const core::Task& task, const core::CostContext& c) const override;
+
+ private:
+  CostSettings s_;
+};
+
+/// A pseudo-random cost in [0, 10) that is stable for one (seed, task, agent): the same agent
+/// always bids the same on the same task, so costs in Bid and Execution messages agree.
+/// Busy agents add busy_penalty.
+class RandomCost final : public core::CostFunction {
+ public:
+  explicit RandomCost(CostSettings s) : s_(s) {}
+  double getCost(const core::Task& task, const core::CostContext& c) const override;
+
+ private:
+  CostSettings s_;
+};
+
+/// Named cost-function factories; the cost file refers to them by name.
+class CostFunctionRegistry {
+ public:
+  using Factory = std::unique_ptr<core::CostFunction> (*)(const CostSettings&);
+  struct Entry {
+    std::string name;
+    std::string description;
+    Factory make;
+  };
+  /// The built-in cost functions: DistanceToObjectCost, RandomCost.
+  static const CostFunctionRegistry& builtin();
+  void add(Entry e) { entries_.push_back(std::move(e)); }
+  const Entry* find(std::string_view name) const;
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+/// The parsed cost-function file: specification goal name -> cost function name.
+struct CostMapping {
+  std::map<std::string, std::string> by_goal;
+  std::map<std::string, int> line_of_goal;  ///< For diagnostics about goals.
+};
+
+struct CostMappingLoad {
+  std::optional<CostMapping> mapping;
+  core::Diagnostics diagnostics;
+};
+
+/// Parses a cost-function file. Unknown cost functions and goals mapped twice are errors.
+CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename,
+                                 const CostFunctionRegistry& registry);
+CostMappingLoad loadCostMapping(const std::string& path, const CostFunctionRegistry& registry);
+
+/// The cost function DEMiR-CF sees: dispatches on Task::kind through a CostMapping.
+class TaskCostFunction final : public core::CostFunction {
+ public:
+  /// REQUIRES: every name in `mapping` is in `registry`.
+  TaskCostFunction(const CostMapping& mapping, const CostFunctionRegistry& registry,
+                   const CostSettings& settings);
+  /// REQUIRES: task.kind is mapped (asserted; the loader checks every auctioned goal).
+  double getCost(const core::Task& task, const core::CostContext& c) const override;
+
+ private:
+  std::map<std::string, const core::CostFunction*> by_goal_;
+  std::vector<std::unique_ptr<core::CostFunction>> owned_;
+};
+
+}  // namespace collbing::app

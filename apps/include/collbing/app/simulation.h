@@ -1,0 +1,119 @@
+// One run of the object construction application: the Box2D world, the robots (each with its
+// capabilities, plans, DEMiR-CF instance and organization replica), the radio, the failure
+// schedule, the mission oracle and the trace. The turn order is written once, in
+// Simulation::step().
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "collbing/app/scenario.h"
+#include "collbing/core/types.h"
+#include "collbing/physics/world.h"
+
+namespace collbing::app {
+
+/// A robot failing at `turn`, and recovering at `recover` if given.
+struct FailureSpec {
+  std::string robot;
+  core::Turn turn = 0;
+  std::optional<core::Turn> recover;
+};
+
+/// Parses "NAME@TURN" or "NAME@TURN-RECOVERTURN". nullopt with `error` set when malformed.
+std::optional<FailureSpec> parseFailure(std::string_view text, std::string* error);
+
+struct RunOptions {
+  std::optional<std::uint64_t> seed;  ///< Default: the environment's seed.
+  std::optional<double> loss;         ///< Default: the agents file's radio loss.
+  std::optional<double> range;        ///< Default: the agents file's radio range (0: unlimited).
+  std::vector<FailureSpec> failures;
+  core::Turn max_turns = 20000;
+  std::string trace_path;  ///< JSON lines; empty: not written (still hashed).
+  std::string log_dir;     ///< Per-agent DEMiR-CF logs; empty: no logs.
+};
+
+struct RunSummary {
+  bool completed = false;
+  core::Turn turns = 0;
+  double sim_seconds = 0.0;
+  int tasks_achieved = 0;
+  std::uint64_t messages_sent = 0;
+  std::uint64_t messages_lost = 0;
+  int robots_failed = 0;
+  int overlaps = 0;       ///< Episodes of one task executed by two or more robots at once.
+  int overlap_turns = 0;  ///< Robot-turns spent in such episodes beyond the first executor.
+  int blocks_placed = 0;
+  int blocks_total = 0;
+  double wall_seconds = 0.0;
+  std::uint64_t seed = 0;
+  std::uint64_t trace_hash = 0;
+  std::uint64_t world_hash = 0;
+  std::string reason;  ///< Why the run ended without completing.
+};
+
+/// What a frame needs to know about a robot (for renderers and tests).
+struct RobotState {
+  std::string name;
+  caps::AgentType type;
+  physics::RobotId id;
+  bool failed = false;
+  std::string task;   ///< Goal name of the executed task, or empty.
+  std::string phase;  ///< The plan's phase label.
+};
+
+/// One message copy delivered (or lost) this turn.
+struct DeliveryRecord {
+  physics::RobotId from;
+  physics::RobotId to;
+  bool lost = false;
+};
+
+class Simulation {
+ public:
+  /// REQUIRES: every failure names an agent of the scenario (check with findUnknownRobot).
+  Simulation(const Scenario& scenario, const RunOptions& options);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// The name in `failures` that is not an agent of `scenario`, if any.
+  static std::optional<std::string> findUnknownRobot(const Scenario& scenario,
+                                                     const std::vector<FailureSpec>& failures);
+
+  /// One turn, in this order:
+  ///  1. failures and recoveries scheduled for this turn take effect;
+  ///  2. the radio delivers the messages sent last turn (each copy may be lost);
+  ///  3. every live robot, in id order, senses its location and decides: DEMiR-CF receives its
+  ///     messages and ticks (timeouts, DPTSS, auctions), the organization replica updates;
+  ///  4. every live robot acts: its plan ticks (commands motion, grabs, drops, raises goal
+  ///     events, reports achievement);
+  ///  5. the world steps (physics.steps_per_turn Box2D steps);
+  ///  6. record: the oracle checks the tower, overlaps are counted, the turn is traced.
+  /// Returns false once the run is over (complete, impossible, or out of turns).
+  bool step();
+  /// Runs step() until the run is over and summarizes it.
+  RunSummary run();
+
+  bool finished() const;
+  RunSummary summary() const;
+  const physics::World& world() const;
+  std::vector<RobotState> robots() const;
+  const std::vector<DeliveryRecord>& deliveries() const;
+  core::Turn turn() const;
+  int tasksAchieved() const;
+  int blocksPlaced() const;
+
+  /// Called after every step(), e.g. to write frames. Must not change the simulation.
+  void setAfterTurn(std::function<void(const Simulation&)> hook);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace collbing::app

@@ -1,0 +1,193 @@
+#include "collbing/app/cost_functions.h"
+
+#include <cassert>
+#include <fstream>
+#include <sstream>
+
+#include <pugixml.hpp>
+
+#include "collbing/core/random.h"
+
+namespace collbing::app {
+
+namespace {
+
+std::optional<core::Vec2> pickup(const core::Task& t) {
+  auto x = t.params.find("x");
+  auto y = t.params.find("y");
+  if (x == t.params.end() || y == t.params.end()) {
+    return std::nullopt;
+  }
+  try {
+    return core::Vec2{std::stod(x->second), std::stod(y->second)};
+  } catch (...) {
+    return std::nullopt;
+  }
+}
+
+template <class T>
+std::unique_ptr<core::CostFunction> make(const CostSettings& s) {
+  return std::make_unique<T>(s);
+}
+
+}  // namespace
+
+double DistanceToObjectCost::getCost(const core::Task& task, const core::CostContext& c) const {
+  const auto target = pickup(task);
+  if (!target) {
+    return 0.0;
+  }
+  const core::Task* cur = c.current_task;
+  if (cur == nullptr || cur->id == task.id) {
+    return core::distance(c.location, *target);
+  }
+  const auto cur_pickup = pickup(*cur);
+  if (!cur_pickup) {
+    return core::distance(c.location, *target) + s_.busy_penalty;
+  }
+  return core::distance(c.location, *cur_pickup) + core::distance(*cur_pickup, s_.building) +
+         core::distance(s_.building, *target);
+}
+
+double RandomCost::getCost(const core::Task& task, const core::CostContext& c) const {
+  std::uint64_t h = core::Rng::deriveSeed(s_.seed, task.id.value);
+  h = core::Rng::deriveSeed(h, c.agent.value);
+  core::Rng r(h);
+  const double busy =
+      c.current_task != nullptr && c.current_task->id != task.id ? s_.busy_penalty : 0.0;
+  return r.uniform(0.0, 10.0) + busy;
+}
+
+const CostFunctionRegistry& CostFunctionRegistry::builtin() {
+  static const CostFunctionRegistry r = [] {
+    CostFunctionRegistry reg;
+    reg.add({"DistanceToObjectCost", "distance from the agent to the pickup location (x, y)",
+             &make<DistanceToObjectCost>});
+    reg.add({"RandomCost", "a seeded pseudo-random cost, stable per task and agent",
+             &make<RandomCost>});
+    return reg;
+  }();
+  return r;
+}
+
+const CostFunctionRegistry::Entry* CostFunctionRegistry::find(std::string_view name) const {
+  for (const auto& e : entries_) {
+    if (e.name == name) {
+      return &e;
+    }
+  }
+  return nullptr;
+}
+
+CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename,
+                                 const CostFunctionRegistry& registry) {
+  CostMappingLoad out;
+  const std::string file(filename);
+  pugi::xml_document doc;
+  const auto parsed = doc.load_buffer(xml.data(), xml.size());
+  if (!parsed) {
+    out.diagnostics.add(file, core::lineOfOffset(xml, parsed.offset),
+                        std::string("malformed XML: ") + parsed.description());
+    return out;
+  }
+  const auto line = [&](const pugi::xml_node& n) {
+    return core::lineOfOffset(xml, n.offset_debug());
+  };
+  const pugi::xml_node root = doc.document_element();
+  if (std::string_view(root.name()) != "cost-functions") {
+    out.diagnostics.add(
+        file, line(root),
+        "expected root element <cost-functions>, found <" + std::string(root.name()) + ">");
+    return out;
+  }
+  CostMapping m;
+  for (pugi::xml_node cf : root.children()) {
+    if (cf.type() != pugi::node_element) {
+      continue;
+    }
+    if (std::string_view(cf.name()) != "cost-function") {
+      out.diagnostics.add(
+          file, line(cf),
+          "unknown element <" + std::string(cf.name()) + "> (expected <cost-function>)");
+      continue;
+    }
+    const pugi::xml_attribute type = cf.attribute("type");
+    if (!type) {
+      out.diagnostics.add(file, line(cf), "<cost-function> needs a type attribute");
+      continue;
+    }
+    if (registry.find(type.value()) == nullptr) {
+      std::string known;
+      for (const auto& e : registry.entries()) {
+        known += (known.empty() ? "" : ", ") + e.name;
+      }
+      out.diagnostics.add(
+          file, line(cf),
+          "unknown cost function '" + std::string(type.value()) + "' (known: " + known + ")");
+      continue;
+    }
+    for (pugi::xml_node task : cf.children()) {
+      if (task.type() != pugi::node_element) {
+        continue;
+      }
+      if (std::string_view(task.name()) != "task") {
+        out.diagnostics.add(file, line(task),
+                            "unknown element <" + std::string(task.name()) + "> (expected <task>)");
+        continue;
+      }
+      const pugi::xml_attribute goal = task.attribute("name");
+      if (!goal || std::string_view(goal.value()).empty()) {
+        out.diagnostics.add(file, line(task), "<task> needs a name attribute (a goal name)");
+        continue;
+      }
+      if (m.by_goal.count(goal.value()) != 0) {
+        out.diagnostics.add(file, line(task),
+                            "goal '" + std::string(goal.value()) +
+                                "' already has a cost function (line " +
+                                std::to_string(m.line_of_goal[goal.value()]) + ")");
+        continue;
+      }
+      m.by_goal[goal.value()] = type.value();
+      m.line_of_goal[goal.value()] = line(task);
+    }
+  }
+  if (out.diagnostics.ok()) {
+    out.mapping = std::move(m);
+  }
+  return out;
+}
+
+CostMappingLoad loadCostMapping(const std::string& path, const CostFunctionRegistry& registry) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    CostMappingLoad out;
+    out.diagnostics.add(path, 0, "cannot open the cost-function file");
+    return out;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseCostMapping(text.str(), path, registry);
+}
+
+TaskCostFunction::TaskCostFunction(const CostMapping& mapping, const CostFunctionRegistry& registry,
+                                   const CostSettings& settings) {
+  std::map<std::string, const core::CostFunction*> by_name;
+  for (const auto& [goal, name] : mapping.by_goal) {
+    auto it = by_name.find(name);
+    if (it == by_name.end()) {
+      const auto* e = registry.find(name);
+      assert(e != nullptr);
+      owned_.push_back(e->make(settings));
+      it = by_name.emplace(name, owned_.back().get()).first;
+    }
+    by_goal_[goal] = it->second;
+  }
+}
+
+double TaskCostFunction::getCost(const core::Task& task, const core::CostContext& c) const {
+  auto it = by_goal_.find(task.kind);
+  assert(it != by_goal_.end() && "no cost function for this goal");
+  return it->second->getCost(task, c);
+}
+
+}  // namespace collbing::app

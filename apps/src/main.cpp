@@ -1,0 +1,183 @@
+// collbing: run the object construction application, validate configuration files.
+// Exit codes: 0 the mission completed (or the files are valid), 1 it did not, 2 bad input.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "collbing/app/scenario.h"
+#include "collbing/app/simulation.h"
+#include "collbing/organization/model_io.h"
+#include "commands.h"
+
+namespace {
+
+using namespace collbing;
+
+int reportDiagnostics(const core::Diagnostics& d) {
+  std::cerr << d.str();
+  return 2;
+}
+
+nlohmann::ordered_json toJson(const app::RunSummary& s) {
+  nlohmann::ordered_json j;
+  j["completed"] = s.completed;
+  j["turns"] = s.turns;
+  j["sim_seconds"] = s.sim_seconds;
+  j["tasks_achieved"] = s.tasks_achieved;
+  j["messages_sent"] = s.messages_sent;
+  j["messages_lost"] = s.messages_lost;
+  j["robots_failed"] = s.robots_failed;
+  j["overlaps"] = s.overlaps;
+  j["overlap_turns"] = s.overlap_turns;
+  j["blocks_placed"] = s.blocks_placed;
+  j["blocks_total"] = s.blocks_total;
+  j["wall_seconds"] = s.wall_seconds;
+  j["seed"] = s.seed;
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.trace_hash));
+  j["trace_hash"] = hash;
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.world_hash));
+  j["world_hash"] = hash;
+  if (!s.reason.empty()) {
+    j["reason"] = s.reason;
+  }
+  return j;
+}
+
+void printSummary(const app::RunSummary& s) {
+  std::printf("%s after %lld turns (%.1f s simulated, %.2f s wall)\n",
+              s.completed ? "Tower complete" : "Tower NOT complete",
+              static_cast<long long>(s.turns), s.sim_seconds, s.wall_seconds);
+  if (!s.completed) {
+    std::printf("  why:             %s\n", s.reason.c_str());
+  }
+  std::printf("  blocks placed:   %d of %d\n", s.blocks_placed, s.blocks_total);
+  std::printf("  tasks achieved:  %d\n", s.tasks_achieved);
+  std::printf("  messages:        %llu sent, %llu copies lost\n",
+              static_cast<unsigned long long>(s.messages_sent),
+              static_cast<unsigned long long>(s.messages_lost));
+  std::printf("  robots failed:   %d\n", s.robots_failed);
+  std::printf("  overlaps:        %d (%d extra robot-turns)\n", s.overlaps, s.overlap_turns);
+  std::printf("  seed:            %llu   trace hash %016llx\n",
+              static_cast<unsigned long long>(s.seed),
+              static_cast<unsigned long long>(s.trace_hash));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App cli{"collbing: DEMiR-CF multi-robot object construction on a Box2D simulator"};
+  cli.require_subcommand(1);
+  cli.set_version_flag("--version", "collbing 0.1.0");
+
+  app::ScenarioFiles files;
+  const auto addFiles = [&](CLI::App* c) {
+    c->add_option("--env", files.environment, "environment file (default: built in)");
+    c->add_option("--agents", files.agents, "agents file (default: built in)");
+    c->add_option("--costs", files.costs, "cost-function file (default: built in)");
+    c->add_option("--goals", files.goals, "GMoDS goal model (default: built in)");
+    c->add_option("--roles", files.roles, "OMACS role model (default: built in)");
+  };
+
+  CLI::App* run = cli.add_subcommand("run", "run the object construction mission headless");
+  addFiles(run);
+  app::RunOptions options;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> loss, range;
+  std::vector<std::string> fails;
+  bool json = false;
+  app::FrameOptions frames;
+  run->add_option("--seed", seed, "random seed (default: the environment's)");
+  run->add_option("--loss", loss, "message loss probability per receiver")
+      ->check(CLI::Range(0.0, 1.0));
+  run->add_option("--range", range, "radio range in metres (0: unlimited)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--fail", fails, "fail NAME at TURN, optionally recovering: NAME@TURN[-TURN]");
+  run->add_option("--max-turns", options.max_turns, "turn limit")->check(CLI::PositiveNumber);
+  run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
+  run->add_option("--log-dir", options.log_dir, "write per-agent DEMiR-CF logs here");
+  run->add_flag("--json", json, "print the summary as one JSON object");
+  app::addFrameOptions(*run, frames);
+
+  CLI::App* validate = cli.add_subcommand("validate", "check configuration files without running");
+  std::vector<std::string> to_validate;
+  validate->add_option("files", to_validate,
+                       "files to check: environment, agents, cost-function, goal or role files; "
+                       "with none, the built-in scenario (or the --env/... files) is checked");
+  addFiles(validate);
+  bool list = false;
+  validate->add_flag("--list", list, "list the plans and cost functions the program knows");
+
+  CLI::App* tree = cli.add_subcommand("tree", "print a goal model's specification tree");
+  std::string tree_file;
+  bool dot = false;
+  tree->add_option("file", tree_file, "goal model (default: built in)");
+  tree->add_flag("--dot", dot, "Graphviz DOT instead of text");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = cli.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  if (validate->parsed()) {
+    return app::validateCommand(files, to_validate, list);
+  }
+  if (tree->parsed()) {
+    return app::treeCommand(tree_file, dot);
+  }
+
+  // run
+  for (const auto& f : fails) {
+    std::string error;
+    auto spec = app::parseFailure(f, &error);
+    if (!spec) {
+      std::cerr << error << "\n";
+      return 2;
+    }
+    options.failures.push_back(*spec);
+  }
+  options.seed = seed;
+  options.loss = loss;
+  options.range = range;
+  auto load = app::loadScenario(files, seed);
+  if (!load.scenario) {
+    return reportDiagnostics(load.diagnostics);
+  }
+  if (auto unknown = app::Simulation::findUnknownRobot(*load.scenario, options.failures)) {
+    const std::string where =
+        files.agents.empty() ? "<built-in CollBing-Agents.xml>" : files.agents;
+    std::cerr << "--fail: no agent called '" << *unknown << "' in " << where << " (agents:";
+    for (const auto& a : load.scenario->agents.agents) {
+      std::cerr << " " << a.name;
+    }
+    std::cerr << ")\n";
+    return 2;
+  }
+  app::Simulation sim(*load.scenario, options);
+  std::string frame_error;
+  auto recorder = app::attachFrames(sim, *load.scenario, frames, &frame_error);
+  if (!frame_error.empty()) {
+    std::cerr << frame_error << "\n";
+    return 2;
+  }
+  const app::RunSummary summary = sim.run();
+  if (recorder) {
+    const std::string note = app::finishFrames(*recorder, frames);
+    if (!note.empty()) {
+      std::cerr << note << "\n";
+    }
+  }
+  if (json) {
+    std::cout << toJson(summary).dump() << "\n";
+  } else {
+    printSummary(summary);
+  }
+  if (!summary.completed && !json) {
+    std::cerr << "collbing: " << summary.reason << "\n";
+  }
+  return summary.completed ? 0 : 1;
+}

@@ -1,0 +1,206 @@
+#include "robot.h"
+
+#include <spdlog/sinks/basic_file_sink.h>
+
+namespace collbing::app::detail {
+
+namespace {
+
+/// A prod that reports every grab and drop.
+class TracedProd final : public caps::Prod {
+ public:
+  TracedProd(caps::Prod& inner, std::function<void(std::string_view, physics::BlockId)> report)
+      : inner_(inner), report_(std::move(report)) {}
+  bool allows(physics::BlockType t) const override { return inner_.allows(t); }
+  std::optional<physics::BlockId> grab() override { return note("grab", inner_.grab()); }
+  std::optional<physics::BlockId> grabAt(core::Vec2 p) override {
+    return note("grab", inner_.grabAt(p));
+  }
+  std::optional<physics::BlockId> drop() override { return note("drop", inner_.drop()); }
+  std::optional<physics::BlockId> held() const override { return inner_.held(); }
+  std::optional<core::Vec2> heldBlockPosition() const override {
+    return inner_.heldBlockPosition();
+  }
+  double reach() const override { return inner_.reach(); }
+
+ private:
+  std::optional<physics::BlockId> note(std::string_view what, std::optional<physics::BlockId> b) {
+    if (b) {
+      report_(what, *b);
+    }
+    return b;
+  }
+  caps::Prod& inner_;
+  std::function<void(std::string_view, physics::BlockId)> report_;
+};
+
+org::Possesses scoresOf(const caps::AgentDef& def) {
+  org::Possesses p;
+  for (const auto& c : def.capabilities) {
+    p[c.name] = c.score;
+  }
+  return p;
+}
+
+}  // namespace
+
+Robot::Robot(const Shared& shared, const caps::AgentDef& def)
+    : world_(shared.world),
+      radio_(shared.radio),
+      scenario_(shared.scenario),
+      events_(shared.events),
+      def_(def),
+      id_(world_.addRobot(def.position, def.heading)),
+      caps_(caps::makeRobotCapabilities(world_, id_, def, shared.scenario.agents.sensors,
+                                        shared.seed)),
+      rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)),
+      control_(core::AgentId{def.name}, shared.scenario.goals, shared.scenario.roles, scoresOf(def),
+               *this) {
+  if (caps_.prod) {
+    traced_prod_ = std::make_unique<TracedProd>(*caps_.prod,
+                                                [this](std::string_view what, physics::BlockId b) {
+                                                  events_.blockEvent(def_.name, what, b);
+                                                });
+  }
+  const auto& env = scenario_.environment;
+  env_.caps = {caps_.movement.get(),    caps_.location.get(), caps_.sonar.get(),
+               caps_.blob_finder.get(), traced_prod_.get(),   caps_.building.get(),
+               caps_.b_tower.get(),     caps_.c_tower.get(),  caps_.clock.get()};
+  env_.knowledge = this;
+  env_.events = this;
+  env_.rng = &rng_;
+  env_.settings.turn_seconds = env.physics.turn_seconds;
+  env_.settings.robot_radius = env.robots.radius;
+  env_.settings.block_size = env.block_settings.size;
+  env_.settings.cruise_speed = std::min(0.8, env.robots.max_speed);
+  env_.settings.search_area = env.search_area;
+  env_.settings.arena = env.arena();
+  for (const char* g : {"Push-object-A", "Push-object-B", "Push-object-C"}) {
+    push_specs_.push_back(scenario_.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
+  }
+
+  core::LogConfig log = shared.log;
+  demircf_ = std::make_unique<core::DEMiRCF>(
+      core::AgentId{def.name}, control_.capabilities(), scenario_.agents.timing,
+      core::DEMiRCF::Dependencies{control_, *this, *this, shared.costs, shared.observer}, log);
+  control_.attach(*demircf_);
+}
+
+Robot::~Robot() = default;
+
+std::string_view Robot::phase() const {
+  return plan_ ? plan_->phase() : std::string_view{};
+}
+
+void Robot::decide(const std::vector<core::Message>& inbox) {
+  control_.step(caps_.location->position(), inbox);
+}
+
+void Robot::act() {
+  if (!plan_ || !task_) {
+    if (!idle_) {
+      idle_ = plans::makeIdlePlan(env_);
+      idle_->start({});
+    }
+    idle_->tick();
+    return;
+  }
+  const plans::PlanStatus s = plan_->tick();
+  if (s == plans::PlanStatus::kRunning || !task_) {
+    return;
+  }
+  const core::TaskId id = task_->id;
+  endPlan(plans::nameOf(s));
+  if (s == plans::PlanStatus::kAchieved) {
+    control_.achieved(id);
+  } else {
+    control_.unachievable(id);
+  }
+}
+
+void Robot::endPlan(std::string_view why) {
+  if (task_) {
+    events_.planStopped(def_.name, *task_, why);
+  }
+  plan_.reset();
+  task_.reset();
+}
+
+void Robot::fail() {
+  failed_ = true;
+  if (plan_) {
+    plan_->halt();
+  }
+  const std::optional<core::Task> was = task_;
+  endPlan("robot failed");
+  demircf_->agentFailed();
+  if (was) {
+    // Silenced: DEMiR-CF forgets the task without telling anyone.
+    control_.executionCanceled(was->id);
+  }
+}
+
+void Robot::recover() {
+  failed_ = false;
+  demircf_->agentRecovered();
+}
+
+void Robot::start(const core::Task& task, const org::Params& params) {
+  if (plan_) {
+    plan_->halt();
+    endPlan("replaced");
+  }
+  core::Task t = task;
+  for (const auto& [k, v] : params) {
+    t.params[k] = v;
+  }
+  plan_ = plans::makePlan(t.kind, env_);
+  if (!plan_) {
+    return;  // the scenario loader checks that every leaf goal has a plan
+  }
+  task_ = t;
+  plan_->start(t);
+  events_.planStarted(def_.name, t);
+}
+
+void Robot::stop(const core::Task& task) {
+  if (task_ && task_->id == task.id) {
+    plan_->halt();
+    endPlan("canceled");
+  }
+}
+
+core::Turn Robot::estimate(const core::Task& task) {
+  if (plan_ && task_ && task_->id == task.id) {
+    return now() + plan_->estimateRemaining();
+  }
+  return now() + 100;  // the seed's convention for a task not being executed
+}
+
+void Robot::raise(std::string_view event, const core::TaskParams& params) {
+  if (!task_) {
+    return;
+  }
+  events_.goalEvent(def_.name, *task_, event, params);
+  control_.raiseEvent(task_->id, std::string(event), params);
+}
+
+int Robot::total(physics::BlockType type) const {
+  return scenario_.environment.count(type);
+}
+
+int Robot::found(physics::BlockType type) const {
+  const org::SpecId spec = push_specs_[static_cast<std::size_t>(type)];
+  int n = 0;
+  for (const auto& g : control_.goalTree().instances()) {
+    n += g.spec == spec ? 1 : 0;
+  }
+  return n;
+}
+
+void Robot::broadcast(const core::Message& m) {
+  events_.sent(def_.name, m);
+  radio_.broadcast(id_, m);
+}
+
+}  // namespace collbing::app::detail

@@ -1,0 +1,111 @@
+// One simulated robot of the object construction application: capabilities on the World, the
+// plan runner (the execution component), the organization replica and DEMiR-CF.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "collbing/app/cost_functions.h"
+#include "collbing/app/scenario.h"
+#include "collbing/capabilities/radio.h"
+#include "collbing/capabilities/simulated.h"
+#include "collbing/core/demircf.h"
+#include "collbing/core/random.h"
+#include "collbing/organization/control_component.h"
+#include "collbing/plans/plan.h"
+
+namespace collbing::app::detail {
+
+/// What a robot reports to the simulation (for the trace and the metrics).
+class RobotEvents {
+ public:
+  virtual ~RobotEvents() = default;
+  virtual void planStarted(const std::string& robot, const core::Task& task) = 0;
+  virtual void planStopped(const std::string& robot, const core::Task& task,
+                           std::string_view why) = 0;
+  virtual void blockEvent(const std::string& robot, std::string_view what,
+                          physics::BlockId block) = 0;
+  virtual void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
+                         const core::TaskParams& params) = 0;
+  virtual void sent(const std::string& robot, const core::Message& m) = 0;
+};
+
+using Radio = caps::Radio<core::Message>;
+
+class Robot final : public org::ExecutionComponent,
+                    public plans::GoalEvents,
+                    public plans::MissionKnowledge,
+                    public core::MessageOutput,
+                    public core::Clock {
+ public:
+  struct Shared {
+    physics::World& world;
+    Radio& radio;
+    const Scenario& scenario;
+    const core::CostFunction& costs;
+    RobotEvents& events;
+    std::uint64_t seed;
+    core::LogConfig log;
+    core::Observer* observer = nullptr;
+  };
+  Robot(const Shared& shared, const caps::AgentDef& def);
+  ~Robot() override;
+
+  const std::string& name() const { return def_.name; }
+  const caps::AgentDef& def() const { return def_; }
+  physics::RobotId id() const { return id_; }
+  bool failed() const { return failed_; }
+  /// The task whose plan runs, if any.
+  const std::optional<core::Task>& executing() const { return task_; }
+  std::string_view phase() const;
+  core::DEMiRCF& framework() { return *demircf_; }
+  const core::DEMiRCF& framework() const { return *demircf_; }
+  org::ControlComponent& control() { return control_; }
+
+  /// Sense and decide: location, this turn's messages, DEMiR-CF tick.
+  void decide(const std::vector<core::Message>& inbox);
+  /// Act: the plan ticks.
+  void act();
+  void fail();
+  void recover();
+
+  // org::ExecutionComponent
+  void start(const core::Task& task, const org::Params& params) override;
+  void stop(const core::Task& task) override;
+  core::Turn estimate(const core::Task& task) override;
+  // plans::GoalEvents
+  void raise(std::string_view event, const core::TaskParams& params) override;
+  // plans::MissionKnowledge
+  int total(physics::BlockType type) const override;
+  int found(physics::BlockType type) const override;
+  // core::MessageOutput
+  void broadcast(const core::Message& m) override;
+  // core::Clock
+  core::Turn now() const override { return world_.turn(); }
+
+ private:
+  void endPlan(std::string_view why);
+
+  physics::World& world_;
+  Radio& radio_;
+  const Scenario& scenario_;
+  RobotEvents& events_;
+  caps::AgentDef def_;
+  physics::RobotId id_;
+  caps::RobotCapabilities caps_;
+  std::unique_ptr<caps::Prod> traced_prod_;
+  core::Rng rng_;
+  plans::PlanEnv env_;
+  org::ControlComponent control_;
+  std::unique_ptr<core::DEMiRCF> demircf_;
+  std::unique_ptr<plans::Plan> plan_;
+  std::unique_ptr<plans::Plan> idle_;  ///< Runs while no task's plan does.
+  std::optional<core::Task> task_;
+  bool failed_ = false;
+  std::vector<org::SpecId> push_specs_;  // Push-object-A/B/C spec ids (for found())
+};
+
+}  // namespace collbing::app::detail

@@ -1,0 +1,426 @@
+#include "collbing/app/simulation.h"
+
+#include <cassert>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include <spdlog/sinks/basic_file_sink.h>
+
+#include "collbing/app/oracle.h"
+#include "collbing/app/trace.h"
+#include "robot.h"
+
+namespace collbing::app {
+
+using detail::Robot;
+
+std::optional<FailureSpec> parseFailure(std::string_view text, std::string* error) {
+  const auto fail = [&](const std::string& why) -> std::optional<FailureSpec> {
+    if (error != nullptr) {
+      *error = "--fail '" + std::string(text) + "': " + why;
+    }
+    return std::nullopt;
+  };
+  const auto at = text.rfind('@');
+  if (at == std::string_view::npos || at == 0) {
+    return fail("expected NAME@TURN or NAME@TURN-RECOVERTURN");
+  }
+  FailureSpec f;
+  f.robot = std::string(text.substr(0, at));
+  const std::string_view rest = text.substr(at + 1);
+  const auto dash = rest.find('-');
+  const auto number = [](std::string_view s, core::Turn& out) {
+    if (s.empty() || s.size() > 12) {
+      return false;
+    }
+    core::Turn v = 0;
+    for (char c : s) {
+      if (c < '0' || c > '9') {
+        return false;
+      }
+      v = v * 10 + (c - '0');
+    }
+    out = v;
+    return true;
+  };
+  if (!number(rest.substr(0, dash), f.turn)) {
+    return fail("the turn must be a whole number");
+  }
+  if (dash != std::string_view::npos) {
+    core::Turn r = 0;
+    if (!number(rest.substr(dash + 1), r)) {
+      return fail("the recovery turn must be a whole number");
+    }
+    if (r <= f.turn) {
+      return fail("the recovery turn must come after the failure turn");
+    }
+    f.recover = r;
+  }
+  return f;
+}
+
+struct Simulation::Impl final : detail::RobotEvents, core::Observer {
+  Impl(const Scenario& s, const RunOptions& o)
+      : scenario(s),
+        options(o),
+        seed(o.seed.value_or(s.environment.seed)),
+        world(s.environment),
+        radio(world, {o.range.value_or(s.agents.radio.range), o.loss.value_or(s.agents.radio.loss)},
+              core::Rng::deriveSeed(seed, "radio")),
+        costs(s.costs, CostFunctionRegistry::builtin(),
+              CostSettings{s.environment.building.cellCentre(0), seed}),
+        trace(o.trace_path),
+        started(std::chrono::steady_clock::now()) {
+    for (const auto& b : world.blocks()) {
+      (void)b;
+      ++blocks_total;
+    }
+    radio.setObserver(
+        [this](physics::RobotId from, physics::RobotId to, const core::Message& m, bool lost) {
+          deliveries.push_back({from, to, lost});
+          if (lost) {
+            trace.write(world.turn(), {{"type", "lost"},
+                                       {"from", robots[from.value]->name()},
+                                       {"to", robots[to.value]->name()},
+                                       {"message", core::nameOf(m.type)},
+                                       {"task", m.task.id.value}});
+          }
+        });
+    core::LogConfig log;
+    if (!o.log_dir.empty()) {
+      std::filesystem::create_directories(o.log_dir);
+    }
+    for (const auto& def : s.agents.agents) {
+      if (!o.log_dir.empty()) {
+        log.sink = std::make_shared<spdlog::sinks::basic_file_sink_st>(
+            (std::filesystem::path(o.log_dir) / (def.name + ".log")).string(), true);
+        log.level = spdlog::level::debug;
+      }
+      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this};
+      robots.push_back(std::make_unique<Robot>(shared, def));
+      by_name[def.name] = robots.back().get();
+    }
+    for (const auto& f : o.failures) {
+      schedule.emplace(f.turn, std::pair{f.robot, true});
+      if (f.recover) {
+        schedule.emplace(*f.recover, std::pair{f.robot, false});
+      }
+    }
+    trace.write(
+        0,
+        {{"type", "start"}, {"seed", seed}, {"robots", robots.size()}, {"blocks", blocks_total}});
+    for (auto& r : robots) {
+      r->control().initialize();
+    }
+  }
+
+  // --- RobotEvents ------------------------------------------------------------------------
+  void planStarted(const std::string& robot, const core::Task& task) override {
+    trace.write(world.turn(), {{"type", "plan_start"}, {"robot", robot}, {"task", task.id.value}});
+  }
+  void planStopped(const std::string& robot, const core::Task& task,
+                   std::string_view why) override {
+    trace.write(world.turn(), {{"type", "plan_stop"},
+                               {"robot", robot},
+                               {"task", task.id.value},
+                               {"why", std::string(why)}});
+    if (why == "achieved") {
+      achieved.insert(task.id);
+    }
+  }
+  void blockEvent(const std::string& robot, std::string_view what,
+                  physics::BlockId block) override {
+    const auto p = world.blockPosition(block);
+    trace.write(world.turn(), {{"type", std::string(what)},
+                               {"robot", robot},
+                               {"block", block.value},
+                               {"x", p.x},
+                               {"y", p.y}});
+  }
+  void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
+                 const core::TaskParams& params) override {
+    trace.write(world.turn(), {{"type", "goal_event"},
+                               {"robot", robot},
+                               {"task", task.id.value},
+                               {"event", std::string(event)},
+                               {"params", params}});
+  }
+  void sent(const std::string& robot, const core::Message& m) override {
+    nlohmann::json r = {{"type", "send"},
+                        {"from", robot},
+                        {"message", core::nameOf(m.type)},
+                        {"task", m.task.id.value}};
+    if (!m.recipient.empty()) {
+      r["to"] = m.recipient.value;
+    }
+    if (m.type == core::MessageType::kBid || m.type == core::MessageType::kExecution ||
+        m.type == core::MessageType::kAuction) {
+      r["cost"] = m.cost;
+    }
+    trace.write(world.turn(), r);
+  }
+  // --- core::Observer ---------------------------------------------------------------------
+  void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,
+                        core::TaskState to, core::Turn now) override {
+    trace.write(now, {{"type", "task_state"},
+                      {"robot", agent.value},
+                      {"task", task.id.value},
+                      {"from", core::nameOf(from)},
+                      {"to", core::nameOf(to)}});
+  }
+
+  // --- the turn -----------------------------------------------------------------------------
+  void applySchedule() {
+    const core::Turn now = world.turn();
+    for (auto [it, end] = schedule.equal_range(now); it != end; ++it) {
+      Robot* r = by_name.at(it->second.first);
+      const bool fail = it->second.second;
+      if (fail && !r->failed()) {
+        world.setFailed(r->id(), true);
+        r->fail();
+        ++robots_failed;
+        trace.write(now, {{"type", "fail"}, {"robot", r->name()}});
+      } else if (!fail && r->failed()) {
+        world.setFailed(r->id(), false);
+        r->recover();
+        trace.write(now, {{"type", "recover"}, {"robot", r->name()}});
+      }
+    }
+  }
+
+  void countOverlaps() {
+    std::map<core::TaskId, int> executing;
+    for (const auto& r : robots) {
+      if (!r->failed() && r->executing()) {
+        ++executing[r->executing()->id];
+      }
+    }
+    std::set<core::TaskId> now_overlapping;
+    for (const auto& [id, n] : executing) {
+      if (n > 1) {
+        now_overlapping.insert(id);
+        overlap_turns += n - 1;
+        if (overlapping.count(id) == 0) {
+          ++overlaps;
+          trace.write(world.turn(), {{"type", "overlap"}, {"task", id.value}, {"robots", n}});
+        }
+      }
+    }
+    overlapping = std::move(now_overlapping);
+  }
+
+  /// Why the mission can no longer be completed, if that is certain.
+  std::optional<std::string> impossible() const {
+    const auto can = [&](const char* capability) {
+      for (const auto& r : robots) {
+        if (!r->def().has(capability)) {
+          continue;
+        }
+        if (!r->failed()) {
+          return true;
+        }
+        for (const auto& [turn, what] : schedule) {
+          if (turn > world.turn() && what.first == r->name() && !what.second) {
+            return true;  // it will recover
+          }
+        }
+      }
+      return false;
+    };
+    int unplaced[3] = {0, 0, 0};
+    bool unidentified = false;
+    const auto& building = world.structure(physics::StructureKind::Building);
+    for (auto b : world.blocks()) {
+      if (!building.cellOf(world.blockPosition(b))) {
+        ++unplaced[static_cast<int>(world.blockType(b))];
+      }
+      unidentified = unidentified || !world.identified(b);
+    }
+    if ((unplaced[0] + unplaced[2]) > 0 && !can("ACProd")) {
+      return std::string("no living robot can push A or C blocks (none has ACProd)");
+    }
+    if (unplaced[1] > 0 && !can("BProd")) {
+      return std::string("B blocks cannot be pushed: no living robot has BProd");
+    }
+    if (unidentified && !(can("BlobFinder") && can("Sonar"))) {
+      return std::string("no living robot can find blocks (BlobFinder and Sonar)");
+    }
+    return std::nullopt;
+  }
+
+  bool step() {
+    if (over) {
+      return false;
+    }
+    deliveries.clear();
+    // 1. Failures and recoveries.
+    applySchedule();
+    // 2. Deliver last turn's messages.
+    std::vector<std::vector<core::Message>> inbox(robots.size());
+    radio.deliver([&](physics::RobotId to, physics::RobotId, const core::Message& m) {
+      inbox[to.value].push_back(m);
+    });
+    // 3. Sense and decide.
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      if (!robots[i]->failed()) {
+        robots[i]->decide(inbox[i]);
+      }
+    }
+    // 4. Act.
+    for (auto& r : robots) {
+      if (!r->failed()) {
+        r->act();
+      }
+    }
+    // 5. Physics.
+    world.step();
+    // 6. Record.
+    countOverlaps();
+    check = checkMission(world);
+    if (check.complete) {
+      over = true;
+      trace.write(world.turn(), {{"type", "complete"}});
+    } else if (world.turn() % 10 == 0) {
+      if (auto why = impossible()) {
+        reason = *why;
+        over = true;
+      }
+    }
+    if (!over && world.turn() >= options.max_turns) {
+      reason = "the mission did not complete within " + std::to_string(options.max_turns) +
+               " turns (" + check.missing + ")";
+      over = true;
+    }
+    if (over && !reason.empty()) {
+      trace.write(world.turn(), {{"type", "incomplete"}, {"reason", reason}});
+    }
+    if (after_turn) {
+      after_turn(*owner);
+    }
+    return !over;
+  }
+
+  RunSummary summary() const {
+    RunSummary s;
+    s.completed = check.complete;
+    s.turns = world.turn();
+    s.sim_seconds = static_cast<double>(world.turn()) * scenario.environment.physics.turn_seconds;
+    s.tasks_achieved = static_cast<int>(achieved.size());
+    s.messages_sent = radio.sent();
+    s.messages_lost = radio.lost();
+    s.robots_failed = robots_failed;
+    s.overlaps = overlaps;
+    s.overlap_turns = overlap_turns;
+    s.blocks_placed = check.placed;
+    s.blocks_total = blocks_total;
+    s.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    s.seed = seed;
+    s.trace_hash = trace.hash();
+    s.world_hash = world.stateHash();
+    s.reason = reason;
+    return s;
+  }
+
+  const Scenario& scenario;
+  RunOptions options;
+  std::uint64_t seed;
+  physics::World world;
+  detail::Radio radio;
+  TaskCostFunction costs;
+  Trace trace;
+  std::chrono::steady_clock::time_point started;
+  std::vector<std::unique_ptr<Robot>> robots;
+  std::map<std::string, Robot*> by_name;
+  std::multimap<core::Turn, std::pair<std::string, bool>> schedule;  // turn -> (robot, fail?)
+  std::vector<DeliveryRecord> deliveries;
+  std::set<core::TaskId> achieved;
+  std::set<core::TaskId> overlapping;
+  int overlaps = 0;
+  int overlap_turns = 0;
+  int robots_failed = 0;
+  int blocks_total = 0;
+  MissionCheck check;
+  bool over = false;
+  std::string reason;
+  std::function<void(const Simulation&)> after_turn;
+  const Simulation* owner = nullptr;
+};
+
+Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
+    : impl_(std::make_unique<Impl>(scenario, options)) {
+  impl_->owner = this;
+}
+
+Simulation::~Simulation() = default;
+
+std::optional<std::string> Simulation::findUnknownRobot(const Scenario& scenario,
+                                                        const std::vector<FailureSpec>& failures) {
+  for (const auto& f : failures) {
+    bool known = false;
+    for (const auto& a : scenario.agents.agents) {
+      known = known || a.name == f.robot;
+    }
+    if (!known) {
+      return f.robot;
+    }
+  }
+  return std::nullopt;
+}
+
+bool Simulation::step() {
+  return impl_->step();
+}
+
+RunSummary Simulation::run() {
+  while (step()) {
+  }
+  return summary();
+}
+
+bool Simulation::finished() const {
+  return impl_->over;
+}
+RunSummary Simulation::summary() const {
+  return impl_->summary();
+}
+const physics::World& Simulation::world() const {
+  return impl_->world;
+}
+const std::vector<DeliveryRecord>& Simulation::deliveries() const {
+  return impl_->deliveries;
+}
+core::Turn Simulation::turn() const {
+  return impl_->world.turn();
+}
+int Simulation::tasksAchieved() const {
+  return static_cast<int>(impl_->achieved.size());
+}
+int Simulation::blocksPlaced() const {
+  return impl_->check.placed;
+}
+
+std::vector<RobotState> Simulation::robots() const {
+  std::vector<RobotState> out;
+  for (const auto& r : impl_->robots) {
+    RobotState s;
+    s.name = r->name();
+    s.type = r->def().type;
+    s.id = r->id();
+    s.failed = r->failed();
+    if (r->executing()) {
+      s.task = r->executing()->kind;
+    }
+    s.phase = std::string(r->phase());
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+void Simulation::setAfterTurn(std::function<void(const Simulation&)> hook) {
+  impl_->after_turn = std::move(hook);
+}
+
+}  // namespace collbing::app
