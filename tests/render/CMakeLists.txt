@@ -1,0 +1,9 @@
+# Render tests live in their own executable: a process that loads libOSMesa (and LLVM) takes
+# about 95 ms to start, which every ctest entry pays.
+find_package(PNG REQUIRED)  # the tests read PNGs back
+collbing_add_test_suite(render_tests
+  test_frames.cpp
+  test_png.cpp
+  test_renderer.cpp
+  test_world_to_pixel.cpp)
+target_link_libraries(render_tests PRIVATE collbing::render PNG::PNG)
