@@ -20,6 +20,16 @@ class GlCanvas final : public detail::Canvas {
     glClear(GL_COLOR_BUFFER_BIT);
   }
   void fillConvex(const Vec2* points, std::size_t count, Colour c) override {
+    // Opaque shapes skip blending: llvmpipe then writes without reading the frame.
+    const bool blend = c.a != 255;
+    if (blend != blending_) {
+      if (blend) {
+        glEnable(GL_BLEND);
+      } else {
+        glDisable(GL_BLEND);
+      }
+      blending_ = blend;
+    }
     glColor4ub(c.r, c.g, c.b, c.a);
     glBegin(GL_TRIANGLE_FAN);
     for (std::size_t i = 0; i < count; ++i) {
@@ -27,6 +37,9 @@ class GlCanvas final : public detail::Canvas {
     }
     glEnd();
   }
+
+ private:
+  bool blending_ = false;
 };
 
 class OsMesaRenderer final : public Renderer {
@@ -97,7 +110,7 @@ class OsMesaRenderer final : public Renderer {
     glLoadIdentity();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
+    glDisable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
 
     GlCanvas canvas;
@@ -151,6 +164,20 @@ class OsMesaRenderer final : public Renderer {
       std::memcpy(dst, buffer_.data(), out.rgba.size());
       for (std::size_t i = 3; i < out.rgba.size(); i += 4) {
         dst[i] = 255;
+      }
+      return;
+    }
+    if (ss_ == 2) {
+      // The common case, unrolled: four samples per pixel.
+      for (int y = 0; y < height_; ++y) {
+        const std::uint8_t* a = buffer_.data() + static_cast<std::size_t>(2 * y) * src_w * 4;
+        const std::uint8_t* b = a + src_w * 4;
+        for (int x = 0; x < width_; ++x, a += 8, b += 8, dst += 4) {
+          dst[0] = static_cast<std::uint8_t>((a[0] + a[4] + b[0] + b[4] + 2u) >> 2);
+          dst[1] = static_cast<std::uint8_t>((a[1] + a[5] + b[1] + b[5] + 2u) >> 2);
+          dst[2] = static_cast<std::uint8_t>((a[2] + a[6] + b[2] + b[6] + 2u) >> 2);
+          dst[3] = 255;
+        }
       }
       return;
     }

@@ -126,7 +126,7 @@ class ScenePainter {
         hair_(std::max(1.0, layout.font_px / 12.0)) {}
 
   void paint() {
-    canvas_.clear(palette::kBackground);
+    canvas_.clear(palette::kFloor);
     arena();
     for (const SceneStructure& s : scene_.structures) {
       structure(s);
@@ -172,14 +172,26 @@ class ScenePainter {
     texts_.push_back({std::move(s), size, anchor, align, colour, plate});
   }
 
+  /// The floor is the clear colour; around it go the walls, and around them the background.
+  /// Drawing only the bands keeps llvmpipe from filling the frame three times over.
   void arena() {
     const double t = std::max(0.0, scene_.wall_thickness);
-    const Vec2 wall_min = px({-t, scene_.arena_height + t});
-    const Vec2 wall_max = px({scene_.arena_width + t, -t});
-    pen_.rect(wall_min.x, wall_min.y, wall_max.x, wall_max.y, palette::kWall);
-    const Vec2 floor_min = px({0.0, scene_.arena_height});
-    const Vec2 floor_max = px({scene_.arena_width, 0.0});
-    pen_.rect(floor_min.x, floor_min.y, floor_max.x, floor_max.y, palette::kFloor);
+    const Vec2 f0 = px({0.0, scene_.arena_height});
+    const Vec2 f1 = px({scene_.arena_width, 0.0});
+    const Vec2 w0 = px({-t, scene_.arena_height + t});
+    const Vec2 w1 = px({scene_.arena_width + t, -t});
+    const double W = layout_.width;
+    const double H = layout_.height;
+    ring({0.0, 0.0}, {W, H}, w0, w1, palette::kBackground);
+    ring(w0, w1, f0, f1, palette::kWall);
+  }
+
+  /// Fills the rectangle [o0, o1] minus the rectangle [i0, i1] inside it.
+  void ring(Vec2 o0, Vec2 o1, Vec2 i0, Vec2 i1, Colour c) {
+    pen_.rect(o0.x, o0.y, o1.x, i0.y, c);
+    pen_.rect(o0.x, i1.y, o1.x, o1.y, c);
+    pen_.rect(o0.x, i0.y, i0.x, i1.y, c);
+    pen_.rect(i1.x, i0.y, o1.x, i1.y, c);
   }
 
   void structure(const SceneStructure& s) {
@@ -203,7 +215,8 @@ class ScenePainter {
     const Vec2 n =
         physics::length(d.approach_normal) > 0 ? normalized(d.approach_normal) : Vec2{0.0, -1.0};
     const int size = std::max(7, static_cast<int>(std::lround(layout_.font_px * 0.9)));
-    const double offset = d.cell_size / 2.0 + (size * 0.9) / ppm_;
+    // Half a cell, half a capital letter and a gap of half a letter.
+    const double offset = d.cell_size / 2.0 + (size * 0.9 + hair_) / ppm_;
     text(s.name, size, px(mid - n * offset), HAlign::Centre, palette::kStructureLine, false);
   }
 

@@ -55,8 +55,8 @@ inline constexpr Colour kBAgent{86, 180, 233};
 inline constexpr Colour kFailedRobot{160, 160, 160};
 /// Robot outline and heading tick.
 inline constexpr Colour kRobotOutline{30, 30, 30};
-/// A sonar ray (thin, translucent) and its hit point.
-inline constexpr Colour kSonar{213, 94, 0, 110};
+/// A sonar ray (thin, translucent violet) and its hit point.
+inline constexpr Colour kSonar{106, 90, 205, 110};
 /// A message delivered this turn (faint line).
 inline constexpr Colour kMessage{40, 40, 40, 90};
 /// A message lost this turn (dashed).
