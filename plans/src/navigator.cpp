@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace collbing::plans::detail {
 
@@ -48,15 +49,51 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
     stalled_ = true;
     since_best_ = 0;
     best_ = d;
+  }
+  // Detours only while travelling: a docking robot must never swerve into the rows.
+  if (stalled_ && avoid && since_best_ == 0 && detour_left_ == 0) {
     detour_left_ = s.detour_turns;
     // Sideways, alternating by the robot's random stream so that two robots stuck on each other
     // part ways.
     const double side = env_.rng != nullptr && env_.rng->chance(0.5) ? 1.0 : -1.0;
     detour_dir_ = normalized(perpendicular(d > 1e-9 ? to : Vec2{1, 0})) * side;
   }
+  Vec2 structure_push{0, 0};
+  // Structures: stay clear of every row of cells (placed blocks must not be bumped), carrying
+  // or not. The row is a segment of half-width cell_size / 2.
+  const bool carrying = env_.caps.prod != nullptr && env_.caps.prod->held().has_value();
+  std::vector<Vec2> walls_near;  // unit vectors pointing away from rows that are too close
+  for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
+    if (st == nullptr || st->cellCount() == 0) {
+      continue;
+    }
+    const Vec2 a = st->cellCentre(0);
+    const Vec2 b = st->cellCentre(st->cellCount() - 1);
+    const Vec2 ab = b - a;
+    const double len2 = physics::dot(ab, ab);
+    const double t = len2 > 0 ? std::clamp(physics::dot(pos - a, ab) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 closest = a + ab * t;
+    const double reach_out = s.robot_radius + (carrying ? s.block_size + 0.05 : 0.0);
+    const double gap = length(pos - closest) - st->cellSize() * 0.5 - reach_out;
+    if (gap < kStructureClearance) {
+      const double w = (kStructureClearance - std::max(gap, 0.0)) / kStructureClearance;
+      structure_push = structure_push + normalized(pos - closest) * (2.0 * w);
+      walls_near.push_back(normalized(pos - closest));
+    }
+  }
+  // Never move toward a row that is already too close, whatever else pushes.
+  const auto keepClear = [&](Vec2 v) {
+    for (const Vec2& away : walls_near) {
+      const double toward = physics::dot(v, away);
+      if (toward < 0) {
+        v = v - away * toward;
+      }
+    }
+    return v;
+  };
   if (detour_left_ > 0) {
     --detour_left_;
-    env_.caps.movement->setVelocity(detour_dir_ * s.cruise_speed);
+    env_.caps.movement->setVelocity(keepClear(detour_dir_) * s.cruise_speed);
     return d;
   }
 
@@ -85,26 +122,7 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
     const double w = (s.avoid_radius - std::max(gap, 0.0)) / s.avoid_radius;
     push = push + away * w;
   }
-  // Structures: stay clear of every row of cells (placed blocks must not be bumped), carrying
-  // or not. The row is a segment of half-width cell_size / 2.
-  const bool carrying = env_.caps.prod != nullptr && env_.caps.prod->held().has_value();
-  for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
-    if (st == nullptr || st->cellCount() == 0) {
-      continue;
-    }
-    const Vec2 a = st->cellCentre(0);
-    const Vec2 b = st->cellCentre(st->cellCount() - 1);
-    const Vec2 ab = b - a;
-    const double len2 = physics::dot(ab, ab);
-    const double t = len2 > 0 ? std::clamp(physics::dot(pos - a, ab) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 closest = a + ab * t;
-    const double reach_out = s.robot_radius + (carrying ? s.block_size + 0.05 : 0.0);
-    const double gap = length(pos - closest) - st->cellSize() * 0.5 - reach_out;
-    if (gap < kStructureClearance) {
-      const double w = (kStructureClearance - std::max(gap, 0.0)) / kStructureClearance;
-      push = push + normalized(pos - closest) * (2.0 * w);
-    }
-  }
+  push = push + structure_push;
   Vec2 v = heading;
   if (length(push) > 1e-9) {
     // Slide along the obstacle: add the repulsion and a tangential part on the target's side.
@@ -114,6 +132,7 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
     }
     v = normalized(heading + push * 1.5 + normalized(tangent) * std::min(1.0, length(push)));
   }
+  v = keepClear(v);
   const double step = speed * s.turn_seconds;
   const double sp = d < step ? d / s.turn_seconds : speed;
   env_.caps.movement->setVelocity(v * sp);

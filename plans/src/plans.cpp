@@ -255,6 +255,8 @@ class DeliverPlan final : public Plan {
   void to(Phase p) {
     phase_ = p;
     nav_.reset();
+    dock_best_ = 1e18;
+    dock_since_ = 0;
   }
 
   /// Updates the block's estimated centre from sonar rays that hit it. Returns whether seen.
@@ -406,12 +408,35 @@ class DeliverPlan final : public Plan {
         return PlanStatus::kRunning;
       }
     }
+    // One robot at a time in front of neighbouring cells: while another robot stands near this
+    // cell's staging point, wait further out (and a random while longer, so two robots that
+    // arrive together do not wait for each other forever).
+    if (wait_turns_ > 0) {
+      --wait_turns_;
+      nav_.drive(staging() + normal() * 1.0, env_.settings.cruise_speed, true);
+      return PlanStatus::kRunning;
+    }
+    if (robotNear(staging(), 0.9)) {
+      wait_turns_ = 10 + static_cast<int>(env_.rng->below(20));
+      return PlanStatus::kRunning;
+    }
     const double d = nav_.drive(staging(), env_.settings.cruise_speed, true);
     if (d < 0.1) {
       nav_.stop();
       to(Phase::kDock);
     }
     return PlanStatus::kRunning;
+  }
+
+  /// Whether the sonar sees another robot within `radius` of `point`.
+  bool robotNear(Vec2 point, double radius) const {
+    for (const auto& r : env_.caps.sonar->scan()) {
+      if (r.kind == HitKind::Robot &&
+          dist(r.point, point) < radius + env_.settings.robot_radius * 0.5) {
+        return true;
+      }
+    }
+    return false;
   }
 
   /// Whether every layer below this block's is complete on the building.
@@ -452,7 +477,14 @@ class DeliverPlan final : public Plan {
     const Vec2 e = *held - target;
     const double lat = physics::dot(e, along);
     const double out = physics::dot(e, normal());
-    if ((std::abs(lat) < 0.04 && std::abs(out) < 0.03) || (nav_.stalled() && out < 0.12)) {
+    // Progress: the held block must get closer to the cell centre within stall_turns.
+    const double err = physics::length(e);
+    if (err < dock_best_ - 0.01) {
+      dock_best_ = err;
+      dock_since_ = 0;
+    }
+    const bool stuck = ++dock_since_ > env_.settings.stall_turns;
+    if ((std::abs(lat) < 0.04 && std::abs(out) < 0.03) || (stuck && out < 0.12)) {
       nav_.stop();
       env_.caps.prod->drop();
       if (cfg_.drop_event != nullptr) {
@@ -464,7 +496,7 @@ class DeliverPlan final : public Plan {
       to(Phase::kBackOff);
       return PlanStatus::kRunning;
     }
-    if (nav_.stalled()) {
+    if (stuck) {
       to(Phase::kCarry);  // blocked on the way in: back to staging and try again
       return PlanStatus::kRunning;
     }
@@ -473,9 +505,7 @@ class DeliverPlan final : public Plan {
     // Lateral correction always; inward motion only once lined up.
     const double v_lat = std::clamp(-lat / dt, -v_max, v_max);
     const double v_in = std::abs(lat) < 0.03 ? std::clamp(out / dt, 0.0, v_max) : 0.0;
-    const Vec2 pos = env_.caps.location->position();
-    const Vec2 step = (along * v_lat - normal() * v_in) * dt;
-    nav_.drive(pos + step, std::max(std::abs(v_lat), v_in), false);
+    env_.caps.movement->setVelocity(along * v_lat - normal() * v_in);
     return PlanStatus::kRunning;
   }
 
@@ -506,6 +536,9 @@ class DeliverPlan final : public Plan {
   std::optional<Vec2> search_target_;
   Vec2 lift_from_;
   int regrips_ = 0;
+  double dock_best_ = 1e18;
+  int dock_since_ = 0;
+  int wait_turns_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
