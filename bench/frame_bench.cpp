@@ -2,8 +2,9 @@
 // 7 blocks, 6 robots) and of a 60-robot scene, and prints the median draw and PNG-write times,
 // the first frame and the context creation.
 //
-//   frame_bench [--frames N] [--size WxH] [--supersample S] [--out DIR]
+//   frame_bench [--frames N] [--size WxH] [--supersample S] [--work-ms MS] [--out DIR]
 //
+// --work-ms: simulated work between frames in the FrameRecorder case (default 15).
 // --out DIR keeps one PNG of each scene there (default: a temporary folder, removed after).
 #include <algorithm>
 #include <chrono>
@@ -17,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "collbing/render/frame_recorder.h"
 #include "collbing/render/frames.h"
 #include "collbing/render/renderer.h"
 
@@ -175,6 +177,7 @@ int main(int argc, char** argv) {
   int width = 800;
   int height = 800;
   int supersample = collbing::render::RenderOptions{}.supersample;
+  double spin_ms = 15.0;
   std::string out;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -188,11 +191,14 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--supersample" && has_value) {
       supersample = std::atoi(argv[++i]);
+    } else if (a == "--work-ms" && has_value) {
+      spin_ms = std::atof(argv[++i]);
     } else if (a == "--out" && has_value) {
       out = argv[++i];
     } else {
       std::fprintf(stderr,
-                   "usage: frame_bench [--frames N] [--size WxH] [--supersample S] [--out DIR]\n");
+                   "usage: frame_bench [--frames N] [--size WxH] [--supersample S] [--work-ms MS] "
+                   "[--out DIR]\n");
       return 2;
     }
   }
@@ -245,6 +251,33 @@ int main(int argc, char** argv) {
     const Numbers n = measure(*c.r, c.robots, c.blocks, frames, dir, c.file);
     std::printf("%-34s %10.2f %10.2f %10.2f %9.1f\n", c.name, n.first_ms, n.draw_ms, n.png_ms,
                 n.png_kb);
+  }
+  {
+    // The default frames through a FrameRecorder while this thread stands in for a simulation
+    // that needs `spin_ms` between frames: what the simulation thread pays per frame.
+    std::vector<double> submit;
+    const fs::path rec_dir = dir / "recorder";
+    fs::create_directories(rec_dir);
+    collbing::render::FrameRecorder recorder(std::move(renderer), rec_dir.string());
+    const auto t_all = Clock::now();
+    for (int f = 1; f <= frames; ++f) {
+      const auto spin = Clock::now();
+      while (msSince(spin) < spin_ms) {
+      }
+      const auto t = Clock::now();
+      recorder.submit(f, makeScene(6, 7, f));
+      submit.push_back(msSince(t));
+    }
+    if (!recorder.finish(&error)) {
+      std::fprintf(stderr, "%s\n", error.c_str());
+      return 1;
+    }
+    const double wall = msSince(t_all);
+    std::printf(
+        "FrameRecorder, default scene, %.0f ms of work between frames: submit %.3f ms median, "
+        "%.2f ms per frame beyond the work\n",
+        spin_ms, median(submit), (wall - frames * spin_ms) / frames);
+    fs::remove_all(rec_dir);
   }
   if (temporary) {
     fs::remove_all(dir);

@@ -5,8 +5,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(collbing_render STATIC
+  src/frame_recorder.cpp
   src/frames.cpp
   src/osmesa_renderer.cpp
   src/png_writer.cpp
@@ -19,7 +21,7 @@ target_include_directories(collbing_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 # libGL ahead of it leaves the context without a renderer.
 target_link_libraries(collbing_render
   PUBLIC collbing::physics
-  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+  PRIVATE PkgConfig::OSMESA PNG::PNG Freetype::Freetype Threads::Threads)
 collbing_target_defaults(collbing_render)
 
 # Until the top-level CMakeLists adds bench/, build frame_bench from here (its targets are

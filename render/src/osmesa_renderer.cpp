@@ -69,11 +69,13 @@ class OsMesaRenderer final : public Renderer {
     }
     const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     if (renderer == nullptr) {
+      release();
       return fail(error,
                   "OSMesa context has no GL renderer (a libGL linked ahead of libOSMesa "
                   "takes over the gl* calls)");
     }
     description_ = std::string("OSMesa / ") + renderer;
+    release();
     if (options_.draw_text) {
       font_path_ = findFont(options_.font_path);
       std::string font_error;
@@ -97,6 +99,7 @@ class OsMesaRenderer final : public Renderer {
   RenderResult draw(const Scene& scene) override {
     RenderResult result;
     if (!makeCurrent()) {
+      release();
       result.error = "OSMesaMakeCurrent failed";
       return result;
     }
@@ -117,8 +120,11 @@ class OsMesaRenderer final : public Renderer {
     texts_.clear();
     detail::paintScene(scene, layout, options_, font_.get(), canvas, texts_);
     glFinish();
-    if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
-      result.error = "OpenGL error " + std::to_string(e) + " while drawing";
+    const GLenum gl_error = glGetError();
+    // Not current between frames, so any thread may draw the next one.
+    release();
+    if (gl_error != GL_NO_ERROR) {
+      result.error = "OpenGL error " + std::to_string(gl_error) + " while drawing";
       return result;
     }
     result.image.width = width_;
@@ -155,6 +161,8 @@ class OsMesaRenderer final : public Renderer {
     OSMesaPixelStore(OSMESA_Y_UP, 0);
     return true;
   }
+
+  static void release() { OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0); }
 
   /// Averages ss_ x ss_ blocks of the buffer into `out`; frames are opaque.
   void downsample(Image& out) const {

@@ -2,6 +2,7 @@
 # about 95 ms to start, which every ctest entry pays.
 find_package(PNG REQUIRED)  # the tests read PNGs back
 collbing_add_test_suite(render_tests
+  test_frame_recorder.cpp
   test_frames.cpp
   test_png.cpp
   test_renderer.cpp

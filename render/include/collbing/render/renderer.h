@@ -56,8 +56,8 @@ struct RenderResult {
   explicit operator bool() const { return ok; }
 };
 
-/// Draws scenes into images of a fixed size. One renderer belongs to one thread at a time.
-/// Drawing reads the scene only; the same scene always gives the same bytes.
+/// Draws scenes into images of a fixed size. draw() may be called from any thread, but from
+/// one at a time. Drawing reads the scene only; the same scene always gives the same bytes.
 class Renderer {
  public:
   virtual ~Renderer() = default;
