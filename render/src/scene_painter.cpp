@@ -110,6 +110,16 @@ const char* kindName(RobotKind kind) {
   return "robot";
 }
 
+/// An axis-aligned box in image pixels.
+struct LabelBox {
+  double x0, y0, x1, y1;
+  double overlap(const LabelBox& o) const {
+    const double w = std::min(x1, o.x1) - std::max(x0, o.x0);
+    const double h = std::min(y1, o.y1) - std::max(y0, o.y0);
+    return w > 0.0 && h > 0.0 ? w * h : 0.0;
+  }
+};
+
 class ScenePainter {
  public:
   ScenePainter(const Scene& scene, const FrameLayout& layout, const RenderOptions& options,
@@ -237,16 +247,17 @@ class ScenePainter {
     }
   }
 
+  /// A block: a dark outline around its colour. An identified block also gets a white frame
+  /// (with a dark edge) just outside its square, so its colour keeps its full size.
   void blockShape(Vec2 c, double side, double angle, char type, bool identified) {
     const Colour fill = palette::blockColour(type);
-    pen_.square(c, side, angle, palette::kBlockOutline);
-    double inner = side - 2.0 * hair_;
     if (identified) {
-      const double ring = std::max(1.0, std::round(side * 0.1));
-      pen_.square(c, inner, angle, palette::kIdentifiedOutline);
-      inner -= 2.0 * ring;
+      const double ring = std::max(1.5, side * 0.12);
+      pen_.square(c, side + 2.0 * (ring + hair_), angle, palette::kBlockOutline);
+      pen_.square(c, side + 2.0 * ring, angle, palette::kIdentifiedOutline);
     }
-    pen_.square(c, std::max(0.0, inner), angle, fill);
+    pen_.square(c, side, angle, palette::kBlockOutline);
+    pen_.square(c, std::max(0.0, side - 2.0 * hair_), angle, fill);
     const int letter = static_cast<int>(std::lround(side * 0.62));
     if (letter >= 7) {
       text(std::string(1, type), letter, c, HAlign::Centre, textOn(fill), false);
@@ -268,7 +279,12 @@ class ScenePainter {
     robotShape(px(r.position), r.radius * ppm_, -r.heading, palette::robotColour(r.kind, r.failed));
   }
 
+  /// A label beside the robot: upper right if free, else the first free corner among lower
+  /// right, upper left and lower left, else the corner overlapping earlier labels least.
   void robotLabel(const SceneRobot& r) {
+    if (font_ == nullptr) {
+      return;
+    }
     std::string label = r.name;
     if (r.failed) {
       label += " (failed)";
@@ -278,8 +294,35 @@ class ScenePainter {
     const Vec2 c = px(r.position);
     const double rad = r.radius * ppm_;
     const int size = std::max(7, static_cast<int>(std::lround(layout_.font_px * 0.8)));
-    text(label, size, {c.x + rad + 2.0, c.y - rad - size * 0.3}, HAlign::Left, palette::kText,
-         true);
+    const double w = font_->width(label, size);
+    const double half_h = size * 0.6;
+    const double dx = rad + 2.0;
+    const double dy = rad + size * 0.3;
+    const std::array<Vec2, 4> anchors{{{c.x + dx, c.y - dy},
+                                       {c.x + dx, c.y + dy},
+                                       {c.x - dx - w, c.y - dy},
+                                       {c.x - dx - w, c.y + dy}}};
+    Vec2 best = anchors[0];
+    double best_overlap = -1.0;
+    for (const Vec2& a : anchors) {
+      const LabelBox box{a.x, a.y - half_h, a.x + w, a.y + half_h};
+      double overlap = 0.0;
+      for (const LabelBox& other : labels_) {
+        overlap += box.overlap(other);
+      }
+      // Leaving the image counts as overlap too.
+      overlap +=
+          w * 2.0 * half_h - box.overlap({0.0, 0.0, double(layout_.width), double(layout_.height)});
+      if (best_overlap < 0.0 || overlap < best_overlap) {
+        best = a;
+        best_overlap = overlap;
+      }
+      if (overlap <= 0.0) {
+        break;
+      }
+    }
+    labels_.push_back({best.x, best.y - half_h, best.x + w, best.y + half_h});
+    text(label, size, best, HAlign::Left, palette::kText, true);
   }
 
   void caption() {
@@ -320,7 +363,8 @@ class ScenePainter {
       legendEntry(x, y, std::string("block ") + t,
                   [&, t](Vec2 c, double s) { blockShape(c, s, 0.0, t, false); });
     }
-    legendEntry(x, y, "identified", [&](Vec2 c, double s) { blockShape(c, s, 0.0, 'A', true); });
+    legendEntry(x, y, "identified",
+                [&](Vec2 c, double s) { blockShape(c, s * 0.72, 0.0, 'A', true); });
     for (RobotKind k : {RobotKind::Searcher, RobotKind::ACAgent, RobotKind::BAgent}) {
       legendEntry(x, y, kindName(k), [&, k](Vec2 c, double s) {
         robotShape(c, s * 0.45, 0.0, palette::robotColour(k, false));
@@ -355,6 +399,8 @@ class ScenePainter {
   std::vector<TextItem>& texts_;
   WorldToPixel map_;
   double ppm_;
+  /// Robot labels placed so far.
+  std::vector<LabelBox> labels_;
   /// Width of outlines, pixels.
   double hair_;
 };

@@ -41,7 +41,7 @@ inline constexpr Colour kBlockC{0, 158, 115};
 inline constexpr Colour kBlockUnknown{150, 150, 150};
 /// Outline of a block nobody has identified yet.
 inline constexpr Colour kBlockOutline{40, 40, 40};
-/// Outline of an identified block (a white ring).
+/// Frame just outside an identified block (white, edged with kBlockOutline).
 inline constexpr Colour kIdentifiedOutline{255, 255, 255};
 /// Letter on a block.
 inline constexpr Colour kBlockLetter{255, 255, 255};
