@@ -32,7 +32,7 @@ target_link_libraries(collbing_app
 collbing_target_defaults(collbing_app)
 
 # CLI11 is heavy to compile: it is included by main.cpp, commands.cpp and frames.cpp only.
-add_executable(collbing src/main.cpp src/commands.cpp src/frames.cpp)
+add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp)
 target_include_directories(collbing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing PRIVATE collbing_app CLI11::CLI11)
 collbing_target_defaults(collbing)

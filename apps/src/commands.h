@@ -1,6 +1,7 @@
 // The subcommands of the collbing program other than the run loop itself.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,16 @@ namespace collbing::app {
 int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& paths, bool list);
 /// `collbing tree [FILE] [--dot]`: prints a goal model's specification tree.
 int treeCommand(const std::string& path, bool dot);
+
+/// A subcommand defined in its own file: registered on the program's CLI, run when parsed.
+struct ExtraCommand {
+  CLI::App* command = nullptr;
+  /// Returns the exit code (0 ok, 1 some run did not complete, 2 bad input).
+  std::function<int()> run;
+};
+
+/// `collbing batch`, `collbing merge`, `collbing summarize` (batch.cpp).
+std::vector<ExtraCommand> addBatchCommands(CLI::App& cli);
 
 /// Frame dumping options of `collbing run`.
 struct FrameOptions {

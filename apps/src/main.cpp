@@ -116,6 +116,8 @@ int main(int argc, char** argv) {
   tree->add_option("file", tree_file, "goal model (default: built in)");
   tree->add_flag("--dot", dot, "Graphviz DOT instead of text");
 
+  const auto extra = app::addBatchCommands(cli);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -128,6 +130,11 @@ int main(int argc, char** argv) {
   }
   if (tree->parsed()) {
     return app::treeCommand(tree_file, dot);
+  }
+  for (const auto& e : extra) {
+    if (e.command->parsed()) {
+      return e.run();
+    }
   }
 
   // run

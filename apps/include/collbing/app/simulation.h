@@ -35,6 +35,9 @@ struct RunOptions {
   core::Turn max_turns = 20000;
   std::string trace_path;  ///< JSON lines; empty: not written (still hashed).
   std::string log_dir;     ///< Per-agent DEMiR-CF logs; empty: no logs.
+  /// "demircf" (default): every robot allocates through its DEMiR-CF instance. "central": an
+  /// omniscient, lossless central planner allocates instead (the baseline for experiments).
+  std::string allocator = "demircf";
 };
 
 struct RunSummary {
