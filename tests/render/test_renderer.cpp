@@ -197,3 +197,17 @@ TEST_CASE("a frame size of zero or beyond the driver's limit is refused with a r
   CHECK(makeOsMesaRenderer(100, 100000, {}, &error) == nullptr);
   CHECK(error.find("100x100000") != std::string::npos);
 }
+
+TEST_CASE("a font file that cannot be read as a font gives frames without text and one notice") {
+  // Tests run from the repository root; a CMake file is readable but no font.
+  auto r = renderer(200, 200, withFont("CMakeLists.txt"));
+  CHECK(r->fontPath().empty());
+  const RenderResult first = r->draw(testing::smallScene());
+  const RenderResult second = r->draw(testing::smallScene());
+  REQUIRE(first.ok);
+  REQUIRE(second.ok);
+  CHECK(first.warning.find("frames have no text") != std::string::npos);
+  CHECK(second.warning.empty());
+  auto plain = renderer(200, 200, noText());
+  CHECK(plain->draw(testing::smallScene()).image.rgba == first.image.rgba);
+}
