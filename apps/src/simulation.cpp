@@ -100,6 +100,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       }
       Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this};
       robots.push_back(std::make_unique<Robot>(shared, def));
+      problems_seen.resize(robots.size(), 0);
       by_name[def.name] = robots.back().get();
     }
     for (const auto& f : o.failures) {
@@ -211,6 +212,18 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     overlapping = std::move(now_overlapping);
   }
 
+  /// Organization-layer problems (refused events, inconsistencies) go into the trace.
+  void recordProblems() {
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const auto& problems = robots[i]->control().problems();
+      for (std::size_t k = problems_seen[i]; k < problems.size(); ++k) {
+        trace.write(world.turn(),
+                    {{"type", "org_problem"}, {"robot", robots[i]->name()}, {"what", problems[k]}});
+      }
+      problems_seen[i] = problems.size();
+    }
+  }
+
   /// Why the mission can no longer be completed, if that is certain.
   std::optional<std::string> impossible() const {
     const auto can = [&](const char* capability) {
@@ -278,6 +291,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     world.step();
     // 6. Record.
     countOverlaps();
+    recordProblems();
     check = checkMission(world);
     if (check.complete) {
       over = true;
@@ -336,6 +350,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   std::map<std::string, Robot*> by_name;
   std::multimap<core::Turn, std::pair<std::string, bool>> schedule;  // turn -> (robot, fail?)
   std::vector<DeliveryRecord> deliveries;
+  std::vector<std::size_t> problems_seen;
   std::set<core::TaskId> achieved;
   std::set<core::TaskId> overlapping;
   int overlaps = 0;

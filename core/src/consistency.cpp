@@ -28,6 +28,11 @@ void SystemConsistencyMgr::warn(const Message& about, WarningKind kind, const Ag
                                 double cost) {
   Message w = ctx_.makeMessage(MessageType::kWarning, &about.task);
   w.warning = kind;
+  if (kind == WarningKind::kAchieved) {
+    if (const TaskModel* t = models_.find(about.task.id)) {
+      w.created = t->created;
+    }
+  }
   w.subject = subject;
   w.cost = cost;
   w.recipient = about.sender;

@@ -282,18 +282,21 @@ void DEMiRCF::newTask(const Task& task) {
   impl_->models.learn(task, false).introduced = true;
 }
 
-void DEMiRCF::taskAchieved(const TaskId& id) {
+void DEMiRCF::taskAchieved(const TaskId& id, std::vector<Task> created) {
   TaskModel& t = impl_->expectTask(id);
   if (t.state == TaskState::kAchieved) {
     return;
   }
+  t.created = std::move(created);
   if (impl_->models.current == id) {
     impl_->models.current.reset();
   }
   impl_->auctions.cancel(id);
   impl_->models.apply(id, TaskEvent::kAchieved);
   if (!t.local) {
-    impl_->ctx.send(impl_->ctx.makeMessage(MessageType::kAchievedTask, &t.task));
+    Message m = impl_->ctx.makeMessage(MessageType::kAchievedTask, &t.task);
+    m.created = t.created;
+    impl_->ctx.send(m);
   }
   impl_->selection_needed = true;
 }

@@ -19,8 +19,20 @@ void ModelUpdateMgr::receive(const Message& m) {
   if (m.type == MessageType::kMyLocation || m.task.id.empty()) {
     return;
   }
-  // Any message that carries a task teaches it.
-  models_.learn(m.task, /*discovered=*/true);
+  // What an achievement created is learned first, then the task itself: any message that
+  // carries a task teaches it.
+  const bool achieved_news =
+      m.type == MessageType::kAchievedTask ||
+      (m.type == MessageType::kWarning && m.warning == WarningKind::kAchieved);
+  if (achieved_news) {
+    for (const Task& c : m.created) {
+      models_.learn(c, /*discovered=*/true);
+    }
+  }
+  TaskModel& learned = models_.learn(m.task, /*discovered=*/true);
+  if (achieved_news && learned.created.empty() && !m.created.empty()) {
+    learned.created = m.created;  // so this agent's bucket brigade relays them too
+  }
   if (consistency_.check(m) == Verdict::kInconsistent) {
     CB_DEBUG(ctx_.log.modelupdate, "{} from '{}' about '{}' inconsistent: not applied",
              nameOf(m.type), m.sender.value, m.task.id.value);
@@ -143,7 +155,9 @@ void ModelUpdateMgr::onAchieved(TaskModel& t) {
 void ModelUpdateMgr::broadcastAchievedTasks() {
   for (const auto& [id, t] : models_.tasks()) {
     if (t.state == TaskState::kAchieved && !t.local) {
-      ctx_.send(ctx_.makeMessage(MessageType::kAchievedTask, &t.task));
+      Message m = ctx_.makeMessage(MessageType::kAchievedTask, &t.task);
+      m.created = t.created;
+      ctx_.send(m);
     }
   }
 }

@@ -216,12 +216,24 @@ void ControlComponent::releaseHolds(bool count_turn) {
       return !st || *st != core::TaskState::kAvailable;
     });
     if (heard || it->waited >= hold_limit_) {
-      pending_.push_back({Op::kAchieved, it->task});
+      pending_.push_back({Op::kAchieved, it->task, tasksOf(it->created)});
       it = holds_.erase(it);
     } else {
       ++it;
     }
   }
+}
+
+// The tasks DEMiR-CF knows under these ids: an achievement carries them in every AchievedTask
+// message, so no robot hears of it before it hears of what it created.
+std::vector<core::Task> ControlComponent::tasksOf(const std::vector<core::TaskId>& ids) const {
+  std::vector<core::Task> out;
+  for (const auto& id : ids) {
+    if (auto v = demircf_->task(id)) {
+      out.push_back(v->task);
+    }
+  }
+  return out;
 }
 
 // --- Deferred DEMiR-CF calls -----------------------------------------------------------------
@@ -261,7 +273,7 @@ void ControlComponent::flush() {
         break;
       case Op::kAchieved:
         if (known) {
-          demircf_->taskAchieved(p.task.id);
+          demircf_->taskAchieved(p.task.id, p.created);
         }
         break;
       case Op::kUnachievable:

@@ -154,3 +154,33 @@ TEST_CASE("an unachievable task is given up for good and the others are told") {
   s.framework.receive(message(MessageType::kAuction, "r3", t, 9.0));
   CHECK(s.out.count(MessageType::kBid, "t") == 0);
 }
+
+TEST_CASE("an achieved message teaches the tasks the achievement created before the achievement") {
+  Single s("r1", caps({"Other"}));
+  Message m = message(MessageType::kAchievedTask, "r2", makeTask("find", 1, 1));
+  m.created = {makeTask("push", 2, 2)};
+  s.framework.receive(m);
+  CHECK(s.agent.discovered == std::vector<std::string>{"push", "find"});
+  CHECK(s.state("push") == TaskState::kAvailable);
+  CHECK(s.state("find") == TaskState::kAchieved);
+  // This agent's bucket brigade relays what the achievement created.
+  s.step(15);
+  const Message* relay = s.out.last(MessageType::kAchievedTask);
+  REQUIRE(relay != nullptr);
+  REQUIRE(relay->created.size() == 1);
+  CHECK(relay->created[0].id == TaskId{"push"});
+}
+
+TEST_CASE("an agent's own achievement carries the tasks it created") {
+  Single s;
+  const Task t = makeTask("find", 1, 1);
+  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 1.0);
+  award.recipient = AgentId{"r1"};
+  s.framework.receive(award);
+  s.step();
+  s.framework.taskAchieved(t.id, {makeTask("push", 2, 2)});
+  const Message* a = s.out.last(MessageType::kAchievedTask);
+  REQUIRE(a != nullptr);
+  REQUIRE(a->created.size() == 1);
+  CHECK(a->created[0].id == TaskId{"push"});
+}

@@ -99,8 +99,10 @@ class DEMiRCF {
   /// A task to be allocated by auction. Known tasks are ignored (the same task may be learned
   /// from a message first).
   void newTask(const Task& task);
-  /// This agent achieved `id` (it must be its current task or a local task).
-  void taskAchieved(const TaskId& id);
+  /// This agent achieved `id` (it must be its current task or a local task). `created`: the
+  /// tasks its achievement created (goal events raised while executing it); every AchievedTask
+  /// message about `id`, from any agent, carries them.
+  void taskAchieved(const TaskId& id, std::vector<Task> created = {});
   /// The execution side has started `id` after changeTask.
   void taskReadyForExec(const TaskId& id);
   /// The execution side found `id` infeasible for this agent; other agents may take it.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string_view>
+#include <vector>
 
 #include "collbing/core/task.h"
 #include "collbing/core/types.h"
@@ -51,6 +52,10 @@ struct Message {
   WarningKind warning = WarningKind::kNone;
   /// Warning: the agent the warning is about (the executor or auctioneer).
   AgentId subject;
+  /// AchievedTask and Warning(achieved): the tasks that achieving `task` created (for goal
+  /// models: the goals its events triggered). A receiver learns them before it applies the
+  /// achievement, so no agent can hear that a task is achieved without hearing what it created.
+  std::vector<Task> created;
 };
 
 std::string_view nameOf(MessageType type);

@@ -122,6 +122,7 @@ class ControlComponent final : public core::Agent {
   struct Pending {
     Op op;
     core::Task task;
+    std::vector<core::Task> created;  ///< kAchieved: tasks the achievement created.
   };
   struct Hold {
     core::Task task;                    ///< The achieved task whose report waits.
@@ -137,6 +138,7 @@ class ControlComponent final : public core::Agent {
   void retireNotices();
   void releaseHolds(bool count_turn);
   void defer(Op op, const core::Task& task);
+  std::vector<core::Task> tasksOf(const std::vector<core::TaskId>& ids) const;
   void maybeFlush();
   bool isWithdrawn(const core::TaskId& id) const;
 
