@@ -245,3 +245,12 @@ std::unique_ptr<Renderer> makeOsMesaRenderer(int width, int height, RenderOption
 }
 
 }  // namespace collbing::render
+
+// Mesa's OSMesa keeps one small buffer record per frame size in a list it never frees (a few
+// hundred bytes per size). Under LeakSanitizer that fails every program that renders, so this
+// weak hook tells LSan to ignore allocations made inside libOSMesa. A program that defines its
+// own __lsan_default_suppressions replaces it (then add "leak:libOSMesa.so" there). Outside
+// LSan nothing calls it.
+extern "C" __attribute__((weak, visibility("default"))) const char* __lsan_default_suppressions() {
+  return "leak:libOSMesa.so\n";
+}

@@ -210,7 +210,9 @@ class ScenePainter {
       return;
     }
     const double cell = d.cell_size * ppm_;
-    const Vec2 dir_px = normalized(Vec2{d.direction.x, -d.direction.y});
+    const Vec2 dir_px = physics::length(d.direction) > 0.0
+                            ? normalized(Vec2{d.direction.x, -d.direction.y})
+                            : Vec2{1.0, 0.0};
     const double angle = std::atan2(dir_px.y, dir_px.x);
     // The outline colour under the whole row, then every cell's inside: shared edges and the
     // outer edges end up one hairline wide.

@@ -32,12 +32,15 @@ FrameLayout frameLayout(int width, int height) {
 }
 
 WorldToPixel::WorldToPixel(const physics::Rect& world, const PixelRect& viewport) {
-  const double sx = viewport.width / world.width();
-  const double sy = viewport.height / world.height();
+  // A degenerate rectangle (or viewport) still gives a finite mapping.
+  const double world_w = world.width() > 0.0 ? world.width() : 1.0;
+  const double world_h = world.height() > 0.0 ? world.height() : 1.0;
+  const double sx = std::max(1, viewport.width) / world_w;
+  const double sy = std::max(1, viewport.height) / world_h;
   scale_ = std::min(sx, sy);
   // Centre the world in the viewport.
-  const double used_w = world.width() * scale_;
-  const double used_h = world.height() * scale_;
+  const double used_w = world_w * scale_;
+  const double used_h = world_h * scale_;
   const double left = viewport.x + (viewport.width - used_w) / 2.0;
   const double top = viewport.y + (viewport.height - used_h) / 2.0;
   // world.min.x -> left; world.max.y -> top.

@@ -211,3 +211,18 @@ TEST_CASE("a font file that cannot be read as a font gives frames without text a
   auto plain = renderer(200, 200, noText());
   CHECK(plain->draw(testing::smallScene()).image.rgba == first.image.rgba);
 }
+
+TEST_CASE("an empty scene and a degenerate arena still give a frame") {
+  auto r = renderer(120, 90);
+  const RenderResult empty = r->draw(Scene{});
+  CHECK(empty.ok);
+  Scene flat;
+  flat.arena_width = 0.0;
+  flat.arena_height = 0.0;
+  flat.wall_thickness = 0.0;
+  flat.robots.push_back({});
+  flat.blocks.push_back({});
+  const RenderResult degenerate = r->draw(flat);
+  CHECK(degenerate.ok);
+  CHECK(degenerate.image.width == 120);
+}

@@ -43,7 +43,8 @@ FrameLayout frameLayout(int width, int height);
 /// rectangle is scaled uniformly to fit a pixel viewport and centred in it.
 class WorldToPixel {
  public:
-  /// Fits `world` into `viewport`, keeping the aspect ratio. REQUIRES: both non-empty.
+  /// Fits `world` into `viewport`, keeping the aspect ratio. An empty side counts as 1 m (or
+  /// 1 pixel), so the mapping is always finite.
   WorldToPixel(const physics::Rect& world, const PixelRect& viewport);
 
   /// The mapping of a frame of `scene` at `width` x `height`: the floor plus its walls fill
