@@ -9,3 +9,20 @@ if(TARGET collbing_render AND NOT TARGET frame_bench)
   target_link_libraries(frame_bench PRIVATE collbing::render)
   collbing_target_defaults(frame_bench)
 endif()
+
+# The wander benchmark against ARGoS (issue 9): a library (for a later `collbing bench wander`)
+# and a program that prints the table.
+if(TARGET collbing::physics AND NOT TARGET wander_bench)
+  find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+  add_library(collbing_bench_wander STATIC ${CMAKE_CURRENT_LIST_DIR}/wander.cpp)
+  add_library(collbing::bench_wander ALIAS collbing_bench_wander)
+  target_include_directories(collbing_bench_wander PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+  target_link_libraries(collbing_bench_wander
+    PUBLIC collbing::physics
+    PRIVATE nlohmann_json::nlohmann_json)
+  collbing_target_defaults(collbing_bench_wander)
+
+  add_executable(wander_bench ${CMAKE_CURRENT_LIST_DIR}/wander_main.cpp)
+  target_link_libraries(wander_bench PRIVATE collbing_bench_wander nlohmann_json::nlohmann_json)
+  collbing_target_defaults(wander_bench)
+endif()

@@ -67,6 +67,40 @@ struct ClosestRay : b2RayCastCallback {
   }
 };
 
+/// The fixtures whose fat AABBs overlap a query box, except two bodies' (the caster and what it
+/// holds). Fixed capacity: no allocation; `overflow` says some were left out.
+struct Candidates : b2QueryCallback {
+  static constexpr int kCapacity = 32;
+  const b2Body* skip_a = nullptr;
+  const b2Body* skip_b = nullptr;
+  b2Fixture* fixtures[kCapacity] = {};
+  int count = 0;
+  bool overflow = false;
+
+  bool ReportFixture(b2Fixture* f) override {
+    const b2Body* body = f->GetBody();
+    if (body == skip_a || body == skip_b) {
+      return true;
+    }
+    if (count == kCapacity) {
+      overflow = true;
+      return false;  // stop the query
+    }
+    fixtures[count++] = f;
+    return true;
+  }
+};
+
+RayHit hitFrom(b2Fixture* fixture, b2Vec2 point, Vec2 from) {
+  RayHit hit;
+  const std::uintptr_t tag = fixture->GetBody()->GetUserData().pointer;
+  hit.kind = kindOf(tag);
+  hit.id = indexOf(tag);
+  hit.point = fromB2(point);
+  hit.distance = dist(from, hit.point);
+  return hit;
+}
+
 }  // namespace
 
 struct World::Impl {
@@ -407,12 +441,83 @@ RayHit World::castRay(Vec2 from, Vec2 direction, double range,
     hit.point = to;
     return hit;
   }
-  const std::uintptr_t tag = cb.fixture->GetBody()->GetUserData().pointer;
-  hit.kind = kindOf(tag);
-  hit.id = indexOf(tag);
-  hit.point = fromB2(cb.point);
-  hit.distance = dist(from, hit.point);
-  return hit;
+  return hitFrom(cb.fixture, cb.point, from);
+}
+
+std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, double start,
+                            double range, std::span<RayHit> out) const {
+  assert(out.size() >= directions.size());
+  const Impl& m = *impl_;
+  const Impl::Robot& r = m.robot(robot);
+  const Vec2 centre = fromB2(r.body->GetPosition());
+  const b2Body* held = r.held ? m.block(*r.held).body : nullptr;
+
+  // Rays go in chunks so that their end points fit on the stack.
+  constexpr std::size_t kChunk = 64;
+  Vec2 from[kChunk];
+  Vec2 to[kChunk];
+  std::size_t hits = 0;
+  for (std::size_t first = 0; first < directions.size(); first += kChunk) {
+    const std::size_t n = std::min(kChunk, directions.size() - first);
+    // End points exactly as castRay computes them, and their bounding box.
+    double lo_x = centre.x, lo_y = centre.y, hi_x = centre.x, hi_y = centre.y;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 d = directions[first + i];
+      from[i] = centre + d * start;
+      to[i] = from[i] + normalized(d) * range;
+      lo_x = std::min({lo_x, from[i].x, to[i].x});
+      lo_y = std::min({lo_y, from[i].y, to[i].y});
+      hi_x = std::max({hi_x, from[i].x, to[i].x});
+      hi_y = std::max({hi_y, from[i].y, to[i].y});
+    }
+    // Padded for the rounding to float: a body any ray touches always overlaps the box.
+    constexpr double kPad = 1e-3;
+    b2AABB box;
+    box.lowerBound = toB2(Vec2{lo_x - kPad, lo_y - kPad});
+    box.upperBound = toB2(Vec2{hi_x + kPad, hi_y + kPad});
+    Candidates cand;
+    cand.skip_a = r.body;
+    cand.skip_b = held;
+    m.world.QueryAABB(&cand, box);
+
+    if (cand.overflow) {
+      // Crowded: the broad phase's own ray casts are cheaper than testing every candidate.
+      for (std::size_t i = 0; i < n; ++i) {
+        out[first + i] = castRay(from[i], directions[first + i], range, robot);
+        hits += out[first + i].kind != HitKind::None ? 1 : 0;
+      }
+      continue;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      RayHit& hit = out[first + i];
+      b2Fixture* best = nullptr;
+      float best_fraction = 2.0f;
+      if (cand.count > 0) {
+        b2RayCastInput input;
+        input.p1 = toB2(from[i]);
+        input.p2 = toB2(to[i]);
+        input.maxFraction = 1.0f;
+        for (int c = 0; c < cand.count; ++c) {
+          b2RayCastOutput o;
+          if (cand.fixtures[c]->RayCast(&o, input, 0) && o.fraction < best_fraction) {
+            best = cand.fixtures[c];
+            best_fraction = o.fraction;
+          }
+        }
+        if (best != nullptr) {
+          // The hit point as b2World::RayCast computes it.
+          const b2Vec2 point = (1.0f - best_fraction) * input.p1 + best_fraction * input.p2;
+          hit = hitFrom(best, point, from[i]);
+          ++hits;
+          continue;
+        }
+      }
+      hit = RayHit{};
+      hit.distance = range;
+      hit.point = to[i];
+    }
+  }
+  return hits;
 }
 
 const StructureDef& World::structure(StructureKind kind) const {

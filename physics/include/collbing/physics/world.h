@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "collbing/core/types.h"
@@ -102,6 +103,15 @@ class World {
   /// are skipped.
   RayHit castRay(Vec2 from, Vec2 direction, double range,
                  std::optional<RobotId> ignore = std::nullopt) const;
+  /// A ring (or any fan) of rays around `robot`, for sensors that cast many short rays: ray i
+  /// starts at the robot's centre + directions[i] * start and runs `range` m (> 0) along
+  /// directions[i] (need not be unit; REQUIRES non-zero). out[i] is what castRay(centre +
+  /// directions[i] * start, directions[i], range, robot) reports, bit for bit, except that when
+  /// two bodies are hit at exactly the same distance either may be named. One broad-phase
+  /// query over the rays' bounding box finds the candidate bodies; with none, no ray is cast.
+  /// Returns how many rays hit something. REQUIRES: out.size() >= directions.size().
+  std::size_t castRays(RobotId robot, std::span<const Vec2> directions, double start, double range,
+                       std::span<RayHit> out) const;
 
   // --- structures ---
   const StructureDef& structure(StructureKind kind) const;
