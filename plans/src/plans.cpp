@@ -154,6 +154,7 @@ class DeliverPlan final : public Plan {
     valid_ = x && y && object;
     grab_attempts_ = 0;
     regrips_ = 0;
+    side_ = 0;
     cell_.reset();
     search_target_.reset();
   }
@@ -277,9 +278,47 @@ class DeliverPlan final : public Plan {
     return hits > 0;
   }
 
+  /// The side the robot takes the block from: 0 is the destination's open side (the block then
+  /// sits straight in front of the robot for docking); 1..3 are the others, tried when that side
+  /// cannot be reached (a wall, a failed robot, a stall).
+  Vec2 side() const {
+    const Vec2 n = normal();
+    switch (side_ % 4) {
+      case 0: return n;
+      case 1: return physics::perpendicular(n);
+      case 2: return physics::perpendicular(n) * -1.0;
+      default: return n * -1.0;
+    }
+  }
+
+  /// Whether a robot can stand at `p`: inside the arena and not taken by another robot.
+  bool standable(Vec2 p) const {
+    const double margin = env_.settings.robot_radius + 0.05;
+    const auto& a = env_.settings.arena;
+    if (p.x < a.min.x + margin || p.x > a.max.x - margin || p.y < a.min.y + margin ||
+        p.y > a.max.y - margin) {
+      return false;
+    }
+    return !robotNear(p, env_.settings.robot_radius);
+  }
+
+  /// Moves on to the next side whose stand-off point is usable (at most one full turn).
+  void nextSide() {
+    for (int i = 0; i < 4; ++i) {
+      ++side_;
+      if (standable(estimate_ + side() * standOff())) {
+        return;
+      }
+    }
+  }
+
   PlanStatus seek() {
-    const Vec2 waypoint = estimate_ + normal() * (standOff() + 0.6);
-    // The block itself is an obstacle here: the robot goes around it to its open side.
+    if (!standable(estimate_ + side() * standOff()) ||
+        !standable(estimate_ + side() * (standOff() + 0.6))) {
+      nextSide();
+    }
+    const Vec2 waypoint = estimate_ + side() * (standOff() + 0.6);
+    // The block itself is an obstacle here: the robot goes around it to the chosen side.
     const double d = nav_.drive(waypoint, env_.settings.cruise_speed, true);
     if (d < 0.15) {
       if (!look()) {
@@ -287,6 +326,9 @@ class DeliverPlan final : public Plan {
       } else {
         to(Phase::kApproach);
       }
+    } else if (nav_.stalled() && d < 2.0) {
+      nextSide();  // something is in the way on this side
+      nav_.reset();
     }
     return PlanStatus::kRunning;
   }
@@ -308,7 +350,7 @@ class DeliverPlan final : public Plan {
   }
 
   PlanStatus approach() {
-    const Vec2 grab_point = estimate_ + normal() * standOff();
+    const Vec2 grab_point = estimate_ + side() * standOff();
     const double d = nav_.drive(grab_point, env_.settings.dock_speed, false);
     if (d < 0.05 || nav_.stalled()) {
       nav_.stop();
@@ -322,6 +364,7 @@ class DeliverPlan final : public Plan {
     const auto got = env_.caps.prod->grabAt(estimate_);
     if (got && got->value == block_id_) {
       lift_from_ = env_.caps.location->position();
+      lift_dir_ = side();
       choose();
       to(Phase::kLift);
       return PlanStatus::kRunning;
@@ -341,7 +384,7 @@ class DeliverPlan final : public Plan {
   /// Backs straight out along the destination's normal before travelling, so that a block taken
   /// from a tower does not sweep along the row of cells it came from.
   PlanStatus lift() {
-    const Vec2 out = lift_from_ + normal() * 0.8;
+    const Vec2 out = lift_from_ + lift_dir_ * 0.8;  // straight back the way it came
     const double d = nav_.drive(out, env_.settings.dock_speed * 2.0, false);
     if (d < 0.1 || nav_.stalled()) {
       nav_.stop();
@@ -350,6 +393,7 @@ class DeliverPlan final : public Plan {
         // Put it down here, in the open, and take it again from the right side.
         ++regrips_;
         env_.caps.prod->drop();
+        side_ = 0;
         to(Phase::kSeek);
         return PlanStatus::kRunning;
       }
@@ -535,6 +579,8 @@ class DeliverPlan final : public Plan {
   std::optional<int> cell_;
   std::optional<Vec2> search_target_;
   Vec2 lift_from_;
+  Vec2 lift_dir_;
+  int side_ = 0;
   int regrips_ = 0;
   double dock_best_ = 1e18;
   int dock_since_ = 0;
