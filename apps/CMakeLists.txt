@@ -31,8 +31,16 @@ target_link_libraries(collbing_app
   PRIVATE pugixml::pugixml)
 collbing_target_defaults(collbing_app)
 
+# Batch experiments (sweeps, CSV, statistics, plots): linked by collbing and tests/apps.
+find_package(Threads REQUIRED)
+add_library(collbing_batch STATIC
+  src/batch_csv.cpp src/batch_run.cpp src/batch_stats.cpp src/batch_sweep.cpp)
+target_include_directories(collbing_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(collbing_batch PUBLIC collbing_app PRIVATE pugixml::pugixml Threads::Threads)
+collbing_target_defaults(collbing_batch)
+
 # CLI11 is heavy to compile: it is included by main.cpp, commands.cpp and frames.cpp only.
 add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp)
 target_include_directories(collbing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(collbing PRIVATE collbing_app CLI11::CLI11)
+target_link_libraries(collbing PRIVATE collbing_app collbing_batch CLI11::CLI11)
 collbing_target_defaults(collbing)

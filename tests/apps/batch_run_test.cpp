@@ -1,0 +1,181 @@
+// Running sweeps for real (short runs): expected rows, shards merged equal the whole sweep,
+// resume adds only the missing rows, and the results file is protected.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "batch_run.h"
+#include "batch_test_util.h"
+
+using namespace collbing;
+using namespace collbing::app;
+
+namespace {
+
+/// Two loss rates x two failure settings x three seeds, 120 turns each.
+Sweep smallSweep() {
+  Sweep s;
+  s.scenarios = {ScenarioSpec{}};
+  s.allocators = {"demircf"};
+  s.failures = {FailureSetting{"0", 0, {}, 0}, FailureSetting{"1", 1, {}, 0}};
+  s.losses = {0.0, 0.5};
+  s.seeds = {1, 2, 3};
+  s.window = {10, 60};
+  s.max_turns = 120;
+  return s;
+}
+
+BatchOptions optionsFor(const std::string& out, int jobs = 2) {
+  BatchOptions o;
+  o.out = out;
+  o.jobs = jobs;
+  o.progress = ProgressStyle::kNone;
+  return o;
+}
+
+void checkSameRows(const std::vector<ResultRow>& a, const std::vector<ResultRow>& b) {
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CAPTURE(describeKey(a[i].key));
+    CHECK(sameOutcome(a[i], b[i]));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a small sweep writes one row per run in canonical order") {
+  testing::ScratchDir dir("sweep");
+  const Sweep sweep = smallSweep();
+  const BatchResult r = runBatch(sweep, optionsFor(dir.file("out/r.csv")), nullptr);
+  INFO(r.diagnostics.str());
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.planned == 12);
+  CHECK(r.ran == 12);
+  CHECK(r.skipped == 0);
+  const auto rows = testing::rowsOf(dir.file("out/r.csv"));
+  REQUIRE(rows.size() == 12);
+  const auto runs = expandSweep(sweep);
+  std::vector<RunKey> expected;
+  for (const auto& run : runs) {
+    expected.push_back(run.key);
+  }
+  std::sort(expected.begin(), expected.end(), canonicalLess);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    CHECK(rows[i].key == expected[i]);
+    CHECK(rows[i].summary.seed == rows[i].key.seed);
+    CHECK(rows[i].summary.turns <= 120);
+    CHECK(rows[i].summary.blocks_total == 7);
+    if (rows[i].key.failures == "0") {
+      CHECK(rows[i].schedule.empty());
+      CHECK(rows[i].summary.robots_failed == 0);
+    } else {
+      CHECK(rows[i].schedule.find('@') != std::string::npos);
+      CHECK(rows[i].summary.robots_failed == 1);
+    }
+    if (rows[i].key.loss == 0.0) {
+      CHECK(rows[i].summary.messages_lost == 0);
+    } else {
+      CHECK(rows[i].summary.messages_lost > 0);
+    }
+  }
+  // The same failure for a seed at every loss rate (a paired design).
+  CHECK(rows[6].key.failures == "1");
+  CHECK(rows[6].schedule == rows[9].schedule);
+}
+
+TEST_CASE("the same sweep run as two shards and merged equals the whole sweep row for row") {
+  testing::ScratchDir dir("shards");
+  const Sweep sweep = smallSweep();
+  REQUIRE(runBatch(sweep, optionsFor(dir.file("whole.csv"), 2), nullptr).exit_code == 0);
+  BatchOptions one = optionsFor(dir.file("s1.csv"), 1);
+  one.shard = {1, 2};
+  BatchOptions two = optionsFor(dir.file("s2.csv"), 2);
+  two.shard = {2, 2};
+  const BatchResult r1 = runBatch(sweep, one, nullptr);
+  const BatchResult r2 = runBatch(sweep, two, nullptr);
+  CHECK(r1.ran == 6);
+  CHECK(r2.ran == 6);
+  auto shard_rows = testing::rowsOf(dir.file("s2.csv"));
+  const auto first = testing::rowsOf(dir.file("s1.csv"));
+  shard_rows.insert(shard_rows.end(), first.begin(), first.end());
+  const MergeResult merged = mergeRows(shard_rows);
+  CHECK(merged.diagnostics.ok());
+  CHECK(merged.duplicates == 0);
+  checkSameRows(merged.rows, testing::rowsOf(dir.file("whole.csv")));
+}
+
+TEST_CASE("a resumed sweep adds only the missing rows") {
+  testing::ScratchDir dir("resume");
+  const Sweep sweep = smallSweep();
+  const std::string path = dir.file("r.csv");
+  REQUIRE(runBatch(sweep, optionsFor(path), nullptr).exit_code == 0);
+  const auto whole = testing::rowsOf(path);
+  REQUIRE(whole.size() == 12);
+
+  // Keep rows 0, 3, 4 and 11; mark the kept ones so that a rerun would be noticed.
+  std::vector<ResultRow> kept = {whole[0], whole[3], whole[4], whole[11]};
+  for (auto& r : kept) {
+    r.summary.wall_seconds = 1234.5;
+  }
+  testing::spit(path, formatCsv(kept) + "0.5,1,2,demircf,def");  // and a torn last line
+  BatchOptions resume = optionsFor(path);
+  resume.resume = true;
+  const BatchResult r = runBatch(sweep, resume, nullptr);
+  INFO(r.diagnostics.str());
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.skipped == 4);
+  CHECK(r.ran == 8);
+  const auto after = testing::rowsOf(path);
+  checkSameRows(after, whole);
+  CHECK(std::count_if(after.begin(), after.end(), [](const ResultRow& row) {
+          return row.summary.wall_seconds == 1234.5;
+        }) == 4);
+
+  // Nothing left to do.
+  const BatchResult again = runBatch(sweep, resume, nullptr);
+  CHECK(again.skipped == 12);
+  CHECK(again.ran == 0);
+}
+
+TEST_CASE("an existing results file is kept unless resumed or overwritten") {
+  testing::ScratchDir dir("protect");
+  const std::string path = dir.file("r.csv");
+  testing::spit(path, "precious\n");
+  Sweep sweep = smallSweep();
+  sweep.seeds = {1};
+  sweep.losses = {0.0};
+  sweep.failures = {FailureSetting{"0", 0, {}, 0}};
+  const BatchResult r = runBatch(sweep, optionsFor(path), nullptr);
+  CHECK(r.exit_code == 2);
+  CHECK(r.diagnostics.mentions("already exists"));
+  CHECK(testing::slurp(path) == "precious\n");
+
+  BatchOptions resume = optionsFor(path);
+  resume.resume = true;
+  const BatchResult bad = runBatch(sweep, resume, nullptr);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.diagnostics.mentions("r.csv:1: unknown column 'precious'"));
+
+  BatchOptions overwrite = optionsFor(path);
+  overwrite.overwrite = true;
+  CHECK(runBatch(sweep, overwrite, nullptr).exit_code == 0);
+  CHECK(testing::rowsOf(path).size() == 1);
+}
+
+TEST_CASE("a sweep with bad input runs nothing and says why") {
+  testing::ScratchDir dir("bad");
+  Sweep sweep = smallSweep();
+  sweep.allocators = {"greedy"};
+  const BatchResult r = runBatch(sweep, optionsFor(dir.file("r.csv")), nullptr);
+  CHECK(r.exit_code == 2);
+  CHECK(r.diagnostics.mentions("unknown allocator 'greedy'"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("r.csv")));
+
+  sweep = smallSweep();
+  sweep.scenarios[0].files.environment = "no/such/environment.xml";
+  const BatchResult missing = runBatch(sweep, optionsFor(dir.file("r.csv")), nullptr);
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.diagnostics.mentions("no/such/environment.xml"));
+  CHECK_FALSE(std::filesystem::exists(dir.file("r.csv")));
+}
