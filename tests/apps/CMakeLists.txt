@@ -8,3 +8,14 @@ collbing_add_test_suite(batch_tests
   batch_run_test.cpp
 )
 target_link_libraries(batch_tests PRIVATE collbing_batch)
+
+# Through the program: the smoke sweep whole, as two shards merged, resumed, summarized; bad
+# input exits 2 with file:line.
+foreach(step whole-equals-merged-shards resume-adds-missing-rows summarize-prints-cells
+             bad-experiment-file bad-csv)
+  add_test(NAME "batch_cli: ${step}"
+           COMMAND ${CMAKE_COMMAND} -DCOLLBING=$<TARGET_FILE:collbing> -DSTEP=${step}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch_cli/${step}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_cli_test.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
