@@ -212,6 +212,9 @@ BatchResult runBatch(const Sweep& sweep, const BatchOptions& options, std::FILE*
     if (options.out.empty()) {
       d.add("--out", 0, "a results file is required");
     }
+    if (options.resume && options.overwrite) {
+      d.add("--resume", 0, "--resume keeps the file's rows, --overwrite discards them: give one");
+    }
     if (options.shard.count < 1 || options.shard.index < 1 ||
         options.shard.index > options.shard.count) {
       d.add("--shard", 0, "bad shard");
@@ -273,10 +276,12 @@ BatchResult runBatch(const Sweep& sweep, const BatchOptions& options, std::FILE*
   }
 
   std::vector<RunSpec> todo;
+  std::set<RunKey, decltype(&canonicalLess)> done(&canonicalLess);
+  for (const ResultRow& r : rows) {
+    done.insert(r.key);
+  }
   for (const RunSpec& run : runs) {
-    const bool have =
-        std::any_of(rows.begin(), rows.end(), [&](const ResultRow& r) { return r.key == run.key; });
-    if (have) {
+    if (done.count(run.key) != 0) {
       ++result.skipped;
     } else {
       todo.push_back(run);
@@ -302,9 +307,11 @@ BatchResult runBatch(const Sweep& sweep, const BatchOptions& options, std::FILE*
     say(log, "shard " + std::to_string(options.shard.index) + "/" +
                  std::to_string(options.shard.count) + ": " + std::to_string(runs.size()) +
                  " runs, " + std::to_string(result.skipped) + " already in " + options.out + ", " +
-                 std::to_string(todo.size()) + " to run on " + std::to_string(jobs) + " threads");
+                 std::to_string(todo.size()) + " to run on " + std::to_string(jobs) +
+                 (jobs == 1 ? " thread" : " threads"));
   } else {
-    say(log, std::to_string(todo.size()) + " runs on " + std::to_string(jobs) + " threads");
+    say(log, std::to_string(todo.size()) + " runs on " + std::to_string(jobs) +
+                 (jobs == 1 ? " thread" : " threads"));
   }
 
   Progress progress(log, options.progress, static_cast<int>(todo.size()));
