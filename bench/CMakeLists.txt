@@ -26,3 +26,20 @@ if(TARGET collbing::physics AND NOT TARGET wander_bench)
   target_link_libraries(wander_bench PRIVATE collbing_bench_wander nlohmann_json::nlohmann_json)
   collbing_target_defaults(wander_bench)
 endif()
+
+# Google Benchmark micro-benchmarks of DEMiR-CF, the radio and GMoDS (issue 8). Built, not run
+# by ctest: build-*/bench/micro_bench [--benchmark_filter=...].
+if(TARGET collbing::capabilities AND TARGET collbing::organization AND NOT TARGET micro_bench)
+  find_package(benchmark REQUIRED)
+  add_executable(micro_bench
+    ${CMAKE_CURRENT_LIST_DIR}/micro_core.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/micro_radio.cpp
+    ${CMAKE_CURRENT_LIST_DIR}/micro_goals.cpp)
+  target_link_libraries(micro_bench PRIVATE
+    collbing::core collbing::capabilities collbing::organization
+    benchmark::benchmark benchmark::benchmark_main)
+  # DPTSS, auctions and consistency are private modules of core: reach their headers as
+  # tests/core does.
+  target_include_directories(micro_bench PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+  collbing_target_defaults(micro_bench)
+endif()

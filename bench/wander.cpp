@@ -140,6 +140,8 @@ WanderRun runWander(const WanderConfig& c) {
   std::vector<RayHit> hits(rays);
   // Wheel speeds chosen this tick: +1 turn left, -1 turn right, 0 straight.
   std::vector<signed char> turn(n, 0);
+  std::vector<double> cos_heading(n);
+  std::vector<double> sin_heading(n);
   const double alpha = c.alpha_degrees * std::numbers::pi / 180.0;
   const double v = c.wheel_speed;
   const double omega = v / c.wheel_base;  // one wheel at v, the other stopped
@@ -153,6 +155,8 @@ WanderRun runWander(const WanderConfig& c) {
       const RobotId id{static_cast<std::uint32_t>(i)};
       const double ch = std::cos(heading[i]);
       const double sh = std::sin(heading[i]);
+      cos_heading[i] = ch;
+      sin_heading[i] = sh;
       for (std::size_t k = 0; k < rays; ++k) {
         directions[k] = {ring[k].x * ch - ring[k].y * sh, ring[k].y * ch + ring[k].x * sh};
       }
@@ -194,7 +198,7 @@ WanderRun runWander(const WanderConfig& c) {
     for (std::size_t i = 0; i < n; ++i) {
       const RobotId id{static_cast<std::uint32_t>(i)};
       const double forward = turn[i] == 0 ? v : 0.5 * v;
-      world.commandVelocity(id, {forward * std::cos(heading[i]), forward * std::sin(heading[i])});
+      world.commandVelocity(id, {forward * cos_heading[i], forward * sin_heading[i]});
       if (turn[i] != 0) {
         ++run.turning;
         heading[i] += turn[i] * omega * c.tick_seconds;

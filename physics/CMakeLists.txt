@@ -13,3 +13,9 @@ target_link_libraries(collbing_physics
   PUBLIC collbing::core pugixml::pugixml
   PRIVATE box2d::box2d)
 collbing_target_defaults(collbing_physics)
+
+# World replaces Box2D's b2Timer (its per-island profiler) with a no-op; see src/world.cpp.
+option(COLLBING_BOX2D_PROFILE "Keep Box2D's own step timers (b2World::GetProfile)" OFF)
+if(COLLBING_BOX2D_PROFILE)
+  target_compile_definitions(collbing_physics PRIVATE COLLBING_BOX2D_PROFILE)
+endif()

@@ -96,15 +96,24 @@ class WorldLocation final : public Location {
 class WorldSonar final : public Sonar {
  public:
   WorldSonar(const World& world, RobotId robot, int rays, double range)
-      : world_(world), robot_(robot), rays_(std::max(rays, 1)), range_(range) {}
+      : world_(world),
+        robot_(robot),
+        rays_(std::max(rays, 1)),
+        range_(range),
+        hits_(static_cast<std::size_t>(rays_)) {
+    for (int i = 0; i < rays_; ++i) {
+      angles_.push_back(2.0 * std::numbers::pi * i / rays_);
+      directions_.push_back(physics::unitAt(angles_.back()));
+    }
+  }
   std::vector<SonarReading> scan() const override {
+    // One broad-phase query for the whole ring; the same readings as a castRay per ray.
+    world_.castRays(robot_, directions_, 0.0, range_, hits_);
     std::vector<SonarReading> out;
     out.reserve(static_cast<std::size_t>(rays_));
-    const Vec2 from = world_.robotPosition(robot_);
-    for (int i = 0; i < rays_; ++i) {
-      const double angle = 2.0 * std::numbers::pi * i / rays_;
-      const physics::RayHit hit = world_.castRay(from, physics::unitAt(angle), range_, robot_);
-      out.push_back({angle, hit.distance, hit.kind, hit.id, hit.point});
+    for (std::size_t i = 0; i < hits_.size(); ++i) {
+      const physics::RayHit& hit = hits_[i];
+      out.push_back({angles_[i], hit.distance, hit.kind, hit.id, hit.point});
     }
     return out;
   }
@@ -116,6 +125,9 @@ class WorldSonar final : public Sonar {
   RobotId robot_;
   int rays_;
   double range_;
+  std::vector<double> angles_;
+  std::vector<Vec2> directions_;
+  mutable std::vector<physics::RayHit> hits_;  // scratch of scan(): no allocation per scan
 };
 
 class WorldBlobFinder final : public BlobFinder {

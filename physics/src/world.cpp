@@ -8,6 +8,21 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__linux__) && !defined(COLLBING_BOX2D_PROFILE)
+// Box2D 2.4 times every island of every step with b2Timer (gettimeofday, about 20 ns a call
+// here): six calls per island, and every free robot is an island of its own, so with many
+// robots the profiler alone took about 40% of a step. Its figures only fill b2Profile, which
+// nothing in collbing reads. libbox2d calls b2Timer through its PLT, so these definitions
+// replace the library's for the whole process and the timer costs nothing. Simulation results
+// do not change. Configure with -DCOLLBING_BOX2D_PROFILE=ON to keep Box2D's own timers (for
+// b2World::GetProfile).
+b2Timer::b2Timer() : m_start_sec(0), m_start_usec(0) {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const {
+  return 0.0f;
+}
+#endif
+
 namespace collbing::physics {
 namespace {
 
@@ -73,7 +88,7 @@ struct Candidates : b2QueryCallback {
   static constexpr int kCapacity = 32;
   const b2Body* skip_a = nullptr;
   const b2Body* skip_b = nullptr;
-  b2Fixture* fixtures[kCapacity] = {};
+  b2Fixture* fixtures[kCapacity];  // the first `count` are set
   int count = 0;
   bool overflow = false;
 
@@ -101,6 +116,129 @@ RayHit hitFrom(b2Fixture* fixture, b2Vec2 point, Vec2 from) {
   return hit;
 }
 
+/// Largest distance from a fixture's body origin to any point of its shape (m).
+float extentOf(const b2Fixture* f) {
+  const b2Shape* shape = f->GetShape();
+  if (shape->GetType() == b2Shape::e_circle) {
+    const auto* c = static_cast<const b2CircleShape*>(shape);
+    return c->m_p.Length() + c->m_radius;
+  }
+  if (shape->GetType() == b2Shape::e_polygon) {
+    const auto* poly = static_cast<const b2PolygonShape*>(shape);
+    float r = 0.0f;
+    for (int i = 0; i < poly->m_count; ++i) {
+      r = std::max(r, poly->m_vertices[i].Length());
+    }
+    return r + poly->m_radius;
+  }
+  return std::numeric_limits<float>::infinity();  // not used by World
+}
+
+/// A uniform grid of the dynamic bodies' positions, rebuilt after every turn, that finds the
+/// bodies near a ray fan with a few cell look-ups instead of a walk down Box2D's tree. Static
+/// bodies (the four walls) are kept in a short list and tested directly.
+class BodyGrid {
+ public:
+  struct Entry {
+    float x = 0.0f;
+    float y = 0.0f;
+    float extent = 0.0f;
+    b2Fixture* fixture = nullptr;
+  };
+
+  /// Sizes the grid for an arena of `width` x `height` m (plus `border` on every side) holding
+  /// about `bodies` bodies.
+  void configure(double width, double height, double border, std::size_t bodies) {
+    cell_ = 1.0;
+    // Few bodies on a large floor: coarser cells keep the rebuild's prefix sum short.
+    const double max_cells = std::max<double>(1024.0, 4.0 * static_cast<double>(bodies));
+    const double area = (width + 2 * border) * (height + 2 * border);
+    cell_ = std::max(cell_, std::sqrt(area / max_cells));
+    origin_x_ = -border;
+    origin_y_ = -border;
+    nx_ = std::max(1, static_cast<int>(std::ceil((width + 2 * border) / cell_)));
+    ny_ = std::max(1, static_cast<int>(std::ceil((height + 2 * border) / cell_)));
+    inv_cell_ = 1.0 / cell_;
+    start_.assign(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1, 0);
+  }
+
+  /// Rebuilds from the bodies' current positions (a counting sort by cell; within a cell the
+  /// entries keep the order of `dynamic`).
+  void rebuild(const std::vector<b2Fixture*>& dynamic, const std::vector<float>& extents) {
+    const std::size_t n = dynamic.size();
+    cells_of_.resize(n);
+    std::fill(start_.begin(), start_.end(), 0u);
+    max_extent_ = 0.0f;
+    for (std::size_t i = 0; i < n; ++i) {
+      const b2Vec2 p = dynamic[i]->GetBody()->GetPosition();
+      const std::uint32_t c = cellIndex(p.x, p.y);
+      cells_of_[i] = c;
+      ++start_[c + 1];
+      max_extent_ = std::max(max_extent_, extents[i]);
+    }
+    for (std::size_t c = 1; c < start_.size(); ++c) {
+      start_[c] += start_[c - 1];
+    }
+    entries_.resize(n);
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const b2Vec2 p = dynamic[i]->GetBody()->GetPosition();
+      entries_[fill_[cells_of_[i]]++] = {p.x, p.y, extents[i], dynamic[i]};
+    }
+    valid_ = true;
+  }
+  void invalidate() { valid_ = false; }
+  bool valid() const { return valid_; }
+
+  /// Calls visit(entry) for every dynamic body whose shape's bounding box may overlap
+  /// [lo, hi] (a superset), cell by cell.
+  template <class Visit>
+  void query(double lo_x, double lo_y, double hi_x, double hi_y, Visit&& visit) const {
+    const double e = max_extent_;
+    const int x0 = column(lo_x - e);
+    const int x1 = column(hi_x + e);
+    const int y0 = row(lo_y - e);
+    const int y1 = row(hi_y + e);
+    for (int y = y0; y <= y1; ++y) {
+      const std::size_t row_start = static_cast<std::size_t>(y) * static_cast<std::size_t>(nx_);
+      const std::uint32_t end = start_[row_start + static_cast<std::size_t>(x1) + 1];
+      for (std::uint32_t k = start_[row_start + static_cast<std::size_t>(x0)]; k < end; ++k) {
+        const Entry& en = entries_[k];
+        if (en.x + en.extent >= lo_x && en.x - en.extent <= hi_x && en.y + en.extent >= lo_y &&
+            en.y - en.extent <= hi_y) {
+          visit(en);
+        }
+      }
+    }
+  }
+
+ private:
+  int clampCell(double v, int n) const {
+    if (!(v >= 0.0)) {
+      return 0;  // below the grid, or NaN
+    }
+    return v >= n ? n - 1 : static_cast<int>(v);
+  }
+  int column(double x) const { return clampCell((x - origin_x_) * inv_cell_, nx_); }
+  int row(double y) const { return clampCell((y - origin_y_) * inv_cell_, ny_); }
+  std::uint32_t cellIndex(float x, float y) const {
+    return static_cast<std::uint32_t>(row(y) * nx_ + column(x));
+  }
+
+  double cell_ = 1.0;
+  double inv_cell_ = 1.0;
+  double origin_x_ = 0.0;
+  double origin_y_ = 0.0;
+  int nx_ = 1;
+  int ny_ = 1;
+  float max_extent_ = 0.0f;
+  bool valid_ = false;
+  std::vector<std::uint32_t> start_;  // entries of cell c: [start_[c], start_[c + 1])
+  std::vector<std::uint32_t> fill_;
+  std::vector<std::uint32_t> cells_of_;
+  std::vector<Entry> entries_;
+};
+
 }  // namespace
 
 struct World::Impl {
@@ -122,12 +260,24 @@ struct World::Impl {
     bool identified = false;
   };
 
-  explicit Impl(const EnvironmentDef& e) : env(e), world(b2Vec2(0.0f, 0.0f)) {}
+  explicit Impl(const EnvironmentDef& e) : env(e), world(b2Vec2(0.0f, 0.0f)) {
+    // World never applies forces or torques (robots are driven by velocity, blocks held by
+    // joints), so there is nothing to clear after a step; skipping b2World::ClearForces saves a
+    // walk over every body per step. Anything that adds ApplyForce must call ClearForces.
+    world.SetAutoClearForces(false);
+  }
 
   EnvironmentDef env;
   b2World world;
   b2Body* ground = nullptr;
   std::vector<b2Body*> bodies;  // creation order: walls, blocks, robots
+  // For castRays: the static fixtures (walls), the dynamic ones (blocks, robots) with their
+  // extents, and the grid of the dynamic ones, valid while no body has moved or been added.
+  std::vector<b2Fixture*> static_fixtures;
+  std::vector<b2Fixture*> dynamic_fixtures;
+  std::vector<float> dynamic_extents;
+  BodyGrid grid;
+  std::size_t grid_robots = 0;  // robots when the grid was last sized
   std::vector<Robot> robots;
   std::vector<Block> blocks;
   core::Turn turn = 0;
@@ -149,6 +299,12 @@ struct World::Impl {
     return blocks[id.value];
   }
 
+  void addDynamic(b2Fixture* f) {
+    dynamic_fixtures.push_back(f);
+    dynamic_extents.push_back(extentOf(f));
+    grid.invalidate();
+  }
+
   void addWall(std::uint32_t index, Vec2 centre, Vec2 half) {
     b2BodyDef bd;
     bd.type = b2_staticBody;
@@ -160,7 +316,7 @@ struct World::Impl {
     b2FixtureDef fd;
     fd.shape = &box;
     fd.friction = 0.3f;
-    body->CreateFixture(&fd);
+    static_fixtures.push_back(body->CreateFixture(&fd));
     bodies.push_back(body);
   }
 
@@ -180,7 +336,7 @@ struct World::Impl {
     fd.shape = &box;
     fd.density = static_cast<float>(s.density);
     fd.friction = static_cast<float>(s.friction);
-    body->CreateFixture(&fd);
+    addDynamic(body->CreateFixture(&fd));
 
     // Top-down floor friction: a friction joint to the static ground body whose force limit
     // is the Coulomb force mu*m*g. The torque limit mu*m*g*0.383*size is the friction torque
@@ -217,6 +373,8 @@ World::World(const EnvironmentDef& env) : impl_(std::make_unique<Impl>(env)) {
   for (const BlockDef& b : env.blocks) {
     m.addBlock(b);
   }
+  m.grid.configure(w, h, t, env.blocks.size());
+  m.grid.rebuild(m.dynamic_fixtures, m.dynamic_extents);
 }
 
 World::~World() = default;
@@ -242,7 +400,7 @@ RobotId World::addRobot(Vec2 position, double heading) {
   fd.shape = &disc;
   fd.density = static_cast<float>(m.env.robots.density);
   fd.friction = static_cast<float>(m.env.robots.friction);
-  body->CreateFixture(&fd);
+  m.addDynamic(body->CreateFixture(&fd));
   Impl::Robot r;
   r.body = body;
   r.heading = heading;
@@ -263,6 +421,13 @@ void World::step() {
     m.world.Step(dt, p.velocity_iterations, p.position_iterations);
   }
   ++m.turn;
+  if (m.grid_robots != m.robots.size()) {
+    // Robots were added: resize the grid for them.
+    m.grid.configure(m.env.arena_width, m.env.arena_height, m.env.wall_thickness,
+                     m.dynamic_fixtures.size());
+    m.grid_robots = m.robots.size();
+  }
+  m.grid.rebuild(m.dynamic_fixtures, m.dynamic_extents);
 }
 
 core::Turn World::turn() const {
@@ -450,72 +615,77 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
   const Impl& m = *impl_;
   const Impl::Robot& r = m.robot(robot);
   const Vec2 centre = fromB2(r.body->GetPosition());
-  const b2Body* held = r.held ? m.block(*r.held).body : nullptr;
 
-  // Rays go in chunks so that their end points fit on the stack.
-  constexpr std::size_t kChunk = 64;
-  Vec2 from[kChunk];
-  Vec2 to[kChunk];
-  std::size_t hits = 0;
-  for (std::size_t first = 0; first < directions.size(); first += kChunk) {
-    const std::size_t n = std::min(kChunk, directions.size() - first);
-    // End points exactly as castRay computes them, and their bounding box.
-    double lo_x = centre.x, lo_y = centre.y, hi_x = centre.x, hi_y = centre.y;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 d = directions[first + i];
-      from[i] = centre + d * start;
-      to[i] = from[i] + normalized(d) * range;
-      lo_x = std::min({lo_x, from[i].x, to[i].x});
-      lo_y = std::min({lo_y, from[i].y, to[i].y});
-      hi_x = std::max({hi_x, from[i].x, to[i].x});
-      hi_y = std::max({hi_y, from[i].y, to[i].y});
-    }
-    // Padded for the rounding to float: a body any ray touches always overlaps the box.
-    constexpr double kPad = 1e-3;
+  // Every ray lies within `reach` of the centre. The pad covers the rounding to float: a body
+  // that any ray touches always overlaps the query box.
+  constexpr double kPad = 1e-3;
+  double max_d2 = 0.0;
+  for (const Vec2 d : directions) {
+    max_d2 = std::max(max_d2, dot(d, d));
+  }
+  const double reach = std::sqrt(max_d2) * std::abs(start) + range + kPad;
+  Candidates cand;
+  cand.skip_a = r.body;
+  cand.skip_b = r.held ? m.block(*r.held).body : nullptr;
+  if (m.grid.valid()) {
     b2AABB box;
-    box.lowerBound = toB2(Vec2{lo_x - kPad, lo_y - kPad});
-    box.upperBound = toB2(Vec2{hi_x + kPad, hi_y + kPad});
-    Candidates cand;
-    cand.skip_a = r.body;
-    cand.skip_b = held;
+    box.lowerBound = toB2(Vec2{centre.x - reach, centre.y - reach});
+    box.upperBound = toB2(Vec2{centre.x + reach, centre.y + reach});
+    for (b2Fixture* f : m.static_fixtures) {
+      if (b2TestOverlap(f->GetAABB(0), box) && !cand.ReportFixture(f)) {
+        break;
+      }
+    }
+    if (!cand.overflow) {
+      m.grid.query(centre.x - reach, centre.y - reach, centre.x + reach, centre.y + reach,
+                   [&](const BodyGrid::Entry& e) { cand.ReportFixture(e.fixture); });
+    }
+  } else {
+    b2AABB box;
+    box.lowerBound = toB2(Vec2{centre.x - reach, centre.y - reach});
+    box.upperBound = toB2(Vec2{centre.x + reach, centre.y + reach});
     m.world.QueryAABB(&cand, box);
+  }
 
+  std::size_t hits = 0;
+  for (std::size_t i = 0; i < directions.size(); ++i) {
+    const Vec2 d = directions[i];
+    // End points exactly as castRay computes them.
+    const Vec2 from = centre + d * start;
     if (cand.overflow) {
       // Crowded: the broad phase's own ray casts are cheaper than testing every candidate.
-      for (std::size_t i = 0; i < n; ++i) {
-        out[first + i] = castRay(from[i], directions[first + i], range, robot);
-        hits += out[first + i].kind != HitKind::None ? 1 : 0;
-      }
+      out[i] = castRay(from, d, range, robot);
+      hits += out[i].kind != HitKind::None ? 1 : 0;
       continue;
     }
-    for (std::size_t i = 0; i < n; ++i) {
-      RayHit& hit = out[first + i];
+    const Vec2 to = from + normalized(d) * range;
+    RayHit& hit = out[i];
+    if (cand.count > 0) {
+      b2RayCastInput input;
+      input.p1 = toB2(from);
+      input.p2 = toB2(to);
+      input.maxFraction = 1.0f;
       b2Fixture* best = nullptr;
       float best_fraction = 2.0f;
-      if (cand.count > 0) {
-        b2RayCastInput input;
-        input.p1 = toB2(from[i]);
-        input.p2 = toB2(to[i]);
-        input.maxFraction = 1.0f;
-        for (int c = 0; c < cand.count; ++c) {
-          b2RayCastOutput o;
-          if (cand.fixtures[c]->RayCast(&o, input, 0) && o.fraction < best_fraction) {
-            best = cand.fixtures[c];
-            best_fraction = o.fraction;
-          }
-        }
-        if (best != nullptr) {
-          // The hit point as b2World::RayCast computes it.
-          const b2Vec2 point = (1.0f - best_fraction) * input.p1 + best_fraction * input.p2;
-          hit = hitFrom(best, point, from[i]);
-          ++hits;
-          continue;
+      for (int c = 0; c < cand.count; ++c) {
+        b2RayCastOutput o;
+        if (cand.fixtures[c]->RayCast(&o, input, 0) && o.fraction < best_fraction) {
+          best = cand.fixtures[c];
+          best_fraction = o.fraction;
         }
       }
-      hit = RayHit{};
-      hit.distance = range;
-      hit.point = to[i];
+      if (best != nullptr) {
+        // The hit point as b2World::RayCast computes it.
+        const b2Vec2 point = (1.0f - best_fraction) * input.p1 + best_fraction * input.p2;
+        hit = hitFrom(best, point, from);
+        ++hits;
+        continue;
+      }
     }
+    hit.kind = HitKind::None;
+    hit.id = 0;
+    hit.distance = range;
+    hit.point = to;
   }
   return hits;
 }
