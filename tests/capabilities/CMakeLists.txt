@@ -6,6 +6,7 @@ collbing_add_test_suite(capabilities_tests
   test_prod.cpp
   test_structure_status.cpp
   test_radio.cpp
+  test_radio_grid.cpp
   test_agents_config.cpp
   test_default_configs.cpp)
 target_link_libraries(capabilities_tests PRIVATE collbing::capabilities)
