@@ -27,6 +27,100 @@ void Navigator::reset() {
   stalled_ = false;
 }
 
+namespace {
+
+/// Whether the segment p->q meets the box |x| <= hx, |y| <= hy (Liang-Barsky clipping).
+bool segmentMeetsBox(Vec2 p, Vec2 q, double hx, double hy) {
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = q - p;
+  const double lims[4][2] = {{-d.x, p.x + hx}, {d.x, hx - p.x}, {-d.y, p.y + hy}, {d.y, hy - p.y}};
+  for (const auto& l : lims) {
+    const double pk = l[0], qk = l[1];
+    if (pk == 0.0) {
+      if (qk < 0.0) {
+        return false;
+      }
+      continue;
+    }
+    const double t = qk / pk;
+    if (pk < 0.0) {
+      t0 = std::max(t0, t);
+    } else {
+      t1 = std::min(t1, t);
+    }
+    if (t0 > t1) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool insideBox(Vec2 p, double hx, double hy) {
+  return std::abs(p.x) <= hx && std::abs(p.y) <= hy;
+}
+
+}  // namespace
+
+Vec2 Navigator::route(Vec2 pos, Vec2 target) const {
+  const auto& s = env_.settings;
+  const bool carrying = env_.caps.prod != nullptr && env_.caps.prod->held().has_value();
+  const double margin = s.robot_radius + (carrying ? s.block_size + 0.05 : 0.0) + 0.15;
+  for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
+    if (st == nullptr || st->cellCount() == 0) {
+      continue;
+    }
+    const Vec2 a = st->cellCentre(0);
+    const Vec2 b = st->cellCentre(st->cellCount() - 1);
+    const Vec2 u = st->geometry().direction;
+    const Vec2 n = perpendicular(u);
+    const Vec2 c = (a + b) * 0.5;
+    const double hx = length(b - a) * 0.5 + st->cellSize() * 0.5 + margin;
+    const double hy = st->cellSize() * 0.5 + margin;
+    const auto local = [&](Vec2 w) { return Vec2{physics::dot(w - c, u), physics::dot(w - c, n)}; };
+    const Vec2 p = local(pos);
+    const Vec2 q = local(target);
+    if (insideBox(p, hx, hy) || insideBox(q, hx, hy) || !segmentMeetsBox(p, q, hx, hy)) {
+      continue;
+    }
+    // Around the nearest usable corner: one the robot can reach without crossing the row.
+    std::optional<Vec2> best;
+    double best_len = 1e18;
+    for (double sx : {-1.0, 1.0}) {
+      for (double sy : {-1.0, 1.0}) {
+        const Vec2 k{sx * (hx + 0.1), sy * (hy + 0.1)};
+        if (segmentMeetsBox(p, k, hx, hy)) {
+          continue;
+        }
+        const double len = length(k - p) + length(q - k);
+        if (len < best_len) {
+          best_len = len;
+          best = k;
+        }
+      }
+    }
+    if (best) {
+      return c + u * best->x + n * best->y;
+    }
+  }
+  return target;
+}
+
+double Navigator::structureClearance(Vec2 p) const {
+  double best = 1e18;
+  for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
+    if (st == nullptr || st->cellCount() == 0) {
+      continue;
+    }
+    const Vec2 a = st->cellCentre(0);
+    const Vec2 b = st->cellCentre(st->cellCount() - 1);
+    const Vec2 ab = b - a;
+    const double len2 = physics::dot(ab, ab);
+    const double t = len2 > 0 ? std::clamp(physics::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, length(p - (a + ab * t)) - st->cellSize() * 0.5);
+  }
+  return best;
+}
+
 void Navigator::stop() {
   if (env_.caps.movement != nullptr) {
     env_.caps.movement->stop();
@@ -37,8 +131,11 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
                         std::optional<std::uint32_t> ignore_block) {
   const auto& s = env_.settings;
   const Vec2 pos = env_.caps.location->position();
-  const Vec2 to = target - pos;
-  const double d = length(to);
+  const double d = length(target - pos);
+  // While travelling, go around the rows of cells rather than through them.
+  const Vec2 aim = avoid ? route(pos, target) : target;
+  const Vec2 to = aim - pos;
+  const double d_aim = length(to);
 
   // Progress: the best distance so far must shrink by 2 cm within stall_turns.
   if (d < best_ - 0.02) {
@@ -97,11 +194,11 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
     return d;
   }
 
-  if (!avoid || env_.caps.sonar == nullptr || d < 1e-9) {
-    env_.caps.movement->moveToward(target, speed);
+  if (!avoid || env_.caps.sonar == nullptr || d_aim < 1e-9) {
+    env_.caps.movement->moveToward(aim, speed);
     return d;
   }
-  Vec2 heading = to * (1.0 / d);
+  Vec2 heading = to * (1.0 / d_aim);
   Vec2 push{0, 0};
   for (const auto& r : env_.caps.sonar->scan()) {
     if (r.kind == physics::HitKind::None) {
@@ -134,7 +231,7 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
   }
   v = keepClear(v);
   const double step = speed * s.turn_seconds;
-  const double sp = d < step ? d / s.turn_seconds : speed;
+  const double sp = d_aim < step ? d_aim / s.turn_seconds : speed;
   env_.caps.movement->setVelocity(v * sp);
   return d;
 }

@@ -29,6 +29,12 @@ class Navigator {
   /// True when the last drive() calls made no progress for stall_turns.
   bool stalled() const { return stalled_; }
   void stop();
+  /// The next point to head for on the way from `pos` to `target`: `target` itself, or a
+  /// corner of a structure's row (grown by the robot's reach) when the straight way crosses it.
+  Vec2 route(Vec2 pos, Vec2 target) const;
+  /// Distance from `p` to the centre line of the nearest structure row, minus half a cell:
+  /// how far `p` is outside the band of cells (negative inside it). Large when there is none.
+  double structureClearance(Vec2 p) const;
 
  private:
   const PlanEnv& env_;

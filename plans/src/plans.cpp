@@ -151,6 +151,9 @@ class DeliverPlan final : public Plan {
     const auto object = numberParam(task, "object");
     block_id_ = object ? static_cast<std::uint32_t>(*object) : ~0u;
     estimate_ = Vec2{x.value_or(0.0), y.value_or(0.0)};
+    known_ = estimate_;
+    seen_ = false;
+    side_chosen_ = false;
     valid_ = x && y && object;
     grab_attempts_ = 0;
     regrips_ = 0;
@@ -167,7 +170,8 @@ class DeliverPlan final : public Plan {
       halt();
       return PlanStatus::kUnachievable;
     }
-    if (phase_ != Phase::kCarry && phase_ != Phase::kDock && phase_ != Phase::kBackOff) {
+    if (phase_ != Phase::kCarry && phase_ != Phase::kDock && phase_ != Phase::kBackOff &&
+        phase_ != Phase::kRegrip && phase_ != Phase::kLift) {
       look();
     }
     switch (phase_) {
@@ -181,6 +185,8 @@ class DeliverPlan final : public Plan {
         return grab();
       case Phase::kLift:
         return lift();
+      case Phase::kRegrip:
+        return regrip();
       case Phase::kCarry:
         return carry();
       case Phase::kDock:
@@ -210,6 +216,7 @@ class DeliverPlan final : public Plan {
         metres = dist(pos, estimate_) + dist(estimate_, dest);
         break;
       case Phase::kLift:
+      case Phase::kRegrip:
       case Phase::kCarry:
       case Phase::kDock:
         metres = dist(pos, dest);
@@ -234,6 +241,8 @@ class DeliverPlan final : public Plan {
         return "grab";
       case Phase::kLift:
         return "lift";
+      case Phase::kRegrip:
+        return "regrip";
       case Phase::kCarry:
         return "carry";
       case Phase::kDock:
@@ -245,7 +254,7 @@ class DeliverPlan final : public Plan {
   }
 
  private:
-  enum class Phase { kSeek, kSearch, kApproach, kGrab, kLift, kCarry, kDock, kBackOff };
+  enum class Phase { kSeek, kSearch, kApproach, kGrab, kLift, kRegrip, kCarry, kDock, kBackOff };
 
   caps::StructureStatus& destination() const { return *(env_.caps.*cfg_.destination); }
   Vec2 normal() const { return destination().approachNormal(); }
@@ -254,6 +263,9 @@ class DeliverPlan final : public Plan {
   }
 
   void to(Phase p) {
+    if (p == Phase::kSeek) {
+      side_chosen_ = false;
+    }
     phase_ = p;
     nav_.reset();
     dock_best_ = 1e18;
@@ -272,8 +284,16 @@ class DeliverPlan final : public Plan {
       }
     }
     if (hits > 0) {
-      estimate_ = sum * (1.0 / hits);
-      seen_ = true;
+      const Vec2 seen = sum * (1.0 / hits);
+      // Sonar estimates of a block's centre wobble by several centimetres with the ray angles.
+      // A block waiting in a tower cell is where the cell is (Add plans know it exactly) while
+      // the sonar agrees; anywhere else the sonar is the best guess.
+      if (cfg_.gate && dist(seen, known_) <= 0.25) {
+        estimate_ = known_;
+      } else {
+        estimate_ = seen;
+        seen_ = true;
+      }
     }
     return hits > 0;
   }
@@ -284,10 +304,14 @@ class DeliverPlan final : public Plan {
   Vec2 side() const {
     const Vec2 n = normal();
     switch (side_ % 4) {
-      case 0: return n;
-      case 1: return physics::perpendicular(n);
-      case 2: return physics::perpendicular(n) * -1.0;
-      default: return n * -1.0;
+      case 0:
+        return n;
+      case 1:
+        return physics::perpendicular(n);
+      case 2:
+        return physics::perpendicular(n) * -1.0;
+      default:
+        return n * -1.0;
     }
   }
 
@@ -297,6 +321,11 @@ class DeliverPlan final : public Plan {
     const auto& a = env_.settings.arena;
     if (p.x < a.min.x + margin || p.x > a.max.x - margin || p.y < a.min.y + margin ||
         p.y > a.max.y - margin) {
+      return false;
+    }
+    // Not on a row of cells: standing there would shove placed blocks. (In front of a cell, a
+    // stand-off point is a robot radius plus half a block out: that is allowed.)
+    if (nav_.structureClearance(p) < env_.settings.robot_radius - 0.1) {
       return false;
     }
     return !robotNear(p, env_.settings.robot_radius);
@@ -313,9 +342,14 @@ class DeliverPlan final : public Plan {
   }
 
   PlanStatus seek() {
-    if (!standable(estimate_ + side() * standOff()) ||
-        !standable(estimate_ + side() * (standOff() + 0.6))) {
-      nextSide();
+    if (!side_chosen_) {
+      // The open side first; another only when its stand-off point is unusable. The choice
+      // holds until the robot stalls, so that sensing noise cannot make it dither.
+      side_chosen_ = true;
+      if (!standable(estimate_ + side() * standOff()) ||
+          !standable(estimate_ + side() * (standOff() + 0.6))) {
+        nextSide();
+      }
     }
     const Vec2 waypoint = estimate_ + side() * (standOff() + 0.6);
     // The block itself is an obstacle here: the robot goes around it to the chosen side.
@@ -330,6 +364,7 @@ class DeliverPlan final : public Plan {
       nextSide();  // something is in the way on this side
       nav_.reset();
     }
+
     return PlanStatus::kRunning;
   }
 
@@ -390,14 +425,28 @@ class DeliverPlan final : public Plan {
       nav_.stop();
       if (!aligned() && regrips_ < 3) {
         // The block sits askew on the prod: docking it would sweep the neighbouring cells.
-        // Put it down here, in the open, and take it again from the right side.
+        // Put it down in the open in front of the destination and take it again from the
+        // right side.
         ++regrips_;
-        env_.caps.prod->drop();
-        side_ = 0;
-        to(Phase::kSeek);
+        if (!cell_) {
+          choose();
+        }
+        regrip_spot_ = destination().cellCentre(cell_.value_or(0)) + normal() * 3.3;
+        to(Phase::kRegrip);
         return PlanStatus::kRunning;
       }
       to(Phase::kCarry);
+    }
+    return PlanStatus::kRunning;
+  }
+
+  PlanStatus regrip() {
+    const double d = nav_.drive(regrip_spot_, env_.settings.cruise_speed, true);
+    if (d < 0.2 || nav_.stalled()) {
+      nav_.stop();
+      env_.caps.prod->drop();
+      side_ = 0;
+      to(Phase::kSeek);
     }
     return PlanStatus::kRunning;
   }
@@ -460,7 +509,7 @@ class DeliverPlan final : public Plan {
       nav_.drive(staging() + normal() * 1.0, env_.settings.cruise_speed, true);
       return PlanStatus::kRunning;
     }
-    if (robotNear(staging(), 0.9)) {
+    if (robotNear(staging(), 0.6)) {
       wait_turns_ = 10 + static_cast<int>(env_.rng->below(20));
       return PlanStatus::kRunning;
     }
@@ -472,11 +521,15 @@ class DeliverPlan final : public Plan {
     return PlanStatus::kRunning;
   }
 
-  /// Whether the sonar sees another robot within `radius` of `point`.
+  /// Whether the sonar sees another robot whose centre is within `radius` of `point`.
   bool robotNear(Vec2 point, double radius) const {
     for (const auto& r : env_.caps.sonar->scan()) {
-      if (r.kind == HitKind::Robot &&
-          dist(r.point, point) < radius + env_.settings.robot_radius * 0.5) {
+      if (r.kind != HitKind::Robot) {
+        continue;
+      }
+      // The ray meets the other robot's near side: its centre is a radius further on.
+      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+      if (dist(r.point + dir * env_.settings.robot_radius, point) < radius) {
         return true;
       }
     }
@@ -573,6 +626,8 @@ class DeliverPlan final : public Plan {
   core::Turn started_ = 0;
   std::uint32_t block_id_ = ~0u;
   Vec2 estimate_;
+  Vec2 known_;  ///< Where the task says the block is (the finder's estimate or a cell centre).
+  bool side_chosen_ = false;
   bool valid_ = false;
   bool seen_ = false;
   int grab_attempts_ = 0;
@@ -580,6 +635,7 @@ class DeliverPlan final : public Plan {
   std::optional<Vec2> search_target_;
   Vec2 lift_from_;
   Vec2 lift_dir_;
+  Vec2 regrip_spot_;
   int side_ = 0;
   int regrips_ = 0;
   double dock_best_ = 1e18;
