@@ -200,6 +200,16 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
   }
   Vec2 heading = to * (1.0 / d_aim);
   Vec2 push{0, 0};
+  // A carried block sticks out in front of the robot: on that side the robot reaches further.
+  Vec2 held_dir{0, 0};
+  double held_reach = 0.0;
+  if (env_.caps.prod != nullptr) {
+    if (const auto hb = env_.caps.prod->heldBlockPosition()) {
+      const Vec2 off = *hb - pos;
+      held_dir = normalized(off);
+      held_reach = std::max(0.0, length(off) + s.block_size * 0.5 - s.robot_radius);
+    }
+  }
   for (const auto& r : env_.caps.sonar->scan()) {
     if (r.kind == physics::HitKind::None) {
       continue;
@@ -207,7 +217,9 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
     if (ignore_block && r.kind == physics::HitKind::Block && r.id == *ignore_block) {
       continue;
     }
-    const double gap = r.distance - s.robot_radius;
+    const Vec2 ray{std::cos(r.angle), std::sin(r.angle)};
+    const double extra = held_reach * std::max(0.0, physics::dot(ray, held_dir));
+    const double gap = r.distance - s.robot_radius - extra;
     if (gap >= s.avoid_radius) {
       continue;
     }
