@@ -1,0 +1,86 @@
+#include "collbing/app/cost_functions.h"
+
+#include <doctest/doctest.h>
+
+using namespace collbing;
+using namespace collbing::app;
+
+namespace {
+core::Task pushAt(double x, double y, const std::string& id = "Push-object-A(object=1)") {
+  core::Task t;
+  t.id = core::TaskId{id};
+  t.kind = "Push-object-A";
+  t.params = {{"x", std::to_string(x)}, {"y", std::to_string(y)}, {"object", "1"}};
+  return t;
+}
+core::CostContext at(double x, double y, const char* agent = "ac1") {
+  core::CostContext c;
+  c.agent = core::AgentId{agent};
+  c.location = {x, y};
+  return c;
+}
+}  // namespace
+
+TEST_CASE("distance to object cost is the distance from the agent to the pickup") {
+  DistanceToObjectCost cost({{7, 17.5}, 1, 10.0});
+  CHECK(cost.getCost(pushAt(3, 4), at(0, 0)) == doctest::Approx(5.0));
+}
+
+TEST_CASE("a busy agent pays for finishing its current delivery first") {
+  DistanceToObjectCost cost({{10, 0}, 1, 10.0});
+  const core::Task current = pushAt(5, 0, "Push-object-A(object=2)");
+  core::CostContext c = at(0, 0);
+  c.current_task = &current;
+  // to the current pickup (5), on to the building (5), then to the new pickup at (10, 5): 5.
+  CHECK(cost.getCost(pushAt(10, 5), c) == doctest::Approx(15.0));
+}
+
+TEST_CASE("random cost is stable per task and agent and differs between agents") {
+  RandomCost cost({{0, 0}, 42, 10.0});
+  const auto t = pushAt(1, 1);
+  const double a = cost.getCost(t, at(0, 0, "ac1"));
+  CHECK(a == cost.getCost(t, at(5, 5, "ac1")));
+  CHECK(a != cost.getCost(t, at(0, 0, "ac2")));
+  CHECK(a >= 0.0);
+  CHECK(a < 10.0);
+  RandomCost other_seed({{0, 0}, 43, 10.0});
+  CHECK(a != other_seed.getCost(t, at(0, 0, "ac1")));
+}
+
+TEST_CASE("the cost-function file maps goals to registered cost functions") {
+  const auto load = parseCostMapping(R"(<cost-functions>
+  <cost-function type="RandomCost"><task name="Find-object-A"/></cost-function>
+  <cost-function type="DistanceToObjectCost"><task name="Push-object-A"/></cost-function>
+</cost-functions>)",
+                                     "c.xml", CostFunctionRegistry::builtin());
+  REQUIRE(load.mapping.has_value());
+  CHECK(load.mapping->by_goal.at("Find-object-A") == "RandomCost");
+  CHECK(load.mapping->by_goal.at("Push-object-A") == "DistanceToObjectCost");
+}
+
+TEST_CASE("an unknown cost function is reported with its file and line") {
+  const auto load = parseCostMapping(R"(<cost-functions>
+  <cost-function type="RandomCost"><task name="Find-object-A"/></cost-function>
+  <cost-function type="TeleportCost"><task name="Push-object-A"/></cost-function>
+</cost-functions>)",
+                                     "c.xml", CostFunctionRegistry::builtin());
+  CHECK_FALSE(load.mapping.has_value());
+  REQUIRE(load.diagnostics.size() == 1);
+  CHECK(load.diagnostics.items()[0].str().rfind("c.xml:3: unknown cost function 'TeleportCost'",
+                                                0) == 0);
+}
+
+TEST_CASE("a goal mapped twice and malformed XML are errors with lines") {
+  const auto twice = parseCostMapping(R"(<cost-functions>
+  <cost-function type="RandomCost"><task name="G"/></cost-function>
+  <cost-function type="RandomCost"><task name="G"/></cost-function>
+</cost-functions>)",
+                                      "c.xml", CostFunctionRegistry::builtin());
+  CHECK(twice.diagnostics.mentions("c.xml:3: goal 'G' already has a cost function (line 2)"));
+  const auto bad = parseCostMapping("<cost-functions>\n<cost-function", "c.xml",
+                                    CostFunctionRegistry::builtin());
+  REQUIRE(bad.diagnostics.size() == 1);
+  CHECK(bad.diagnostics.mentions("c.xml:2: malformed XML"));
+  const auto missing = loadCostMapping("/nonexistent/costs.xml", CostFunctionRegistry::builtin());
+  CHECK(missing.diagnostics.mentions("/nonexistent/costs.xml: cannot open"));
+}

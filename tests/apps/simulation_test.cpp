@@ -1,0 +1,88 @@
+#include "collbing/app/simulation.h"
+
+#include <doctest/doctest.h>
+
+using namespace collbing;
+using namespace collbing::app;
+
+TEST_CASE("failure specs parse names, turns and recovery turns") {
+  std::string error;
+  auto a = parseFailure("ac1@300", &error);
+  REQUIRE(a.has_value());
+  CHECK(a->robot == "ac1");
+  CHECK(a->turn == 300);
+  CHECK_FALSE(a->recover.has_value());
+  auto b = parseFailure("b2@100-250", &error);
+  REQUIRE(b.has_value());
+  CHECK(b->recover == 250);
+  CHECK_FALSE(parseFailure("ac1", &error).has_value());
+  CHECK(error.find("expected NAME@TURN") != std::string::npos);
+  CHECK_FALSE(parseFailure("ac1@x", &error).has_value());
+  CHECK_FALSE(parseFailure("ac1@300-200", &error).has_value());
+  CHECK(error.find("after the failure turn") != std::string::npos);
+}
+
+TEST_CASE("a failure naming no agent of the scenario is found before the run") {
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  CHECK(Simulation::findUnknownRobot(*load.scenario, {{"ac1", 5, {}}}) == std::nullopt);
+  CHECK(Simulation::findUnknownRobot(*load.scenario, {{"ac1", 5, {}}, {"zed", 9, {}}}) ==
+        std::string("zed"));
+}
+
+TEST_CASE("a run cut short by the turn limit says so and counts what it did") {
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  RunOptions o;
+  o.max_turns = 200;
+  o.loss = 0.4;
+  Simulation sim(*load.scenario, o);
+  const RunSummary s = sim.run();
+  CHECK_FALSE(s.completed);
+  CHECK(s.turns == 200);
+  CHECK(s.sim_seconds == doctest::Approx(20.0));
+  CHECK(s.reason.find("did not complete within 200 turns") != std::string::npos);
+  CHECK(s.messages_sent > 0);
+  // Each message goes to 5 receivers; about 40% of the copies are lost.
+  const double lost_fraction = static_cast<double>(s.messages_lost) / (5.0 * s.messages_sent);
+  CHECK(lost_fraction == doctest::Approx(0.4).epsilon(0.1));
+  CHECK(s.seed == 1);
+}
+
+TEST_CASE("failing robots are counted and a failed robot stops") {
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  RunOptions o;
+  o.max_turns = 120;
+  o.failures = {{"ac1", 50, {}}, {"b1", 60, 100}};
+  Simulation sim(*load.scenario, o);
+  physics::RobotId ac1{};
+  for (const auto& r : sim.robots()) {
+    if (r.name == "ac1") {
+      ac1 = r.id;
+    }
+  }
+  while (sim.turn() < 60) {
+    sim.step();
+  }
+  const core::Vec2 at = sim.world().robotPosition(ac1);
+  while (sim.step()) {
+  }
+  const auto s = sim.summary();
+  CHECK(s.robots_failed == 2);
+  CHECK(sim.world().robotPosition(ac1) == at);
+  for (const auto& r : sim.robots()) {
+    CHECK(r.failed == (r.name == "ac1"));  // b1 recovered at turn 100
+  }
+}
+
+TEST_CASE("the default scenario builds the whole tower") {
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  Simulation sim(*load.scenario, RunOptions{});
+  const RunSummary s = sim.run();
+  CHECK(s.completed);
+  CHECK(s.blocks_placed == 7);
+  CHECK(s.tasks_achieved >= 17);  // 7 finds, 7 pushes, 4 adds (some finds end with nothing left)
+  CHECK(s.overlaps == 0);
+}
