@@ -1,7 +1,8 @@
 # Benchmarks: programs that print timings, not tests.
 #
-# The top-level CMakeLists does not add this folder yet; render/CMakeLists.txt includes it so
-# frame_bench builds. Each target is guarded so adding the folder twice is harmless.
+# The top-level CMakeLists adds this folder before render/, and render/CMakeLists.txt adds it
+# again (for frame_bench, whose renderer target exists only then). Every target is guarded, so
+# each is defined once, by whichever pass first can.
 
 if(TARGET collbing_render AND NOT TARGET frame_bench)
   # Frame cost of the OSMesa renderer: draw, PNG write, first frame, context creation.
