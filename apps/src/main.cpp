@@ -34,6 +34,8 @@ nlohmann::ordered_json toJson(const app::RunSummary& s) {
   j["blocks_placed"] = s.blocks_placed;
   j["blocks_total"] = s.blocks_total;
   j["wall_seconds"] = s.wall_seconds;
+  j["distance_m"] = s.distance_m;
+  j["allocator"] = s.allocator;
   j["seed"] = s.seed;
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.trace_hash));
@@ -60,6 +62,8 @@ void printSummary(const app::RunSummary& s) {
               static_cast<unsigned long long>(s.messages_lost));
   std::printf("  robots failed:   %d\n", s.robots_failed);
   std::printf("  overlaps:        %d (%d extra robot-turns)\n", s.overlaps, s.overlap_turns);
+  std::printf("  distance:        %.1f m travelled by all robots (%s allocation)\n", s.distance_m,
+              s.allocator.c_str());
   std::printf("  seed:            %llu   trace hash %016llx\n",
               static_cast<unsigned long long>(s.seed),
               static_cast<unsigned long long>(s.trace_hash));
@@ -99,6 +103,10 @@ int main(int argc, char** argv) {
   run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
   run->add_option("--log-dir", options.log_dir, "write per-agent DEMiR-CF logs here");
   run->add_flag("--json", json, "print the summary as one JSON object");
+  run->add_option("--allocator", options.allocator,
+                  "demircf (default): every robot allocates with its DEMiR-CF instance; central: "
+                  "an omniscient, lossless central planner (the baseline)")
+      ->check(CLI::IsMember({"demircf", "central"}));
   app::addFrameOptions(*run, frames);
 
   CLI::App* validate = cli.add_subcommand("validate", "check configuration files without running");

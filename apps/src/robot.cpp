@@ -2,6 +2,8 @@
 
 #include <spdlog/sinks/basic_file_sink.h>
 
+#include "central.h"
+
 namespace collbing::app::detail {
 
 namespace {
@@ -56,6 +58,8 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
       rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)),
       control_(core::AgentId{def.name}, shared.scenario.goals, shared.scenario.roles, scoresOf(def),
                *this) {
+  central_ = shared.central;
+  last_position_ = world_.robotPosition(id_);
   if (caps_.prod) {
     traced_prod_ = std::make_unique<TracedProd>(*caps_.prod,
                                                 [this](std::string_view what, physics::BlockId b) {
@@ -93,7 +97,15 @@ std::string_view Robot::phase() const {
 }
 
 void Robot::decide(const std::vector<core::Message>& inbox) {
-  control_.step(caps_.location->position(), inbox);
+  if (central_ == nullptr) {
+    control_.step(caps_.location->position(), inbox);
+  }
+}
+
+void Robot::recordMotion() {
+  const core::Vec2 p = world_.robotPosition(id_);
+  distance_ += core::distance(p, last_position_);
+  last_position_ = p;
 }
 
 void Robot::act() {
@@ -111,7 +123,14 @@ void Robot::act() {
   }
   const core::TaskId id = task_->id;
   endPlan(plans::nameOf(s));
-  if (s == plans::PlanStatus::kAchieved) {
+  const bool achieved = s == plans::PlanStatus::kAchieved;
+  if (central_ != nullptr) {
+    if (achieved) {
+      central_->achieved(id);
+    } else {
+      central_->released(def_.name, id, true);
+    }
+  } else if (achieved) {
     control_.achieved(id);
   } else {
     control_.unachievable(id);
@@ -133,6 +152,12 @@ void Robot::fail() {
   }
   const std::optional<core::Task> was = task_;
   endPlan("robot failed");
+  if (central_ != nullptr) {
+    if (was) {
+      central_->released(def_.name, was->id, false);
+    }
+    return;
+  }
   demircf_->agentFailed();
   if (was) {
     // Silenced: DEMiR-CF forgets the task without telling anyone.
@@ -142,7 +167,9 @@ void Robot::fail() {
 
 void Robot::recover() {
   failed_ = false;
-  demircf_->agentRecovered();
+  if (central_ == nullptr) {
+    demircf_->agentRecovered();
+  }
 }
 
 void Robot::start(const core::Task& task, const org::Params& params) {
@@ -182,7 +209,11 @@ void Robot::raise(std::string_view event, const core::TaskParams& params) {
     return;
   }
   events_.goalEvent(def_.name, *task_, event, params);
-  control_.raiseEvent(task_->id, std::string(event), params);
+  if (central_ != nullptr) {
+    central_->raise(task_->id, std::string(event), params);
+  } else {
+    control_.raiseEvent(task_->id, std::string(event), params);
+  }
 }
 
 int Robot::total(physics::BlockType type) const {
@@ -190,6 +221,10 @@ int Robot::total(physics::BlockType type) const {
 }
 
 int Robot::found(physics::BlockType type) const {
+  if (central_ != nullptr) {
+    return central_->instances(std::string("Push-object-") +
+                               static_cast<char>('A' + static_cast<int>(type)));
+  }
   const org::SpecId spec = push_specs_[static_cast<std::size_t>(type)];
   int n = 0;
   for (const auto& g : control_.goalTree().instances()) {

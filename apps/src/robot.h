@@ -19,6 +19,8 @@
 
 namespace collbing::app::detail {
 
+class CentralPlanner;
+
 /// What a robot reports to the simulation (for the trace and the metrics).
 class RobotEvents {
  public:
@@ -50,6 +52,8 @@ class Robot final : public org::ExecutionComponent,
     std::uint64_t seed;
     core::LogConfig log;
     core::Observer* observer = nullptr;
+    /// Set for `--allocator central`: the planner assigns tasks; DEMiR-CF stays unused.
+    CentralPlanner* central = nullptr;
   };
   Robot(const Shared& shared, const caps::AgentDef& def);
   ~Robot() override;
@@ -61,6 +65,12 @@ class Robot final : public org::ExecutionComponent,
   /// The task whose plan runs, if any.
   const std::optional<core::Task>& executing() const { return task_; }
   std::string_view phase() const;
+  /// Where the robot really is (the central planner's omniscient view).
+  core::Vec2 truePosition() const { return world_.robotPosition(id_); }
+  /// Metres travelled so far.
+  double distance() const { return distance_; }
+  /// Adds this turn's displacement to distance().
+  void recordMotion();
   core::DEMiRCF& framework() { return *demircf_; }
   const core::DEMiRCF& framework() const { return *demircf_; }
   org::ControlComponent& control() { return control_; }
@@ -105,6 +115,9 @@ class Robot final : public org::ExecutionComponent,
   std::unique_ptr<plans::Plan> idle_;  ///< Runs while no task's plan does.
   std::optional<core::Task> task_;
   bool failed_ = false;
+  CentralPlanner* central_ = nullptr;
+  core::Vec2 last_position_;
+  double distance_ = 0.0;
   std::vector<org::SpecId> push_specs_;  // Push-object-A/B/C spec ids (for found())
 };
 

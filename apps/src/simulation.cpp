@@ -8,6 +8,7 @@
 
 #include <spdlog/sinks/basic_file_sink.h>
 
+#include "central.h"
 #include "collbing/app/oracle.h"
 #include "collbing/app/trace.h"
 #include "robot.h"
@@ -92,13 +93,16 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     if (!o.log_dir.empty()) {
       std::filesystem::create_directories(o.log_dir);
     }
+    if (o.allocator == "central") {
+      central = std::make_unique<detail::CentralPlanner>(s, costs);
+    }
     for (const auto& def : s.agents.agents) {
       if (!o.log_dir.empty()) {
         log.sink = std::make_shared<spdlog::sinks::basic_file_sink_st>(
             (std::filesystem::path(o.log_dir) / (def.name + ".log")).string(), true);
         log.level = spdlog::level::debug;
       }
-      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this};
+      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, central.get()};
       robots.push_back(std::make_unique<Robot>(shared, def));
       problems_seen.resize(robots.size(), 0);
       by_name[def.name] = robots.back().get();
@@ -112,8 +116,10 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     trace.write(
         0,
         {{"type", "start"}, {"seed", seed}, {"robots", robots.size()}, {"blocks", blocks_total}});
-    for (auto& r : robots) {
-      r->control().initialize();
+    if (!central) {
+      for (auto& r : robots) {
+        r->control().initialize();
+      }
     }
   }
 
@@ -275,7 +281,14 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     radio.deliver([&](physics::RobotId to, physics::RobotId, const core::Message& m) {
       inbox[to.value].push_back(m);
     });
-    // 3. Sense and decide.
+    // 3. Sense and decide (with the central baseline: the planner decides for everyone).
+    if (central) {
+      std::vector<Robot*> all;
+      for (auto& r : robots) {
+        all.push_back(r.get());
+      }
+      central->assign(all, world.turn());
+    }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (!robots[i]->failed()) {
         robots[i]->decide(inbox[i]);
@@ -290,6 +303,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     // 5. Physics.
     world.step();
     // 6. Record.
+    for (auto& r : robots) {
+      r->recordMotion();
+    }
     countOverlaps();
     recordProblems();
     check = checkMission(world);
@@ -332,6 +348,10 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     s.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     s.seed = seed;
+    for (const auto& r : robots) {
+      s.distance_m += r->distance();
+    }
+    s.allocator = options.allocator;
     s.trace_hash = trace.hash();
     s.world_hash = world.stateHash();
     s.reason = reason;
@@ -345,6 +365,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   detail::Radio radio;
   TaskCostFunction costs;
   Trace trace;
+  std::unique_ptr<detail::CentralPlanner> central;
   std::chrono::steady_clock::time_point started;
   std::vector<std::unique_ptr<Robot>> robots;
   std::map<std::string, Robot*> by_name;

@@ -53,6 +53,9 @@ struct RunSummary {
   int blocks_placed = 0;
   int blocks_total = 0;
   double wall_seconds = 0.0;
+  /// Metres travelled by all robots together.
+  double distance_m = 0.0;
+  std::string allocator;  ///< "demircf" or "central"
   std::uint64_t seed = 0;
   std::uint64_t trace_hash = 0;
   std::uint64_t world_hash = 0;
