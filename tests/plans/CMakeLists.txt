@@ -1,0 +1,12 @@
+# Unit tests of every plan against fake capabilities (fake_world.h: a kinematic 2-D world, no
+# Box2D). The navigator is private to collbing_plans, hence its source folder on the include path.
+collbing_add_test_suite(plans_tests
+  fake_world_test.cpp
+  load_scenario_test.cpp
+  find_object_test.cpp
+  deliver_test.cpp
+  idle_test.cpp
+  navigator_test.cpp)
+target_link_libraries(plans_tests PRIVATE collbing::plans)
+target_include_directories(plans_tests PRIVATE ${PROJECT_SOURCE_DIR}/plans/src
+                                               ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,167 @@
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "fake_world.h"
+
+using namespace collbing;
+using namespace collbing::plans;
+using namespace collbing::plans::testing;
+
+namespace {
+
+/// The position a found event reports.
+Vec2 reported(const RaisedEvent& e) {
+  return {std::stod(e.params.at("x")), std::stod(e.params.at("y"))};
+}
+
+}  // namespace
+
+namespace {
+
+/// Runs Find-object-A with one unidentified A at `offset` from the robot and checks the report.
+void checkReportsAt(Vec2 offset) {
+  CAPTURE(offset.x);
+  CAPTURE(offset.y);
+  Rig rig({6.0, 4.0});
+  rig.knowledge.totals = {1, 0, 0};
+  rig.world.addBlock(BlockType::B, {1.0, 1.0});  // so that the A's id is not 0
+  const Vec2 at = rig.pos() + offset;
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, at);
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "1"}}));
+
+  CHECK(rig.run(*plan, 5) == PlanStatus::kAchieved);
+  REQUIRE(rig.events.events.size() == 1);
+  const RaisedEvent& e = rig.events.events[0];
+  CHECK(e.name == "foundA");
+  CHECK(e.params.size() == 3);
+  CHECK(e.params.at("object") == std::to_string(a));
+  CHECK(dist(reported(e), at) < 0.15);
+  CHECK(rig.world.block(a).identified);
+}
+
+}  // namespace
+
+TEST_CASE("find-object-A reports an A in view with its id and centre, and is achieved") {
+  // Face on to a sonar ray (rays every 22.5 degrees), and one between rays.
+  for (const Vec2 offset : {Vec2{2.0, 0.0}, Vec2{0.0, -1.5}, Vec2{-0.7, 1.9}}) {
+    checkReportsAt(offset);
+  }
+}
+
+// PLAN BUG (reported): FindObjectPlan takes the block's centre to be the first sonar hit point
+// plus half a block along that ray. That holds only for a ray meeting a face square on; for a ray
+// meeting the face obliquely, or near a corner, the guess is off by up to the blob finder's
+// tolerance (0.3 m): 0.153 m at (1.3, 1.1), 0.157 m at (-1.6, -0.5), 0.286 m at (-2.1, 1.1); over
+// a grid of blocks 0.8..2.5 m away, 40 % of the reports are more than 0.15 m off.
+TEST_CASE("find-object-A reports the centre of a block seen obliquely within 0.15 m" *
+          doctest::may_fail()) {
+  for (const Vec2 offset : {Vec2{1.3, 1.1}, Vec2{-1.6, -0.5}, Vec2{-2.1, 1.1}}) {
+    checkReportsAt(offset);
+  }
+}
+
+TEST_CASE("find-object-B and find-object-C report blocks of their own type") {
+  for (const BlockType type : {BlockType::B, BlockType::C}) {
+    const std::string letter(physics::blockTypeName(type));
+    CAPTURE(letter);
+    Rig rig({6.0, 4.0});
+    rig.knowledge.totals = {1, 1, 1};
+    rig.world.addBlock(BlockType::A, {6.0, 5.5});  // an A in view is not what is sought
+    const std::uint32_t b = rig.world.addBlock(type, {7.5, 4.0});
+    auto plan = rig.make("Find-object-" + letter);
+    plan->start(task("Find-object-" + letter, {{"n", "1"}}));
+    CHECK(rig.run(*plan, 5) == PlanStatus::kAchieved);
+    REQUIRE(rig.events.events.size() == 1);
+    CHECK(rig.events.events[0].name == "found" + letter);
+    CHECK(rig.events.events[0].params.at("object") == std::to_string(b));
+    CHECK(dist(reported(rig.events.events[0]), {7.5, 4.0}) < 0.15);
+    CHECK_FALSE(rig.world.block(0).identified);
+  }
+}
+
+TEST_CASE("find-object-A ignores B, C and identified A blocks, and keeps searching") {
+  Rig rig({6.0, 4.0});
+  rig.knowledge.totals = {2, 1, 1};
+  rig.knowledge.founds = {1, 0, 0};
+  const std::uint32_t b = rig.world.addBlock(BlockType::B, {8.0, 4.0});
+  const std::uint32_t c = rig.world.addBlock(BlockType::C, {6.0, 6.0});
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {4.5, 3.0});
+  rig.world.block(a).identified = true;  // someone else found this one
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "2"}}));
+
+  const Vec2 start = rig.pos();
+  double farthest = 0.0;
+  const PlanStatus s = rig.run(*plan, 300, [&] {
+    farthest = std::max(farthest, dist(rig.pos(), start));
+    return false;
+  });
+  CHECK(s == PlanStatus::kRunning);
+  CHECK(rig.events.events.empty());
+  CHECK_FALSE(rig.world.block(b).identified);
+  CHECK_FALSE(rig.world.block(c).identified);
+  CHECK(farthest > 1.0);  // it wanders rather than standing still
+  CHECK(plan->estimateRemaining() > 0);
+}
+
+TEST_CASE("find-object-A is achieved at once, raising nothing, when every A is already found") {
+  Rig rig({6.0, 4.0});
+  rig.knowledge.totals = {2, 0, 0};
+  rig.knowledge.founds = {2, 0, 0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {7.5, 4.0});
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "2"}}));
+  CHECK(plan->tick() == PlanStatus::kAchieved);
+  CHECK(rig.events.events.empty());
+  CHECK_FALSE(rig.world.block(a).identified);
+  CHECK(length(rig.me().vel) == 0.0);
+}
+
+TEST_CASE("find-object-A becomes achieved while searching once the team has found every A") {
+  Rig rig({6.0, 4.0});
+  rig.knowledge.totals = {1, 0, 0};
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "1"}}));
+  CHECK(rig.run(*plan, 50) == PlanStatus::kRunning);
+  rig.knowledge.founds = {1, 0, 0};  // another robot reported it
+  CHECK(rig.run(*plan, 2) == PlanStatus::kAchieved);
+  CHECK(rig.events.events.empty());
+  CHECK(length(rig.me().vel) == 0.0);
+}
+
+TEST_CASE("find-object-A wanders the search area until it finds a distant A") {
+  Rig rig({2.0, 2.0}, 11);
+  rig.knowledge.totals = {1, 0, 0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {10.0, 7.0});
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "1"}}));
+  bool inside = true;
+  const PlanStatus s = rig.run(*plan, 5000, [&] {
+    const Vec2 p = rig.pos();
+    inside = inside && p.x > 0.0 && p.x < 12.0 && p.y > 0.0 && p.y < 12.0;
+    return false;
+  });
+  CHECK(s == PlanStatus::kAchieved);
+  CHECK(inside);
+  REQUIRE(rig.events.events.size() == 1);
+  CHECK(rig.events.events[0].params.at("object") == std::to_string(a));
+  CHECK(dist(reported(rig.events.events[0]), {10.0, 7.0}) < 0.15);
+  CHECK(rig.world.block(a).shoved < 0.05);  // found by looking, not by bumping into it
+}
+
+TEST_CASE("halting find-object-A stops the robot") {
+  Rig rig({6.0, 4.0});
+  rig.knowledge.totals = {1, 0, 0};
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "1"}}));
+  rig.run(*plan, 20);
+  REQUIRE(length(rig.me().vel) > 0.1);
+  plan->halt();
+  const Vec2 at = rig.pos();
+  for (int i = 0; i < 10; ++i) {
+    rig.world.advance();
+  }
+  CHECK(dist(rig.pos(), at) < 1e-9);
+}
