@@ -26,6 +26,17 @@ if(TARGET collbing::physics AND NOT TARGET wander_bench)
   add_executable(wander_bench ${CMAKE_CURRENT_LIST_DIR}/wander_main.cpp)
   target_link_libraries(wander_bench PRIVATE collbing_bench_wander nlohmann_json::nlohmann_json)
   collbing_target_defaults(wander_bench)
+
+  # The benchmark's determinism as a test (the only bench entry ctest runs; about 20 ms): two
+  # fresh worlds of 40 robots give the same hash after 200 ticks, and it is the hash the physics
+  # gave when this test was written (also with one castRay per ray on the physics before
+  # castRays). A deliberate change of simulation results must update it. The top-level
+  # include(CTest) comes after this folder, hence enable_testing() here.
+  if(COLLBING_BUILD_TESTS)
+    enable_testing()
+    add_test(NAME "wander_bench: the same seed gives the same world hash"
+             COMMAND wander_bench --robots 40 --ticks 200 --runs 2 --expect-hash 1140c27a4d6d3551)
+  endif()
 endif()
 
 # Google Benchmark micro-benchmarks of DEMiR-CF, the radio and GMoDS (issue 8). Built, not run
