@@ -82,18 +82,22 @@ Vec2 Navigator::route(Vec2 pos, Vec2 target) const {
     if (insideBox(p, hx, hy) || insideBox(q, hx, hy) || !segmentMeetsBox(p, q, hx, hy)) {
       continue;
     }
-    // Around the nearest usable corner: one the robot can reach without crossing the row.
+    // Around a corner the robot can reach without crossing the row, and that it is not already
+    // standing on; corners from which the target is in plain view win, then the shortest way.
     std::optional<Vec2> best;
     double best_len = 1e18;
+    bool best_clear = false;
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) {
         const Vec2 k{sx * (hx + 0.1), sy * (hy + 0.1)};
-        if (segmentMeetsBox(p, k, hx, hy)) {
+        if (length(k - p) < 0.15 || segmentMeetsBox(p, k, hx, hy)) {
           continue;
         }
+        const bool clear = !segmentMeetsBox(k, q, hx, hy);
         const double len = length(k - p) + length(q - k);
-        if (len < best_len) {
+        if ((clear && !best_clear) || (clear == best_clear && len < best_len)) {
           best_len = len;
+          best_clear = clear;
           best = k;
         }
       }
@@ -153,7 +157,8 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
     // Sideways, alternating by the robot's random stream so that two robots stuck on each other
     // part ways.
     const double side = env_.rng != nullptr && env_.rng->chance(0.5) ? 1.0 : -1.0;
-    detour_dir_ = normalized(perpendicular(d > 1e-9 ? to : Vec2{1, 0})) * side;
+    const Vec2 away = target - pos;
+    detour_dir_ = normalized(perpendicular(length(away) > 1e-9 ? away : Vec2{1, 0})) * side;
   }
   Vec2 structure_push{0, 0};
   // Structures: stay clear of every row of cells (placed blocks must not be bumped), carrying

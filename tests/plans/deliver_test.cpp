@@ -468,11 +468,9 @@ TEST_CASE("two robots pushing at once fill the two lowest cells") {
   CHECK(dist(rig.world.block(b).pos, building.cellCentre(*cb)) < 0.06);
 }
 
-// PLAN BUG (reported, see navigator_test.cpp): the way to a block lying behind a row of cells
-// needs two routing corners; Navigator::route never leads on from the first, so the robot parks
-// on it, and the stall detour then commands a NaN velocity (in the fake world the robot's
-// position becomes NaN at turn ~157).
-TEST_CASE("a push plan fetches a block lying behind the building" * doctest::may_fail()) {
+// Regression (see navigator_test.cpp): the way to a block lying behind a row of cells needs two
+// routing corners.
+TEST_CASE("a push plan fetches a block lying behind the building") {
   Rig rig({6.0, 2.0});
   rig.knowledge.totals = {3, 0, 0};
   rig.world.addBlock(BlockType::A, {4.0, 10.5});

@@ -124,13 +124,9 @@ TEST_CASE("drive never takes a robot closer to a row of cells it is already too 
   CHECK(closest >= start - 1e-9);
 }
 
-// PLAN BUG (reported): Navigator::route ranks the corners of a row's box by
-// |corner - pos| + |target - corner| without checking that the second leg clears the box. The
-// corner the robot stands on always wins that ranking (triangle inequality), so once a robot has
-// reached the first corner on the way to a point behind the row, route() keeps returning that
-// same corner: the robot stops there for good.
-TEST_CASE("route leads on from a corner of a row to the next one toward a point behind it" *
-          doctest::may_fail()) {
+// Regression: route() used to rank corners by path length alone, so the corner a robot stood
+// on always won and the robot stopped there for good on its way behind a row.
+TEST_CASE("route leads on from a corner of a row to the next one toward a point behind it") {
   Rig rig;
   Navigator nav(rig.env);
   // The building's box (cells 4..5.5 at y 10.5, grown by the robot's reach) has its south-east
@@ -143,12 +139,9 @@ TEST_CASE("route leads on from a corner of a row to the next one toward a point 
   CHECK(next.y > 10.5);  // the north-east corner, from which the target is in plain view
 }
 
-// PLAN BUG (reported): on a stall, Navigator::drive picks its detour direction as
-// normalized(perpendicular(to)), guarded by `d > 1e-9` (the distance to the target) rather than
-// by the length of `to` (the way to the routed aim point). A robot standing exactly on a routing
-// corner (see above) has to == (0, 0) while d > 0: the detour velocity is NaN.
-TEST_CASE("drive never commands a non-finite velocity, even when stalled on a routing corner" *
-          doctest::may_fail()) {
+// Regression: a stalled robot standing exactly on a routing corner once got a NaN detour
+// velocity (the detour direction was taken from a zero vector).
+TEST_CASE("drive never commands a non-finite velocity, even when stalled on a routing corner") {
   Rig rig({6.25, 9.75});
   Navigator nav(rig.env);
   bool finite = true;
