@@ -76,7 +76,8 @@ add_test(NAME "collbing_cli: frames do not change the run"
                  ${CMAKE_CURRENT_BINARY_DIR}/frames_same
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/reference/agenttool-samples/TicTacToeGoalModel.goal)
-  collbing_cli_test("validate reads agentTool III goal and role files" 0 "goal model"
+  collbing_cli_test("validate reads agentTool III goal and role files" 0
+                    "agentTool goal diagram .TicTacToe Goal Model.: 3 goals"
                     validate ../shared/reference/agenttool-samples/TicTacToeGoalModel.goal
                     ../shared/reference/agenttool-samples/TicTacToeRoleModel.role)
 endif()
