@@ -304,7 +304,9 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
                                 "only; mean ± half-width of the 95% Student-t interval. "
                                 "Completed: count (rate). msgs/task: messages sent / tasks "
                                 "achieved, all runs. overlaps/run: mean episodes of a task "
-                                "executed twice at once.\n\n";
+                                "executed twice at once. mean m: metres travelled by the team, "
+                                "completed runs only. x / central: mean over mean of the "
+                                "central cell with the same failures and loss.\n\n";
                    std::cout << formatTable(cells, *markdown);
                    if (!plots->empty()) {
                      const PlotOutcome p = writePlots(cells, *plots);

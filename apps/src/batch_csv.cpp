@@ -31,6 +31,7 @@ enum Column {
   kRobotsFailed,
   kOverlaps,
   kOverlapTurns,
+  kDistanceM,
   kBlocksPlaced,
   kBlocksTotal,
   kWallSeconds,
@@ -164,11 +165,11 @@ bool readHex(const std::string& s, std::uint64_t& out) {
 
 const std::vector<std::string>& csvColumns() {
   static const std::vector<std::string> columns = {
-      "loss",          "failures",      "seed",          "allocator",   "scenario",
-      "schedule",      "completed",     "turns",         "sim_seconds", "tasks_achieved",
-      "messages_sent", "messages_lost", "robots_failed", "overlaps",    "overlap_turns",
-      "blocks_placed", "blocks_total",  "wall_seconds",  "trace_hash",  "world_hash",
-      "reason"};
+      "loss",          "failures",      "seed",          "allocator",    "scenario",
+      "schedule",      "completed",     "turns",         "sim_seconds",  "tasks_achieved",
+      "messages_sent", "messages_lost", "robots_failed", "overlaps",     "overlap_turns",
+      "distance_m",    "blocks_placed", "blocks_total",  "wall_seconds", "trace_hash",
+      "world_hash",    "reason"};
   return columns;
 }
 
@@ -199,6 +200,7 @@ std::string formatCsvRow(const ResultRow& row) {
   f[kRobotsFailed] = std::to_string(s.robots_failed);
   f[kOverlaps] = std::to_string(s.overlaps);
   f[kOverlapTurns] = std::to_string(s.overlap_turns);
+  f[kDistanceM] = formatReal(s.distance_m);
   f[kBlocksPlaced] = std::to_string(s.blocks_placed);
   f[kBlocksTotal] = std::to_string(s.blocks_total);
   f[kWallSeconds] = formatReal(s.wall_seconds);
@@ -246,7 +248,13 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
   }
   for (int c = 0; c < kColumnCount; ++c) {
     if (position[c] < 0) {
-      out.diagnostics.add(file, header.line, "missing column '" + columns[c] + "' in the header");
+      std::string message = "missing column '" + columns[c] + "' in the header";
+      if (c == kDistanceM) {
+        message +=
+            " (a results file from before distance_m was recorded: run its sweep again, the "
+            "rows cannot be completed)";
+      }
+      out.diagnostics.add(file, header.line, message);
     }
   }
   if (!out.diagnostics.ok()) {
@@ -285,6 +293,7 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
     }
     s.seed = row.key.seed;
     row.key.allocator = get(kAllocator);
+    s.allocator = row.key.allocator;
     if (row.key.allocator.empty()) {
       bad(kAllocator, "an allocator");
     }
@@ -321,6 +330,7 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
     integer(kRobotsFailed, s.robots_failed);
     integer(kOverlaps, s.overlaps);
     integer(kOverlapTurns, s.overlap_turns);
+    real(kDistanceM, s.distance_m);
     integer(kBlocksPlaced, s.blocks_placed);
     integer(kBlocksTotal, s.blocks_total);
     real(kWallSeconds, s.wall_seconds);
@@ -367,9 +377,9 @@ bool sameOutcome(const ResultRow& a, const ResultRow& b) {
          x.tasks_achieved == y.tasks_achieved && x.messages_sent == y.messages_sent &&
          x.messages_lost == y.messages_lost && x.robots_failed == y.robots_failed &&
          x.overlaps == y.overlaps && x.overlap_turns == y.overlap_turns &&
-         x.blocks_placed == y.blocks_placed && x.blocks_total == y.blocks_total &&
-         x.seed == y.seed && x.trace_hash == y.trace_hash && x.world_hash == y.world_hash &&
-         x.reason == y.reason;
+         x.distance_m == y.distance_m && x.blocks_placed == y.blocks_placed &&
+         x.blocks_total == y.blocks_total && x.seed == y.seed && x.trace_hash == y.trace_hash &&
+         x.world_hash == y.world_hash && x.reason == y.reason;
 }
 
 MergeResult mergeRows(std::vector<ResultRow> rows) {

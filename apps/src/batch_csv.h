@@ -16,13 +16,13 @@ namespace collbing::app {
 struct ResultRow {
   RunKey key;
   std::string schedule;  ///< formatSchedule() of the failures applied ("" for none).
-  RunSummary summary;    ///< summary.seed equals key.seed (one CSV column holds both).
+  RunSummary summary;    ///< seed and allocator equal the key's (one CSV column holds each).
   std::string file;      ///< Where the row was read from (empty when not read).
   int line = 0;
 };
 
 /// The column names, in file order: the parameters (loss, failures, seed, allocator, scenario),
-/// the schedule, then every RunSummary field except seed (already a parameter column).
+/// the schedule, then every RunSummary field except seed and allocator (parameter columns).
 const std::vector<std::string>& csvColumns();
 /// The header line, ending in '\n'.
 std::string csvHeader();
@@ -36,7 +36,8 @@ struct CsvLoad {
 };
 
 /// Parses a results file. Requires the header with exactly the columns of csvColumns() (in any
-/// order). Every row must have one field per column with a value of the column's type.
+/// order). Every row must have one field per column with a value of the column's type. Files
+/// from before distance_m was recorded are refused (missing column), not read with a guess.
 CsvLoad parseCsv(std::string_view text, std::string_view filename);
 /// Reads and parses a results file; a missing file is a diagnostic.
 CsvLoad readCsv(const std::string& path);

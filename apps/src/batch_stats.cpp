@@ -91,6 +91,24 @@ bool isCentral(const CellStats& c) {
   return c.allocator == "central";
 }
 
+double meanOf(const std::vector<double>& values) {
+  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+}
+
+/// Half-width of the 95% Student-t interval of the mean; nullopt for fewer than two values.
+std::optional<double> halfWidth95(const std::vector<double>& values) {
+  if (values.size() < 2) {
+    return std::nullopt;
+  }
+  const double n = static_cast<double>(values.size());
+  const double mean = meanOf(values);
+  double ss = 0.0;
+  for (double v : values) {
+    ss += (v - mean) * (v - mean);
+  }
+  return studentTQuantile(0.975, n - 1.0) * std::sqrt(ss / (n - 1.0)) / std::sqrt(n);
+}
+
 }  // namespace
 
 double studentTQuantile(double p, double df) {
@@ -137,6 +155,7 @@ std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& input) {
     c.failures = k.failures;
     c.loss = k.loss;
     std::vector<double> times;
+    std::vector<double> distances;
     double messages = 0.0;
     double tasks = 0.0;
     double overlaps = 0.0;
@@ -147,6 +166,7 @@ std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& input) {
       if (s.completed) {
         ++c.completed;
         times.push_back(s.sim_seconds);
+        distances.push_back(s.distance_m);
       }
       messages += static_cast<double>(s.messages_sent);
       tasks += s.tasks_achieved;
@@ -164,18 +184,11 @@ std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& input) {
     c.rate_low = std::max(0.0, centre - half);
     c.rate_high = std::min(1.0, centre + half);
     if (!times.empty()) {
-      const double m = times.size();
-      const double mean = std::accumulate(times.begin(), times.end(), 0.0) / m;
-      c.mean_time = mean;
+      c.mean_time = meanOf(times);
       c.median_time = median(times);
-      if (times.size() >= 2) {
-        double ss = 0.0;
-        for (double t : times) {
-          ss += (t - mean) * (t - mean);
-        }
-        const double sd = std::sqrt(ss / (m - 1.0));
-        c.time_ci = studentTQuantile(0.975, m - 1.0) * sd / std::sqrt(m);
-      }
+      c.time_ci = halfWidth95(times);
+      c.mean_distance = meanOf(distances);
+      c.distance_ci = halfWidth95(distances);
     }
     if (tasks > 0) {
       c.messages_per_task = messages / tasks;
@@ -190,9 +203,15 @@ std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& input) {
       continue;
     }
     for (const CellStats& b : cells) {
-      if (isCentral(b) && b.scenario == c.scenario && b.failures == c.failures &&
-          b.loss == c.loss && b.mean_time && *b.mean_time > 0) {
+      if (!isCentral(b) || b.scenario != c.scenario || b.failures != c.failures ||
+          b.loss != c.loss || !b.mean_time) {
+        continue;
+      }
+      if (*b.mean_time > 0) {
         c.time_ratio = *c.mean_time / *b.mean_time;
+      }
+      if (*b.mean_distance > 0) {
+        c.distance_ratio = *c.mean_distance / *b.mean_distance;
       }
     }
   }
@@ -211,9 +230,9 @@ std::string formatTable(const std::vector<CellStats>& cells, bool markdown) {
     header.push_back("scenario");
   }
   header.insert(header.end(), {"allocator", "failures", "loss", "runs", "completed", "median s",
-                               "mean s ± 95% CI", "msgs/task", "overlaps/run"});
+                               "mean s ± 95% CI", "msgs/task", "overlaps/run", "mean m"});
   if (central) {
-    header.push_back("time / central");
+    header.insert(header.end(), {"time / central", "distance / central"});
   }
   std::vector<std::vector<std::string>> table;
   for (const auto& c : cells) {
@@ -234,8 +253,10 @@ std::string formatTable(const std::vector<CellStats>& cells, bool markdown) {
     row.push_back(mean);
     row.push_back(c.messages_per_task ? fixed(*c.messages_per_task, 0) : "-");
     row.push_back(fixed(c.overlaps, 2));
+    row.push_back(c.mean_distance ? fixed(*c.mean_distance, 0) : "-");
     if (central) {
       row.push_back(c.time_ratio ? fixed(*c.time_ratio, 2) : "-");
+      row.push_back(c.distance_ratio ? fixed(*c.distance_ratio, 2) : "-");
     }
     table.push_back(std::move(row));
   }
@@ -364,13 +385,19 @@ std::string gnuplotData(const std::vector<CellStats>& cells) {
   const auto series = seriesOf(cells);
   for (std::size_t s = 0; s < series.size(); ++s) {
     out += "# " + series[s].title + "\n";
-    out += "# loss mean_s ci_s median_s rate_pct rate_low_pct rate_high_pct runs completed\n";
+    out +=
+        "# loss mean_s ci_s median_s rate_pct rate_low_pct rate_high_pct runs completed mean_m "
+        "ci_m\n";
     for (const CellStats* c : series[s].cells) {
       out += formatReal(c->loss) + " " + number(c->mean_time) + " " +
              number(c->mean_time ? std::optional<double>(c->time_ci.value_or(0.0)) : std::nullopt) +
              " " + number(c->median_time) + " " + formatReal(100.0 * c->completion_rate) + " " +
              formatReal(100.0 * c->rate_low) + " " + formatReal(100.0 * c->rate_high) + " " +
-             std::to_string(c->runs) + " " + std::to_string(c->completed) + "\n";
+             std::to_string(c->runs) + " " + std::to_string(c->completed) + " " +
+             number(c->mean_distance) + " " +
+             number(c->mean_distance ? std::optional<double>(c->distance_ci.value_or(0.0))
+                                     : std::nullopt) +
+             "\n";
     }
     out += "\n\n";  // gnuplot: a new index
   }
@@ -398,44 +425,57 @@ std::string gnuplotScript(const std::vector<CellStats>& cells, const std::string
     const double o = (static_cast<double>(s) - (series.size() - 1) / 2.0) * spread;
     return formatReal(o);
   };
-  g << "\nset output 'completion-time.png'\n";
-  g << "set title 'Completion time of completed runs (mean, 95% t interval)'\n";
-  g << "set ylabel 'simulated seconds'\n";
-  g << "set yrange [0:*]\n";
-  if (std::none_of(cells.begin(), cells.end(),
-                   [](const CellStats& c) { return c.mean_time.has_value(); })) {
-    g << "set yrange [0:1]\n";
-    g << "set label 1 'no run completed' at graph 0.5,0.5 center\n";
-  }
-  // gnuplot refuses a plot whose points are all undefined: series without a completed run are
-  // left out, and a plot with none at all says so.
-  bool any_time = false;
-  g << "plot ";
-  for (std::size_t s = 0; s < series.size(); ++s) {
-    const bool has_time = std::any_of(series[s].cells.begin(), series[s].cells.end(),
-                                      [](const CellStats* c) { return c->mean_time.has_value(); });
-    if (!has_time) {
-      continue;
+  const bool none_completed = std::none_of(
+      cells.begin(), cells.end(), [](const CellStats& c) { return c.mean_time.has_value(); });
+  // A mean over the completed runs (time: columns 2:3, distance: 10:11) against loss. gnuplot
+  // refuses a plot whose points are all undefined: series without a completed run are left
+  // out, and a plot with none at all says so.
+  const auto meanPlot = [&](const std::string& png, const std::string& title,
+                            const std::string& ylabel, const std::string& columns) {
+    g << "\nset output '" << png << "'\n";
+    g << "set title '" << title << "'\n";
+    g << "set ylabel '" << ylabel << "'\n";
+    g << "set yrange [0:*]\n";
+    if (none_completed) {
+      g << "set yrange [0:1]\n";
+      g << "set label 1 'no run completed' at graph 0.5,0.5 center\n";
     }
-    g << (any_time ? ", \\\n     " : "") << "'summary.dat' index " << s << " using ($1+"
-      << offset(s) << "):2:3 with yerrorlines lw 2 pt 7 title " << gnuplotString(series[s].title);
-    any_time = true;
-  }
-  if (!any_time) {
-    g << "-1 notitle\n";
-    g << "# (no run completed)\n";
-  }
-  g << "\n\nset output 'completion-rate.png'\n";
+    bool any = false;
+    g << "plot ";
+    for (std::size_t s = 0; s < series.size(); ++s) {
+      const bool has_mean =
+          std::any_of(series[s].cells.begin(), series[s].cells.end(),
+                      [](const CellStats* c) { return c->mean_time.has_value(); });
+      if (!has_mean) {
+        continue;
+      }
+      g << (any ? ", \\\n     " : "") << "'summary.dat' index " << s << " using ($1+" << offset(s)
+        << "):" << columns << " with yerrorlines lw 2 pt 7 title "
+        << gnuplotString(series[s].title);
+      any = true;
+    }
+    if (!any) {
+      g << "-1 notitle\n";
+      g << "# (no run completed)\n";
+    }
+    g << "\nunset label 1\n";
+  };
+  meanPlot("completion-time.png", "Completion time of completed runs (mean, 95% t interval)",
+           "simulated seconds", "2:3");
+  g << "\nset output 'completion-rate.png'\n";
   g << "set title 'Runs that completed the tower (95% Wilson interval)'\n";
   g << "set ylabel 'completed runs (%)'\n";
-  g << "unset label 1\n";
   g << "set yrange [0:105]\n";
   g << "plot ";
   for (std::size_t s = 0; s < series.size(); ++s) {
     g << (s == 0 ? "" : ", \\\n     ") << "'summary.dat' index " << s << " using ($1+" << offset(s)
       << "):5:6:7 with yerrorlines lw 2 pt 7 title " << gnuplotString(series[s].title);
   }
-  g << "\nunset output\n";
+  g << "\n";
+  meanPlot("distance.png",
+           "Distance travelled by the team in completed runs (mean, 95% t interval)",
+           "metres (all robots)", "10:11");
+  g << "unset output\n";
   return g.str();
 }
 
@@ -480,12 +520,13 @@ PlotOutcome writePlots(const std::vector<CellStats>& cells, const std::string& d
     out.note = "plots failed: '" + command + "' did not succeed";
     return out;
   }
-  for (const char* png : {"completion-time.png", "completion-rate.png"}) {
+  for (const char* png : {"completion-time.png", "completion-rate.png", "distance.png"}) {
     out.files.push_back((fs::path(dir) / png).string());
   }
   out.rendered = true;
   out.note = "plots (" + terminal + "): " + (fs::path(dir) / "completion-time.png").string() +
-             ", " + (fs::path(dir) / "completion-rate.png").string();
+             ", " + (fs::path(dir) / "completion-rate.png").string() + ", " +
+             (fs::path(dir) / "distance.png").string();
   return out;
 }
 

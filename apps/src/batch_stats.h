@@ -1,6 +1,6 @@
 // `collbing summarize`: per-cell statistics of batch results (completion rate with a Wilson
-// interval, completion time with a Student-t interval, messages per task, overlaps, ratio to
-// the central baseline), the table, and gnuplot plots.
+// interval, completion time and distance travelled with Student-t intervals, messages per task,
+// overlaps, ratios of time and distance to the central baseline), the table, and gnuplot plots.
 #pragma once
 
 #include <optional>
@@ -39,21 +39,29 @@ struct CellStats {
   std::optional<double> messages_per_task;
   double overlaps = 0.0;       ///< Mean overlap episodes per run (all runs).
   double overlap_turns = 0.0;  ///< Mean extra robot-turns in overlaps per run (all runs).
+  /// Metres travelled by the whole team, mean over the completed runs (the distance it took to
+  /// build the tower; none completed: nullopt), with the 95% t half-width (n < 2: nullopt).
+  std::optional<double> mean_distance;
+  std::optional<double> distance_ci;
   /// mean_time / mean_time of the "central" cell with the same scenario, failures and loss;
   /// only for non-central cells when both have completed runs.
   std::optional<double> time_ratio;
+  /// mean_distance / mean_distance of that same central cell, under the same conditions.
+  std::optional<double> distance_ratio;
 };
 
 /// Groups rows into cells (canonical order) and computes their statistics.
 std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& rows);
 
 /// The table: aligned text, or Markdown when `markdown`. The scenario column appears only when
-/// there are several scenarios, the ratio column only when a central baseline is present.
+/// there are several scenarios, the ratio columns (time and distance) only when a central
+/// baseline is present.
 std::string formatTable(const std::vector<CellStats>& cells, bool markdown);
 
 /// Writes `dir`/summary.dat and `dir`/plots.gp, and runs gnuplot on the script when
 /// it is found: completion-time.png (mean completion time against loss, one line per failure
-/// setting and allocator, 95% interval bars) and completion-rate.png (with Wilson intervals).
+/// setting and allocator, 95% interval bars), completion-rate.png (with Wilson intervals) and
+/// distance.png (mean metres travelled by the team in the completed runs, 95% interval bars).
 struct PlotOutcome {
   bool rendered = false;
   std::vector<std::string> files;  ///< Every file written.

@@ -269,18 +269,33 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     return std::nullopt;
   }
 
+  /// Adds the wall time since the last call to `slot` (when profiling).
+  void lap(double& slot) {
+    if (!options.profile) {
+      return;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    slot += std::chrono::duration<double>(now - lap_start).count();
+    lap_start = now;
+  }
+
   bool step() {
     if (over) {
       return false;
     }
+    if (options.profile) {
+      lap_start = std::chrono::steady_clock::now();
+    }
     deliveries.clear();
     // 1. Failures and recoveries.
     applySchedule();
+    lap(phases.failures);
     // 2. Deliver last turn's messages.
     std::vector<std::vector<core::Message>> inbox(robots.size());
     radio.deliver([&](physics::RobotId to, physics::RobotId, const core::Message& m) {
       inbox[to.value].push_back(m);
     });
+    lap(phases.radio);
     // 3. Sense and decide (with the central baseline: the planner decides for everyone).
     if (central) {
       std::vector<Robot*> all;
@@ -294,14 +309,17 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         robots[i]->decide(inbox[i]);
       }
     }
+    lap(phases.decide);
     // 4. Act.
     for (auto& r : robots) {
       if (!r->failed()) {
         r->act();
       }
     }
+    lap(phases.act);
     // 5. Physics.
     world.step();
+    lap(phases.physics);
     // 6. Record.
     for (auto& r : robots) {
       r->recordMotion();
@@ -329,6 +347,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     if (after_turn) {
       after_turn(*owner);
     }
+    lap(phases.record);
     return !over;
   }
 
@@ -355,6 +374,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     s.trace_hash = trace.hash();
     s.world_hash = world.stateHash();
     s.reason = reason;
+    s.phases = phases;
     return s;
   }
 
@@ -366,6 +386,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   TaskCostFunction costs;
   Trace trace;
   std::unique_ptr<detail::CentralPlanner> central;
+  PhaseTimes phases;
+  std::chrono::steady_clock::time_point lap_start;
   std::chrono::steady_clock::time_point started;
   std::vector<std::unique_ptr<Robot>> robots;
   std::map<std::string, Robot*> by_name;

@@ -38,6 +38,19 @@ struct RunOptions {
   /// "demircf" (default): every robot allocates through its DEMiR-CF instance. "central": an
   /// omniscient, lossless central planner allocates instead (the baseline for experiments).
   std::string allocator = "demircf";
+  /// Measure where the wall time of each turn goes (RunSummary::time_*). Costs two clock reads
+  /// per phase per turn.
+  bool profile = false;
+};
+
+/// Wall seconds spent in each phase of Simulation::step(), when RunOptions::profile is set.
+struct PhaseTimes {
+  double failures = 0.0;
+  double radio = 0.0;    ///< Delivering last turn's messages (loss draws, range checks).
+  double decide = 0.0;   ///< Sensing the location, DEMiR-CF and the organization replicas.
+  double act = 0.0;      ///< Plans, with the sensing they do (sonar, blob finder, status).
+  double physics = 0.0;  ///< World::step (Box2D).
+  double record = 0.0;   ///< Oracle, overlaps, trace, frame hook.
 };
 
 struct RunSummary {
@@ -60,6 +73,7 @@ struct RunSummary {
   std::uint64_t trace_hash = 0;
   std::uint64_t world_hash = 0;
   std::string reason;  ///< Why the run ended without completing.
+  PhaseTimes phases;   ///< Filled when RunOptions::profile is set.
 };
 
 /// What a frame needs to know about a robot (for renderers and tests).
