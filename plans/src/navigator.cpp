@@ -15,6 +15,24 @@ using physics::length;
 using physics::normalized;
 using physics::perpendicular;
 
+std::vector<caps::StructureStatus*> structures(const PlanCapabilities& caps) {
+  std::vector<caps::StructureStatus*> out;
+  for (caps::StructureStatus* st : {caps.building, caps.b_tower, caps.c_tower}) {
+    if (st != nullptr && st->cellCount() > 0) {
+      out.push_back(st);
+    }
+  }
+  return out;
+}
+
+Vec2 closestOnRow(const caps::StructureStatus& row, Vec2 p) {
+  const Vec2 a = row.cellCentre(0);
+  const Vec2 ab = row.cellCentre(row.cellCount() - 1) - a;
+  const double len2 = physics::dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(physics::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return a + ab * t;
+}
+
 Vec2 clampInto(Vec2 p, const physics::Rect& r, double margin) {
   return Vec2{std::clamp(p.x, r.min.x + margin, std::max(r.min.x + margin, r.max.x - margin)),
               std::clamp(p.y, r.min.y + margin, std::max(r.min.y + margin, r.max.y - margin))};
@@ -65,10 +83,7 @@ Vec2 Navigator::route(Vec2 pos, Vec2 target) const {
   const auto& s = env_.settings;
   const bool carrying = env_.caps.prod != nullptr && env_.caps.prod->held().has_value();
   const double margin = s.robot_radius + (carrying ? s.block_size + 0.05 : 0.0) + 0.15;
-  for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
-    if (st == nullptr || st->cellCount() == 0) {
-      continue;
-    }
+  for (caps::StructureStatus* st : structures(env_.caps)) {
     const Vec2 a = st->cellCentre(0);
     const Vec2 b = st->cellCentre(st->cellCount() - 1);
     const Vec2 u = st->geometry().direction;
@@ -111,16 +126,8 @@ Vec2 Navigator::route(Vec2 pos, Vec2 target) const {
 
 double Navigator::structureClearance(Vec2 p) const {
   double best = 1e18;
-  for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
-    if (st == nullptr || st->cellCount() == 0) {
-      continue;
-    }
-    const Vec2 a = st->cellCentre(0);
-    const Vec2 b = st->cellCentre(st->cellCount() - 1);
-    const Vec2 ab = b - a;
-    const double len2 = physics::dot(ab, ab);
-    const double t = len2 > 0 ? std::clamp(physics::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, length(p - (a + ab * t)) - st->cellSize() * 0.5);
+  for (caps::StructureStatus* st : structures(env_.caps)) {
+    best = std::min(best, length(p - closestOnRow(*st, p)) - st->cellSize() * 0.5);
   }
   return best;
 }
@@ -165,16 +172,8 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
   // or not. The row is a segment of half-width cell_size / 2.
   const bool carrying = env_.caps.prod != nullptr && env_.caps.prod->held().has_value();
   std::vector<Vec2> walls_near;  // unit vectors pointing away from rows that are too close
-  for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
-    if (st == nullptr || st->cellCount() == 0) {
-      continue;
-    }
-    const Vec2 a = st->cellCentre(0);
-    const Vec2 b = st->cellCentre(st->cellCount() - 1);
-    const Vec2 ab = b - a;
-    const double len2 = physics::dot(ab, ab);
-    const double t = len2 > 0 ? std::clamp(physics::dot(pos - a, ab) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 closest = a + ab * t;
+  for (caps::StructureStatus* st : structures(env_.caps)) {
+    const Vec2 closest = closestOnRow(*st, pos);
     const double reach_out = s.robot_radius + (carrying ? s.block_size + 0.05 : 0.0);
     const double gap = length(pos - closest) - st->cellSize() * 0.5 - reach_out;
     if (gap < kStructureClearance) {

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <set>
+#include <vector>
 
 #include "collbing/plans/plan.h"
 
@@ -44,6 +45,11 @@ class Navigator {
   Vec2 detour_dir_;
   bool stalled_ = false;
 };
+
+/// The structures a plan can see (building, B tower, C tower), skipping absent or empty ones.
+std::vector<caps::StructureStatus*> structures(const PlanCapabilities& caps);
+/// The point of `row`'s centre line, from cell 0's centre to the last cell's, closest to `p`.
+Vec2 closestOnRow(const caps::StructureStatus& row, Vec2 p);
 
 /// Clamp a point into `r` shrunk by `margin`.
 Vec2 clampInto(Vec2 p, const physics::Rect& r, double margin);

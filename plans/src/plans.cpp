@@ -652,15 +652,8 @@ class IdlePlan final : public Plan {
   void start(const core::Task&) override { nav_.reset(); }
   PlanStatus tick() override {
     const Vec2 pos = env_.caps.location->position();
-    for (caps::StructureStatus* st : {env_.caps.building, env_.caps.b_tower, env_.caps.c_tower}) {
-      if (st == nullptr) {
-        continue;
-      }
-      const Vec2 a = st->cellCentre(0);
-      const Vec2 b = st->cellCentre(st->cellCount() - 1);
-      const double t = std::clamp(
-          physics::dot(pos - a, b - a) / std::max(1e-9, physics::dot(b - a, b - a)), 0.0, 1.0);
-      const Vec2 closest = a + (b - a) * t;
+    for (caps::StructureStatus* st : detail::structures(env_.caps)) {
+      const Vec2 closest = detail::closestOnRow(*st, pos);
       if (dist(pos, closest) < kClearance) {
         nav_.drive(closest + st->approachNormal() * (kClearance + 0.2),
                    env_.settings.cruise_speed * 0.5, true);
