@@ -81,3 +81,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/../shared/reference/agenttool-samples/TicTacToeG
                     validate ../shared/reference/agenttool-samples/TicTacToeGoalModel.goal
                     ../shared/reference/agenttool-samples/TicTacToeRoleModel.role)
 endif()
+add_test(NAME "collbing_cli: the trace records every kind of event and each agent gets a log"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_and_logs.sh $<TARGET_FILE:collbing>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trace_and_logs
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
