@@ -1,20 +1,39 @@
 #!/usr/bin/env bash
 # Reproduces docs/experiments.md: builds collbing (Release, into build/ unless BUILD_DIR is set),
-# runs the seed's experimental design (configs/experiments/seed-design.xml, 360 runs) on every
-# core, and prints the table and writes the plots that the document shows. Rerunning resumes:
-# runs already in the CSV are not redone (delete it to start again).
-#   tools/run-experiments.sh [EXPERIMENT.xml] [batch options...]
+# runs the seed's experimental design (configs/experiments/seed-design.xml, 720 runs) and the
+# randomized-placement sweep (random-placement.xml, 240 runs), both with DEMiR-CF and the
+# centralized baseline (the files' <allocators>), on every core, then prints the tables and writes the plots that the
+# document shows. Rerunning resumes: runs already in a CSV are not redone (delete it to start
+# again; a CSV from before the distance_m column cannot be resumed and must be deleted).
+#   tools/run-experiments.sh                          # both sweeps of the document
+#   tools/run-experiments.sh EXPERIMENT.xml [batch options...]
+# Batch options (e.g. --jobs 2) go to `collbing batch` after the experiment file.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build}
-experiment=${1:-configs/experiments/seed-design.xml}
-shift $(( $# > 0 ? 1 : 0 ))
-name=$(basename "$experiment" .xml)
 
 if [[ ! -x "$BUILD_DIR/apps/collbing" ]]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release
 fi
 cmake --build "$BUILD_DIR" --target collbing
-mkdir -p results
-"$BUILD_DIR/apps/collbing" batch "$experiment" --out "results/$name.csv" --resume "$@"
-"$BUILD_DIR/apps/collbing" summarize "results/$name.csv" --markdown --plots "docs/experiments/$name"
+collbing="$BUILD_DIR/apps/collbing"
+
+run_one() {
+  local experiment=$1
+  shift
+  local name
+  name=$(basename "$experiment" .xml)
+  mkdir -p results
+  "$collbing" batch "$experiment" --out "results/$name.csv" --resume "$@"
+  echo
+  echo "== $name =="
+  "$collbing" summarize "results/$name.csv" --markdown --plots "docs/experiments/$name"
+  cp "results/$name.csv" "docs/experiments/$name/results.csv"
+}
+
+if [[ $# -gt 0 ]]; then
+  run_one "$@"
+else
+  run_one configs/experiments/seed-design.xml
+  run_one configs/experiments/random-placement.xml
+fi

@@ -317,6 +317,7 @@ namespace {
 struct Series {
   std::string title;
   std::vector<const CellStats*> cells;
+  bool central = false;  ///< Drawn dashed, so the baseline stands apart from DEMiR-CF.
 };
 
 std::vector<Series> seriesOf(const std::vector<CellStats>& cells) {
@@ -340,7 +341,7 @@ std::vector<Series> seriesOf(const std::vector<CellStats>& cells) {
         title = c.scenario + ", " + title;
       }
       it = index.emplace(id, out.size()).first;
-      out.push_back({title, {}});
+      out.push_back({title, {}, isCentral(c)});
     }
     out[it->second].cells.push_back(&c);
   }
@@ -450,8 +451,8 @@ std::string gnuplotScript(const std::vector<CellStats>& cells, const std::string
         continue;
       }
       g << (any ? ", \\\n     " : "") << "'summary.dat' index " << s << " using ($1+" << offset(s)
-        << "):" << columns << " with yerrorlines lw 2 pt 7 title "
-        << gnuplotString(series[s].title);
+        << "):" << columns << " with yerrorlines lw 2 pt 7" << (series[s].central ? " dt 2" : "")
+        << " title " << gnuplotString(series[s].title);
       any = true;
     }
     if (!any) {
@@ -469,7 +470,8 @@ std::string gnuplotScript(const std::vector<CellStats>& cells, const std::string
   g << "plot ";
   for (std::size_t s = 0; s < series.size(); ++s) {
     g << (s == 0 ? "" : ", \\\n     ") << "'summary.dat' index " << s << " using ($1+" << offset(s)
-      << "):5:6:7 with yerrorlines lw 2 pt 7 title " << gnuplotString(series[s].title);
+      << "):5:6:7 with yerrorlines lw 2 pt 7" << (series[s].central ? " dt 2" : "") << " title "
+      << gnuplotString(series[s].title);
   }
   g << "\n";
   meanPlot("distance.png",

@@ -22,13 +22,13 @@ function(expect_in text needle)
   endif()
 endfunction()
 
-# The lines of a results CSV without the wall_seconds column (the 18th), which varies per run.
+# The lines of a results CSV without the wall_seconds column (the 19th), which varies per run.
 function(rows_without_wall path out_var)
   file(STRINGS ${path} lines)
   set(result "")
+  string(REPEAT "[^,]*," 18 before_wall)
   foreach(line IN LISTS lines)
-    string(REGEX REPLACE "^([^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,)[^,]*"
-           "\\1" stripped "${line}")
+    string(REGEX REPLACE "^(${before_wall})[^,]*" "\\1" stripped "${line}")
     list(APPEND result "${stripped}")
   endforeach()
   set(${out_var} "${result}" PARENT_SCOPE)
@@ -90,6 +90,15 @@ elseif(STEP STREQUAL "summarize-prints-cells")
   if(skipped EQUAL -1 AND NOT EXISTS ${WORK}/plots/completion-rate.png)
     message(FATAL_ERROR "gnuplot ran but completion-rate.png is missing:\n${out}")
   endif()
+  if(skipped EQUAL -1 AND NOT EXISTS ${WORK}/plots/distance.png)
+    message(FATAL_ERROR "gnuplot ran but distance.png is missing:\n${out}")
+  endif()
+  # Both allocators: the ratio columns appear (the smoke runs are too short to complete, so
+  # their cells show "-").
+  run(0 out batch ${smoke} --allocator demircf,central --out ${WORK}/both.csv --progress none)
+  run(0 out summarize ${WORK}/both.csv)
+  expect_in("${out}" "24 runs in 8 cells")
+  expect_in("${out}" "time / central  distance / central")
 elseif(STEP STREQUAL "bad-experiment-file")
   file(WRITE ${WORK}/bad.xml
        "<experiment name=\"bad\">\n  <scenario label=\"default\"/>\n  <loss values=\"0 1.5\"/>\n"
@@ -99,15 +108,24 @@ elseif(STEP STREQUAL "bad-experiment-file")
   run(2 out batch ${smoke} --shard 3/2 --dry-run)
   expect_in("${out}" "--shard '3/2'")
 elseif(STEP STREQUAL "bad-csv")
+  set(header
+      "loss,failures,seed,allocator,scenario,schedule,completed,turns,sim_seconds,"
+      "tasks_achieved,messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,")
   file(WRITE ${WORK}/bad.csv
-       "loss,failures,seed,allocator,scenario,schedule,completed,turns,sim_seconds,"
-       "tasks_achieved,messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,"
-       "blocks_placed,blocks_total,wall_seconds,trace_hash,world_hash,reason\n"
-       "0,0,1,demircf,default,,1,3059,305.9,18,18302,0,0,0,0,7,7,0.5,166728f383fbc70c,"
+       ${header} "distance_m,blocks_placed,blocks_total,wall_seconds,trace_hash,world_hash,"
+       "reason\n"
+       "0,0,1,demircf,default,,1,3059,305.9,18,18302,0,0,0,0,1234.5,7,7,0.5,166728f383fbc70c,"
        "abf3d9452c191928,\n"
        "0,0,2,demircf,default,,1,3059\n")
   run(2 out summarize ${WORK}/bad.csv)
-  expect_in("${out}" "bad.csv:3: expected 21 fields, found 8")
+  expect_in("${out}" "bad.csv:3: expected 22 fields, found 8")
+  # A file written before distance_m existed.
+  file(WRITE ${WORK}/old.csv
+       ${header} "blocks_placed,blocks_total,wall_seconds,trace_hash,world_hash,reason\n"
+       "0,0,1,demircf,default,,1,3059,305.9,18,18302,0,0,0,0,7,7,0.5,166728f383fbc70c,"
+       "abf3d9452c191928,\n")
+  run(2 out merge ${WORK}/old.csv)
+  expect_in("${out}" "old.csv:1: missing column 'distance_m' in the header")
 else()
   message(FATAL_ERROR "unknown STEP ${STEP}")
 endif()

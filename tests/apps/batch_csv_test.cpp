@@ -21,6 +21,7 @@ ResultRow makeRow(std::string failures, double loss, std::uint64_t seed,
   r.summary.messages_lost = 77;
   r.summary.overlaps = 2;
   r.summary.overlap_turns = 30;
+  r.summary.distance_m = 412.75 + static_cast<double>(seed);
   r.summary.blocks_placed = 7;
   r.summary.blocks_total = 7;
   r.summary.wall_seconds = 0.123456789;
@@ -32,8 +33,8 @@ ResultRow makeRow(std::string failures, double loss, std::uint64_t seed,
 
 const std::string kHeader =
     "loss,failures,seed,allocator,scenario,schedule,completed,turns,sim_seconds,tasks_achieved,"
-    "messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,blocks_placed,blocks_total,"
-    "wall_seconds,trace_hash,world_hash,reason\n";
+    "messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,distance_m,blocks_placed,"
+    "blocks_total,wall_seconds,trace_hash,world_hash,reason\n";
 
 }  // namespace
 
@@ -55,6 +56,8 @@ TEST_CASE("a row written and read back is the same row") {
   CHECK(sameOutcome(back, r));
   CHECK(back.summary.wall_seconds == r.summary.wall_seconds);
   CHECK(back.summary.sim_seconds == 305.90000000000003);
+  CHECK(back.summary.distance_m == 419.75);
+  CHECK(back.summary.allocator == "demircf");
   CHECK(back.summary.reason == r.summary.reason);
   CHECK(back.line == 2);
   CHECK(back.file == "r.csv");
@@ -69,6 +72,7 @@ TEST_CASE("hashes are written as 16 hex digits and reasons with commas are quote
   CHECK(line.find(",00000000000000ab,") != std::string::npos);
   CHECK(line.find(",\"a, b\"\n") != std::string::npos);
   CHECK(line.rfind("0,0,1,demircf,default,,1,1001,100.10000000000001,", 0) == 0);
+  CHECK(line.find(",2,30,413.75,7,7,") != std::string::npos);  // overlaps, distance, blocks
 }
 
 TEST_CASE("columns may come in any order but must all be present, once") {
@@ -89,6 +93,18 @@ TEST_CASE("columns may come in any order but must all be present, once") {
   CHECK(parseCsv("seed," + kHeader, "d.csv").diagnostics.mentions("column 'seed' appears twice"));
 }
 
+TEST_CASE("a results file from before distance_m was recorded is refused with a reason") {
+  std::string header = kHeader;
+  header.replace(header.find(",distance_m"), 11, "");
+  std::string row = formatCsvRow(makeRow("0", 0.0, 1));
+  row.replace(row.find(",413.75,"), 7, "");
+  const CsvLoad load = parseCsv(header + row, "old.csv");
+  INFO(load.diagnostics.str());
+  CHECK(load.diagnostics.mentions("old.csv:1: missing column 'distance_m' in the header"));
+  CHECK(load.diagnostics.mentions("run its sweep again"));
+  CHECK(load.rows.empty());
+}
+
 TEST_CASE("malformed CSVs are reported with their file and line") {
   const std::string good = formatCsvRow(makeRow("0", 0.0, 1));
   struct Case {
@@ -97,7 +113,9 @@ TEST_CASE("malformed CSVs are reported with their file and line") {
   };
   const Case cases[] = {
       {"", "x.csv:1: empty file"},
-      {kHeader + good + "0,0,2\n", "x.csv:3: expected 21 fields, found 3"},
+      {kHeader + good + "0,0,2\n", "x.csv:3: expected 22 fields, found 3"},
+      {kHeader + good.substr(0, good.find(",413.75")) + ",-1" + good.substr(good.find(",7,7,")),
+       "x.csv:2: column 'distance_m' = \"-1\" is not a number >= 0"},
       {kHeader + "\n" + good + good.substr(0, good.find(",1001")) + ",lots" +
            good.substr(good.find(",100.1")),
        "x.csv:4: column 'turns' = \"lots\" is not a whole number"},
@@ -177,6 +195,10 @@ TEST_CASE("merging reports the same run with two different outcomes") {
   other.summary.turns += 1;
   const MergeResult m = mergeRows({a, other});
   INFO(m.diagnostics.str());
+  ResultRow farther = a;
+  farther.summary.distance_m += 0.5;
+  CHECK_FALSE(sameOutcome(a, farther));
+  CHECK_FALSE(mergeRows({a, farther}).diagnostics.ok());
   CHECK(
       m.diagnostics.mentions("s2.csv:9: the run scenario=default allocator=demircf failures=0 "
                              "loss=0.5 seed=2 is also at s1.csv:4 with a different outcome"));

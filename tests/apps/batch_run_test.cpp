@@ -79,9 +79,38 @@ TEST_CASE("a small sweep writes one row per run in canonical order") {
       CHECK(rows[i].summary.messages_lost > 0);
     }
   }
+  for (const auto& row : rows) {
+    CHECK(row.summary.distance_m > 0.0);  // 120 turns are enough to start moving
+    CHECK(row.summary.allocator == "demircf");
+  }
   // The same failure for a seed at every loss rate (a paired design).
   CHECK(rows[6].key.failures == "1");
   CHECK(rows[6].schedule == rows[9].schedule);
+}
+
+TEST_CASE("the central baseline runs the same failure schedules as DEMiR-CF") {
+  testing::ScratchDir dir("central");
+  Sweep sweep = smallSweep();
+  sweep.allocators = {"demircf", "central"};
+  sweep.losses = {0.5};
+  const BatchResult r = runBatch(sweep, optionsFor(dir.file("r.csv")), nullptr);
+  INFO(r.diagnostics.str());
+  REQUIRE(r.exit_code == 0);
+  const auto rows = testing::rowsOf(dir.file("r.csv"));
+  REQUIRE(rows.size() == 12);
+  // Canonical order: the six central runs first, then the same six keys under DEMiR-CF.
+  for (std::size_t i = 0; i < 6; ++i) {
+    const ResultRow& central = rows[i];
+    const ResultRow& demircf = rows[i + 6];
+    CAPTURE(describeKey(demircf.key));
+    CHECK(central.key.allocator == "central");
+    CHECK(central.summary.allocator == "central");
+    CHECK(demircf.key.allocator == "demircf");
+    CHECK(central.key.failures == demircf.key.failures);
+    CHECK(central.key.seed == demircf.key.seed);
+    CHECK(central.schedule == demircf.schedule);
+    CHECK(central.summary.distance_m > 0.0);
+  }
 }
 
 TEST_CASE("the same sweep run as two shards and merged equals the whole sweep row for row") {
