@@ -100,6 +100,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       if (!o.log_dir.empty()) {
         log.sink = std::make_shared<spdlog::sinks::basic_file_sink_st>(
             (std::filesystem::path(o.log_dir) / (def.name + ".log")).string(), true);
+        // No wall-clock stamps: two runs with the same seed give the same log.
+        log.sink->set_pattern("[%n] [%l] %v");
         log.level = spdlog::level::debug;
       }
       Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, central.get()};
