@@ -55,3 +55,13 @@ if(TARGET collbing::capabilities AND TARGET collbing::organization AND NOT TARGE
   target_include_directories(micro_bench PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
   collbing_target_defaults(micro_bench)
 endif()
+
+# Scale benchmark of the full mission (issue 8): 6/60/600 robots, per-phase split, bare-World
+# replay of the same motions, JSON and a table. collbing::app is defined after this folder
+# (apps/ comes later in the top-level CMakeLists); link names resolve at generation time.
+if(TARGET collbing::plans AND NOT TARGET mission_bench)
+  find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+  add_executable(mission_bench ${CMAKE_CURRENT_LIST_DIR}/mission_bench.cpp)
+  target_link_libraries(mission_bench PRIVATE collbing::app nlohmann_json::nlohmann_json)
+  collbing_target_defaults(mission_bench)
+endif()
