@@ -96,7 +96,7 @@ std::string_view Robot::phase() const {
   return plan_ ? plan_->phase() : std::string_view{};
 }
 
-void Robot::decide(const std::vector<core::Message>& inbox) {
+void Robot::decide(std::span<const core::Message* const> inbox) {
   if (central_ == nullptr) {
     control_.step(caps_.location->position(), inbox);
   }
@@ -235,7 +235,7 @@ int Robot::found(physics::BlockType type) const {
 
 void Robot::broadcast(const core::Message& m) {
   events_.sent(def_.name, m);
-  radio_.broadcast(id_, m);
+  radio_.broadcast(id_, std::make_shared<const core::Message>(m));
 }
 
 }  // namespace collbing::app::detail

@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,9 @@ class RobotEvents {
   virtual void sent(const std::string& robot, const core::Message& m) = 0;
 };
 
-using Radio = caps::Radio<core::Message>;
+/// Messages are shared, not copied per receiver: every copy of a broadcast is the same object.
+using SharedMessage = std::shared_ptr<const core::Message>;
+using Radio = caps::Radio<SharedMessage>;
 
 class Robot final : public org::ExecutionComponent,
                     public plans::GoalEvents,
@@ -76,7 +79,7 @@ class Robot final : public org::ExecutionComponent,
   org::ControlComponent& control() { return control_; }
 
   /// Sense and decide: location, this turn's messages, DEMiR-CF tick.
-  void decide(const std::vector<core::Message>& inbox);
+  void decide(std::span<const core::Message* const> inbox);
   /// Act: the plan ticks.
   void act();
   void fail();

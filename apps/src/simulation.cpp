@@ -78,17 +78,18 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       (void)b;
       ++blocks_total;
     }
-    radio.setObserver(
-        [this](physics::RobotId from, physics::RobotId to, const core::Message& m, bool lost) {
-          deliveries.push_back({from, to, lost});
-          if (lost) {
-            trace.write(world.turn(), {{"type", "lost"},
-                                       {"from", robots[from.value]->name()},
-                                       {"to", robots[to.value]->name()},
-                                       {"message", core::nameOf(m.type)},
-                                       {"task", m.task.id.value}});
-          }
-        });
+    radio.setObserver([this](physics::RobotId from, physics::RobotId to,
+                             const detail::SharedMessage& shared, bool lost) {
+      const core::Message& m = *shared;
+      deliveries.push_back({from, to, lost});
+      if (lost) {
+        trace.write(world.turn(), {{"type", "lost"},
+                                   {"from", robots[from.value]->name()},
+                                   {"to", robots[to.value]->name()},
+                                   {"message", core::nameOf(m.type)},
+                                   {"task", m.task.id.value}});
+      }
+    });
     core::LogConfig log;
     if (!o.log_dir.empty()) {
       std::filesystem::create_directories(o.log_dir);
@@ -293,9 +294,17 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     applySchedule();
     lap(phases.failures);
     // 2. Deliver last turn's messages.
-    std::vector<std::vector<core::Message>> inbox(robots.size());
-    radio.deliver([&](physics::RobotId to, physics::RobotId, const core::Message& m) {
-      inbox[to.value].push_back(m);
+    // Each receiver's copies, as pointers to the shared messages (kept alive by `delivered`).
+    delivered.clear();
+    for (auto& in : inbox) {
+      in.clear();
+    }
+    inbox.resize(robots.size());
+    radio.deliver([&](physics::RobotId to, physics::RobotId, const detail::SharedMessage& m) {
+      if (delivered.empty() || delivered.back() != m) {
+        delivered.push_back(m);
+      }
+      inbox[to.value].push_back(m.get());
     });
     lap(phases.radio);
     // 3. Sense and decide (with the central baseline: the planner decides for everyone).
@@ -395,6 +404,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   std::map<std::string, Robot*> by_name;
   std::multimap<core::Turn, std::pair<std::string, bool>> schedule;  // turn -> (robot, fail?)
   std::vector<DeliveryRecord> deliveries;
+  std::vector<detail::SharedMessage> delivered;          // this turn's messages
+  std::vector<std::vector<const core::Message*>> inbox;  // per robot, into `delivered`
   std::vector<std::size_t> problems_seen;
   std::set<core::TaskId> achieved;
   std::set<core::TaskId> overlapping;

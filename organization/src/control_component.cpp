@@ -372,10 +372,19 @@ void ControlComponent::executionCanceled(const core::TaskId& id) {
 }
 
 void ControlComponent::step(core::Vec2 location, const std::vector<core::Message>& inbox) {
+  std::vector<const core::Message*> pointers;
+  pointers.reserve(inbox.size());
+  for (const auto& m : inbox) {
+    pointers.push_back(&m);
+  }
+  step(location, pointers);
+}
+
+void ControlComponent::step(core::Vec2 location, std::span<const core::Message* const> inbox) {
   assert(demircf_ != nullptr && "attach() the DEMiRCF instance first");
   demircf_->setLocation(location);
-  for (const auto& m : inbox) {
-    demircf_->receive(m);
+  for (const core::Message* m : inbox) {
+    demircf_->receive(*m);
   }
   flush();
   demircf_->tick();

@@ -18,6 +18,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,8 @@ class ControlComponent final : public core::Agent {
   /// One turn: DEMiRCF::setLocation, receive() for every message of `inbox`, tick(), with
   /// flush() after receiving and after ticking.
   void step(core::Vec2 location, const std::vector<core::Message>& inbox);
+  /// The same, with the messages passed by pointer (a radio that shares one copy of each).
+  void step(core::Vec2 location, std::span<const core::Message* const> inbox);
   /// Performs the DEMiR-CF calls deferred while DEMiR-CF was calling this object (new tasks
   /// learned while receiving, ready-for-execution reports). Call it after DEMiRCF::receive and
   /// DEMiRCF::tick when not using step().
