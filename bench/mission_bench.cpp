@@ -6,8 +6,8 @@
 //   mission_bench                         the table: 6, 60, 600 robots, unlimited and 5 m range
 //   mission_bench --robots 60 --range 5 --json   one size and range, one JSON line
 //
-// Scaling (robots = 6s, s = 1, 10, 100, 1000): s searchers, s A/C and s B constructors; 7s blocks
-// (3s A, 2s B, 2s C) placed uniformly in the search area; arena area 400s m^2 (the default's
+// Scaling (robots = 6s, s = 1, 10, 100, 1000): 2s searchers, 2s A/C and 2s B constructors; 7s
+// blocks (3s A, 2s B, 2s C) placed uniformly in the search area; arena area 400s m^2 (the default's
 // density). There is ONE building (7s cells) and one B and one C tower (2s cells each), as the
 // mission needs, in a row along the north wall in the default's order and spacing; when that row
 // is longer than the square arena's side the arena becomes a wider rectangle of the same area.
@@ -143,7 +143,7 @@ Scenario scaledScenario(int robots, std::uint64_t seed) {
                                               collbing::caps::AgentType::B};
   double top_robot = 0.0;
   for (int k = 0; k < 3; ++k) {
-    for (int i = 0; i < s; ++i) {
+    for (int i = 0; i < 2 * s; ++i) {
       const int idx = static_cast<int>(sc.agents.agents.size());
       collbing::caps::AgentDef a;
       a.name = std::string(kinds[k]) + std::to_string(i + 1);
@@ -267,6 +267,10 @@ int runHere(const Options& o) {
   std::uint64_t bare_hash = 0;
   const int bare_runs = std::max(3, runs);
   const auto turns = static_cast<std::size_t>(first.turns);
+  if (sc.agents.agents.size() != static_cast<std::size_t>(robots)) {
+    std::fprintf(stderr, "mission_bench: the scenario has the wrong number of robots\n");
+    return 1;
+  }
   for (int r = 0; r < bare_runs; ++r) {
     collbing::physics::World w(sc.environment);
     for (const auto& a : sc.agents.agents) {
