@@ -148,8 +148,15 @@ Selection Dptss::selectTask() const {
   if (eligible.empty()) {
     return {};
   }
-  const auto critical = generateCriticalTaskList(eligible);
-  const auto schedule = generateRoughSchedule(eligible, critical);
+  // An awarded task, or the one under this agent's own auction, heads the priority list
+  // whatever the rough schedule says: skip building it (it costs tasks x agents evaluations).
+  const bool committed = std::any_of(eligible.begin(), eligible.end(), [](const EligibleTask& e) {
+    return e.model->state == TaskState::kAwarded || e.model->state == TaskState::kSelfAuctioned;
+  });
+  std::vector<ScheduledTask> schedule;
+  if (!committed) {
+    schedule = generateRoughSchedule(eligible, generateCriticalTaskList(eligible));
+  }
   const auto priority = generatePriorityList(eligible, schedule);
   const ScheduledTask& best = priority.front();
   Selection s;
