@@ -47,10 +47,13 @@ std::vector<CriticalTask> Dptss::generateCriticalTaskList(
   return out;
 }
 
-std::vector<ScheduledTask> Dptss::generateRoughSchedule(
-    const std::vector<EligibleTask>& eligible, const std::vector<CriticalTask>& critical) const {
+std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<EligibleTask>& eligible,
+                                                        const std::vector<CriticalTask>& critical,
+                                                        bool until_self) const {
   std::vector<ScheduledTask> schedule;
-  std::set<TaskId> taken;
+  // Ids are compared by address: each task model and agent view owns its id, and ctx_.self is
+  // this agent's, so an address names one task or agent (no string copies per pair).
+  std::set<const TaskId*> taken;
   // Critical tasks: only this agent can do them; the cheapest goes to it first.
   bool self_busy = false;
   if (!critical.empty()) {
@@ -58,25 +61,30 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(
       return std::tie(a.cost, a.model->task.id) < std::tie(b.cost, b.model->task.id);
     });
     schedule.push_back({best->model, ctx_.self, best->cost, true});
-    taken.insert(best->model->task.id);
+    if (until_self) {
+      return schedule;
+    }
+    taken.insert(&best->model->task.id);
     self_busy = true;
   }
   // Every (task, agent) pair of free eligible tasks and idle capable agents, cheapest first.
   struct Pair {
     double cost;
-    TaskId task;
-    AgentId agent;
+    const TaskId* task;
+    const AgentId* agent;
     const TaskModel* model;
-    auto key() const { return std::tie(cost, task, agent); }
+    bool operator<(const Pair& o) const {
+      return std::tie(cost, *task, *agent) < std::tie(o.cost, *o.task, *o.agent);
+    }
   };
   std::vector<Pair> pairs;
   const auto& views = models_.agentViews();
   for (const auto& e : eligible) {
-    if (!isFree(e.model->state) || taken.count(e.model->task.id) != 0) {
+    if (!isFree(e.model->state) || taken.count(&e.model->task.id) != 0) {
       continue;
     }
     if (!self_busy) {
-      pairs.push_back({e.cost, e.model->task.id, ctx_.self, e.model});
+      pairs.push_back({e.cost, &e.model->task.id, &ctx_.self, e.model});
     }
     for (const auto& v : views) {
       if (v.state != AgentState::kIdle || !v.capabilities.containsAll(e.model->task.required)) {
@@ -87,20 +95,27 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(
       c.location = v.location;
       c.others = &views;
       c.now = ctx_.now();
-      pairs.push_back({ctx_.costs.getCost(e.model->task, c), e.model->task.id, v.id, e.model});
+      pairs.push_back({ctx_.costs.getCost(e.model->task, c), &e.model->task.id, &v.id, e.model});
     }
   }
-  std::sort(pairs.begin(), pairs.end(),
-            [](const Pair& a, const Pair& b) { return a.key() < b.key(); });
-  std::set<AgentId> busy;
+  // Cheapest first, lazily: a heap gives the pairs in order and lets the caller that only
+  // wants this agent's share stop as soon as it has it.
+  const auto later = [](const Pair& a, const Pair& b) { return b < a; };
+  std::make_heap(pairs.begin(), pairs.end(), later);
+  std::set<const AgentId*> busy;
   if (self_busy) {
-    busy.insert(ctx_.self);
+    busy.insert(&ctx_.self);
   }
-  for (const auto& p : pairs) {
+  for (auto end = pairs.end(); end != pairs.begin(); --end) {
+    std::pop_heap(pairs.begin(), end, later);
+    const Pair& p = *(end - 1);
     if (taken.count(p.task) != 0 || busy.count(p.agent) != 0) {
       continue;
     }
-    schedule.push_back({p.model, p.agent, p.cost, false});
+    schedule.push_back({p.model, *p.agent, p.cost, false});
+    if (until_self && p.agent == &ctx_.self) {
+      break;
+    }
     taken.insert(p.task);
     busy.insert(p.agent);
   }
@@ -155,7 +170,8 @@ Selection Dptss::selectTask() const {
   });
   std::vector<ScheduledTask> schedule;
   if (!committed) {
-    schedule = generateRoughSchedule(eligible, generateCriticalTaskList(eligible));
+    schedule = generateRoughSchedule(eligible, generateCriticalTaskList(eligible),
+                                     /*until_self=*/true);
   }
   const auto priority = generatePriorityList(eligible, schedule);
   const ScheduledTask& best = priority.front();

@@ -53,8 +53,10 @@ class Dptss {
   /// A tentative one-task-per-agent allocation of the free eligible tasks among this agent and
   /// the idle agents it knows, by estimated cost (cost functions see each agent's reported
   /// location), critical tasks first.
+  /// `until_self`: stop once this agent has its task (all that selectTask needs).
   std::vector<ScheduledTask> generateRoughSchedule(const std::vector<EligibleTask>& e,
-                                                   const std::vector<CriticalTask>& c) const;
+                                                   const std::vector<CriticalTask>& c,
+                                                   bool until_self = false) const;
   /// This agent's candidates, best first: AWARDED tasks before FREE ones; among FREE, tasks the
   /// rough schedule gives this agent before the others; within each group, lowest cost, then id.
   std::vector<ScheduledTask> generatePriorityList(const std::vector<EligibleTask>& e,
