@@ -236,10 +236,16 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
     a.id = id;
     CB_DEBUG(ctx_.log.model, "discovered agent '{}'", id.value);
   }
-  a.capabilities = caps;
+  if (!(a.capabilities == caps)) {
+    a.capabilities = caps;  // compared first: most messages repeat what is known
+  }
   a.location = location;
-  a.last_heard = ctx_.now();
-  scheduleCommsTimeout(a);
+  // A sender heard several times in one turn needs its timeout moved only once.
+  if (inserted || a.last_heard != ctx_.now() ||
+      !events_.isScheduled(EventType::kCommsTimeout, id.value)) {
+    a.last_heard = ctx_.now();
+    scheduleCommsTimeout(a);
+  }
   views_dirty_ = true;
   return a;
 }
