@@ -2,9 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/organization/model_io.h"
@@ -15,17 +13,6 @@
 namespace collbing::app {
 
 namespace {
-
-std::optional<std::string> readFile(const std::string& path, core::Diagnostics& d) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    d.add(path, 0, "cannot open the file");
-    return std::nullopt;
-  }
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// The root element's name, or empty.
 std::string rootName(std::string_view text) {
@@ -82,7 +69,7 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
   }
   std::vector<std::filesystem::path> models;
   for (const auto& path : paths) {
-    const auto text = readFile(path, d);
+    const auto text = org::readTextFile(path, d);
     if (!text) {
       continue;
     }

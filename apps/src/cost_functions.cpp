@@ -1,12 +1,11 @@
 #include "collbing/app/cost_functions.h"
 
 #include <cassert>
-#include <fstream>
-#include <sstream>
 
 #include <pugixml.hpp>
 
 #include "collbing/core/random.h"
+#include "collbing/organization/model_io.h"
 
 namespace collbing::app {
 
@@ -158,15 +157,12 @@ CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename
 }
 
 CostMappingLoad loadCostMapping(const std::string& path, const CostFunctionRegistry& registry) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    CostMappingLoad out;
-    out.diagnostics.add(path, 0, "cannot open the cost-function file");
+  CostMappingLoad out;
+  const auto text = org::readTextFile(path, out.diagnostics);
+  if (!text) {
     return out;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseCostMapping(text.str(), path, registry);
+  return parseCostMapping(*text, path, registry);
 }
 
 TaskCostFunction::TaskCostFunction(const CostMapping& mapping, const CostFunctionRegistry& registry,

@@ -82,5 +82,5 @@ TEST_CASE("a goal mapped twice and malformed XML are errors with lines") {
   REQUIRE(bad.diagnostics.size() == 1);
   CHECK(bad.diagnostics.mentions("c.xml:2: malformed XML"));
   const auto missing = loadCostMapping("/nonexistent/costs.xml", CostFunctionRegistry::builtin());
-  CHECK(missing.diagnostics.mentions("/nonexistent/costs.xml: cannot open"));
+  CHECK(missing.diagnostics.mentions("/nonexistent/costs.xml: no such file"));
 }
