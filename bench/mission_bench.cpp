@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "child_process.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/agents_config.h"
@@ -346,17 +347,12 @@ int runTable(const Options& o, const std::string& self) {
         cmd += " --runs " + std::to_string(o.runs);
       }
       std::fprintf(stderr, "running %d robots, range %g...\n", n, range);
-      FILE* pipe = popen(cmd.c_str(), "r");
-      if (pipe == nullptr) {
-        std::perror("popen");
+      const auto child = collbing::bench::runChild(cmd);
+      if (!child) {
         return 1;
       }
-      std::string text;
-      char buf[4096];
-      while (std::fgets(buf, sizeof buf, pipe) != nullptr) {
-        text += buf;
-      }
-      if (pclose(pipe) != 0) {
+      const std::string& text = child->text;
+      if (!child->ok) {
         status = 1;
       }
       try {

@@ -19,6 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "child_process.h"
 #include "wander.h"
 
 namespace {
@@ -129,17 +130,12 @@ int runTable(const Options& o, const char* self) {
                       " --rays " + o.rays + " --runs " +
                       std::to_string(o.runs.value_or(defaultRuns(n)));
     std::fprintf(stderr, "running %d robots...\n", n);
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (pipe == nullptr) {
-      std::perror("popen");
+    const auto child = collbing::bench::runChild(cmd);
+    if (!child) {
       return 1;
     }
-    std::string text;
-    char buf[4096];
-    while (std::fgets(buf, sizeof buf, pipe) != nullptr) {
-      text += buf;
-    }
-    if (pclose(pipe) != 0) {
+    const std::string& text = child->text;
+    if (!child->ok) {
       status = 1;
     }
     try {
