@@ -102,7 +102,6 @@ class OsMesaFrames final : public FrameRecorder {
   }
 
   void afterTurn(const Simulation& sim) {
-    last_turn_ = sim.turn();
     if (failed_ || (sim.turn() % options_.every != 0 && !sim.finished())) {
       return;
     }
@@ -133,7 +132,6 @@ class OsMesaFrames final : public FrameRecorder {
   const Scenario& scenario_;
   FrameOptions options_;
   render::FrameRecorder recorder_;
-  core::Turn last_turn_ = 0;
   int frames_ = 0;
   bool failed_ = false;
 };

@@ -15,7 +15,6 @@ void AuctionManager::start(const Task& task, std::optional<double> own_cost, boo
   Auction& a = auctions_[task.id];
   a.task = task;
   a.own_cost = own_cost;
-  a.opened_at = ctx_.now();
   a.selected = selected;
   ++ctx_.counters.auctions_started;
   Message m = ctx_.makeMessage(MessageType::kAuction, &task);
@@ -60,9 +59,6 @@ void AuctionManager::award(const TaskId& id) {
   if (!best) {
     CB_DEBUG(ctx_.log.allocation, "auction '{}': no bids", id.value);
     ++ctx_.counters.auctions_canceled;
-    if (TaskModel* t = models_.find(id)) {
-      ++t->auctions_without_bids;
-    }
     cancel(id);
     return;
   }

@@ -20,7 +20,6 @@ struct Auction {
   std::map<AgentId, double> bids;
   AgentId winner;
   double winning_cost = 0.0;
-  Turn opened_at = 0;
   bool selected = false;  ///< Opened by DPTSS for this agent (vs. to announce a task).
 };
 

@@ -45,7 +45,6 @@ struct TaskModel {
   bool local = false;       ///< addTask: every agent executes it, never auctioned or broadcast.
   bool introduced = false;  ///< Given to this agent by newTask (not learned from a message).
   bool excluded = false;    ///< This agent found it unachievable: never selects or bids on it.
-  int auctions_without_bids = 0;
   /// Tasks this task's achievement created; carried by every AchievedTask message about it.
   std::vector<Task> created;
 };

@@ -142,7 +142,6 @@ class DeliverPlan final : public Plan {
   DeliverPlan(const PlanEnv& env, Config config) : env_(env), cfg_(config), nav_(env) {}
 
   void start(const core::Task& task) override {
-    task_ = task;
     started_ = env_.caps.clock->turns();
     phase_ = Phase::kSeek;
     nav_.reset();
@@ -621,7 +620,6 @@ class DeliverPlan final : public Plan {
   const PlanEnv& env_;
   Config cfg_;
   Navigator nav_;
-  core::Task task_;
   Phase phase_ = Phase::kSeek;
   core::Turn started_ = 0;
   std::uint32_t block_id_ = ~0u;
