@@ -34,7 +34,7 @@ std::vector<CriticalTask> Dptss::generateCriticalTaskList(
       continue;
     }
     bool someone_else = false;
-    for (const auto& [id, a] : models_.agents()) {
+    for (const auto& a : models_.agents()) {
       if (a.state != AgentState::kFailed && a.capabilities.containsAll(e.model->task.required)) {
         someone_else = true;
         break;

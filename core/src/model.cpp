@@ -1,5 +1,6 @@
 #include "model.h"
 
+#include <algorithm>
 #include <cassert>
 
 namespace collbing::core::detail {
@@ -229,13 +230,27 @@ void ModelManager::scheduleCommsTimeout(AgentModel& a) {
                    [this, id] { agentSilent(id); });
 }
 
+AgentModel* ModelManager::findAgent(const AgentId& id) {
+  auto it = index_.find(id.value);
+  return it == index_.end() ? nullptr : &agents_[it->second];
+}
+
 AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps, Vec2 location) {
-  auto [it, inserted] = agents_.try_emplace(id);
-  AgentModel& a = it->second;
+  AgentModel* found = findAgent(id);
+  const bool inserted = found == nullptr;
   if (inserted) {
-    a.id = id;
+    auto pos = std::lower_bound(agents_.begin(), agents_.end(), id,
+                                [](const AgentModel& a, const AgentId& key) { return a.id < key; });
+    pos = agents_.insert(pos, AgentModel{});
+    pos->id = id;
+    index_.clear();
+    for (std::size_t i = 0; i < agents_.size(); ++i) {
+      index_.emplace(agents_[i].id.value, i);
+    }
+    found = &*pos;
     CB_DEBUG(ctx_.log.model, "discovered agent '{}'", id.value);
   }
+  AgentModel& a = *found;
   if (!(a.capabilities == caps)) {
     a.capabilities = caps;  // compared first: most messages repeat what is known
   }
@@ -246,7 +261,6 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
     a.last_heard = ctx_.now();
     scheduleCommsTimeout(a);
   }
-  views_dirty_ = true;
   return a;
 }
 
@@ -284,15 +298,14 @@ AgentModel& ModelManager::heard(const Message& m) {
 }
 
 void ModelManager::agentSilent(const AgentId& id) {
-  auto it = agents_.find(id);
-  if (it == agents_.end() || it->second.state == AgentState::kFailed) {
+  AgentModel* a = findAgent(id);
+  if (a == nullptr || a->state == AgentState::kFailed) {
     return;
   }
   CB_INFO(ctx_.log.model, "agent '{}' silent for {} turns: taken as failed", id.value,
           ctx_.timing.comms_timeout);
-  it->second.state = AgentState::kFailed;
-  it->second.task = {};
-  views_dirty_ = true;
+  a->state = AgentState::kFailed;
+  a->task = {};
   std::vector<TaskId> affected;
   for (const auto& [tid, t] : tasks_) {
     if (t.executor == id &&
@@ -306,8 +319,8 @@ void ModelManager::agentSilent(const AgentId& id) {
 }
 
 const AgentModel* ModelManager::agent(const AgentId& id) const {
-  auto it = agents_.find(id);
-  return it == agents_.end() ? nullptr : &it->second;
+  auto it = index_.find(id.value);
+  return it == index_.end() ? nullptr : &agents_[it->second];
 }
 
 bool ModelManager::alive(const AgentId& id) const {
@@ -317,26 +330,14 @@ bool ModelManager::alive(const AgentId& id) const {
 
 int ModelManager::liveAgentCount() const {
   int n = 0;
-  for (const auto& [id, a] : agents_) {
+  for (const auto& a : agents_) {
     n += a.state != AgentState::kFailed ? 1 : 0;
   }
   return n;
 }
 
-const std::vector<AgentView>& ModelManager::agentViews() const {
-  if (views_dirty_) {
-    views_.clear();
-    views_.reserve(agents_.size());
-    for (const auto& [id, a] : agents_) {
-      views_.push_back(AgentView{a.id, a.location, a.capabilities, a.state, a.task, a.last_heard});
-    }
-    views_dirty_ = false;
-  }
-  return views_;
-}
-
 void ModelManager::restartCommsTimeouts() {
-  for (auto& [id, a] : agents_) {
+  for (auto& a : agents_) {
     if (a.state != AgentState::kFailed) {
       a.last_heard = ctx_.now();
       scheduleCommsTimeout(a);

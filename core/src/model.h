@@ -5,6 +5,8 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "collbing/core/demircf.h"
@@ -49,14 +51,9 @@ struct TaskModel {
   std::vector<Task> created;
 };
 
-struct AgentModel {
-  AgentId id;
-  CapabilitySet capabilities;
-  Vec2 location;
-  AgentState state = AgentState::kIdle;
-  TaskId task;
-  Turn last_heard = 0;
-};
+/// What this agent knows of another agent. It is the view cost functions get: the models are
+/// kept in one vector in id order, so agentViews() hands it out without copying.
+using AgentModel = AgentView;
 
 /// Called on every task state change: DPTSS uses it to know when to select again.
 using TaskChangeHook = std::function<void(const TaskModel&, TaskState from)>;
@@ -82,12 +79,13 @@ class ModelManager {
   AgentModel& addAgent(const AgentId& id, const CapabilitySet& caps, Vec2 location);
   /// The comms timeout of `id` fired: the agent is taken as failed and its tasks are Uncertain.
   void agentSilent(const AgentId& id);
-  const std::map<AgentId, AgentModel>& agents() const { return agents_; }
+  /// Every agent model, in id order.
+  const std::vector<AgentModel>& agents() const { return agents_; }
   const AgentModel* agent(const AgentId& id) const;
   bool alive(const AgentId& id) const;
   int liveAgentCount() const;
-  /// Every agent model as cost functions see it, in id order (cached until a model changes).
-  const std::vector<AgentView>& agentViews() const;
+  /// Every agent model as cost functions see it, in id order (the same vector as agents()).
+  const std::vector<AgentView>& agentViews() const { return agents_; }
   /// Restarts every comms timeout from now (after this agent recovers).
   void restartCommsTimeouts();
 
@@ -110,9 +108,9 @@ class ModelManager {
   Context& ctx_;
   EventManager& events_;
   std::map<TaskId, TaskModel> tasks_;
-  std::map<AgentId, AgentModel> agents_;
-  mutable std::vector<AgentView> views_;
-  mutable bool views_dirty_ = true;
+  AgentModel* findAgent(const AgentId& id);
+  std::vector<AgentModel> agents_;                      ///< In id order.
+  std::unordered_map<std::string, std::size_t> index_;  ///< Id -> position in agents_.
   TaskChangeHook on_change_;
 };
 
