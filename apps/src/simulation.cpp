@@ -151,25 +151,43 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   }
   void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
                  const core::TaskParams& params) override {
-    trace.write(world.turn(), {{"type", "goal_event"},
-                               {"robot", robot},
-                               {"task", task.id.value},
-                               {"event", std::string(event)},
-                               {"params", params}});
+    trace.writeJson(world.turn(), {{"type", "goal_event"},
+                                   {"robot", robot},
+                                   {"task", task.id.value},
+                                   {"event", std::string(event)},
+                                   {"params", params}});
   }
   void sent(const std::string& robot, const core::Message& m) override {
-    nlohmann::json r = {{"type", "send"},
-                        {"from", robot},
-                        {"message", core::nameOf(m.type)},
-                        {"task", m.task.id.value}};
-    if (!m.recipient.empty()) {
-      r["to"] = m.recipient.value;
+    const std::string_view type = core::nameOf(m.type);
+    const bool costed = m.type == core::MessageType::kBid ||
+                        m.type == core::MessageType::kExecution ||
+                        m.type == core::MessageType::kAuction;
+    const std::int64_t turn = world.turn();
+    const std::string_view task = m.task.id.value;
+    if (m.recipient.empty()) {
+      if (costed) {
+        trace.write(turn, {{"type", "send"},
+                           {"from", robot},
+                           {"message", type},
+                           {"task", task},
+                           {"cost", m.cost}});
+      } else {
+        trace.write(turn, {{"type", "send"}, {"from", robot}, {"message", type}, {"task", task}});
+      }
+    } else if (costed) {
+      trace.write(turn, {{"type", "send"},
+                         {"from", robot},
+                         {"message", type},
+                         {"task", task},
+                         {"to", m.recipient.value},
+                         {"cost", m.cost}});
+    } else {
+      trace.write(turn, {{"type", "send"},
+                         {"from", robot},
+                         {"message", type},
+                         {"task", task},
+                         {"to", m.recipient.value}});
     }
-    if (m.type == core::MessageType::kBid || m.type == core::MessageType::kExecution ||
-        m.type == core::MessageType::kAuction) {
-      r["cost"] = m.cost;
-    }
-    trace.write(world.turn(), r);
   }
   // --- core::Observer ---------------------------------------------------------------------
   void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,

@@ -27,6 +27,7 @@ collbing_add_test_suite(app_tests
   oracle_test.cpp
   scenario_test.cpp
   simulation_test.cpp
+  trace_test.cpp
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
 

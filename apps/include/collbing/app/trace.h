@@ -4,8 +4,10 @@
 
 #include <cstdint>
 #include <fstream>
-#include <memory>
+#include <initializer_list>
 #include <string>
+#include <string_view>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
@@ -13,17 +15,37 @@ namespace collbing::app {
 
 class Trace {
  public:
+  /// One field of a record: a key and a string, integer or floating-point value.
+  struct Field {
+    Field(std::string_view k, std::string_view v) : key(k), value(v) {}
+    Field(std::string_view k, const char* v) : key(k), value(std::string_view(v)) {}
+    Field(std::string_view k, const std::string& v) : key(k), value(std::string_view(v)) {}
+    Field(std::string_view k, std::int64_t v) : key(k), value(v) {}
+    Field(std::string_view k, int v) : key(k), value(static_cast<std::int64_t>(v)) {}
+    Field(std::string_view k, unsigned v) : key(k), value(static_cast<std::int64_t>(v)) {}
+    Field(std::string_view k, unsigned long v) : key(k), value(static_cast<std::int64_t>(v)) {}
+    Field(std::string_view k, double v) : key(k), value(v) {}
+    std::string_view key;
+    std::variant<std::string_view, std::int64_t, double> value;
+  };
+
   /// With an empty path, records are hashed but not written.
   explicit Trace(const std::string& path = {});
   bool ok() const { return path_.empty() || static_cast<bool>(out_); }
-  /// Records one event: `record` must already hold "type"; "turn" is added first.
-  void write(std::int64_t turn, const nlohmann::json& record);
+  /// Records one event: `fields` must hold "type" and no "turn". The line is "turn" and then
+  /// the fields in key order, byte for byte what nlohmann::json prints for the same record,
+  /// built without a JSON tree (the simulation records an event per message sent).
+  void write(std::int64_t turn, std::initializer_list<Field> fields);
+  /// The same from a JSON object, for values that are not strings or numbers.
+  void writeJson(std::int64_t turn, const nlohmann::json& record);
   std::uint64_t hash() const { return hash_; }
   std::uint64_t records() const { return records_; }
 
  private:
+  void finish();
   std::string path_;
   std::ofstream out_;
+  std::string line_;  ///< The record being built; its capacity is reused.
   std::uint64_t hash_ = 0xcbf29ce484222325ull;
   std::uint64_t records_ = 0;
 };

@@ -1,0 +1,94 @@
+#include "collbing/app/trace.h"
+
+#include <doctest/doctest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+using collbing::app::Trace;
+
+namespace {
+std::string readAll(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) {
+    h = (h ^ c) * 0x100000001b3ull;
+  }
+  return h;
+}
+std::filesystem::path scratch(const char* name) {
+  return std::filesystem::temp_directory_path() / name;
+}
+}  // namespace
+
+TEST_CASE("a record from fields is the line nlohmann prints for the same record") {
+  const auto fast_path = scratch("collbing_trace_fast.jsonl");
+  const auto json_path = scratch("collbing_trace_json.jsonl");
+  const double costs[] = {0.1,
+                          12.345678901234567,
+                          -0.0,
+                          1e-7,
+                          1e21,
+                          3.0,
+                          2.5e-300,
+                          std::numeric_limits<double>::quiet_NaN(),
+                          std::numeric_limits<double>::infinity()};
+  {
+    Trace fast(fast_path.string());
+    Trace tree(json_path.string());
+    for (double c : costs) {
+      fast.write(42, {{"type", "send"}, {"from", "ac1"}, {"task", "PushA(b=A1)"}, {"cost", c}});
+      tree.writeJson(42, {{"type", "send"}, {"from", "ac1"}, {"task", "PushA(b=A1)"}, {"cost", c}});
+    }
+    // Keys out of order, negative and large integers, strings that need escaping or are UTF-8.
+    fast.write(-7, {{"zeta", std::int64_t{-9000000000}},
+                    {"type", "odd \"quoted\" \\ back\tslash\n"},
+                    {"alpha", "caf\xc3\xa9 \x01"},
+                    {"n", 3u}});
+    tree.writeJson(-7, {{"zeta", std::int64_t{-9000000000}},
+                        {"type", "odd \"quoted\" \\ back\tslash\n"},
+                        {"alpha", "caf\xc3\xa9 \x01"},
+                        {"n", 3u}});
+    CHECK(fast.hash() == tree.hash());
+    CHECK(fast.records() == tree.records());
+  }
+  const std::string fast_text = readAll(fast_path);
+  CHECK(fast_text == readAll(json_path));
+  CHECK(fast_text.find("\n{\"turn\":-7,\"alpha\":") != std::string::npos);
+  std::filesystem::remove(fast_path);
+  std::filesystem::remove(json_path);
+}
+
+TEST_CASE("the trace hash is the FNV-1a hash of the trace file's bytes") {
+  const auto path = scratch("collbing_trace_hash.jsonl");
+  std::uint64_t hash = 0;
+  {
+    Trace t(path.string());
+    t.write(0, {{"type", "start"}, {"seed", 1}});
+    t.write(5, {{"type", "send"}, {"from", "s1"}, {"cost", 2.25}});
+    hash = t.hash();
+  }
+  CHECK(hash == fnv1a(readAll(path)));
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a trace without a file hashes what it would have written") {
+  Trace none;
+  const auto path = scratch("collbing_trace_nofile.jsonl");
+  Trace file(path.string());
+  for (Trace* t : {&none, &file}) {
+    t->write(3, {{"type", "fail"}, {"robot", "b1"}});
+  }
+  CHECK(none.ok());
+  CHECK(none.records() == 1);
+  CHECK(none.hash() == file.hash());
+  std::filesystem::remove(path);
+}
