@@ -151,11 +151,11 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   }
   void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
                  const core::TaskParams& params) override {
-    trace.writeJson(world.turn(), {{"type", "goal_event"},
-                                   {"robot", robot},
-                                   {"task", task.id.value},
-                                   {"event", std::string(event)},
-                                   {"params", params}});
+    trace.write(world.turn(), {{"type", "goal_event"},
+                               {"robot", robot},
+                               {"task", task.id.value},
+                               {"event", std::string(event)},
+                               {"params", params}});
   }
   void sent(const std::string& robot, const core::Message& m) override {
     const std::string_view type = core::nameOf(m.type);

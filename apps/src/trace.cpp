@@ -58,6 +58,19 @@ void Trace::write(std::int64_t turn, std::initializer_list<Field> fields) {
       appendString(line_, *s);
     } else if (const auto* i = std::get_if<std::int64_t>(&f.value)) {
       appendInt(line_, *i);
+    } else if (const auto* m = std::get_if<const StringMap*>(&f.value)) {
+      line_ += '{';
+      bool first = true;
+      for (const auto& [k, v] : **m) {  // ascending keys, as nlohmann keeps them
+        if (!first) {
+          line_ += ',';
+        }
+        first = false;
+        appendString(line_, k);
+        line_ += ':';
+        appendString(line_, v);
+      }
+      line_ += '}';
     } else {
       // Numbers as nlohmann prints them (shortest round trip, its exponent style, null for
       // NaN and infinities).

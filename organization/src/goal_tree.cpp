@@ -67,6 +67,10 @@ InstanceId GoalTree::newInstance(SpecId spec, std::optional<InstanceId> parent,
     g.params[k] = v;
     g.inherited.erase(k);
   }
+  if (by_spec_.size() <= spec) {
+    by_spec_.resize(spec + 1);
+  }
+  by_spec_[spec].push_back(g.id);
   instances_.push_back(std::move(g));
   if (parent) {
     instances_[*parent].children.push_back(instances_.size() - 1);
@@ -186,12 +190,18 @@ bool GoalTree::isAncestorOrSelf(InstanceId a, InstanceId x) const {
   return false;
 }
 
+// In id order. The instances of `spec` are few next to the whole tree (a replica holds an
+// instance goal per object and event), so they are tested instead of walking x's subtree.
 void GoalTree::descendantsOfSpec(InstanceId x, SpecId spec, std::vector<InstanceId>& out) const {
-  for (InstanceId c : instances_[x].children) {
-    if (instances_[c].spec == spec) {
-      out.push_back(c);
+  if (spec >= by_spec_.size()) {
+    return;
+  }
+  const auto& of_spec = by_spec_[spec];
+  // Descendants are created after their ancestors: their ids are larger.
+  for (auto it = std::upper_bound(of_spec.begin(), of_spec.end(), x); it != of_spec.end(); ++it) {
+    if (isAncestorOrSelf(x, *it)) {
+      out.push_back(*it);
     }
-    descendantsOfSpec(c, spec, out);
   }
 }
 
@@ -200,7 +210,7 @@ std::vector<InstanceId> GoalTree::related(InstanceId g, SpecId spec) const {
   const SpecId gs = instances_[g].spec;
   if (model_.isAncestorOrSelf(gs, spec) && gs != spec) {
     descendantsOfSpec(g, spec, out);
-    return out;
+    return out;  // in id order
   }
   const SpecId c = model_.commonAncestor(gs, spec);
   InstanceId a = g;

@@ -34,6 +34,11 @@ const AgentSpec* RoleModel::agent(const std::string& name) const {
 }
 
 std::vector<std::string> RoleModel::requiredCapabilities(const std::string& name) const {
+  auto it = required_.find(name);
+  return it != required_.end() ? it->second : collectRequired(name);
+}
+
+std::vector<std::string> RoleModel::collectRequired(const std::string& name) const {
   std::set<std::string> out;
   std::set<std::string> seen;
   std::function<void(const std::string&)> collect = [&](const std::string& r) {
@@ -71,6 +76,11 @@ std::vector<std::string> RoleModel::rolesAchieving(const std::string& goal) cons
 }
 
 std::optional<std::string> RoleModel::taskRole(const std::string& goal) const {
+  auto it = task_roles_.find(goal);
+  return it != task_roles_.end() ? it->second : chooseTaskRole(goal);
+}
+
+std::optional<std::string> RoleModel::chooseTaskRole(const std::string& goal) const {
   std::optional<std::string> best;
   std::size_t best_n = 0;
   for (const auto& r : rolesAchieving(goal)) {  // ascending names: first wins ties
@@ -277,6 +287,12 @@ std::optional<RoleModel> RoleModelBuilder::build(core::Diagnostics& diags) const
     goal_set.insert(g);
   }
   model.goals_.assign(goal_set.begin(), goal_set.end());
+  for (const auto& r : model.roles_) {
+    model.required_[r.name] = model.collectRequired(r.name);
+  }
+  for (const auto& g : model.goals_) {
+    model.task_roles_[g] = model.chooseTaskRole(g);
+  }
   return model;
 }
 

@@ -57,6 +57,10 @@ TEST_CASE("a record from fields is the line nlohmann prints for the same record"
                         {"type", "odd \"quoted\" \\ back\tslash\n"},
                         {"alpha", "caf\xc3\xa9 \x01"},
                         {"n", 3u}});
+    const Trace::StringMap params{{"y", "2.5"}, {"object", "7"}, {"x", "-1"}};
+    const Trace::StringMap none;
+    fast.write(9, {{"type", "goal_event"}, {"params", params}, {"none", none}});
+    tree.writeJson(9, {{"type", "goal_event"}, {"params", params}, {"none", none}});
     CHECK(fast.hash() == tree.hash());
     CHECK(fast.records() == tree.records());
   }

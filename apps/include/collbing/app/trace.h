@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -15,7 +16,9 @@ namespace collbing::app {
 
 class Trace {
  public:
-  /// One field of a record: a key and a string, integer or floating-point value.
+  /// Names and values, printed as a JSON object of strings.
+  using StringMap = std::map<std::string, std::string>;
+  /// One field of a record: a key and a string, integer, floating-point or string-map value.
   struct Field {
     Field(std::string_view k, std::string_view v) : key(k), value(v) {}
     Field(std::string_view k, const char* v) : key(k), value(std::string_view(v)) {}
@@ -25,8 +28,9 @@ class Trace {
     Field(std::string_view k, unsigned v) : key(k), value(static_cast<std::int64_t>(v)) {}
     Field(std::string_view k, unsigned long v) : key(k), value(static_cast<std::int64_t>(v)) {}
     Field(std::string_view k, double v) : key(k), value(v) {}
+    Field(std::string_view k, const StringMap& v) : key(k), value(&v) {}
     std::string_view key;
-    std::variant<std::string_view, std::int64_t, double> value;
+    std::variant<std::string_view, std::int64_t, double, const StringMap*> value;
   };
 
   /// With an empty path, records are hashed but not written.
@@ -36,7 +40,7 @@ class Trace {
   /// the fields in key order, byte for byte what nlohmann::json prints for the same record,
   /// built without a JSON tree (the simulation records an event per message sent).
   void write(std::int64_t turn, std::initializer_list<Field> fields);
-  /// The same from a JSON object, for values that are not strings or numbers.
+  /// The same from a JSON object, for other values.
   void writeJson(std::int64_t turn, const nlohmann::json& record);
   std::uint64_t hash() const { return hash_; }
   std::uint64_t records() const { return records_; }

@@ -148,7 +148,8 @@ class GoalTree {
   GoalModel model_;
   Options options_;
   std::vector<InstanceGoal> instances_;
-  std::vector<int> counters_;  // per spec: last number used
+  std::vector<std::vector<InstanceId>> by_spec_;  // per spec: its instances, in id order
+  std::vector<int> counters_;                     // per spec: last number used
 };
 
 }  // namespace collbing::org

@@ -63,11 +63,16 @@ class RoleModel {
 
  private:
   friend class RoleModelBuilder;
+  std::vector<std::string> collectRequired(const std::string& role) const;
+  std::optional<std::string> chooseTaskRole(const std::string& goal) const;
   std::string name_;
   std::vector<std::string> capabilities_;
   std::vector<RoleSpec> roles_;
   std::vector<AgentSpec> agents_;
   std::vector<std::string> goals_;
+  // Computed once by the builder (every robot's replica makes a task per instance goal).
+  std::map<std::string, std::vector<std::string>> required_;      ///< Role -> requires.
+  std::map<std::string, std::optional<std::string>> task_roles_;  ///< Goal -> taskRole.
 };
 
 /// Collects a role model by names (any order), then resolves and validates it.
