@@ -46,12 +46,13 @@ struct Options {
   std::uint64_t seed = 1;
   bool json = false;
   bool stretch = false;
+  std::string trace;  // the first run's trace file (JSON lines), with --json
 };
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "mission_bench: %s\nusage: mission_bench [--robots N]... [--range M]... "
-               "[--turns T] [--runs R] [--seed S] [--stretch] [--json]\n",
+               "[--turns T] [--runs R] [--seed S] [--stretch] [--json [--trace FILE]]\n",
                why);
   std::exit(2);
 }
@@ -80,6 +81,8 @@ Options parse(int argc, char** argv) {
       o.json = true;
     } else if (a == "--stretch") {
       o.stretch = true;
+    } else if (a == "--trace") {
+      o.trace = value();
     } else {
       usage(("unknown option " + a).c_str());
     }
@@ -239,6 +242,7 @@ int runHere(const Options& o) {
   std::vector<collbing::physics::Vec2> commands;
   for (int r = 0; r < runs; ++r) {
     const auto t0 = Clock::now();
+    ro.trace_path = r == 0 ? o.trace : std::string();
     collbing::app::Simulation sim(sc, ro);
     const auto t1 = Clock::now();
     if (r == 0) {
