@@ -1,6 +1,7 @@
 #include "collbing/app/cost_functions.h"
 
 #include <cassert>
+#include <charconv>
 
 #include <pugixml.hpp>
 
@@ -46,6 +47,23 @@ double DistanceToObjectCost::getCost(const core::Task& task, const core::CostCon
   }
   return core::distance(c.location, *cur_pickup) + core::distance(*cur_pickup, s_.building) +
          core::distance(s_.building, *target);
+}
+
+core::Task withPickupAt(const core::Task& task, core::Vec2 at) {
+  core::Task out = task;
+  auto x = out.params.find("x");
+  auto y = out.params.find("y");
+  if (x == out.params.end() || y == out.params.end()) {
+    return out;
+  }
+  const auto text = [](double v) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+  };
+  x->second = text(at.x);
+  y->second = text(at.y);
+  return out;
 }
 
 double RandomCost::getCost(const core::Task& task, const core::CostContext& c) const {

@@ -51,6 +51,7 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
       radio_(shared.radio),
       scenario_(shared.scenario),
       events_(shared.events),
+      costs_(shared.costs),
       def_(def),
       id_(world_.addRobot(def.position, def.heading)),
       caps_(caps::makeRobotCapabilities(world_, id_, def, shared.scenario.agents.sensors,
@@ -86,7 +87,7 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
   core::LogConfig log = shared.log;
   demircf_ = std::make_unique<core::DEMiRCF>(
       core::AgentId{def.name}, control_.capabilities(), scenario_.agents.timing,
-      core::DEMiRCF::Dependencies{control_, *this, *this, shared.costs, shared.observer}, log);
+      core::DEMiRCF::Dependencies{control_, *this, *this, *this, shared.observer}, log);
   control_.attach(*demircf_);
 }
 
@@ -195,6 +196,28 @@ void Robot::stop(const core::Task& task) {
     plan_->halt();
     endPlan("canceled");
   }
+}
+
+double Robot::getCost(const core::Task& task, const core::CostContext& context) const {
+  if (context.agent.value != def_.name || !task_) {
+    return costs_.getCost(task, context);
+  }
+  const bool about_it = task.id == task_->id;
+  const bool busy_with_it =
+      context.current_task != nullptr && context.current_task->id == task_->id;
+  if (!about_it && !busy_with_it) {
+    return costs_.getCost(task, context);
+  }
+  const auto at = plan_ ? plan_->objectPosition(context.location) : std::nullopt;
+  if (!at) {
+    return costs_.getCost(task, context);
+  }
+  const core::Task now = withPickupAt(*task_, *at);
+  core::CostContext c = context;
+  if (busy_with_it) {
+    c.current_task = &now;
+  }
+  return costs_.getCost(about_it ? now : task, c);
 }
 
 core::Turn Robot::estimate(const core::Task& task) {

@@ -44,7 +44,8 @@ class Robot final : public org::ExecutionComponent,
                     public plans::GoalEvents,
                     public plans::MissionKnowledge,
                     public core::MessageOutput,
-                    public core::Clock {
+                    public core::Clock,
+                    public core::CostFunction {
  public:
   struct Shared {
     physics::World& world;
@@ -98,6 +99,11 @@ class Robot final : public org::ExecutionComponent,
   void broadcast(const core::Message& m) override;
   // core::Clock
   core::Turn now() const override { return world_.turn(); }
+  // core::CostFunction: the scenario's cost functions, except that this robot's own costs
+  // see the object of the task it executes where its plan knows it is, not where the task
+  // says it was found (a robot carrying a block away from that spot is not farther from its
+  // work, and must not lose its task to a robot standing there).
+  double getCost(const core::Task& task, const core::CostContext& context) const override;
 
  private:
   void endPlan(std::string_view why);
@@ -106,6 +112,7 @@ class Robot final : public org::ExecutionComponent,
   Radio& radio_;
   const Scenario& scenario_;
   RobotEvents& events_;
+  const core::CostFunction& costs_;
   caps::AgentDef def_;
   physics::RobotId id_;
   caps::RobotCapabilities caps_;

@@ -275,11 +275,11 @@ void DEMiRCF::agentRecovered() {
   impl_->restartAfterRecovery();
 }
 
-void DEMiRCF::newTask(const Task& task) {
+void DEMiRCF::newTask(const Task& task, TaskOrigin origin) {
   if (impl_->models.find(task.id) != nullptr) {
     return;
   }
-  impl_->models.learn(task, false).introduced = true;
+  impl_->models.learn(task, false).introduced = origin == TaskOrigin::kFoundHere;
 }
 
 void DEMiRCF::taskAchieved(const TaskId& id, std::vector<Task> created) {

@@ -45,7 +45,7 @@ struct TaskModel {
   Turn estimated_achievement = 0;
   Turn last_update = 0;
   bool local = false;       ///< addTask: every agent executes it, never auctioned or broadcast.
-  bool introduced = false;  ///< Given to this agent by newTask (not learned from a message).
+  bool introduced = false;  ///< Found here and given by newTask: announced if not taken soon.
   bool excluded = false;    ///< This agent found it unachievable: never selects or bids on it.
   /// Tasks this task's achievement created; carried by every AchievedTask message about it.
   std::vector<Task> created;

@@ -82,7 +82,8 @@ void ControlComponent::index(const TreeChanges& changes) {
     if (!tree_.isLeaf(i)) {
       continue;
     }
-    const core::TaskId id = taskOf(i).id;
+    const auto& inst = tree_.instance(i);
+    const core::TaskId id = makeTaskId(tree_.model().goal(inst.spec).name, inst.params);
     auto it = by_task_.find(id);
     if (it == by_task_.end() || tree_.instance(it->second).state == GoalState::kRemoved) {
       by_task_[id] = i;
@@ -90,20 +91,24 @@ void ControlComponent::index(const TreeChanges& changes) {
   }
 }
 
-std::vector<core::TaskId> ControlComponent::handle(const TreeChanges& changes, bool announce_held) {
+std::vector<core::TaskId> ControlComponent::handle(const TreeChanges& changes, bool announce_held,
+                                                   bool common) {
   std::vector<core::TaskId> created;
   {
     CallbackScope scope(in_callback_);
-    created = handleChanges(changes, announce_held);
+    created = handleChanges(changes, announce_held, common);
   }
   maybeFlush();
   return created;
 }
 
 std::vector<core::TaskId> ControlComponent::handleChanges(const TreeChanges& changes,
-                                                          bool announce_held) {
+                                                          bool announce_held, bool common) {
   std::vector<core::TaskId> created;
   index(changes);
+  if (common) {
+    common_.insert(changes.created.begin(), changes.created.end());
+  }
   for (InstanceId i : changes.added) {
     const core::Task task = taskOf(i);
     if (std::find(changes.created.begin(), changes.created.end(), i) != changes.created.end()) {
@@ -112,7 +117,13 @@ std::vector<core::TaskId> ControlComponent::handleChanges(const TreeChanges& cha
     if (!known_to_core_.insert(task.id).second) {
       continue;  // DEMiR-CF already has it (we gave it, or it came in a message)
     }
-    defer(tree_.model().goal(tree_.instance(i).spec).auctioned ? Op::kNewTask : Op::kAddTask, task);
+    if (!tree_.model().goal(tree_.instance(i).spec).auctioned) {
+      defer(Op::kAddTask, task);
+    } else {
+      // Created alike in every replica (maybe earlier, held back by precedes until now)?
+      const bool everywhere = common || common_.count(i) != 0;
+      defer(everywhere ? Op::kNewCommonTask : Op::kNewTask, task);
+    }
   }
   if (announce_held) {
     for (InstanceId i : changes.created) {
@@ -263,6 +274,9 @@ void ControlComponent::flush() {
       case Op::kNewTask:
         demircf_->newTask(p.task);
         break;
+      case Op::kNewCommonTask:
+        demircf_->newTask(p.task, core::TaskOrigin::kKnownToAll);
+        break;
       case Op::kAddTask:
         demircf_->addTask(p.task);
         break;
@@ -300,7 +314,7 @@ TreeChanges ControlComponent::initialize(const Params& root_params) {
     problems_.push_back(changes.error);
     return changes;
   }
-  handle(changes);
+  handle(changes, /*announce_held=*/false, /*common=*/true);
   return changes;
 }
 
@@ -317,7 +331,8 @@ bool ControlComponent::raiseEvent(const core::TaskId& from, const std::string& e
     return false;
   }
   const bool auctioned = tree_.model().goal(tree_.instance(*i).spec).auctioned;
-  const auto created = handle(changes, auctioned);
+  // An event of a goal every robot executes is raised in every replica alike.
+  const auto created = handle(changes, auctioned, /*common=*/!auctioned);
   if (auctioned) {
     auto& list = created_by_[from];
     list.insert(list.end(), created.begin(), created.end());

@@ -228,6 +228,26 @@ class DeliverPlan final : public Plan {
     return static_cast<core::Turn>(std::ceil(turns)) + 30;
   }
 
+  std::optional<core::Vec2> objectPosition(core::Vec2 robot) const override {
+    if (!valid_) {
+      return std::nullopt;
+    }
+    switch (phase_) {
+      case Phase::kSeek:
+      case Phase::kSearch:
+      case Phase::kApproach:
+      case Phase::kGrab:
+        return core::Vec2{estimate_.x, estimate_.y};
+      case Phase::kLift:
+      case Phase::kRegrip:
+      case Phase::kCarry:
+      case Phase::kDock:
+      case Phase::kBackOff:
+        break;
+    }
+    return robot;  // held, or delivered
+  }
+
   std::string_view phase() const override {
     switch (phase_) {
       case Phase::kSeek:

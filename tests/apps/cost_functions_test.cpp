@@ -84,3 +84,18 @@ TEST_CASE("a goal mapped twice and malformed XML are errors with lines") {
   const auto missing = loadCostMapping("/nonexistent/costs.xml", CostFunctionRegistry::builtin());
   CHECK(missing.diagnostics.mentions("/nonexistent/costs.xml: no such file"));
 }
+
+TEST_CASE("a task moved to where its object is now keeps its id and prices the new spot") {
+  DistanceToObjectCost cost({{7, 17.5}, 1, 10.0});
+  const core::Task found = pushAt(30, 40);
+  const core::Task now = withPickupAt(found, {3.0, 4.0});
+  CHECK(now.id == found.id);
+  CHECK(now.params.at("object") == "1");
+  CHECK(now.params.at("x") == "3");
+  CHECK(cost.getCost(now, at(0, 0)) == doctest::Approx(5.0));
+  // Shortest text that reads back as the same number.
+  CHECK(std::stod(withPickupAt(found, {0.1 + 0.2, -1e-9}).params.at("x")) == 0.1 + 0.2);
+  core::Task no_pickup;
+  no_pickup.params = {{"n", "1"}};
+  CHECK(withPickupAt(no_pickup, {1, 2}).params == no_pickup.params);
+}

@@ -86,3 +86,21 @@ TEST_CASE("the default scenario builds the whole tower") {
   CHECK(s.tasks_achieved >= 17);  // 7 finds, 7 pushes, 4 adds (some finds end with nothing left)
   CHECK(s.overlaps == 0);
 }
+
+TEST_CASE("under 75% message loss a robot carrying a block keeps it and every tower gets built") {
+  // When Execution messages are lost, a robot that carries its block towards the building can
+  // meet a rival standing where the block was found. The carrier's own cost counts from where
+  // the block is now (in its prods), so the rival yields and the block is not dropped midway.
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    RunOptions o;
+    o.seed = seed;
+    o.loss = 0.75;
+    o.max_turns = 3000;
+    Simulation sim(*load.scenario, o);
+    const RunSummary s = sim.run();
+    INFO("seed " << seed << ": " << s.turns << " turns");
+    CHECK(s.completed);
+  }
+}

@@ -121,3 +121,26 @@ TEST_CASE("news that the task is achieved cancels the auction") {
   CHECK(s.agent.changed.empty());
   CHECK(s.agent.achieved_by_other == std::vector<std::string>{"t"});
 }
+
+TEST_CASE("a task found here that this agent cannot execute is announced by an auction") {
+  Single s("r5", caps({"Other"}));
+  s.framework.newTask(makeTask("t", 3, 4), TaskOrigin::kFoundHere);
+  s.step();
+  const Message* a = s.out.last(MessageType::kAuction);
+  REQUIRE(a != nullptr);
+  CHECK(a->task.id == TaskId{"t"});
+}
+
+TEST_CASE("a task known to all agents is never announced, only auctioned when selected") {
+  Single s("r5", caps({"Other"}));
+  s.framework.newTask(makeTask("t", 3, 4), TaskOrigin::kKnownToAll);
+  s.step(60);
+  CHECK(s.out.count(MessageType::kAuction) == 0);
+  CHECK(s.state("t") == TaskState::kAvailable);
+  // An agent that can execute it selects it and auctions it as usual.
+  Single capable;
+  capable.framework.newTask(makeTask("t", 3, 4), TaskOrigin::kKnownToAll);
+  capable.step();
+  CHECK(capable.state("t") == TaskState::kSelfAuctioned);
+  CHECK(capable.out.count(MessageType::kAuction) == 1);
+}

@@ -319,6 +319,40 @@ TEST_CASE(
   CHECK(task.required.size() == 2);
 }
 
+TEST_CASE("a robot announces the tasks its own work created but not those every replica creates") {
+  const GoalModel goals = modelFrom(kGoals);
+  const RoleModel roles = rolesFrom(kRoles);
+  Team team;
+  team.effects["Setup"] = [](ControlComponent& c, const core::Task& t) {
+    CHECK(c.raiseEvent(t.id, "spawn", {{"n", "1"}}));
+    CHECK(c.raiseEvent(t.id, "spawn", {{"n", "2"}}));
+  };
+  team.effects["Search"] = [](ControlComponent& c, const core::Task& t) {
+    const std::string n = t.params.at("n");
+    CHECK(c.raiseEvent(t.id, "found", {{"item", "i" + n}, {"x", n}, {"y", "0"}}));
+  };
+  // The looker can search but not carry; the lifter can do neither (Lifter needs Move too).
+  team.add("looker", goals, roles, {{"Move", 1.0}}, {0, 0});
+  team.add("lifter", goals, roles, {{"Lift", 1.0}}, {1, 0});
+  team.start();
+  std::map<std::pair<std::string, std::string>, int> auctions;  // (sender, task) -> count
+  team.run(200, [&] {
+    for (const auto& m : team.next) {
+      if (m.type == core::MessageType::kAuction) {
+        ++auctions[{m.sender.value, m.task.kind}];
+      }
+    }
+  });
+  // Both replicas' Setup spawn the same searches: the lifter, which cannot search, leaves them
+  // to the looker instead of announcing them.
+  CHECK(auctions[{"lifter", "Search"}] == 0);
+  CHECK(auctions[{"looker", "Search"}] >= 2);
+  // What the looker found only it knew: it announces those tasks (again and again: nobody
+  // can carry).
+  CHECK(auctions[{"looker", "Carry"}] >= 4);
+  CHECK(auctions[{"lifter", "Carry"}] == 0);
+}
+
 TEST_CASE("the object construction models run to completion with the seed's three agent types") {
   core::Diagnostics diags;
   auto goals = loadGoalModel("configs/CollBingGoals.xml", diags);

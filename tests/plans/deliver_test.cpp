@@ -486,3 +486,27 @@ TEST_CASE("a push plan fetches a block lying behind the building") {
   CHECK(s == PlanStatus::kAchieved);
   CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 2);
 }
+
+TEST_CASE("a push plan knows its block where it saw it and, once held, where the robot is") {
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {1, 0, 0};
+  // Reported at (8, 4), but it lies half a metre further east.
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {8.5, 4.0});
+  auto plan = startDeliver(rig, "Push-object-A", a, {8.0, 4.0});
+  const Vec2 somewhere{1.0, 1.0};
+  REQUIRE(plan->objectPosition(somewhere).has_value());
+  CHECK(dist(*plan->objectPosition(somewhere), {8.0, 4.0}) < 1e-12);  // as the task says
+  std::optional<Vec2> seen;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    if (!rig.prod.held()) {
+      seen = plan->objectPosition(somewhere);
+    }
+    return plan->phase() == "carry";
+  });
+  REQUIRE(s == PlanStatus::kRunning);
+  REQUIRE(seen.has_value());
+  CHECK(dist(*seen, {8.5, 4.0}) < 0.15);  // located by its own sensors before the grab
+  // Held: the block is wherever the robot is.
+  CHECK(dist(*plan->objectPosition(somewhere), somewhere) < 1e-12);
+  CHECK_FALSE(rig.make("Find-object-A")->objectPosition(somewhere).has_value());
+}

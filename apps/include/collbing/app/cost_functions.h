@@ -34,6 +34,11 @@ class DistanceToObjectCost final : public core::CostFunction {
   CostSettings s_;
 };
 
+/// `task` with its pickup parameters "x" and "y" set to `at` (shortest exact decimal text), for
+/// pricing a task whose object is no longer where the task says it was found. A task without
+/// both parameters is returned as it is.
+core::Task withPickupAt(const core::Task& task, core::Vec2 at);
+
 /// A pseudo-random cost in [0, 10) that is stable for one (seed, task, agent): the same agent
 /// always bids the same on the same task, so costs in Bid and Execution messages agree.
 /// Busy agents add busy_penalty.

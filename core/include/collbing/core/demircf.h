@@ -61,6 +61,12 @@ struct TaskView {
   bool local = false;  ///< Added with addTask: executed by every agent, never auctioned.
 };
 
+/// Who knows a task given to DEMiRCF::newTask besides this agent.
+enum class TaskOrigin {
+  kFoundHere,   ///< Only this agent, maybe (e.g. its plan found the object the task is about).
+  kKnownToAll,  ///< Every agent derives it from what all agents know (e.g. a replicated model).
+};
+
 class DEMiRCF {
  public:
   struct Dependencies {
@@ -97,8 +103,10 @@ class DEMiRCF {
 
   // --- Task updates -------------------------------------------------------------------------
   /// A task to be allocated by auction. Known tasks are ignored (the same task may be learned
-  /// from a message first).
-  void newTask(const Task& task);
+  /// from a message first). A task found here that this agent will not take soon is
+  /// announced (auctioned so that the others learn it); one known to all is not: it is
+  /// auctioned when some agent's DPTSS selects it.
+  void newTask(const Task& task, TaskOrigin origin = TaskOrigin::kFoundHere);
   /// This agent achieved `id` (it must be its current task or a local task). `created`: the
   /// tasks its achievement created (goal events raised while executing it); every AchievedTask
   /// message about `id`, from any agent, carries them.

@@ -121,7 +121,8 @@ class ControlComponent final : public core::Agent {
   const std::vector<std::string>& problems() const { return problems_; }
 
  private:
-  enum class Op { kNewTask, kAddTask, kReady, kAchieved, kUnachievable, kCanceled };
+  /// kNewCommonTask: a task every replica creates by itself (newTask with kKnownToAll).
+  enum class Op { kNewTask, kNewCommonTask, kAddTask, kReady, kAchieved, kUnachievable, kCanceled };
   struct Pending {
     Op op;
     core::Task task;
@@ -134,8 +135,12 @@ class ControlComponent final : public core::Agent {
   };
   /// Applies tree changes (DEMiR-CF calls are deferred until it is done) and returns the ids
   /// of the tasks (and notices) created and handed to DEMiR-CF.
-  std::vector<core::TaskId> handle(const TreeChanges& changes, bool announce_held = false);
-  std::vector<core::TaskId> handleChanges(const TreeChanges& changes, bool announce_held);
+  /// `common`: every replica makes the same changes by itself (the initial tree, events raised
+  /// by goals every robot executes), so their tasks need no announcing.
+  std::vector<core::TaskId> handle(const TreeChanges& changes, bool announce_held = false,
+                                   bool common = false);
+  std::vector<core::TaskId> handleChanges(const TreeChanges& changes, bool announce_held,
+                                          bool common);
   void index(const TreeChanges& changes);
   std::optional<InstanceId> learn(const core::Task& task, bool from_notice = false);
   void retireNotices();
@@ -156,6 +161,7 @@ class ControlComponent final : public core::Agent {
   std::vector<core::TaskId> withdrawn_;
   std::vector<std::string> problems_;
   std::deque<Pending> pending_;
+  std::set<InstanceId> common_;  ///< Instances every replica creates alike (see handle).
   std::map<core::TaskId, InstanceId> notices_;  ///< Our notice tasks not yet retired.
   std::map<core::TaskId, std::vector<core::TaskId>> created_by_;  ///< Raiser -> tasks given.
   std::vector<Hold> holds_;

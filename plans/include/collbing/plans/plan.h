@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -99,6 +100,13 @@ class Plan {
   virtual core::Turn estimateRemaining() const = 0;
   /// A short label of what the plan is doing (for traces and frames).
   virtual std::string_view phase() const = 0;
+  /// Where the object the task is about is now, as far as the plan knows, for a robot at
+  /// `robot`: where the plan last saw it, or `robot` once the robot holds it. Empty when the
+  /// task is about no object. (The task's parameters say where it was when the task was made.)
+  virtual std::optional<core::Vec2> objectPosition(core::Vec2 robot) const {
+    (void)robot;
+    return std::nullopt;
+  }
 };
 
 /// A plan factory and a one-line description, registered under the goal's name.
