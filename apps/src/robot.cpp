@@ -83,6 +83,10 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
   for (const char* g : {"Push-object-A", "Push-object-B", "Push-object-C"}) {
     push_specs_.push_back(scenario_.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
   }
+  for (physics::BlockType t :
+       {physics::BlockType::A, physics::BlockType::B, physics::BlockType::C}) {
+    totals_[static_cast<std::size_t>(t)] = scenario_.environment.count(t);
+  }
 
   core::LogConfig log = shared.log;
   demircf_ = std::make_unique<core::DEMiRCF>(
@@ -240,7 +244,7 @@ void Robot::raise(std::string_view event, const core::TaskParams& params) {
 }
 
 int Robot::total(physics::BlockType type) const {
-  return scenario_.environment.count(type);
+  return totals_[static_cast<std::size_t>(type)];
 }
 
 int Robot::found(physics::BlockType type) const {
@@ -248,12 +252,7 @@ int Robot::found(physics::BlockType type) const {
     return central_->instances(std::string("Push-object-") +
                                static_cast<char>('A' + static_cast<int>(type)));
   }
-  const org::SpecId spec = push_specs_[static_cast<std::size_t>(type)];
-  int n = 0;
-  for (const auto& g : control_.goalTree().instances()) {
-    n += g.spec == spec ? 1 : 0;
-  }
-  return n;
+  return static_cast<int>(control_.goalTree().count(push_specs_[static_cast<std::size_t>(type)]));
 }
 
 void Robot::broadcast(const core::Message& m) {

@@ -2,6 +2,7 @@
 // plan runner (the execution component), the organization replica and DEMiR-CF.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -129,6 +130,7 @@ class Robot final : public org::ExecutionComponent,
   core::Vec2 last_position_;
   double distance_ = 0.0;
   std::vector<org::SpecId> push_specs_;  // Push-object-A/B/C spec ids (for found())
+  std::array<int, 3> totals_{};          // blocks of each type in the scenario (for total())
 };
 
 }  // namespace collbing::app::detail

@@ -91,8 +91,8 @@ struct DEMiRCF::Impl {
 
   /// At most one task waits in Awarded: an agent that has one bids on nothing more.
   bool canAcceptMore() const {
-    for (const auto& [id, t] : models.tasks()) {
-      if (t.state == TaskState::kAwarded && models.current != id) {
+    for (const TaskModel* t : models.inState(TaskState::kAwarded)) {
+      if (models.current != t->task.id) {
         return false;
       }
     }
@@ -159,14 +159,15 @@ struct DEMiRCF::Impl {
     }
     std::vector<const TaskModel*> pending;
     const bool free_agent = !models.current;
-    for (const auto& [id, t] : models.tasks()) {
-      if (!t.introduced || t.local || t.state != TaskState::kAvailable || auctions.isOpen(id) ||
+    for (const TaskModel* t : models.introduced()) {
+      const TaskId& id = t->task.id;
+      if (t->local || t->state != TaskState::kAvailable || auctions.isOpen(id) ||
           events.isScheduled(EventType::kReannounce, id.value)) {
         continue;
       }
-      const bool would_take = free_agent && !t.excluded && ctx.canExecute(t.task);
+      const bool would_take = free_agent && !t->excluded && ctx.canExecute(t->task);
       if (!would_take) {
-        pending.push_back(&t);
+        pending.push_back(t);
       }
     }
     for (const TaskModel* t : pending) {
@@ -279,7 +280,10 @@ void DEMiRCF::newTask(const Task& task, TaskOrigin origin) {
   if (impl_->models.find(task.id) != nullptr) {
     return;
   }
-  impl_->models.learn(task, false).introduced = origin == TaskOrigin::kFoundHere;
+  TaskModel& t = impl_->models.learn(task, false);
+  if (origin == TaskOrigin::kFoundHere) {
+    impl_->models.introduce(t);
+  }
 }
 
 void DEMiRCF::taskAchieved(const TaskId& id, std::vector<Task> created) {

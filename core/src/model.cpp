@@ -166,6 +166,7 @@ TaskModel& ModelManager::learn(const Task& task, bool discovered) {
   if (inserted) {
     it->second.task = task;
     it->second.last_update = ctx_.now();
+    by_state_[static_cast<std::size_t>(it->second.state)].insert(&it->second);
     CB_DEBUG(ctx_.log.model, "learned task '{}' ({})", task.id.value,
              discovered ? "from a message" : "from the client");
     if (discovered) {
@@ -178,6 +179,11 @@ TaskModel& ModelManager::learn(const Task& task, bool discovered) {
   return it->second;
 }
 
+void ModelManager::introduce(TaskModel& t) {
+  t.introduced = true;
+  introduced_.insert(&t);
+}
+
 bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, double cost) {
   TaskModel* t = find(id);
   assert(t != nullptr);
@@ -186,6 +192,10 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
   if (!to) {
     CB_DEBUG(ctx_.log.model, "task '{}': {} ignored in {}", id.value, nameOf(event), nameOf(from));
     return false;
+  }
+  if (from != *to) {
+    by_state_[static_cast<std::size_t>(from)].erase(t);
+    by_state_[static_cast<std::size_t>(*to)].insert(t);
   }
   t->state = *to;
   t->last_update = ctx_.now();
@@ -347,11 +357,14 @@ void ModelManager::restartCommsTimeouts() {
 
 std::vector<const TaskModel*> ModelManager::commitments() const {
   std::vector<const TaskModel*> out;
-  for (const auto& [id, t] : tasks_) {
-    if (!t.local && (t.state == TaskState::kSelfInexec || t.state == TaskState::kAwarded)) {
-      out.push_back(&t);
+  for (TaskState s : {TaskState::kAwarded, TaskState::kSelfInexec}) {
+    for (const TaskModel* t : inState(s)) {
+      if (!t->local) {
+        out.push_back(t);
+      }
     }
   }
+  std::sort(out.begin(), out.end(), ById{});
   return out;
 }
 

@@ -2,9 +2,11 @@
 // finite-state machines. The task FSM is one table (transition()), mirrored in docs/demircf.md.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -55,6 +57,12 @@ struct TaskModel {
 /// kept in one vector in id order, so agentViews() hands it out without copying.
 using AgentModel = AgentView;
 
+/// Task models ordered by id (the order in which the task map holds them).
+struct ById {
+  bool operator()(const TaskModel* a, const TaskModel* b) const { return a->task.id < b->task.id; }
+};
+using TaskIndex = std::set<TaskModel*, ById>;
+
 /// Called on every task state change: DPTSS uses it to know when to select again.
 using TaskChangeHook = std::function<void(const TaskModel&, TaskState from)>;
 
@@ -72,6 +80,12 @@ class ModelManager {
   bool apply(const TaskId& id, TaskEvent event, const AgentId& who = {}, double cost = 0.0);
   const std::map<TaskId, TaskModel>& tasks() const { return tasks_; }
   std::map<TaskId, TaskModel>& tasks() { return tasks_; }
+  /// The tasks in state `s`, in id order (kept as states change: no walk over every task).
+  const TaskIndex& inState(TaskState s) const { return by_state_[static_cast<std::size_t>(s)]; }
+  /// Marks `t` as found here and given by newTask (see TaskModel::introduced).
+  void introduce(TaskModel& t);
+  /// The tasks introduce() marked, in id order.
+  const TaskIndex& introduced() const { return introduced_; }
 
   // --- other agents -------------------------------------------------------------------------
   /// Any message is a sign of life: discovers or refreshes its sender, resets its comms timeout.
@@ -108,6 +122,8 @@ class ModelManager {
   Context& ctx_;
   EventManager& events_;
   std::map<TaskId, TaskModel> tasks_;
+  std::array<TaskIndex, 8> by_state_;  ///< Indexed by TaskState.
+  TaskIndex introduced_;
   AgentModel* findAgent(const AgentId& id);
   std::vector<AgentModel> agents_;                      ///< In id order.
   std::unordered_map<std::string, std::size_t> index_;  ///< Id -> position in agents_.

@@ -153,10 +153,10 @@ void ModelUpdateMgr::onAchieved(TaskModel& t) {
 }
 
 void ModelUpdateMgr::broadcastAchievedTasks() {
-  for (const auto& [id, t] : models_.tasks()) {
-    if (t.state == TaskState::kAchieved && !t.local) {
-      Message m = ctx_.makeMessage(MessageType::kAchievedTask, &t.task);
-      m.created = t.created;
+  for (const TaskModel* t : models_.inState(TaskState::kAchieved)) {
+    if (!t->local) {
+      Message m = ctx_.makeMessage(MessageType::kAchievedTask, &t->task);
+      m.created = t->created;
       ctx_.send(m);
     }
   }

@@ -106,6 +106,10 @@ class GoalTree {
   const InstanceGoal& instance(InstanceId id) const { return instances_.at(id); }
   const std::vector<InstanceGoal>& instances() const { return instances_; }
   std::size_t size() const { return instances_.size(); }
+  /// How many instances of `spec` were ever created (whatever their state now).
+  std::size_t count(SpecId spec) const {
+    return spec < by_spec_.size() ? by_spec_[spec].size() : 0;
+  }
   bool isLeaf(InstanceId id) const { return model_.goal(instances_.at(id).spec).isLeaf(); }
   /// "Spec[n]".
   std::string label(InstanceId id) const;
