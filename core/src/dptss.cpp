@@ -158,16 +158,34 @@ std::vector<ScheduledTask> Dptss::generatePriorityList(
   return out;
 }
 
+std::vector<EligibleTask> Dptss::committedEligibleTasks() const {
+  std::vector<EligibleTask> out;
+  const auto& views = models_.agentViews();
+  for (TaskState s : {TaskState::kAwarded, TaskState::kSelfAuctioned}) {
+    for (const TaskModel* t : models_.inState(s)) {
+      if (t->local || t->excluded || !ctx_.canExecute(t->task) ||
+          (s == TaskState::kSelfAuctioned && !auctions_.isOpen(t->task.id))) {
+        continue;
+      }
+      out.push_back({t, ctx_.ownCost(t->task, nullptr, &views)});
+    }
+  }
+  return out;
+}
+
 Selection Dptss::selectTask() const {
-  const auto eligible = getEligibleTasks();
+  // An awarded task, or the one under this agent's own auction, heads the priority list
+  // whatever the free tasks cost (groups 0 and 1 come before 2 and 3): when there is one,
+  // neither the free tasks' costs nor the rough schedule (tasks x agents evaluations) are
+  // needed. The head is the same as the full priority list's.
+  auto eligible = committedEligibleTasks();
+  const bool committed = !eligible.empty();
+  if (!committed) {
+    eligible = getEligibleTasks();
+  }
   if (eligible.empty()) {
     return {};
   }
-  // An awarded task, or the one under this agent's own auction, heads the priority list
-  // whatever the rough schedule says: skip building it (it costs tasks x agents evaluations).
-  const bool committed = std::any_of(eligible.begin(), eligible.end(), [](const EligibleTask& e) {
-    return e.model->state == TaskState::kAwarded || e.model->state == TaskState::kSelfAuctioned;
-  });
   std::vector<ScheduledTask> schedule;
   if (!committed) {
     schedule = generateRoughSchedule(eligible, generateCriticalTaskList(eligible),

@@ -61,6 +61,8 @@ class Dptss {
   /// rough schedule gives this agent before the others; within each group, lowest cost, then id.
   std::vector<ScheduledTask> generatePriorityList(const std::vector<EligibleTask>& e,
                                                   const std::vector<ScheduledTask>& s) const;
+  /// The eligible tasks awarded to this agent or under its own open auction.
+  std::vector<EligibleTask> committedEligibleTasks() const;
   /// Runs the four steps and says what to do.
   Selection selectTask() const;
 

@@ -316,12 +316,18 @@ void ModelManager::agentSilent(const AgentId& id) {
           ctx_.timing.comms_timeout);
   a->state = AgentState::kFailed;
   a->task = {};
-  std::vector<TaskId> affected;
-  for (const auto& [tid, t] : tasks_) {
-    if (t.executor == id &&
-        (t.state == TaskState::kOthersInexec || t.state == TaskState::kOthersAuctioned)) {
-      affected.push_back(tid);
+  std::vector<const TaskModel*> held;
+  for (TaskState s : {TaskState::kOthersAuctioned, TaskState::kOthersInexec}) {
+    for (const TaskModel* t : inState(s)) {
+      if (t->executor == id) {
+        held.push_back(t);
+      }
     }
+  }
+  std::sort(held.begin(), held.end(), ById{});
+  std::vector<TaskId> affected;
+  for (const TaskModel* t : held) {
+    affected.push_back(t->task.id);
   }
   for (const auto& tid : affected) {
     apply(tid, TaskEvent::kExecutorFailed);

@@ -27,23 +27,50 @@ GoalTree::GoalTree(GoalModel model, Options options)
 
 // --- Bookkeeping -----------------------------------------------------------------------------
 
+bool GoalTree::isActiveLeaf(InstanceId i) const {
+  return instances_[i].state == GoalState::kActive && isLeaf(i);
+}
+
+// Every state change goes through here, so that apply() knows which leaves it touched without
+// comparing every instance before and after.
+void GoalTree::setState(InstanceId i, GoalState s) {
+  if (applying_) {
+    if (touched_mark_.size() < instances_.size()) {
+      touched_mark_.resize(instances_.size(), 0);
+    }
+    if (touched_mark_[i] != epoch_) {
+      touched_mark_[i] = epoch_;
+      touched_.push_back({i, i < first_new_ && isActiveLeaf(i)});
+    }
+  }
+  instances_[i].state = s;
+}
+
 template <class Op>
 TreeChanges GoalTree::apply(Op&& op) {
-  const std::vector<InstanceId> before = activeLeaves();
-  const std::size_t first_new = instances_.size();
+  applying_ = true;
+  ++epoch_;
+  touched_.clear();
+  first_new_ = instances_.size();
   TreeChanges changes;
   changes.error = op();
   if (changes.ok()) {
     settle();
   }
-  const std::vector<InstanceId> after = activeLeaves();
-  std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
-                      std::back_inserter(changes.added));
-  std::set_difference(before.begin(), before.end(), after.begin(), after.end(),
-                      std::back_inserter(changes.removed));
-  for (InstanceId i = first_new; i < instances_.size(); ++i) {
+  for (const auto& [i, was] : touched_) {
+    const bool now = isActiveLeaf(i);
+    if (now && !was) {
+      changes.added.push_back(i);
+    } else if (was && !now) {
+      changes.removed.push_back(i);
+    }
+  }
+  std::sort(changes.added.begin(), changes.added.end());
+  std::sort(changes.removed.begin(), changes.removed.end());
+  for (InstanceId i = first_new_; i < instances_.size(); ++i) {
     changes.created.push_back(i);
   }
+  applying_ = false;
   return changes;
 }
 
@@ -94,7 +121,7 @@ void GoalTree::formTree(InstanceId x) {
     } else if (ps == GoalState::kTriggered || !model_.predecessors(c).empty()) {
       s = GoalState::kTriggered;
     }
-    instances_[i].state = s;
+    setState(i, s);
     formTree(i);
   }
 }
@@ -103,13 +130,13 @@ InstanceId GoalTree::place(SpecId s, InstanceId q, const Params& p) {
   const InstanceId i = newInstance(s, q, p);
   const GoalState qs = instances_[q].state;
   if (isFinal(qs)) {
-    instances_[i].state = GoalState::kObviated;
+    setState(i, GoalState::kObviated);
   } else if (qs == GoalState::kTriggered) {
-    instances_[i].state = GoalState::kTriggered;
+    setState(i, GoalState::kTriggered);
   } else {
-    instances_[i].state = GoalState::kActive;  // provisional: preceded() needs it linked
+    setState(i, GoalState::kActive);  // provisional: preceded() needs it linked
     if (preceded(i)) {
-      instances_[i].state = GoalState::kTriggered;
+      setState(i, GoalState::kTriggered);
     }
   }
   formTree(i);
@@ -158,21 +185,21 @@ void GoalTree::obviateBelow(InstanceId p) {
   for (InstanceId c : instances_[p].children) {
     auto& ci = instances_[c];
     if (ci.state == GoalState::kActive || ci.state == GoalState::kTriggered) {
-      ci.state = GoalState::kObviated;
+      setState(c, GoalState::kObviated);
     }
     obviateBelow(c);
   }
 }
 
 void GoalTree::finish(InstanceId p, GoalState state) {
-  instances_[p].state = state;
+  setState(p, state);
   obviateBelow(p);
 }
 
 void GoalTree::removeTree(InstanceId i) {
   auto& g = instances_[i];
   if (g.state == GoalState::kActive || g.state == GoalState::kTriggered) {
-    g.state = GoalState::kRemoved;
+    setState(i, GoalState::kRemoved);
   }
   for (InstanceId c : g.children) {
     removeTree(c);
@@ -312,7 +339,7 @@ bool GoalTree::promote(InstanceId x) {
   auto& g = instances_[x];
   bool changed = false;
   if (g.state == GoalState::kTriggered && !preceded(x)) {
-    g.state = GoalState::kActive;
+    setState(x, GoalState::kActive);
     changed = true;
   }
   if (instances_[x].state == GoalState::kActive) {
@@ -357,7 +384,7 @@ TreeChanges GoalTree::initialize(const Params& root_params) {
       return "the goal tree is already initialized";
     }
     const InstanceId r = newInstance(model_.root(), std::nullopt, root_params);
-    instances_[r].state = GoalState::kActive;
+    setState(r, GoalState::kActive);
     formTree(r);
     return {};
   });

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <set>
@@ -152,6 +153,14 @@ class GoalTree {
   GoalModel model_;
   Options options_;
   std::vector<InstanceGoal> instances_;
+  // What the running apply() touched: (instance, was an active leaf before), once each.
+  bool isActiveLeaf(InstanceId i) const;
+  void setState(InstanceId i, GoalState s);
+  bool applying_ = false;
+  std::uint32_t epoch_ = 0;
+  InstanceId first_new_ = 0;
+  std::vector<std::uint32_t> touched_mark_;  // per instance: the epoch it was last touched in
+  std::vector<std::pair<InstanceId, bool>> touched_;
   std::vector<std::vector<InstanceId>> by_spec_;  // per spec: its instances, in id order
   std::vector<int> counters_;                     // per spec: last number used
 };
