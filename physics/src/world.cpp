@@ -89,10 +89,17 @@ struct Candidates : b2QueryCallback {
   const b2Body* skip_a = nullptr;
   const b2Body* skip_b = nullptr;
   b2Fixture* fixtures[kCapacity];  // the first `count` are set
+  // Where each candidate is and how far its shape reaches from there (infinite: unknown).
+  double x[kCapacity];
+  double y[kCapacity];
+  double extent[kCapacity];
   int count = 0;
   bool overflow = false;
 
   bool ReportFixture(b2Fixture* f) override {
+    return report(f, 0.0, 0.0, std::numeric_limits<double>::infinity());
+  }
+  bool report(b2Fixture* f, double cx, double cy, double reach) {
     const b2Body* body = f->GetBody();
     if (body == skip_a || body == skip_b) {
       return true;
@@ -101,7 +108,11 @@ struct Candidates : b2QueryCallback {
       overflow = true;
       return false;  // stop the query
     }
-    fixtures[count++] = f;
+    fixtures[count] = f;
+    x[count] = cx;
+    y[count] = cy;
+    extent[count] = reach;
+    ++count;
     return true;
   }
 };
@@ -638,7 +649,7 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
     }
     if (!cand.overflow) {
       m.grid.query(centre.x - reach, centre.y - reach, centre.x + reach, centre.y + reach,
-                   [&](const BodyGrid::Entry& e) { cand.ReportFixture(e.fixture); });
+                   [&](const BodyGrid::Entry& e) { cand.report(e.fixture, e.x, e.y, e.extent); });
     }
   } else {
     b2AABB box;
@@ -667,7 +678,20 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
       input.maxFraction = 1.0f;
       b2Fixture* best = nullptr;
       float best_fraction = 2.0f;
+      const Vec2 seg = to - from;
+      const double seg2 = dot(seg, seg);
       for (int c = 0; c < cand.count; ++c) {
+        // A shape whose bounding circle (padded for float rounding) misses the segment cannot
+        // be hit: skip Box2D's ray cast for it. The hits are the same.
+        if (std::isfinite(cand.extent[c])) {
+          const Vec2 rel{cand.x[c] - from.x, cand.y[c] - from.y};
+          const double t = seg2 > 0.0 ? std::clamp(dot(rel, seg) / seg2, 0.0, 1.0) : 0.0;
+          const Vec2 off = rel - seg * t;
+          const double r = cand.extent[c] + kPad;
+          if (dot(off, off) > r * r) {
+            continue;
+          }
+        }
         b2RayCastOutput o;
         if (cand.fixtures[c]->RayCast(&o, input, 0) && o.fraction < best_fraction) {
           best = cand.fixtures[c];
