@@ -203,7 +203,7 @@ void Robot::stop(const core::Task& task) {
 }
 
 double Robot::getCost(const core::Task& task, const core::CostContext& context) const {
-  if (context.agent.value != def_.name || !task_) {
+  if (!task_ || !plan_ || context.agent.value != def_.name) {
     return costs_.getCost(task, context);
   }
   const bool about_it = task.id == task_->id;
@@ -212,7 +212,7 @@ double Robot::getCost(const core::Task& task, const core::CostContext& context) 
   if (!about_it && !busy_with_it) {
     return costs_.getCost(task, context);
   }
-  const auto at = plan_ ? plan_->objectPosition(context.location) : std::nullopt;
+  const auto at = plan_->objectPosition(context.location);
   if (!at) {
     return costs_.getCost(task, context);
   }

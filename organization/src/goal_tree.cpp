@@ -44,6 +44,15 @@ void GoalTree::setState(InstanceId i, GoalState s) {
     }
   }
   instances_[i].state = s;
+  track(i);
+}
+
+void GoalTree::track(InstanceId i) {
+  if (instances_[i].state == GoalState::kActive && !isLeaf(i)) {
+    active_parents_.insert(i);
+  } else {
+    active_parents_.erase(i);
+  }
 }
 
 template <class Op>
@@ -99,6 +108,7 @@ InstanceId GoalTree::newInstance(SpecId spec, std::optional<InstanceId> parent,
   }
   by_spec_[spec].push_back(g.id);
   instances_.push_back(std::move(g));
+  track(instances_.size() - 1);
   if (parent) {
     instances_[*parent].children.push_back(instances_.size() - 1);
   }
@@ -343,9 +353,9 @@ bool GoalTree::promote(InstanceId x) {
     changed = true;
   }
   if (instances_[x].state == GoalState::kActive) {
-    const auto children = instances_[x].children;  // promote() does not add children
-    for (InstanceId c : children) {
-      changed = promote(c) || changed;
+    // promote() adds no children (and instances_ does not grow), so indices stay valid.
+    for (std::size_t k = 0; k < instances_[x].children.size(); ++k) {
+      changed = promote(instances_[x].children[k]) || changed;
     }
   }
   return changed;
@@ -359,10 +369,14 @@ void GoalTree::settle() {
     return;
   }
   bool changed = true;
+  std::vector<InstanceId> parents;
   while (changed) {
     changed = promote(0);
-    for (InstanceId i = instances_.size(); i-- > 0;) {
-      if (instances_[i].state != GoalState::kActive || isLeaf(i)) {
+    // The active non-leaf goals, last first. Finishing one only ever deactivates goals, so
+    // this list holds every goal the pass must look at.
+    parents.assign(active_parents_.rbegin(), active_parents_.rend());
+    for (InstanceId i : parents) {
+      if (instances_[i].state != GoalState::kActive) {
         continue;
       }
       if (done(true, i)) {

@@ -80,6 +80,11 @@ std::optional<std::string> RoleModel::taskRole(const std::string& goal) const {
   return it != task_roles_.end() ? it->second : chooseTaskRole(goal);
 }
 
+const RoleModel::TaskTemplate* RoleModel::taskTemplate(const std::string& goal) const {
+  auto it = templates_.find(goal);
+  return it == templates_.end() ? nullptr : &it->second;
+}
+
 std::optional<std::string> RoleModel::chooseTaskRole(const std::string& goal) const {
   std::optional<std::string> best;
   std::size_t best_n = 0;
@@ -292,6 +297,14 @@ std::optional<RoleModel> RoleModelBuilder::build(core::Diagnostics& diags) const
   }
   for (const auto& g : model.goals_) {
     model.task_roles_[g] = model.chooseTaskRole(g);
+    if (const auto& role = model.task_roles_[g]) {
+      RoleModel::TaskTemplate t;
+      t.role = *role;
+      for (const auto& cap : model.required_[*role]) {
+        t.required.insert(core::makeCapability(cap));
+      }
+      model.templates_.emplace(g, std::move(t));
+    }
   }
   return model;
 }

@@ -40,7 +40,10 @@ core::Task makeTask(const GoalTree& tree, InstanceId goal, const RoleModel& role
   task.id = makeTaskId(spec.name, inst.params);
   task.kind = spec.name;
   task.params = inst.params;
-  if (auto role = roles.taskRole(spec.name)) {
+  if (const RoleModel::TaskTemplate* t = roles.taskTemplate(spec.name)) {
+    task.role = t->role;
+    task.required = t->required;
+  } else if (auto role = roles.taskRole(spec.name)) {  // a goal the model does not list
     task.role = *role;
     for (const auto& c : roles.requiredCapabilities(*role)) {
       task.required.insert(core::makeCapability(c));

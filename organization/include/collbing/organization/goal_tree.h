@@ -156,6 +156,8 @@ class GoalTree {
   // What the running apply() touched: (instance, was an active leaf before), once each.
   bool isActiveLeaf(InstanceId i) const;
   void setState(InstanceId i, GoalState s);
+  void track(InstanceId i);              // keeps active_parents_ up to date
+  std::set<InstanceId> active_parents_;  // Active non-leaf instances
   bool applying_ = false;
   std::uint32_t epoch_ = 0;
   InstanceId first_new_ = 0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "collbing/core/diagnostics.h"
+#include "collbing/core/types.h"
 #include "collbing/organization/goal_model.h"
 
 namespace collbing::org {
@@ -61,6 +62,14 @@ class RoleModel {
   /// An agent type's scores, inherited ones included.
   Possesses possesses(const std::string& agent_type) const;
 
+  /// What a task for `goal` gets: its taskRole and that role's required capabilities
+  /// (inherited ones included) as DEMiR-CF capabilities. Null when no role achieves the goal.
+  struct TaskTemplate {
+    std::string role;
+    core::CapabilitySet required;
+  };
+  const TaskTemplate* taskTemplate(const std::string& goal) const;
+
  private:
   friend class RoleModelBuilder;
   std::vector<std::string> collectRequired(const std::string& role) const;
@@ -71,8 +80,10 @@ class RoleModel {
   std::vector<AgentSpec> agents_;
   std::vector<std::string> goals_;
   // Computed once by the builder (every robot's replica makes a task per instance goal).
-  std::map<std::string, std::vector<std::string>> required_;      ///< Role -> requires.
-  std::map<std::string, std::optional<std::string>> task_roles_;  ///< Goal -> taskRole.
+  std::map<std::string, std::vector<std::string>> required_;  ///< Role -> requires.
+  std::map<std::string, std::optional<std::string>> task_roles_;
+  std::map<std::string, TaskTemplate>
+      templates_;  ///< Goal -> its task's role and capabilities.  ///< Goal -> taskRole.
 };
 
 /// Collects a role model by names (any order), then resolves and validates it.
