@@ -151,18 +151,23 @@ std::optional<TaskState> transition(TaskState from, TaskEvent event) {
 ModelManager::ModelManager(Context& ctx, EventManager& events) : ctx_(ctx), events_(events) {}
 
 TaskModel* ModelManager::find(const TaskId& id) {
-  auto it = tasks_.find(id);
-  return it == tasks_.end() ? nullptr : &it->second;
+  auto it = by_id_.find(id.value);
+  return it == by_id_.end() ? nullptr : it->second;
 }
 
 const TaskModel* ModelManager::find(const TaskId& id) const {
-  auto it = tasks_.find(id);
-  return it == tasks_.end() ? nullptr : &it->second;
+  auto it = by_id_.find(id.value);
+  return it == by_id_.end() ? nullptr : it->second;
 }
 
 TaskModel& ModelManager::learn(const Task& task, bool discovered) {
   assert(!task.id.empty());
+  if (TaskModel* known = find(task.id)) {
+    return *known;  // most messages are about known tasks: one hash look-up
+  }
   auto [it, inserted] = tasks_.try_emplace(task.id);
+  assert(inserted);
+  by_id_.emplace(std::string_view(it->first.value), &it->second);
   if (inserted) {
     it->second.task = task;
     it->second.last_update = ctx_.now();

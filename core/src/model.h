@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -122,6 +123,8 @@ class ModelManager {
   Context& ctx_;
   EventManager& events_;
   std::map<TaskId, TaskModel> tasks_;
+  /// Id -> model, for look-ups (the keys view the map's own ids, which never move).
+  std::unordered_map<std::string_view, TaskModel*> by_id_;
   std::array<TaskIndex, 8> by_state_;  ///< Indexed by TaskState.
   TaskIndex introduced_;
   AgentModel* findAgent(const AgentId& id);

@@ -99,10 +99,24 @@ struct Candidates : b2QueryCallback {
   bool ReportFixture(b2Fixture* f) override {
     return report(f, 0.0, 0.0, std::numeric_limits<double>::infinity());
   }
-  bool report(b2Fixture* f, double cx, double cy, double reach) {
+  // The circle every ray lies in: a candidate whose bounding circle misses it is left out
+  // (the query box's corners and its grid cells reach further than the rays).
+  double centre_x = 0.0;
+  double centre_y = 0.0;
+  double reach = std::numeric_limits<double>::infinity();
+
+  bool report(b2Fixture* f, double cx, double cy, double extent_m) {
     const b2Body* body = f->GetBody();
     if (body == skip_a || body == skip_b) {
       return true;
+    }
+    if (std::isfinite(extent_m)) {
+      const double dx = cx - centre_x;
+      const double dy = cy - centre_y;
+      const double r = reach + extent_m;
+      if (dx * dx + dy * dy > r * r) {
+        return true;
+      }
     }
     if (count == kCapacity) {
       overflow = true;
@@ -111,7 +125,7 @@ struct Candidates : b2QueryCallback {
     fixtures[count] = f;
     x[count] = cx;
     y[count] = cy;
-    extent[count] = reach;
+    extent[count] = extent_m;
     ++count;
     return true;
   }
@@ -638,6 +652,9 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
   Candidates cand;
   cand.skip_a = r.body;
   cand.skip_b = r.held ? m.block(*r.held).body : nullptr;
+  cand.centre_x = centre.x;
+  cand.centre_y = centre.y;
+  cand.reach = reach;
   if (m.grid.valid()) {
     b2AABB box;
     box.lowerBound = toB2(Vec2{centre.x - reach, centre.y - reach});
