@@ -3,7 +3,8 @@
 // per-phase split of a turn, peak RSS, and the same bodies and motions stepped by a bare
 // physics::World in the same process (the overhead ratio: total / physics-only).
 //
-//   mission_bench                         the table: 6, 60, 600 robots, unlimited and 5 m range
+//   mission_bench                         the table: 6 and 60 robots with unlimited and 5 m range,
+//                                         600 robots with 5 m range (see kUnlimitedUpTo)
 //   mission_bench --robots 60 --range 5 --json   one size and range, one JSON line
 //
 // Scaling (robots = 6s, s = 1, 10, 100, 1000): 2s searchers, 2s A/C and 2s B constructors; 7s
@@ -47,7 +48,14 @@ struct Options {
   bool json = false;
   bool stretch = false;
   std::string trace;  // the first run's trace file (JSON lines), with --json
+  bool robots_given = false;
 };
+
+// Without a range bound every robot knows every other, and DPTSS's rough schedule costs
+// (free tasks x idle agents) per selection: at 600 robots and 700 tasks a run of 100 turns
+// takes minutes. The default table runs larger teams with the 5 m range only; --robots N
+// --range 0 still runs them unlimited.
+constexpr int kUnlimitedUpTo = 60;
 
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
@@ -87,6 +95,7 @@ Options parse(int argc, char** argv) {
       usage(("unknown option " + a).c_str());
     }
   }
+  o.robots_given = !o.robots.empty();
   if (o.robots.empty()) {
     o.robots = {6, 60, 600};
     if (o.stretch) {
@@ -344,6 +353,9 @@ int runTable(const Options& o, const std::string& self) {
   int status = 0;
   for (const double range : o.ranges) {
     for (const int n : o.robots) {
+      if (range <= 0.0 && n > kUnlimitedUpTo && !o.robots_given) {
+        continue;
+      }
       std::string cmd = "'" + self + "' --json --robots " + std::to_string(n) + " --range " +
                         std::to_string(range) + " --turns " + std::to_string(o.turns) + " --seed " +
                         std::to_string(o.seed);
