@@ -107,15 +107,21 @@ class WorldSonar final : public Sonar {
     }
   }
   std::vector<SonarReading> scan() const override {
+    // A plan and its navigator both scan in one turn: the world has not changed in between.
+    if (scanned_ && world_.version() == scanned_at_) {
+      return last_;
+    }
     // One broad-phase query for the whole ring; the same readings as a castRay per ray.
     world_.castRays(robot_, directions_, 0.0, range_, hits_);
-    std::vector<SonarReading> out;
-    out.reserve(static_cast<std::size_t>(rays_));
+    last_.clear();
+    last_.reserve(static_cast<std::size_t>(rays_));
     for (std::size_t i = 0; i < hits_.size(); ++i) {
       const physics::RayHit& hit = hits_[i];
-      out.push_back({angles_[i], hit.distance, hit.kind, hit.id, hit.point});
+      last_.push_back({angles_[i], hit.distance, hit.kind, hit.id, hit.point});
     }
-    return out;
+    scanned_ = true;
+    scanned_at_ = world_.version();
+    return last_;
   }
   int rayCount() const override { return rays_; }
   double range() const override { return range_; }
@@ -128,6 +134,9 @@ class WorldSonar final : public Sonar {
   std::vector<double> angles_;
   std::vector<Vec2> directions_;
   mutable std::vector<physics::RayHit> hits_;  // scratch of scan(): no allocation per scan
+  mutable std::vector<SonarReading> last_;     // the last scan, valid at world version
+  mutable std::uint64_t scanned_at_ = 0;
+  mutable bool scanned_ = false;
 };
 
 class WorldBlobFinder final : public BlobFinder {

@@ -28,9 +28,19 @@ std::string_view nameOf(EventType t) {
 }
 
 void EventManager::schedule(Turn at, EventType type, const std::string& key, Callback fn) {
-  cancel(type, key);
+  const Slot slot{at, next_seq_++};
   Name name{type, key};
-  Slot slot{at, next_seq_++};
+  auto it = by_id_.find(name);
+  if (it != by_id_.end()) {
+    // Rescheduling (e.g. a comms timeout moved on every message heard): the same as cancel
+    // and schedule, reusing the queue's node instead of freeing and allocating one.
+    auto node = queue_.extract(it->second);
+    node.key() = slot;
+    node.mapped().fn = std::move(fn);
+    queue_.insert(std::move(node));
+    it->second = slot;
+    return;
+  }
   queue_.emplace(slot, Entry{name, std::move(fn)});
   by_id_.emplace(std::move(name), slot);
 }

@@ -240,9 +240,11 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
 }
 
 void ModelManager::scheduleCommsTimeout(AgentModel& a) {
-  const AgentId id = a.id;
-  events_.schedule(a.last_heard + ctx_.timing.comms_timeout, EventType::kCommsTimeout, id.value,
-                   [this, id] { agentSilent(id); });
+  // The callback names the agent by its key in index_, which stays put: small enough for
+  // std::function to hold without an allocation per message heard.
+  const std::string* name = &index_.find(a.id.value)->first;
+  events_.schedule(a.last_heard + ctx_.timing.comms_timeout, EventType::kCommsTimeout, a.id.value,
+                   [this, name] { agentSilent(AgentId{*name}); });
 }
 
 AgentModel* ModelManager::findAgent(const AgentId& id) {
@@ -256,12 +258,13 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
   if (inserted) {
     auto pos = std::lower_bound(agents_.begin(), agents_.end(), id,
                                 [](const AgentModel& a, const AgentId& key) { return a.id < key; });
+    const auto at = static_cast<std::size_t>(pos - agents_.begin());
     pos = agents_.insert(pos, AgentModel{});
     pos->id = id;
-    index_.clear();
-    for (std::size_t i = 0; i < agents_.size(); ++i) {
-      index_.emplace(agents_[i].id.value, i);
+    for (auto& [name, i] : index_) {  // the entries after it moved one place
+      i += i >= at ? 1 : 0;
     }
+    index_.emplace(id.value, at);  // existing keys keep their addresses (node-based map)
     found = &*pos;
     CB_DEBUG(ctx_.log.model, "discovered agent '{}'", id.value);
   }

@@ -306,6 +306,7 @@ struct World::Impl {
   std::vector<Robot> robots;
   std::vector<Block> blocks;
   core::Turn turn = 0;
+  std::uint64_t version = 0;  // see World::version()
 
   Robot& robot(RobotId id) {
     assert(id.value < robots.size());
@@ -412,6 +413,7 @@ const EnvironmentDef& World::environment() const {
 
 RobotId World::addRobot(Vec2 position, double heading) {
   Impl& m = *impl_;
+  ++m.version;
   const auto index = static_cast<std::uint32_t>(m.robots.size());
   b2BodyDef bd;
   bd.type = b2_dynamicBody;
@@ -436,6 +438,7 @@ RobotId World::addRobot(Vec2 position, double heading) {
 
 void World::step() {
   Impl& m = *impl_;
+  ++m.version;
   const PhysicsSettings& p = m.env.physics;
   const auto dt = static_cast<float>(p.turn_seconds / p.steps_per_turn);
   for (int s = 0; s < p.steps_per_turn; ++s) {
@@ -453,6 +456,10 @@ void World::step() {
     m.grid_robots = m.robots.size();
   }
   m.grid.rebuild(m.dynamic_fixtures, m.dynamic_extents);
+}
+
+std::uint64_t World::version() const {
+  return impl_->version;
 }
 
 core::Turn World::turn() const {
@@ -507,6 +514,7 @@ double World::robotHeading(RobotId robot) const {
 }
 
 void World::setFailed(RobotId robot, bool failed) {
+  ++impl_->version;
   Impl::Robot& r = impl_->robot(robot);
   if (failed) {
     release(robot);
@@ -571,6 +579,7 @@ double World::gap(RobotId robot, BlockId block) const {
 
 bool World::grab(RobotId robot, BlockId block, double reach) {
   Impl& m = *impl_;
+  ++m.version;
   Impl::Robot& r = m.robot(robot);
   Impl::Block& b = m.block(block);
   if (r.failed || r.held || b.holder || gap(robot, block) > reach) {
@@ -590,6 +599,7 @@ bool World::grab(RobotId robot, BlockId block, double reach) {
 
 std::optional<BlockId> World::release(RobotId robot) {
   Impl& m = *impl_;
+  ++m.version;
   Impl::Robot& r = m.robot(robot);
   if (!r.held) {
     return std::nullopt;

@@ -52,3 +52,30 @@ TEST_CASE("a sonar sees other robots but not its own body or held block") {
   CHECK(readings[0].kind == HitKind::Block);
   CHECK(readings[0].id == 1);
 }
+
+TEST_CASE("a sonar scanned twice in one turn reads the same, and reads anew after a change") {
+  World world(caps::testing::smallEnvironment());
+  const RobotId r = world.addRobot({3.5, 5.0});  // block A's west face 1.3 m east
+  auto sonar = caps::makeSonar(world, r, 16, 3.0);
+  const auto first = sonar->scan();
+  const auto again = sonar->scan();
+  REQUIRE(again.size() == first.size());
+  CHECK(again[0].distance == first[0].distance);
+  CHECK(again[0].kind == HitKind::Block);
+
+  // A robot added in front of it is seen at once, without a step.
+  world.addRobot({4.2, 5.0});
+  CHECK(sonar->scan()[0].kind == HitKind::Robot);
+
+  // After it drives west for 2 s the west wall (3.5 m away at first) comes into range.
+  const std::uint64_t before = world.version();
+  CHECK(first[8].kind == HitKind::None);
+  world.commandVelocity(r, {-0.5, 0.0});
+  for (int i = 0; i < 20; ++i) {
+    world.step();
+  }
+  CHECK(world.version() != before);
+  const auto moved = sonar->scan();
+  CHECK(moved[8].kind == HitKind::Wall);
+  CHECK(moved[8].distance < 2.8);
+}

@@ -52,6 +52,9 @@ class World {
   void step();
   /// Turns completed by step() so far.
   core::Turn turn() const;
+  /// Changes whenever something ray casts could see may have changed (a step, a robot added,
+  /// a grab or release, a failure): equal versions, equal castRay/castRays results.
+  std::uint64_t version() const;
 
   // --- robots ---
   std::size_t robotCount() const;
