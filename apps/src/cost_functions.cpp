@@ -186,6 +186,7 @@ CostMappingLoad loadCostMapping(const std::string& path, const CostFunctionRegis
 TaskCostFunction::TaskCostFunction(const CostMapping& mapping, const CostFunctionRegistry& registry,
                                    const CostSettings& settings) {
   std::map<std::string, const core::CostFunction*> by_name;
+  by_goal_.reserve(mapping.by_goal.size());
   for (const auto& [goal, name] : mapping.by_goal) {
     auto it = by_name.find(name);
     if (it == by_name.end()) {

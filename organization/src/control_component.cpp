@@ -110,7 +110,7 @@ std::vector<core::TaskId> ControlComponent::handleChanges(const TreeChanges& cha
     common_.insert(changes.created.begin(), changes.created.end());
   }
   for (InstanceId i : changes.added) {
-    const core::Task task = taskOf(i);
+    core::Task task = taskOf(i);
     if (std::find(changes.created.begin(), changes.created.end(), i) != changes.created.end()) {
       created.push_back(task.id);
     }
@@ -118,11 +118,11 @@ std::vector<core::TaskId> ControlComponent::handleChanges(const TreeChanges& cha
       continue;  // DEMiR-CF already has it (we gave it, or it came in a message)
     }
     if (!tree_.model().goal(tree_.instance(i).spec).auctioned) {
-      defer(Op::kAddTask, task);
+      defer(Op::kAddTask, std::move(task));
     } else {
       // Created alike in every replica (maybe earlier, held back by precedes until now)?
       const bool everywhere = common || common_.count(i) != 0;
-      defer(everywhere ? Op::kNewCommonTask : Op::kNewTask, task);
+      defer(everywhere ? Op::kNewCommonTask : Op::kNewTask, std::move(task));
     }
   }
   if (announce_held) {
@@ -249,8 +249,8 @@ std::vector<core::Task> ControlComponent::tasksOf(const std::vector<core::TaskId
 
 // --- Deferred DEMiR-CF calls -----------------------------------------------------------------
 
-void ControlComponent::defer(Op op, const core::Task& task) {
-  pending_.push_back({op, task});
+void ControlComponent::defer(Op op, core::Task task) {
+  pending_.push_back({op, std::move(task), {}});
   maybeFlush();
 }
 
@@ -267,9 +267,9 @@ void ControlComponent::flush() {
   flushing_ = true;
   releaseHolds(false);
   while (!pending_.empty()) {
-    const Pending p = pending_.front();
+    const Pending p = std::move(pending_.front());
     pending_.pop_front();
-    const bool known = demircf_->task(p.task.id).has_value();
+    const bool known = demircf_->taskState(p.task.id).has_value();
     switch (p.op) {
       case Op::kNewTask:
         demircf_->newTask(p.task);

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "collbing/core/diagnostics.h"
@@ -96,7 +97,7 @@ class TaskCostFunction final : public core::CostFunction {
   double getCost(const core::Task& task, const core::CostContext& c) const override;
 
  private:
-  std::map<std::string, const core::CostFunction*> by_goal_;
+  std::unordered_map<std::string, const core::CostFunction*> by_goal_;  // one look-up per cost
   std::vector<std::unique_ptr<core::CostFunction>> owned_;
 };
 

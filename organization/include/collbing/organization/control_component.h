@@ -145,7 +145,7 @@ class ControlComponent final : public core::Agent {
   std::optional<InstanceId> learn(const core::Task& task, bool from_notice = false);
   void retireNotices();
   void releaseHolds(bool count_turn);
-  void defer(Op op, const core::Task& task);
+  void defer(Op op, core::Task task);
   std::vector<core::Task> tasksOf(const std::vector<core::TaskId>& ids) const;
   void maybeFlush();
   bool isWithdrawn(const core::TaskId& id) const;
