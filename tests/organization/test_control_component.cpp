@@ -215,6 +215,20 @@ std::size_t countSpec(const GoalTree& tree, const std::string& name) {
 
 }  // namespace
 
+namespace {
+/// The relay model's plans: Setup spawns Search(1) and Search(2); Search(n) finds item i<n>.
+void relayEffects(Team& team) {
+  team.effects["Setup"] = [](ControlComponent& c, const core::Task& t) {
+    CHECK(c.raiseEvent(t.id, "spawn", {{"n", "1"}}));
+    CHECK(c.raiseEvent(t.id, "spawn", {{"n", "2"}}));
+  };
+  team.effects["Search"] = [](ControlComponent& c, const core::Task& t) {
+    const std::string n = t.params.at("n");
+    CHECK(c.raiseEvent(t.id, "found", {{"item", "i" + n}, {"x", n}, {"y", "0"}}));
+  };
+}
+}  // namespace
+
 TEST_CASE("a task id is built from the goal name and its parameters in name order") {
   CHECK(makeTaskId("Push-object-A", {{"y", "7"}, {"object", "A2"}, {"x", "3.5"}}).value ==
         "Push-object-A(object=A2,x=3.5,y=7)");
@@ -228,14 +242,7 @@ TEST_CASE(
   const GoalModel goals = modelFrom(kGoals);
   const RoleModel roles = rolesFrom(kRoles);
   Team team;
-  team.effects["Setup"] = [](ControlComponent& c, const core::Task& t) {
-    CHECK(c.raiseEvent(t.id, "spawn", {{"n", "1"}}));
-    CHECK(c.raiseEvent(t.id, "spawn", {{"n", "2"}}));
-  };
-  team.effects["Search"] = [](ControlComponent& c, const core::Task& t) {
-    const std::string n = t.params.at("n");
-    CHECK(c.raiseEvent(t.id, "found", {{"item", "i" + n}, {"x", n}, {"y", "0"}}));
-  };
+  relayEffects(team);
   team.add("r1", goals, roles, {{"Move", 1.0}, {"Lift", 1.0}}, {0, 0});
   team.add("r2", goals, roles, {{"Move", 1.0}}, {1, 0});
   team.add("r3", goals, roles, {{"Move", 1.0}, {"Lift", 0.5}}, {2, 0});
@@ -323,14 +330,7 @@ TEST_CASE("a robot announces the tasks its own work created but not those every 
   const GoalModel goals = modelFrom(kGoals);
   const RoleModel roles = rolesFrom(kRoles);
   Team team;
-  team.effects["Setup"] = [](ControlComponent& c, const core::Task& t) {
-    CHECK(c.raiseEvent(t.id, "spawn", {{"n", "1"}}));
-    CHECK(c.raiseEvent(t.id, "spawn", {{"n", "2"}}));
-  };
-  team.effects["Search"] = [](ControlComponent& c, const core::Task& t) {
-    const std::string n = t.params.at("n");
-    CHECK(c.raiseEvent(t.id, "found", {{"item", "i" + n}, {"x", n}, {"y", "0"}}));
-  };
+  relayEffects(team);
   // The looker can search but not carry; the lifter can do neither (Lifter needs Move too).
   team.add("looker", goals, roles, {{"Move", 1.0}}, {0, 0});
   team.add("lifter", goals, roles, {{"Lift", 1.0}}, {1, 0});
