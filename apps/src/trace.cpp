@@ -61,14 +61,14 @@ void Trace::write(std::int64_t turn, std::initializer_list<Field> fields) {
     } else if (const auto* m = std::get_if<const StringMap*>(&f.value)) {
       line_ += '{';
       bool first = true;
-      for (const auto& [k, v] : **m) {  // ascending keys, as nlohmann keeps them
+      for (const auto& [name, value] : **m) {  // ascending keys, as nlohmann keeps them
         if (!first) {
           line_ += ',';
         }
         first = false;
-        appendString(line_, k);
+        appendString(line_, name);
         line_ += ':';
-        appendString(line_, v);
+        appendString(line_, value);
       }
       line_ += '}';
     } else {

@@ -714,8 +714,8 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
           const Vec2 rel{cand.x[c] - from.x, cand.y[c] - from.y};
           const double t = seg2 > 0.0 ? std::clamp(dot(rel, seg) / seg2, 0.0, 1.0) : 0.0;
           const Vec2 off = rel - seg * t;
-          const double r = cand.extent[c] + kPad;
-          if (dot(off, off) > r * r) {
+          const double bound = cand.extent[c] + kPad;
+          if (dot(off, off) > bound * bound) {
             continue;
           }
         }
