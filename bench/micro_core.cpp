@@ -28,7 +28,7 @@ struct ManualClock : Clock {
 /// Counts what it is given and drops it.
 struct NullOutput : MessageOutput {
   std::int64_t sent = 0;
-  void broadcast(const Message&) override { ++sent; }
+  void broadcast(Message) override { ++sent; }
 };
 
 struct IdleAgent : Agent {

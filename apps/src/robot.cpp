@@ -255,9 +255,9 @@ int Robot::found(physics::BlockType type) const {
   return static_cast<int>(control_.goalTree().count(push_specs_[static_cast<std::size_t>(type)]));
 }
 
-void Robot::broadcast(const core::Message& m) {
+void Robot::broadcast(core::Message m) {
   events_.sent(def_.name, m);
-  radio_.broadcast(id_, std::make_shared<const core::Message>(m));
+  radio_.broadcast(id_, std::make_shared<const core::Message>(std::move(m)));
 }
 
 }  // namespace collbing::app::detail

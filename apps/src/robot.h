@@ -97,7 +97,7 @@ class Robot final : public org::ExecutionComponent,
   int total(physics::BlockType type) const override;
   int found(physics::BlockType type) const override;
   // core::MessageOutput
-  void broadcast(const core::Message& m) override;
+  void broadcast(core::Message m) override;
   // core::Clock
   core::Turn now() const override { return world_.turn(); }
   // core::CostFunction: the scenario's cost functions, except that this robot's own costs

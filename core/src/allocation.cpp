@@ -22,7 +22,7 @@ void AuctionManager::start(const Task& task, std::optional<double> own_cost, boo
   m.known_agents = models_.liveAgentCount();
   CB_DEBUG(ctx_.log.allocation, "auction '{}' opened (own cost {})", task.id.value,
            own_cost ? std::to_string(*own_cost) : "none");
-  ctx_.send(m);
+  ctx_.send(std::move(m));
   const TaskId id = task.id;
   events_.schedule(ctx_.now() + ctx_.timing.bid_timeout, EventType::kAward, id.value,
                    [this, id] { award(id); });
@@ -77,7 +77,7 @@ void AuctionManager::award(const TaskId& id) {
   m.cost = a.winning_cost;
   CB_DEBUG(ctx_.log.allocation, "auction '{}' awarded to '{}' at {}", id.value, a.winner.value,
            a.winning_cost);
-  ctx_.send(m);
+  ctx_.send(std::move(m));
   events_.schedule(ctx_.now() + ctx_.timing.confirm_timeout, EventType::kConfirmTimeout, id.value,
                    [this, id] { confirmTimeout(id); });
 }

@@ -39,7 +39,7 @@ void SystemConsistencyMgr::warn(const Message& about, WarningKind kind, const Ag
   w.known_agents = models_.liveAgentCount();
   CB_INFO(ctx_.log.consistency, "warning '{}' about '{}': {} {}", about.sender.value,
           about.task.id.value, nameOf(kind), subject.value);
-  ctx_.send(w);
+  ctx_.send(std::move(w));
 }
 
 Verdict SystemConsistencyMgr::check(const Message& m) {

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <spdlog/logger.h>
 #include <spdlog/spdlog.h>
@@ -73,7 +74,7 @@ struct Context {
   }
 
   /// Broadcasts `m` unless this agent is silenced.
-  void send(const Message& m) {
+  void send(Message m) {
     if (silenced) {
       return;
     }
@@ -90,7 +91,7 @@ struct Context {
     }
     CB_DEBUG(log.root, "send {} task='{}' to='{}' cost={}", nameOf(m.type), m.task.id.value,
              m.recipient.value, m.cost);
-    output.broadcast(m);
+    output.broadcast(std::move(m));
   }
 
   /// This agent's cost for `task`, given what it is committed to.

@@ -300,7 +300,7 @@ void DEMiRCF::taskAchieved(const TaskId& id, std::vector<Task> created) {
   if (!t.local) {
     Message m = impl_->ctx.makeMessage(MessageType::kAchievedTask, &t.task);
     m.created = t.created;
-    impl_->ctx.send(m);
+    impl_->ctx.send(std::move(m));
   }
   impl_->selection_needed = true;
 }

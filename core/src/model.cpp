@@ -405,7 +405,7 @@ void ModelManager::sendExecution(const TaskModel& t) {
   Message m = ctx_.makeMessage(MessageType::kExecution, &t.task);
   m.cost = ctx_.ownCost(t.task, nullptr, &agentViews());
   m.estimated_achievement = ctx_.agent.estimateAchievementTime(t.task);
-  ctx_.send(m);
+  ctx_.send(std::move(m));
 }
 
 }  // namespace collbing::core::detail

@@ -96,7 +96,7 @@ void ModelUpdateMgr::bidIfCapable(const TaskModel& t) {
   Message bid = ctx_.makeMessage(MessageType::kBid, &t.task);
   bid.recipient = t.executor;
   bid.cost = ctx_.ownCost(t.task, models_.currentTask(), &models_.agentViews());
-  ctx_.send(bid);
+  ctx_.send(std::move(bid));
 }
 
 void ModelUpdateMgr::onAuction(const Message& m, TaskModel& t) {
@@ -124,7 +124,7 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
   Message confirm = ctx_.makeMessage(MessageType::kConfirm, &t.task);
   confirm.recipient = m.sender;
   confirm.cost = m.cost;
-  ctx_.send(confirm);
+  ctx_.send(std::move(confirm));
 }
 
 void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& executor) {
@@ -157,7 +157,7 @@ void ModelUpdateMgr::broadcastAchievedTasks() {
     if (!t->local) {
       Message m = ctx_.makeMessage(MessageType::kAchievedTask, &t->task);
       m.created = t->created;
-      ctx_.send(m);
+      ctx_.send(std::move(m));
     }
   }
 }

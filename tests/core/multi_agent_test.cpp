@@ -26,7 +26,7 @@ struct Robot : Agent, MessageOutput {
   bool failed = false;
   std::map<std::string, int>* completions = nullptr;
 
-  void broadcast(const Message& m) override { outbox->push_back(m); }
+  void broadcast(Message m) override { outbox->push_back(std::move(m)); }
   void changeTask(const Task& t) override {
     doing = t;
     done_at = clock->now() + static_cast<Turn>(std::ceil(cost(t) / 0.5)) + 3;

@@ -18,7 +18,7 @@ struct ManualClock : Clock {
 
 struct RecordingOutput : MessageOutput {
   std::vector<Message> sent;
-  void broadcast(const Message& m) override { sent.push_back(m); }
+  void broadcast(Message m) override { sent.push_back(std::move(m)); }
   int count(MessageType type) const {
     return static_cast<int>(
         std::count_if(sent.begin(), sent.end(), [&](const Message& m) { return m.type == type; }));

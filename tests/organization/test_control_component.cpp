@@ -84,7 +84,7 @@ struct FakeExecution : ExecutionComponent {
 
 struct Radio : core::MessageOutput {
   std::vector<core::Message>* outbox = nullptr;
-  void broadcast(const core::Message& m) override { outbox->push_back(m); }
+  void broadcast(core::Message m) override { outbox->push_back(std::move(m)); }
 };
 
 struct Robot {

@@ -37,7 +37,8 @@ class Agent {
 class MessageOutput {
  public:
   virtual ~MessageOutput() = default;
-  virtual void broadcast(const Message& message) = 0;
+  /// By value: the framework hands over each message it sends (a sink may keep it).
+  virtual void broadcast(Message message) = 0;
 };
 
 /// Time in turns (the seed's Clock capability).
