@@ -562,6 +562,25 @@ void World::markIdentified(BlockId block) {
 std::optional<BlockId> World::blockAt(Vec2 p, double tolerance) const {
   std::optional<BlockId> best;
   double best_distance = tolerance;
+  const Impl& m = *impl_;
+  if (m.grid.valid()) {
+    // The blocks near p from the grid; the same choice as the walk below: the nearest within
+    // the tolerance, of equally near ones the highest id.
+    m.grid.query(p.x - tolerance, p.y - tolerance, p.x + tolerance, p.y + tolerance,
+                 [&](const BodyGrid::Entry& e) {
+                   const std::uintptr_t tag = e.fixture->GetBody()->GetUserData().pointer;
+                   if (kindOf(tag) != HitKind::Block) {
+                     return;
+                   }
+                   const std::uint32_t i = indexOf(tag);
+                   const double d = dist(p, blockPosition(BlockId{i}));
+                   if (d < best_distance || (d == best_distance && (!best || i > best->value))) {
+                     best = BlockId{i};
+                     best_distance = d;
+                   }
+                 });
+    return best;
+  }
   for (std::uint32_t i = 0; i < impl_->blocks.size(); ++i) {
     const double d = dist(p, blockPosition(BlockId{i}));
     if (d <= best_distance) {

@@ -175,6 +175,52 @@ TEST_CASE("block lookup by position finds the nearest block within the tolerance
   CHECK(world.blockType(BlockId{2}) == BlockType::C);
 }
 
+TEST_CASE("block lookup gives the same block before and after steps, ties to the higher id") {
+  EnvironmentDef env = testEnvironment();
+  env.blocks.clear();
+  for (int i = 0; i < 6; ++i) {
+    for (int j = 0; j < 6; ++j) {
+      env.blocks.push_back({BlockType::A, {2.0 + i, 1.5 + j}, 0.0});
+    }
+  }
+  World world(env);
+  // The nearest block within the tolerance by walking every block (equal distances: last id).
+  const auto walk = [&](Vec2 p, double tolerance) {
+    std::optional<BlockId> best;
+    double best_d = tolerance;
+    for (std::uint32_t i = 0; i < env.blocks.size(); ++i) {
+      const double d = dist(p, world.blockPosition(BlockId{i}));
+      if (d <= best_d) {
+        best = BlockId{i};
+        best_d = d;
+      }
+    }
+    return best;
+  };
+  const auto compare = [&] {
+    int found = 0;
+    for (double x = 1.0; x <= 8.0; x += 0.25) {
+      for (double y = 0.5; y <= 7.5; y += 0.25) {
+        for (double tolerance : {0.3, 0.5, 0.75}) {
+          const auto expected = walk({x, y}, tolerance);
+          INFO("at (" << x << ", " << y << ") within " << tolerance);
+          CHECK(world.blockAt({x, y}, tolerance) == expected);
+          found += expected ? 1 : 0;
+        }
+      }
+    }
+    return found;
+  };
+  CHECK(compare() > 100);
+  // Midway between two blocks both are 0.5 m away: the higher id wins.
+  CHECK(world.blockAt({2.5, 1.5}, 0.5) == BlockId{6});
+  world.addRobot({1.0, 1.0});
+  for (int t = 0; t < 3; ++t) {
+    world.step();
+  }
+  CHECK(compare() > 100);
+}
+
 namespace {
 
 std::uint64_t runScenario(const EnvironmentDef& env) {
