@@ -200,9 +200,14 @@ TaskCostFunction::TaskCostFunction(const CostMapping& mapping, const CostFunctio
 }
 
 double TaskCostFunction::getCost(const core::Task& task, const core::CostContext& c) const {
-  auto it = by_goal_.find(task.kind);
-  assert(it != by_goal_.end() && "no cost function for this goal");
-  return it->second->getCost(task, c);
+  // DPTSS asks for one task's cost for agent after agent: remember the last goal's function.
+  if (last_fn_ == nullptr || task.kind != last_kind_) {
+    auto it = by_goal_.find(task.kind);
+    assert(it != by_goal_.end() && "no cost function for this goal");
+    last_kind_ = task.kind;
+    last_fn_ = it->second;
+  }
+  return last_fn_->getCost(task, c);
 }
 
 }  // namespace collbing::app

@@ -22,6 +22,21 @@ std::string_view toString(GoalState state) {
   return "?";
 }
 
+std::uint64_t paramsHash(const Params& params) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  const auto add = [&h](const std::string& s) {
+    for (unsigned char c : s) {
+      h = (h ^ c) * 0x100000001b3ull;
+    }
+    h = (h ^ 0xffu) * 0x100000001b3ull;  // a byte no UTF-8 text holds: "ab","c" != "a","bc"
+  };
+  for (const auto& [k, v] : params) {
+    add(k);
+    add(v);
+  }
+  return h;
+}
+
 GoalTree::GoalTree(GoalModel model, Options options)
     : model_(std::move(model)), options_(options), counters_(model_.size(), 0) {}
 
@@ -103,6 +118,7 @@ InstanceId GoalTree::newInstance(SpecId spec, std::optional<InstanceId> parent,
     g.params[k] = v;
     g.inherited.erase(k);
   }
+  g.params_hash = paramsHash(g.params);
   if (by_spec_.size() <= spec) {
     by_spec_.resize(spec + 1);
   }
@@ -180,9 +196,11 @@ std::string GoalTree::triggerNew(InstanceId g, SpecId s, const Params& p) {
     for (const auto& [k, v] : p) {
       full[k] = v;
     }
+    const std::uint64_t full_hash = paramsHash(full);
     for (InstanceId c : instances_[*q].children) {
       const auto& ci = instances_[c];
-      if (ci.spec == s && ci.params == full && ci.state != GoalState::kRemoved) {
+      if (ci.spec == s && ci.params_hash == full_hash && ci.params == full &&
+          ci.state != GoalState::kRemoved) {
         return {};
       }
     }
@@ -547,8 +565,12 @@ std::optional<InstanceId> GoalTree::findLabel(std::string_view text) const {
 
 std::optional<InstanceId> GoalTree::find(SpecId spec, const Params& params) const {
   std::optional<InstanceId> removed;
-  for (const auto& g : instances_) {
-    if (g.spec == spec && g.params == params) {
+  const std::uint64_t hash = paramsHash(params);
+  static const std::vector<InstanceId> kNone;
+  const auto& of_spec = spec < by_spec_.size() ? by_spec_[spec] : kNone;
+  for (InstanceId i : of_spec) {  // in id order, as instances_
+    const InstanceGoal& g = instances_[i];
+    if (g.params_hash == hash && g.params == params) {
       if (g.state != GoalState::kRemoved) {
         return g.id;
       }

@@ -295,3 +295,11 @@ TEST_CASE("a goal triggered under a finished parent is obviated") {
   check(tree,
         {.active = "Root[1] Watch[1]", .achieved = "Part[1] Quick[1]", .obviated = "Slow[1]"});
 }
+
+TEST_CASE("equal parameters hash alike and a shifted split between name and value does not") {
+  using collbing::org::paramsHash;
+  CHECK(paramsHash({{"x", "1"}, {"y", "2"}}) == paramsHash({{"y", "2"}, {"x", "1"}}));
+  CHECK(paramsHash({{"ab", "c"}}) != paramsHash({{"a", "bc"}}));
+  CHECK(paramsHash({{"n", "1"}}) != paramsHash({{"n", "2"}}));
+  CHECK(paramsHash({}) != paramsHash({{"", ""}}));
+}

@@ -87,7 +87,8 @@ CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename
                                  const CostFunctionRegistry& registry);
 CostMappingLoad loadCostMapping(const std::string& path, const CostFunctionRegistry& registry);
 
-/// The cost function DEMiR-CF sees: dispatches on Task::kind through a CostMapping.
+/// The cost function DEMiR-CF sees: dispatches on Task::kind through a CostMapping. It
+/// remembers its last look-up, so each simulation (thread) needs its own.
 class TaskCostFunction final : public core::CostFunction {
  public:
   /// REQUIRES: every name in `mapping` is in `registry`.
@@ -97,7 +98,10 @@ class TaskCostFunction final : public core::CostFunction {
   double getCost(const core::Task& task, const core::CostContext& c) const override;
 
  private:
-  std::unordered_map<std::string, const core::CostFunction*> by_goal_;  // one look-up per cost
+  std::unordered_map<std::string, const core::CostFunction*> by_goal_;
+  // The last look-up (not thread-safe: each simulation owns its TaskCostFunction).
+  mutable std::string last_kind_;
+  mutable const core::CostFunction* last_fn_ = nullptr;
   std::vector<std::unique_ptr<core::CostFunction>> owned_;
 };
 

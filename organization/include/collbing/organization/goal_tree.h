@@ -53,7 +53,11 @@ struct InstanceGoal {
   std::optional<InstanceId> parent;
   std::vector<InstanceId> children;
   GoalState state = GoalState::kActive;
+  std::uint64_t params_hash = 0;  ///< paramsHash(params): compared before the parameters.
 };
+
+/// A hash of parameters (FNV-1a over names and values): equal parameters, equal hashes.
+std::uint64_t paramsHash(const Params& params);
 
 /// What one call changed.
 struct TreeChanges {
