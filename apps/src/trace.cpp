@@ -23,7 +23,8 @@ void appendString(std::string& out, std::string_view s) {
   out += '"';
 }
 
-void appendInt(std::string& out, std::int64_t v) {
+template <class Int>
+void appendInt(std::string& out, Int v) {
   char buf[24];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
@@ -58,6 +59,8 @@ void Trace::write(std::int64_t turn, std::initializer_list<Field> fields) {
       appendString(line_, *s);
     } else if (const auto* i = std::get_if<std::int64_t>(&f.value)) {
       appendInt(line_, *i);
+    } else if (const auto* u = std::get_if<std::uint64_t>(&f.value)) {
+      appendInt(line_, *u);  // unsigned, as nlohmann prints a uint64 (seeds use all 64 bits)
     } else if (const auto* m = std::get_if<const StringMap*>(&f.value)) {
       line_ += '{';
       bool first = true;

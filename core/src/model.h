@@ -79,8 +79,9 @@ class ModelManager {
   /// Applies `event` to the task's FSM. Returns whether the state changed or was refreshed.
   /// `who` and `cost` record the executor or auctioneer for the Others* states.
   bool apply(const TaskId& id, TaskEvent event, const AgentId& who = {}, double cost = 0.0);
+  /// Every task model, in id order. Read-only: states change through apply(), which keeps
+  /// the indexes below.
   const std::map<TaskId, TaskModel>& tasks() const { return tasks_; }
-  std::map<TaskId, TaskModel>& tasks() { return tasks_; }
   /// The tasks in state `s`, in id order (kept as states change: no walk over every task).
   const TaskIndex& inState(TaskState s) const { return by_state_[static_cast<std::size_t>(s)]; }
   /// Marks `t` as found here and given by newTask (see TaskModel::introduced).

@@ -121,7 +121,7 @@ std::vector<core::TaskId> ControlComponent::handleChanges(const TreeChanges& cha
       defer(Op::kAddTask, std::move(task));
     } else {
       // Created alike in every replica (maybe earlier, held back by precedes until now)?
-      const bool everywhere = common || common_.count(i) != 0;
+      const bool everywhere = common_.count(i) != 0;  // common changes fill common_ above
       defer(everywhere ? Op::kNewCommonTask : Op::kNewTask, std::move(task));
     }
   }

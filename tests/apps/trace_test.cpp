@@ -49,6 +49,8 @@ TEST_CASE("a record from fields is the line nlohmann prints for the same record"
       tree.writeJson(42, {{"type", "send"}, {"from", "ac1"}, {"task", "PushA(b=A1)"}, {"cost", c}});
     }
     // Keys out of order, negative and large integers, strings that need escaping or are UTF-8.
+    fast.write(0, {{"type", "start"}, {"seed", std::uint64_t{10376293541461622785ull}}});
+    tree.writeJson(0, {{"type", "start"}, {"seed", std::uint64_t{10376293541461622785ull}}});
     fast.write(-7, {{"zeta", std::int64_t{-9000000000}},
                     {"type", "odd \"quoted\" \\ back\tslash\n"},
                     {"alpha", "caf\xc3\xa9 \x01"},

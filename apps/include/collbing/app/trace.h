@@ -25,12 +25,15 @@ class Trace {
     Field(std::string_view k, const std::string& v) : key(k), value(std::string_view(v)) {}
     Field(std::string_view k, std::int64_t v) : key(k), value(v) {}
     Field(std::string_view k, int v) : key(k), value(static_cast<std::int64_t>(v)) {}
-    Field(std::string_view k, unsigned v) : key(k), value(static_cast<std::int64_t>(v)) {}
-    Field(std::string_view k, unsigned long v) : key(k), value(static_cast<std::int64_t>(v)) {}
+    Field(std::string_view k, unsigned v) : key(k), value(static_cast<std::uint64_t>(v)) {}
+    Field(std::string_view k, unsigned long v) : key(k), value(static_cast<std::uint64_t>(v)) {}
+    Field(std::string_view k, unsigned long long v)
+        : key(k), value(static_cast<std::uint64_t>(v)) {}
+    Field(std::string_view k, bool v) = delete;  // nlohmann prints true/false: not needed yet
     Field(std::string_view k, double v) : key(k), value(v) {}
     Field(std::string_view k, const StringMap& v) : key(k), value(&v) {}
     std::string_view key;
-    std::variant<std::string_view, std::int64_t, double, const StringMap*> value;
+    std::variant<std::string_view, std::int64_t, std::uint64_t, double, const StringMap*> value;
   };
 
   /// With an empty path, records are hashed but not written.
