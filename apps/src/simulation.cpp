@@ -1,10 +1,12 @@
 #include "collbing/app/simulation.h"
 
+#include <array>
 #include <cassert>
 #include <chrono>
 #include <filesystem>
 #include <map>
 #include <set>
+#include <span>
 
 #include <spdlog/sinks/basic_file_sink.h>
 
@@ -158,36 +160,18 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
                                {"params", params}});
   }
   void sent(const std::string& robot, const core::Message& m) override {
-    const std::string_view type = core::nameOf(m.type);
-    const bool costed = m.type == core::MessageType::kBid ||
-                        m.type == core::MessageType::kExecution ||
-                        m.type == core::MessageType::kAuction;
-    const std::int64_t turn = world.turn();
-    const std::string_view task = m.task.id.value;
-    if (m.recipient.empty()) {
-      if (costed) {
-        trace.write(turn, {{"type", "send"},
-                           {"from", robot},
-                           {"message", type},
-                           {"task", task},
-                           {"cost", m.cost}});
-      } else {
-        trace.write(turn, {{"type", "send"}, {"from", robot}, {"message", type}, {"task", task}});
-      }
-    } else if (costed) {
-      trace.write(turn, {{"type", "send"},
-                         {"from", robot},
-                         {"message", type},
-                         {"task", task},
-                         {"to", m.recipient.value},
-                         {"cost", m.cost}});
-    } else {
-      trace.write(turn, {{"type", "send"},
-                         {"from", robot},
-                         {"message", type},
-                         {"task", task},
-                         {"to", m.recipient.value}});
+    std::array<Trace::Field, 6> fields = {
+        Trace::Field{"type", "send"}, {"from", robot}, {"message", core::nameOf(m.type)},
+        {"task", m.task.id.value},    {"", ""},        {"", ""}};
+    std::size_t n = 4;
+    if (!m.recipient.empty()) {
+      fields[n++] = {"to", m.recipient.value};
     }
+    if (m.type == core::MessageType::kBid || m.type == core::MessageType::kExecution ||
+        m.type == core::MessageType::kAuction) {
+      fields[n++] = {"cost", m.cost};
+    }
+    trace.write(world.turn(), std::span<const Trace::Field>(fields.data(), n));
   }
   // --- core::Observer ---------------------------------------------------------------------
   void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,

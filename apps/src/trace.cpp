@@ -38,7 +38,7 @@ Trace::Trace(const std::string& path) : path_(path) {
   }
 }
 
-void Trace::write(std::int64_t turn, std::initializer_list<Field> fields) {
+void Trace::write(std::int64_t turn, std::span<const Field> fields) {
   // nlohmann::json keeps an object's keys sorted: so does this.
   std::array<const Field*, 16> sorted{};
   assert(fields.size() <= sorted.size());

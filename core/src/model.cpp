@@ -167,21 +167,20 @@ TaskModel& ModelManager::learn(const Task& task, bool discovered) {
   }
   auto [it, inserted] = tasks_.try_emplace(task.id);
   assert(inserted);
-  by_id_.emplace(std::string_view(it->first.value), &it->second);
-  if (inserted) {
-    it->second.task = task;
-    it->second.last_update = ctx_.now();
-    by_state_[static_cast<std::size_t>(it->second.state)].insert(&it->second);
-    CB_DEBUG(ctx_.log.model, "learned task '{}' ({})", task.id.value,
-             discovered ? "from a message" : "from the client");
-    if (discovered) {
-      ctx_.agent.taskDiscovered(task);
-    }
-    if (on_change_) {
-      on_change_(it->second, TaskState::kAvailable);
-    }
+  TaskModel& t = it->second;
+  by_id_.emplace(std::string_view(it->first.value), &t);
+  t.task = task;
+  t.last_update = ctx_.now();
+  by_state_[static_cast<std::size_t>(t.state)].insert(&t);
+  CB_DEBUG(ctx_.log.model, "learned task '{}' ({})", task.id.value,
+           discovered ? "from a message" : "from the client");
+  if (discovered) {
+    ctx_.agent.taskDiscovered(task);
   }
-  return it->second;
+  if (on_change_) {
+    on_change_(t, TaskState::kAvailable);
+  }
+  return t;
 }
 
 void ModelManager::introduce(TaskModel& t) {

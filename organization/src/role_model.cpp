@@ -76,8 +76,9 @@ std::vector<std::string> RoleModel::rolesAchieving(const std::string& goal) cons
 }
 
 std::optional<std::string> RoleModel::taskRole(const std::string& goal) const {
-  auto it = task_roles_.find(goal);
-  return it != task_roles_.end() ? it->second : chooseTaskRole(goal);
+  // Every goal a role achieves has a template; any other goal has no task role.
+  const TaskTemplate* t = taskTemplate(goal);
+  return t != nullptr ? std::optional<std::string>(t->role) : std::nullopt;
 }
 
 const RoleModel::TaskTemplate* RoleModel::taskTemplate(const std::string& goal) const {
@@ -296,8 +297,7 @@ std::optional<RoleModel> RoleModelBuilder::build(core::Diagnostics& diags) const
     model.required_[r.name] = model.collectRequired(r.name);
   }
   for (const auto& g : model.goals_) {
-    model.task_roles_[g] = model.chooseTaskRole(g);
-    if (const auto& role = model.task_roles_[g]) {
+    if (const auto role = model.chooseTaskRole(g)) {
       RoleModel::TaskTemplate t;
       t.role = *role;
       for (const auto& cap : model.required_[*role]) {

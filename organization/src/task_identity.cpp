@@ -43,11 +43,6 @@ core::Task makeTask(const GoalTree& tree, InstanceId goal, const RoleModel& role
   if (const RoleModel::TaskTemplate* t = roles.taskTemplate(spec.name)) {
     task.role = t->role;
     task.required = t->required;
-  } else if (auto role = roles.taskRole(spec.name)) {  // a goal the model does not list
-    task.role = *role;
-    for (const auto& c : roles.requiredCapabilities(*role)) {
-      task.required.insert(core::makeCapability(c));
-    }
   }
   return task;
 }

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <map>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -42,7 +43,11 @@ class Trace {
   /// Records one event: `fields` must hold "type" and no "turn". The line is "turn" and then
   /// the fields in key order, byte for byte what nlohmann::json prints for the same record,
   /// built without a JSON tree (the simulation records an event per message sent).
-  void write(std::int64_t turn, std::initializer_list<Field> fields);
+  void write(std::int64_t turn, std::initializer_list<Field> fields) {
+    write(turn, std::span<const Field>(fields.begin(), fields.size()));
+  }
+  /// The same for a record whose fields are chosen at run time.
+  void write(std::int64_t turn, std::span<const Field> fields);
   /// The same from a JSON object, for other values.
   void writeJson(std::int64_t turn, const nlohmann::json& record);
   std::uint64_t hash() const { return hash_; }

@@ -81,9 +81,8 @@ class RoleModel {
   std::vector<std::string> goals_;
   // Computed once by the builder (every robot's replica makes a task per instance goal).
   std::map<std::string, std::vector<std::string>> required_;  ///< Role -> requires.
-  std::map<std::string, std::optional<std::string>> task_roles_;
-  std::map<std::string, TaskTemplate>
-      templates_;  ///< Goal -> its task's role and capabilities.  ///< Goal -> taskRole.
+  /// Goal -> its task's role and capabilities, for every goal some role achieves.
+  std::map<std::string, TaskTemplate> templates_;
 };
 
 /// Collects a role model by names (any order), then resolves and validates it.
