@@ -224,7 +224,9 @@ double Navigator::drive(Vec2 target, double speed, bool avoid,
     const Vec2 ray{std::cos(r.angle), std::sin(r.angle)};
     const double extra = held_reach * std::max(0.0, physics::dot(ray, held_dir));
     const double gap = r.distance - s.robot_radius - extra;
-    if (gap >= s.avoid_radius) {
+    // An obstacle beyond the target does not matter: the robot stops before it (a stand-off
+    // point beside a wall is reachable).
+    if (gap >= s.avoid_radius || r.distance > d_aim + s.robot_radius + extra) {
       continue;
     }
     const Vec2 away = normalized(pos - r.point);

@@ -1,7 +1,9 @@
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "collbing/plans/plan.h"
 #include "navigator.h"
@@ -158,16 +160,32 @@ class DeliverPlan final : public Plan {
     regrips_ = 0;
     side_ = 0;
     cell_.reset();
-    search_target_.reset();
+    progress_turn_ = started_;
+    best_stage_ = -1;
+    best_remaining_ = 1e18;
+    waiting_ = false;
+    estimate_moved_ = false;
+    give_up_ = false;
   }
 
   PlanStatus tick() override {
     if (!valid_ || env_.caps.prod == nullptr || !env_.caps.prod->allows(cfg_.type)) {
       return PlanStatus::kUnachievable;
     }
-    if (env_.caps.clock->turns() - started_ > env_.settings.give_up_turns) {
+    if (!trackProgress()) {
       halt();
       return PlanStatus::kUnachievable;
+    }
+    waiting_ = false;
+    if (phase_ == Phase::kSeek && (env_.caps.clock->turns() - started_) % 25 == 0) {
+      if (const auto cell = placedCell()) {
+        // Already in a cell of its layer (a robot that failed while docking it, or one whose
+        // drop event was lost, left it there): the goal is achieved without moving it.
+        nav_.stop();
+        cell_ = *cell;
+        raiseDrop();
+        return PlanStatus::kAchieved;
+      }
     }
     if (phase_ != Phase::kCarry && phase_ != Phase::kDock && phase_ != Phase::kBackOff &&
         phase_ != Phase::kRegrip && phase_ != Phase::kLift) {
@@ -307,12 +325,14 @@ class DeliverPlan final : public Plan {
       // Sonar estimates of a block's centre wobble by several centimetres with the ray angles.
       // A block waiting in a tower cell is where the cell is (Add plans know it exactly) while
       // the sonar agrees; anywhere else the sonar is the best guess.
+      const Vec2 before = estimate_;
       if (cfg_.gate && dist(seen, known_) <= 0.25) {
         estimate_ = known_;
       } else {
         estimate_ = seen;
         seen_ = true;
       }
+      estimate_moved_ = estimate_moved_ || dist(before, estimate_) > 0.5;
     }
     return hits > 0;
   }
@@ -334,8 +354,24 @@ class DeliverPlan final : public Plan {
     }
   }
 
-  /// Whether a robot can stand at `p`: inside the arena and not taken by another robot.
+  /// Where the robot stands to take the block from side(), `extra` further out than the grab
+  /// distance. Against a wall the point slides along the wall into the arena: the robot then
+  /// takes the block off-centre, pulls it out backing away, and puts it down in the open to take
+  /// it again straight (the regrip).
+  Vec2 standPoint(double extra) const {
+    const Vec2 p = estimate_ + side() * (standOff() + extra);
+    return detail::clampInto(p, env_.settings.arena, env_.settings.robot_radius + 0.05);
+  }
+
+  /// Whether a robot can stand at `p` to take the block from side(): on that side at the full
+  /// distance and close enough across it for the prod, inside the arena, off the rows of cells
+  /// and not taken by another robot.
   bool standable(Vec2 p) const {
+    const Vec2 o = p - estimate_;
+    if (physics::dot(o, side()) < standOff() - 0.05 ||
+        std::abs(physics::dot(o, physics::perpendicular(side()))) > 0.15) {
+      return false;
+    }
     const double margin = env_.settings.robot_radius + 0.05;
     const auto& a = env_.settings.arena;
     if (p.x < a.min.x + margin || p.x > a.max.x - margin || p.y < a.min.y + margin ||
@@ -354,7 +390,7 @@ class DeliverPlan final : public Plan {
   void nextSide() {
     for (int i = 0; i < 4; ++i) {
       ++side_;
-      if (standable(estimate_ + side() * standOff())) {
+      if (standable(standPoint(0.0))) {
         return;
       }
     }
@@ -365,17 +401,16 @@ class DeliverPlan final : public Plan {
       // The open side first; another only when its stand-off point is unusable. The choice
       // holds until the robot stalls, so that sensing noise cannot make it dither.
       side_chosen_ = true;
-      if (!standable(estimate_ + side() * standOff()) ||
-          !standable(estimate_ + side() * (standOff() + 0.6))) {
+      if (!standable(standPoint(0.0)) || !standable(standPoint(0.6))) {
         nextSide();
       }
     }
-    const Vec2 waypoint = estimate_ + side() * (standOff() + 0.6);
+    const Vec2 waypoint = standPoint(0.6);
     // The block itself is an obstacle here: the robot goes around it to the chosen side.
     const double d = nav_.drive(waypoint, env_.settings.cruise_speed, true);
     if (d < 0.15) {
       if (!look()) {
-        to(Phase::kSearch);  // not where it was: look for it
+        startSearch();  // not where it was: look for it around there
       } else {
         to(Phase::kApproach);
       }
@@ -387,24 +422,109 @@ class DeliverPlan final : public Plan {
     return PlanStatus::kRunning;
   }
 
+  void startSearch() {
+    to(Phase::kSearch);
+    search_started_ = env_.caps.clock->turns();
+    lost_at_ = estimate_;
+    search_ring_ = 0;
+    search_point_ = 0;
+  }
+
+  /// The search walks rings of growing radius around where the block was last seen, kRingStep
+  /// apart (the sonar sees a block reliably within about half of that), each ring in points
+  /// about kRingStep apart. Points outside the arena are skipped; past the arena's diagonal the
+  /// rings start again.
+  static constexpr double kRingStep = 2.0;
+  static double ringRadius(int ring) { return 1.0 + kRingStep * ring; }
+  static int ringPoints(int ring) {
+    return std::max(
+        6, static_cast<int>(std::ceil(2.0 * std::numbers::pi * ringRadius(ring) / kRingStep)));
+  }
+  Vec2 searchPoint() const {
+    const double a = 2.0 * std::numbers::pi * search_point_ / ringPoints(search_ring_);
+    return lost_at_ + Vec2{std::cos(a), std::sin(a)} * ringRadius(search_ring_);
+  }
+  void nextSearchPoint() {
+    const auto& arena = env_.settings.arena;
+    const double diagonal = dist(arena.min, arena.max);
+    for (int guard = 0; guard < 1000; ++guard) {
+      if (++search_point_ >= ringPoints(search_ring_)) {
+        search_point_ = 0;
+        search_ring_ = ringRadius(search_ring_ + 1) > diagonal ? 0 : search_ring_ + 1;
+      }
+      const Vec2 p = searchPoint();
+      if (dist(detail::clampInto(p, arena, 0.6), p) < 1e-9) {
+        return;
+      }
+    }
+  }
+
+  /// Looks for a block that is not where it was: walks rings around where it was last seen
+  /// until the sonar sees it. After search_turns the block is reported unreachable.
   PlanStatus search() {
     if (look()) {
       to(Phase::kSeek);
       return PlanStatus::kRunning;
     }
+    waiting_ = true;  // bounded by search_turns instead of the progress watchdog
+    if (env_.caps.clock->turns() - search_started_ > env_.settings.search_turns) {
+      give_up_ = true;
+      return PlanStatus::kRunning;
+    }
     const Vec2 pos = env_.caps.location->position();
-    if (!search_target_ || dist(pos, *search_target_) < 0.3 || nav_.stalled()) {
-      const auto& a = env_.settings.arena;
-      search_target_ = detail::clampInto(
-          Vec2{env_.rng->uniform(a.min.x, a.max.x), env_.rng->uniform(a.min.y, a.max.y)}, a, 1.0);
+    Vec2 target = detail::clampInto(searchPoint(), env_.settings.arena, 0.6);
+    if (dist(pos, target) < 0.5 || nav_.stalled()) {
+      nextSearchPoint();
+      target = detail::clampInto(searchPoint(), env_.settings.arena, 0.6);
       nav_.reset();
     }
-    nav_.drive(*search_target_, env_.settings.cruise_speed, true);
+    nav_.drive(target, env_.settings.cruise_speed, true);
     return PlanStatus::kRunning;
   }
 
+  /// The progress watchdog. Progress is a stage reached for the first time (holding the block,
+  /// having dropped it) or, within the best stage so far, the remaining distance (to the block
+  /// and on to the cell, or of the held block to its cell) 0.25 m shorter than ever before; a
+  /// block seen far from where the plan thought it was starts its distance afresh. Returns
+  /// false once there was none for give_up_turns (waiting at a gate or for a free cell does not
+  /// count), or when the search gave up.
+  bool trackProgress() {
+    const core::Turn now = env_.caps.clock->turns();
+    if (give_up_) {
+      return false;
+    }
+    if (waiting_) {
+      progress_turn_ = now;
+      return true;
+    }
+    const Vec2 pos = env_.caps.location->position();
+    const Vec2 dest = destination().cellCentre(cell_.value_or(0));
+    int stage = 0;
+    double remaining = dist(pos, estimate_) + dist(estimate_, dest);
+    const auto held = env_.caps.prod->held();
+    if (phase_ == Phase::kBackOff) {
+      stage = 2;
+      remaining = 0.0;
+    } else if (held && held->value == block_id_) {
+      stage = 1;
+      remaining = dist(*env_.caps.prod->heldBlockPosition(), dest);
+    }
+    if (stage == 0 && estimate_moved_) {
+      estimate_moved_ = false;
+      if (best_stage_ == 0) {
+        best_remaining_ = 1e18;
+      }
+    }
+    if (stage > best_stage_ || (stage == best_stage_ && remaining < best_remaining_ - 0.25)) {
+      best_stage_ = std::max(best_stage_, stage);
+      best_remaining_ = remaining;
+      progress_turn_ = now;
+    }
+    return now - progress_turn_ <= env_.settings.give_up_turns;
+  }
+
   PlanStatus approach() {
-    const Vec2 grab_point = estimate_ + side() * standOff();
+    const Vec2 grab_point = standPoint(0.0);
     const double d = nav_.drive(grab_point, env_.settings.dock_speed, false);
     if (d < 0.05 || nav_.stalled()) {
       nav_.stop();
@@ -493,12 +613,48 @@ class DeliverPlan final : public Plan {
     return needed;
   }
 
-  /// The lowest free cell of the destination; on the building, above the lower layers.
+  /// The cells this block may go to: on the building its layer (above the lower layers, as
+  /// many cells as there are blocks of its type), on a tower every cell.
+  std::pair<int, int> layer() const {
+    const int count = destination().cellCount();
+    if (&destination() != env_.caps.building) {
+      return {0, count};
+    }
+    const int first = cfg_.gate ? lowerLayers() : 0;
+    const int total = env_.knowledge->total(cfg_.type);
+    return {first, total > 0 ? std::min(count, first + total) : count};
+  }
+
+  /// The cell of the destination's layer that holds this plan's block, if any.
+  std::optional<int> placedCell() const {
+    const auto cells = destination().occupancy();
+    const auto [first, end] = layer();
+    for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
+      const auto& c = cells[static_cast<std::size_t>(i)];
+      if (c && c->block.value == block_id_ && c->type == cfg_.type) {
+        return i;
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// Raises the drop event (adjacentB/C) for the block in cell_.
+  void raiseDrop() {
+    if (cfg_.drop_event != nullptr) {
+      const Vec2 target = destination().cellCentre(*cell_);
+      env_.events->raise(cfg_.drop_event, {{"object", std::to_string(block_id_)},
+                                           {"x", formatNumber(target.x)},
+                                           {"y", formatNumber(target.y)},
+                                           {"cell", std::to_string(*cell_)}});
+    }
+  }
+
+  /// The lowest free cell of the destination's layer for this block.
   void choose() {
     cell_.reset();
     const auto cells = destination().occupancy();
-    const int first = cfg_.gate ? lowerLayers() : 0;
-    for (int i = first; i < static_cast<int>(cells.size()); ++i) {
+    const auto [first, end] = layer();
+    for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
       if (!cells[static_cast<std::size_t>(i)]) {
         cell_ = i;
         return;
@@ -506,17 +662,34 @@ class DeliverPlan final : public Plan {
     }
   }
 
-  Vec2 staging() const { return destination().cellCentre(*cell_) + normal() * 1.3; }
+  /// The lowest free cell of the layer, other than the chosen one, whose staging point no robot
+  /// stands near; nullopt when there is none.
+  std::optional<int> clearCell() const {
+    const auto cells = destination().occupancy();
+    const auto [first, end] = layer();
+    for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
+      if (i != cell_ && !cells[static_cast<std::size_t>(i)] && !robotNear(stagingOf(i), 0.6)) {
+        return i;
+      }
+    }
+    return std::nullopt;
+  }
+
+  Vec2 stagingOf(int cell) const { return destination().cellCentre(cell) + normal() * 1.3; }
+  Vec2 staging() const { return stagingOf(*cell_); }
 
   PlanStatus carry() {
     if (!env_.caps.prod->held()) {
-      to(Phase::kSeek);  // lost it (knocked away): fetch it again
+      estimate_ = last_held_;  // lost it (knocked away): fetch it again from where it was
+      to(Phase::kSeek);
       return PlanStatus::kRunning;
     }
+    last_held_ = *env_.caps.prod->heldBlockPosition();
     if (!cell_) {
       choose();
       if (!cell_) {
         nav_.stop();  // structure full: wait for a free cell
+        waiting_ = true;
         return PlanStatus::kRunning;
       }
     }
@@ -529,6 +702,12 @@ class DeliverPlan final : public Plan {
       return PlanStatus::kRunning;
     }
     if (robotNear(staging(), 0.6)) {
+      // Lanes: another free cell of the layer whose staging point is clear will do as well.
+      if (const auto other = clearCell()) {
+        cell_ = *other;
+        nav_.reset();
+        return PlanStatus::kRunning;
+      }
       wait_turns_ = 10 + static_cast<int>(env_.rng->below(20));
       return PlanStatus::kRunning;
     }
@@ -576,9 +755,11 @@ class DeliverPlan final : public Plan {
   PlanStatus dock() {
     const auto held = env_.caps.prod->heldBlockPosition();
     if (!held) {
+      estimate_ = last_held_;
       to(Phase::kSeek);
       return PlanStatus::kRunning;
     }
+    last_held_ = *held;
     if (destination().occupant(*cell_)) {
       cell_.reset();  // taken meanwhile: back to staging for the next free cell
       to(Phase::kCarry);
@@ -586,6 +767,7 @@ class DeliverPlan final : public Plan {
     }
     if (!gateOpen()) {
       nav_.stop();
+      waiting_ = true;
       return PlanStatus::kRunning;
     }
     const Vec2 target = destination().cellCentre(*cell_);
@@ -603,12 +785,7 @@ class DeliverPlan final : public Plan {
     if ((std::abs(lat) < 0.04 && std::abs(out) < 0.03) || (stuck && out < 0.12)) {
       nav_.stop();
       env_.caps.prod->drop();
-      if (cfg_.drop_event != nullptr) {
-        env_.events->raise(cfg_.drop_event, {{"object", std::to_string(block_id_)},
-                                             {"x", formatNumber(target.x)},
-                                             {"y", formatNumber(target.y)},
-                                             {"cell", std::to_string(*cell_)}});
-      }
+      raiseDrop();
       to(Phase::kBackOff);
       return PlanStatus::kRunning;
     }
@@ -650,7 +827,6 @@ class DeliverPlan final : public Plan {
   bool seen_ = false;
   int grab_attempts_ = 0;
   std::optional<int> cell_;
-  std::optional<Vec2> search_target_;
   Vec2 lift_from_;
   Vec2 lift_dir_;
   Vec2 regrip_spot_;
@@ -659,11 +835,27 @@ class DeliverPlan final : public Plan {
   double dock_best_ = 1e18;
   int dock_since_ = 0;
   int wait_turns_ = 0;
+  // Recovery: the progress watchdog and the search for a lost block.
+  core::Turn progress_turn_ = 0;
+  int best_stage_ = -1;
+  double best_remaining_ = 1e18;
+  bool waiting_ = false;
+  bool estimate_moved_ = false;
+  bool give_up_ = false;
+  core::Turn search_started_ = 0;
+  Vec2 lost_at_;
+  Vec2 last_held_;  ///< Where the held block was last seen on the prod.
+  int search_ring_ = 0;
+  int search_point_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
-/// What a robot does with no task: stay out of the way. Within 3 m of a structure it moves
-/// away from it along the structure's approach normal; elsewhere it stands still.
+/// What a robot does with no task: stay out of the way. Within kClearance of a structure's row
+/// it moves away from it along the structure's approach normal, out of the delivery lanes and
+/// the queues in front of them. It also gives way: while another robot's centre is closer than
+/// kSpacing it steps away from it, so that idle robots do not stand shoulder to shoulder and
+/// form a wall, and a robot coming through pushes them aside by its presence alone. Otherwise
+/// it stands still.
 class IdlePlan final : public Plan {
  public:
   explicit IdlePlan(const PlanEnv& env) : env_(env), nav_(env) {}
@@ -678,6 +870,29 @@ class IdlePlan final : public Plan {
         return PlanStatus::kRunning;
       }
     }
+    Vec2 away{0, 0};
+    if (env_.caps.sonar != nullptr) {
+      for (const auto& r : env_.caps.sonar->scan()) {
+        if (r.kind != HitKind::Robot) {
+          continue;
+        }
+        const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+        const Vec2 other = r.point + dir * env_.settings.robot_radius;
+        const double d = dist(pos, other);
+        if (d < kSpacing && d > 1e-9) {
+          away = away + (pos - other) * ((kSpacing - d) / d);
+        }
+      }
+    }
+    if (physics::length(away) > 0.05) {
+      const Vec2 to = detail::clampInto(pos + normalized(away) * 0.5, env_.settings.arena,
+                                        env_.settings.robot_radius + 0.3);
+      // Never back into a structure's clearance while giving way.
+      if (nav_.structureClearance(to) >= kClearance - 0.3) {
+        nav_.drive(to, env_.settings.cruise_speed * 0.5, true);
+        return PlanStatus::kRunning;
+      }
+    }
     nav_.stop();
     return PlanStatus::kRunning;
   }
@@ -686,7 +901,12 @@ class IdlePlan final : public Plan {
   std::string_view phase() const override { return "idle"; }
 
  private:
-  static constexpr double kClearance = 3.0;
+  /// Idle robots keep this far (m) from every row of cells: beyond the staging points (1.3 m),
+  /// the queue in front of them (2.3 m) and the backing-off robots (2.4 m).
+  static constexpr double kClearance = 4.0;
+  /// Idle robots keep their centres this far (m) from other robots: a gap wide enough for a
+  /// robot carrying a block to pass between two of them.
+  static constexpr double kSpacing = 1.6;
   const PlanEnv& env_;
   Navigator nav_;
 };

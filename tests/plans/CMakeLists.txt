@@ -5,6 +5,7 @@ collbing_add_test_suite(plans_tests
   load_scenario_test.cpp
   find_object_test.cpp
   deliver_test.cpp
+  recovery_test.cpp
   idle_test.cpp
   navigator_test.cpp)
 target_link_libraries(plans_tests PRIVATE collbing::plans)

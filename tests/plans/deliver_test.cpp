@@ -406,23 +406,6 @@ TEST_CASE("a block against a wall is taken from another side, regripped and deli
   CHECK(dist(rig.world.block(a).pos, {4.0, 10.5}) < 0.06);
 }
 
-TEST_CASE("a push plan that is not done in time gives up, dropping what it holds") {
-  Rig rig({6.0, 2.0});
-  rig.knowledge.totals = {1, 0, 0};
-  rig.env.settings.give_up_turns = 120;
-  const std::uint32_t a = rig.world.addBlock(BlockType::A, {7.0, 3.5});
-  auto plan = startDeliver(rig, "Push-object-A", a, {7.0, 3.5});
-  bool held = false;
-  CHECK(rig.run(*plan, 200, [&] {
-    held = held || rig.prod.held().has_value();
-    return false;
-  }) == PlanStatus::kUnachievable);
-  CHECK(held);
-  CHECK(rig.turns_run > 100);
-  CHECK_FALSE(rig.prod.held().has_value());
-  CHECK(length(rig.me().vel) == 0.0);
-}
-
 TEST_CASE("a push plan takes its block from another side when a robot stands on the open side") {
   Rig rig({6.0, 2.0});
   rig.knowledge.totals = {1, 0, 0};

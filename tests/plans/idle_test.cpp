@@ -94,3 +94,30 @@ TEST_CASE("halting the idle plan stops the robot") {
   plan->halt();
   CHECK(length(rig.me().vel) == 0.0);
 }
+
+TEST_CASE("idle robots standing shoulder to shoulder spread out to leave a passage") {
+  Rig rig({6.0, 4.0});
+  Teammate mate(rig, {6.6, 4.0}, {BlockType::A, BlockType::C}, 9);
+  auto mine = makeIdlePlan(rig.env);
+  auto theirs = makeIdlePlan(mate.env);
+  mine->start(task("idle"));
+  theirs->start(task("idle"));
+  for (int i = 0; i < 300; ++i) {
+    mine->tick();
+    theirs->tick();
+    rig.world.advance();
+  }
+  // Centres 1.6 m apart at least (within a few centimetres of the give-way step): a robot
+  // carrying a block fits between them. Both stay out of the structures' clearance.
+  CHECK(dist(rig.pos(), rig.world.robot(mate.id).pos) > 1.55);
+  for (const Vec2 p : {rig.pos(), rig.world.robot(mate.id).pos}) {
+    CHECK(distanceToRow(rig.geometry(StructureKind::Building), p) >= 3.7);
+  }
+  // And then they stand still.
+  const Vec2 at = rig.pos();
+  mine->tick();
+  theirs->tick();
+  rig.world.advance();
+  CHECK(length(rig.me().vel) == 0.0);
+  CHECK(dist(rig.pos(), at) < 1e-9);
+}

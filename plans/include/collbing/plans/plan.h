@@ -62,6 +62,16 @@ class GoalEvents {
   virtual void raise(std::string_view event, const core::TaskParams& params) = 0;
 };
 
+/// A delivery plan that makes no progress for this many turns (its block gets no closer to its
+/// cell, and it holds nothing it did not hold before) gives up and reports its task
+/// unachievable, so that DEMiR-CF auctions it again. Waiting for a gate or for a free cell does
+/// not count. 1,200 turns is two minutes at 0.1 s a turn: several times a delivery across the
+/// default arena, far less than a run.
+inline constexpr int kNoProgressTurns = 1200;
+/// A delivery plan that cannot see its block searches rings around where it last saw it for at
+/// most this many turns (rings out to about 8 m), then reports the block unreachable.
+inline constexpr int kSearchTurns = 2000;
+
 /// Numbers plans need about the body and the world. Units: m, m/s, turns.
 struct PlanSettings {
   double turn_seconds = 0.1;
@@ -72,9 +82,10 @@ struct PlanSettings {
   double avoid_radius = 0.6;  ///< Obstacles closer than this (edge to edge) push the robot away.
   int stall_turns = 60;       ///< No progress for this long: take a detour.
   int detour_turns = 15;      ///< Length of a detour.
-  int give_up_turns = 6000;   ///< A push not done after this long is reported unachievable.
-  physics::Rect search_area;  ///< Where searchers wander.
-  physics::Rect arena;        ///< Where robots may go.
+  int give_up_turns = kNoProgressTurns;  ///< No progress for this long: report unachievable.
+  int search_turns = kSearchTurns;       ///< Block not seen for this long: report unachievable.
+  physics::Rect search_area;             ///< Where searchers wander.
+  physics::Rect arena;                   ///< Where robots may go.
 };
 
 /// Everything a plan is built with. Pointers must outlive the plan.

@@ -1,0 +1,233 @@
+// Deliver plans recovering from what the physical world does to them: a block that is not where
+// it was, against a wall or in a corner, beside or behind a row; another robot, or a dead one,
+// in the delivery lane; a crowd at one structure; and, when nothing helps, giving up in bounded
+// time so that DEMiR-CF can auction the task again.
+#include <doctest/doctest.h>
+
+#include <set>
+#include <string>
+
+#include "fake_world.h"
+
+using namespace collbing;
+using namespace collbing::plans;
+using namespace collbing::plans::testing;
+
+namespace {
+
+constexpr int kLongEnough = 4000;  // turns; a delivery across the test arena takes < 1000
+
+std::unique_ptr<Plan> startDeliver(Rig& rig, const std::string& goal, std::uint32_t block,
+                                   Vec2 reported) {
+  auto plan = rig.make(goal);
+  REQUIRE(plan);
+  plan->start(task(goal, blockParams(block, reported)));
+  return plan;
+}
+
+/// Delivers `block` (reported at `reported`) with Push-object-A and checks it lands in `cell`.
+void checkDelivered(Rig& rig, std::uint32_t block, Vec2 reported, int cell) {
+  auto plan = startDeliver(rig, "Push-object-A", block, reported);
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, block) == cell);
+  CHECK(dist(rig.world.block(block).pos, rig.geometry(StructureKind::Building).cellCentre(cell)) <
+        0.06);
+  CHECK_FALSE(rig.prod.held().has_value());
+}
+
+}  // namespace
+
+TEST_CASE("the give-up bounds are named and far below the old 6000 turns") {
+  CHECK(kNoProgressTurns == 1200);
+  CHECK(kSearchTurns == 2000);
+  const PlanSettings s;
+  CHECK(s.give_up_turns == kNoProgressTurns);
+  CHECK(s.search_turns == kSearchTurns);
+}
+
+TEST_CASE("a block in a corner is taken from an open side and delivered") {
+  for (const Vec2 corner : {Vec2{0.2, 0.2}, Vec2{11.8, 0.2}, Vec2{0.2, 6.0}}) {
+    CAPTURE(corner.x);
+    CAPTURE(corner.y);
+    Rig rig({6.0, 3.0});
+    rig.knowledge.totals = {1, 0, 0};
+    const std::uint32_t a = rig.world.addBlock(BlockType::A, corner);
+    checkDelivered(rig, a, corner, 0);
+  }
+}
+
+TEST_CASE("a block beside the end of the building row is delivered without bumping the row") {
+  Rig rig({6.0, 3.0});
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t placed = rig.world.addBlock(BlockType::A, {4.0, 10.5});
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {3.1, 10.5});  // between C and building
+  checkDelivered(rig, a, {3.1, 10.5}, 1);
+  CHECK(rig.world.block(placed).shoved < 0.02);
+}
+
+TEST_CASE("a block moved away before the robot gets there is found by searching around") {
+  Rig rig({6.0, 2.0}, 5);
+  rig.knowledge.totals = {1, 0, 0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {7.0, 5.0});
+  auto plan = startDeliver(rig, "Push-object-A", a, {7.0, 5.0});
+  bool moved = false;
+  bool searched = false;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    if (!moved && dist(rig.pos(), {7.0, 5.0}) < 2.5) {
+      rig.world.block(a).pos = {10.5, 8.0};  // somebody shoved it 4.6 m away
+      moved = true;
+    }
+    searched = searched || plan->phase() == "search block";
+    return false;
+  });
+  CHECK(moved);
+  CHECK(searched);
+  CHECK(s == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 0);
+}
+
+TEST_CASE("a block knocked off the prod while carrying is fetched again from where it fell") {
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {1, 0, 0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {8.0, 4.0});
+  auto plan = startDeliver(rig, "Push-object-A", a, {8.0, 4.0});
+  int carrying = 0;
+  REQUIRE(rig.run(*plan, kLongEnough, [&] {
+    carrying = plan->phase() == "carry" ? carrying + 1 : 0;
+    return carrying >= 20;
+  }) == PlanStatus::kRunning);
+  const int drops = rig.prod.drops;
+  rig.world.release(rig.ego);
+  rig.world.block(a).pos = rig.world.block(a).pos + Vec2{1.2, 0.3};  // knocked aside
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 0);
+  CHECK(rig.prod.drops == drops + 1);  // only the drop into the cell
+}
+
+TEST_CASE("a block that cannot be found is reported unreachable once the search time is up") {
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {1, 0, 0};
+  rig.env.settings.search_turns = 500;
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {-50.0, -50.0});  // gone
+  auto plan = startDeliver(rig, "Push-object-A", a, {7.0, 5.0});
+  int search_from = -1;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    if (search_from < 0 && plan->phase() == "search block") {
+      search_from = rig.turns_run;
+    }
+    return false;
+  });
+  CHECK(s == PlanStatus::kUnachievable);
+  REQUIRE(search_from > 0);
+  // Searching counts from the turn it began (the turn before it shows): exactly 500 + 1 later.
+  CHECK(rig.turns_run - search_from == 501);
+  CHECK(length(rig.me().vel) == 0.0);
+}
+
+TEST_CASE("a block already in its tower cell achieves the push at once and raises the event") {
+  Rig rig({6.0, 2.0});
+  rig.useProd({BlockType::B});
+  rig.knowledge.totals = {1, 2, 0};
+  // A robot failed while docking it: it lies in cell 1, but adjacentB was never raised.
+  const std::uint32_t b = rig.world.addBlock(BlockType::B, {9.0, 10.5});
+  auto plan = startDeliver(rig, "Push-object-B", b, {7.0, 6.0});
+  CHECK(plan->tick() == PlanStatus::kAchieved);
+  REQUIRE(rig.events.events.size() == 1);
+  CHECK(rig.events.events[0].name == "adjacentB");
+  CHECK(rig.events.events[0].params ==
+        core::TaskParams{
+            {"object", std::to_string(b)}, {"x", "9.000"}, {"y", "10.500"}, {"cell", "1"}});
+  CHECK(rig.prod.drops == 0);
+}
+
+TEST_CASE("a dead robot on the lowest free cell's staging point: the block takes another lane") {
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {3, 0, 0};
+  const std::uint32_t dead = rig.world.addRobot({4.0, 9.2});  // cell 0's staging point
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {7.0, 5.0});
+  // Cell 1's staging point is half a metre from the dead robot: cell 2 is the first clear lane.
+  checkDelivered(rig, a, {7.0, 5.0}, 2);
+  CHECK(dist(rig.world.robot(dead).pos, {4.0, 9.2}) < 1e-9);
+}
+
+TEST_CASE("a lane that stays blocked makes the push give up after give_up_turns, block dropped") {
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {1, 0, 0};  // one A: cell 0 is the only cell of its layer
+  rig.env.settings.give_up_turns = 300;
+  rig.world.addRobot({4.0, 9.2});  // dead on cell 0's staging point
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {7.0, 5.0});
+  auto plan = startDeliver(rig, "Push-object-A", a, {7.0, 5.0});
+  bool held = false;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    held = held || rig.prod.held().has_value();
+    return false;
+  });
+  CHECK(s == PlanStatus::kUnachievable);
+  CHECK(held);
+  // The way to the waiting point takes well under 300 turns; then 300 turns without progress.
+  CHECK(rig.turns_run > 300);
+  CHECK(rig.turns_run < 900);
+  CHECK_FALSE(rig.prod.held().has_value());
+  CHECK(length(rig.me().vel) == 0.0);
+  CHECK_FALSE(rig.world.cellOfBlock(StructureKind::Building, a).has_value());
+}
+
+TEST_CASE("waiting for the gate does not count as no progress") {
+  Rig rig({7.0, 6.0});
+  rig.useProd({BlockType::B});
+  rig.knowledge.totals = {2, 1, 0};
+  rig.env.settings.give_up_turns = 200;
+  rig.world.addBlock(BlockType::A, {4.0, 10.5});
+  const std::uint32_t b = rig.world.addBlock(BlockType::B, {8.5, 10.5});
+  auto plan = startDeliver(rig, "Add-object-B", b, {8.5, 10.5});
+  CHECK(rig.run(*plan, 1500) == PlanStatus::kRunning);  // gate shut all along: still waiting
+  rig.world.addBlock(BlockType::A, {4.5, 10.5});
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, b) == 2);
+}
+
+TEST_CASE("four robots delivering to the building at once place all four blocks") {
+  Rig rig({2.0, 2.0}, 31);
+  rig.knowledge.totals = {4, 0, 0};
+  Teammate m1(rig, {5.0, 2.0}, {BlockType::A, BlockType::C}, 32);
+  Teammate m2(rig, {8.0, 2.0}, {BlockType::A, BlockType::C}, 33);
+  Teammate m3(rig, {11.0, 2.0}, {BlockType::A, BlockType::C}, 34);
+  const std::vector<Vec2> at{{2.5, 5.0}, {5.0, 6.0}, {7.5, 5.0}, {10.0, 6.0}};
+  std::vector<std::uint32_t> blocks;
+  for (const Vec2& p : at) {
+    blocks.push_back(rig.world.addBlock(BlockType::A, p));
+  }
+  std::vector<std::unique_ptr<Plan>> plans;
+  plans.push_back(startDeliver(rig, "Push-object-A", blocks[0], at[0]));
+  for (auto [mate, i] : {std::pair{&m1, 1}, std::pair{&m2, 2}, std::pair{&m3, 3}}) {
+    plans.push_back(makePlan("Push-object-A", mate->env));
+    plans.back()->start(task("Push-object-A", blockParams(blocks[i], at[i])));
+  }
+  std::vector<PlanStatus> status(4, PlanStatus::kRunning);
+  int turns = 0;
+  for (; turns < kLongEnough; ++turns) {
+    bool running = false;
+    for (std::size_t i = 0; i < 4; ++i) {
+      if (status[i] == PlanStatus::kRunning) {
+        status[i] = plans[i]->tick();
+        running = running || status[i] == PlanStatus::kRunning;
+      }
+    }
+    if (!running) {
+      break;
+    }
+    rig.world.advance();
+  }
+  CHECK(turns < 2500);
+  std::set<int> cells;
+  for (std::size_t i = 0; i < 4; ++i) {
+    CAPTURE(i);
+    CHECK(status[i] == PlanStatus::kAchieved);
+    const auto c = rig.world.cellOfBlock(StructureKind::Building, blocks[i]);
+    REQUIRE(c.has_value());
+    cells.insert(*c);
+    CHECK(dist(rig.world.block(blocks[i]).pos,
+               rig.geometry(StructureKind::Building).cellCentre(*c)) < 0.06);
+  }
+  CHECK(cells == std::set<int>{0, 1, 2, 3});
+}
