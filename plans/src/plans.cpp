@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "collbing/plans/plan.h"
 #include "navigator.h"
@@ -65,10 +66,14 @@ class LoadScenarioPlan final : public Plan {
 };
 
 // ---------------------------------------------------------------------------------------------
-/// Find-object-X: wander to random points of the search area, look at every block the sonar
-/// sees with the blob finder, and raise foundX(object, x, y) for the first block of type X that
-/// nobody has identified yet. Achieved then, or as soon as this robot knows that every object of
-/// type X has been found (by anyone), since no more can be.
+/// Find-object-X: sweep the search area, look at every block the sonar sees with the blob
+/// finder, and raise foundX(object, x, y) for the first block of type X that nobody has
+/// identified yet. Achieved then, or as soon as this robot knows that every object of type X has
+/// been found (by anyone), since no more can be. The sweep covers the search area in squares of
+/// kCoverCell: the robot heads for the centre of an unvisited square near it (nearest, give or
+/// take a random 2 m, so that searchers spread), marks the square it stands in as visited, and
+/// starts over once every square is visited. Random waypoints, as before, visit the middle of
+/// the area far more often than its edges.
 class FindObjectPlan final : public Plan {
  public:
   FindObjectPlan(const PlanEnv& env, BlockType type) : env_(env), type_(type), nav_(env) {}
@@ -76,6 +81,10 @@ class FindObjectPlan final : public Plan {
     started_ = env_.caps.clock->turns();
     target_.reset();
     nav_.reset();
+    const auto& a = env_.settings.search_area;
+    cols_ = std::max(1, static_cast<int>(std::ceil((a.max.x - a.min.x) / kCoverCell)));
+    rows_ = std::max(1, static_cast<int>(std::ceil((a.max.y - a.min.y) / kCoverCell)));
+    visited_.assign(static_cast<std::size_t>(cols_ * rows_), false);
   }
   PlanStatus tick() override {
     if (env_.knowledge->found(type_) >= env_.knowledge->total(type_)) {
@@ -100,11 +109,16 @@ class FindObjectPlan final : public Plan {
       }
     }
     const Vec2 pos = env_.caps.location->position();
+    if (const auto c = squareOf(pos)) {
+      visited_[static_cast<std::size_t>(*c)] = true;
+    }
     if (!target_ || dist(pos, *target_) < 0.3 || nav_.stalled()) {
-      const auto& a = env_.settings.search_area;
-      target_ = detail::clampInto(
-          Vec2{env_.rng->uniform(a.min.x, a.max.x), env_.rng->uniform(a.min.y, a.max.y)},
-          env_.settings.arena, 1.0);
+      if (target_) {
+        if (const auto c = squareOf(*target_)) {
+          visited_[static_cast<std::size_t>(*c)] = true;  // reached, or cannot be reached
+        }
+      }
+      target_ = detail::clampInto(nextSquare(pos), env_.settings.arena, 1.0);
       nav_.reset();
     }
     nav_.drive(*target_, env_.settings.cruise_speed, true);
@@ -119,11 +133,53 @@ class FindObjectPlan final : public Plan {
   std::string_view phase() const override { return "search"; }
 
  private:
+  /// Side of a square of the sweep, m: a robot through its centre sees a block anywhere in it
+  /// with the sonar (within 1.4 m).
+  static constexpr double kCoverCell = 2.0;
+
+  Vec2 squareCentre(int c) const {
+    const auto& a = env_.settings.search_area;
+    return Vec2{std::min(a.min.x + kCoverCell * (c % cols_ + 0.5), a.max.x),
+                std::min(a.min.y + kCoverCell * (c / cols_ + 0.5), a.max.y)};
+  }
+  std::optional<int> squareOf(Vec2 p) const {
+    const auto& a = env_.settings.search_area;
+    const int col = static_cast<int>(std::floor((p.x - a.min.x) / kCoverCell));
+    const int row = static_cast<int>(std::floor((p.y - a.min.y) / kCoverCell));
+    if (col < 0 || col >= cols_ || row < 0 || row >= rows_) {
+      return std::nullopt;
+    }
+    return row * cols_ + col;
+  }
+  /// The centre of the unvisited square nearest `pos` (plus a random 0..2 m each); when every
+  /// square is visited, the sweep starts over.
+  Vec2 nextSquare(Vec2 pos) {
+    if (std::find(visited_.begin(), visited_.end(), false) == visited_.end()) {
+      std::fill(visited_.begin(), visited_.end(), false);
+    }
+    int best = 0;
+    double best_cost = 1e18;
+    for (int c = 0; c < cols_ * rows_; ++c) {
+      if (visited_[static_cast<std::size_t>(c)]) {
+        continue;
+      }
+      const double cost = dist(pos, squareCentre(c)) + env_.rng->uniform(0.0, 2.0);
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = c;
+      }
+    }
+    return squareCentre(best);
+  }
+
   const PlanEnv& env_;
   BlockType type_;
   Navigator nav_;
   core::Turn started_ = 0;
   std::optional<Vec2> target_;
+  int cols_ = 1;
+  int rows_ = 1;
+  std::vector<bool> visited_;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -188,7 +244,7 @@ class DeliverPlan final : public Plan {
       }
     }
     if (phase_ != Phase::kCarry && phase_ != Phase::kDock && phase_ != Phase::kBackOff &&
-        phase_ != Phase::kRegrip && phase_ != Phase::kLift) {
+        phase_ != Phase::kRegrip && phase_ != Phase::kLift && phase_ != Phase::kPushAside) {
       look();
     }
     switch (phase_) {
@@ -206,6 +262,8 @@ class DeliverPlan final : public Plan {
         return regrip();
       case Phase::kCarry:
         return carry();
+      case Phase::kPushAside:
+        return pushAside();
       case Phase::kDock:
         return dock();
       case Phase::kBackOff:
@@ -235,6 +293,7 @@ class DeliverPlan final : public Plan {
       case Phase::kLift:
       case Phase::kRegrip:
       case Phase::kCarry:
+      case Phase::kPushAside:
       case Phase::kDock:
         metres = dist(pos, dest);
         break;
@@ -259,6 +318,7 @@ class DeliverPlan final : public Plan {
       case Phase::kLift:
       case Phase::kRegrip:
       case Phase::kCarry:
+      case Phase::kPushAside:
       case Phase::kDock:
       case Phase::kBackOff:
         break;
@@ -282,6 +342,8 @@ class DeliverPlan final : public Plan {
         return "regrip";
       case Phase::kCarry:
         return "carry";
+      case Phase::kPushAside:
+        return "push aside";
       case Phase::kDock:
         return "dock";
       case Phase::kBackOff:
@@ -291,7 +353,26 @@ class DeliverPlan final : public Plan {
   }
 
  private:
-  enum class Phase { kSeek, kSearch, kApproach, kGrab, kLift, kRegrip, kCarry, kDock, kBackOff };
+  enum class Phase {
+    kSeek,
+    kSearch,
+    kApproach,
+    kGrab,
+    kLift,
+    kRegrip,
+    kCarry,
+    kPushAside,
+    kDock,
+    kBackOff
+  };
+  /// A robot that has stood this long (turns) on the only free lanes is pushed aside.
+  static constexpr int kPushAsideTurns = 300;
+  /// A lane (the way from a cell's staging point into the cell) is taken while another robot's
+  /// centre is within kLaneTaken (m) of its staging point: a robot and a carried block are
+  /// 0.7 m wide together. Another lane counts as clear only beyond kLaneClear, so that sensing
+  /// noise cannot make a robot switch to and fro between two lanes the same robot blocks.
+  static constexpr double kLaneTaken = 0.7;
+  static constexpr double kLaneClear = 0.85;
 
   caps::StructureStatus& destination() const { return *(env_.caps.*cfg_.destination); }
   Vec2 normal() const { return destination().approachNormal(); }
@@ -668,7 +749,8 @@ class DeliverPlan final : public Plan {
     const auto cells = destination().occupancy();
     const auto [first, end] = layer();
     for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
-      if (i != cell_ && !cells[static_cast<std::size_t>(i)] && !robotNear(stagingOf(i), 0.6)) {
+      if (i != cell_ && !cells[static_cast<std::size_t>(i)] &&
+          !robotNear(stagingOf(i), kLaneClear)) {
         return i;
       }
     }
@@ -698,25 +780,152 @@ class DeliverPlan final : public Plan {
     // arrive together do not wait for each other forever).
     if (wait_turns_ > 0) {
       --wait_turns_;
-      nav_.drive(staging() + normal() * 1.0, env_.settings.cruise_speed, true);
+      nav_.drive(staging() + normal() * 1.5, env_.settings.cruise_speed, true);
       return PlanStatus::kRunning;
     }
-    if (robotNear(staging(), 0.6)) {
+    // Once found taken, the lane counts as taken until clear by the wider margin.
+    if (robotNear(staging(), blocked_ ? kLaneClear : kLaneTaken)) {
       // Lanes: another free cell of the layer whose staging point is clear will do as well.
       if (const auto other = clearCell()) {
         cell_ = *other;
         nav_.reset();
         return PlanStatus::kRunning;
       }
+      // Every free lane is taken. When they have been for kPushAsideTurns since this carry
+      // first found them so (a single clear reading, sensing noise, does not restart the
+      // count), the robot standing there is dead or stuck: push it along the row.
+      const core::Turn now = env_.caps.clock->turns();
+      if (!blocked_) {
+        blocked_ = true;
+        blocked_from_ = now;
+      } else if (now - blocked_from_ >= kPushAsideTurns) {
+        // Not one that touches the row: pushed along it, it would sweep the placed blocks.
+        const Vec2 b = *robotCentreNear(staging(), kLaneClear);
+        const double out = physics::dot(b - destination().cellCentre(0), normal());
+        if (out >= 0.6) {
+          startPushAside(b);
+          return PlanStatus::kRunning;
+        }
+      }
       wait_turns_ = 10 + static_cast<int>(env_.rng->below(20));
+      return PlanStatus::kRunning;
+    }
+    // Wait for the gate out of the lanes, behind the queue, not on the staging point.
+    if (!gateOpen()) {
+      nav_.drive(staging() + normal() * 1.7, env_.settings.cruise_speed, true);
+      waiting_ = true;
       return PlanStatus::kRunning;
     }
     const double d = nav_.drive(staging(), env_.settings.cruise_speed, true);
     if (d < 0.1) {
       nav_.stop();
+      blocked_ = false;
       to(Phase::kDock);
     }
     return PlanStatus::kRunning;
+  }
+
+  /// Starts pushing the robot at `b` along the row, away from the side with more free cells of
+  /// the layer (the side of the chosen cell on a tie): first the block is put down out of the
+  /// lanes, 3.3 m in front of the cell, then the robot goes to a point beside the blocker and
+  /// drives straight through where it stands.
+  void startPushAside(Vec2 b) {
+    const Vec2 along = destination().geometry().direction;
+    const auto cells = destination().occupancy();
+    const auto [first, end] = layer();
+    const Vec2 origin = destination().cellCentre(0);
+    const double b_along = physics::dot(b - origin, along);
+    int before = 0;
+    int after = 0;
+    for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
+      if (!cells[static_cast<std::size_t>(i)]) {
+        (physics::dot(destination().cellCentre(i) - origin, along) <= b_along ? before : after)++;
+      }
+    }
+    const double sign = after < before ? 1.0 : -1.0;
+    push_dir_ = along * sign;
+    // A little nearer the row than the blocker's centre, so that it is deflected away from the
+    // row, not into it; at least 0.55 m out, clear of the placed blocks (see carry()).
+    const double out = std::max(physics::dot(b - origin, normal()) - 0.15, 0.55);
+    const Vec2 line = origin + along * b_along + normal() * out;
+    push_from_ = line - push_dir_ * 0.62;
+    push_to_ = line + push_dir_ * 1.3;
+    put_down_at_ = destination().cellCentre(*cell_) + normal() * 3.3;
+    push_step_ = 0;
+    blocked_ = false;
+    to(Phase::kPushAside);
+  }
+
+  /// Pushes a dead robot out of the lanes (see startPushAside), then fetches the block again.
+  /// Steps: 0 put the block down, 1 beside the blocker a metre out, 2 in to the start point, 3
+  /// push, 4 done.
+  PlanStatus pushAside() {
+    switch (push_step_) {
+      case 0: {
+        const double d = nav_.drive(put_down_at_, env_.settings.cruise_speed, true);
+        if (d < 0.2 || nav_.stalled()) {
+          nav_.stop();
+          if (const auto held = env_.caps.prod->heldBlockPosition()) {
+            estimate_ = *held;
+          }
+          env_.caps.prod->drop();
+          push_step_ = 1;
+          nav_.reset();
+        }
+        return PlanStatus::kRunning;
+      }
+      case 1: {
+        // Beside the blocker, a metre further out, so as not to run into it on the way.
+        const double d = nav_.drive(push_from_ + normal() * 1.0, env_.settings.cruise_speed, true);
+        if (d < 0.15) {
+          push_step_ = 2;
+          nav_.reset();
+        } else if (nav_.stalled()) {
+          push_step_ = 4;
+        }
+        return PlanStatus::kRunning;
+      }
+      case 2: {
+        const double d = nav_.drive(push_from_, env_.settings.dock_speed, false);
+        if (d < 0.05 || nav_.stalled()) {
+          push_step_ = 3;
+          nav_.reset();
+        }
+        return PlanStatus::kRunning;
+      }
+      case 3: {
+        const double d = nav_.drive(push_to_, env_.settings.dock_speed, false);
+        if (d < 0.08 || nav_.stalled()) {
+          push_step_ = 4;
+        }
+        return PlanStatus::kRunning;
+      }
+      default:
+        break;
+    }
+    nav_.stop();
+    cell_.reset();
+    side_ = 0;
+    to(Phase::kSeek);  // the block where it was put down
+    return PlanStatus::kRunning;
+  }
+
+  /// The centre of the robot the sonar sees nearest `point`, within `radius`.
+  std::optional<Vec2> robotCentreNear(Vec2 point, double radius) const {
+    std::optional<Vec2> best;
+    double best_d = radius;
+    for (const auto& r : env_.caps.sonar->scan()) {
+      if (r.kind != HitKind::Robot) {
+        continue;
+      }
+      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+      const Vec2 c = r.point + dir * env_.settings.robot_radius;
+      if (dist(c, point) < best_d) {
+        best_d = dist(c, point);
+        best = c;
+      }
+    }
+    return best;
   }
 
   /// Whether the sonar sees another robot whose centre is within `radius` of `point`.
@@ -844,7 +1053,14 @@ class DeliverPlan final : public Plan {
   bool give_up_ = false;
   core::Turn search_started_ = 0;
   Vec2 lost_at_;
-  Vec2 last_held_;  ///< Where the held block was last seen on the prod.
+  Vec2 last_held_;        ///< Where the held block was last seen on the prod.
+  bool blocked_ = false;  ///< Every free lane found taken by a robot, first at blocked_from_.
+  core::Turn blocked_from_ = 0;
+  Vec2 push_dir_;
+  Vec2 push_from_;
+  Vec2 push_to_;
+  Vec2 put_down_at_;
+  int push_step_ = 0;
   int search_ring_ = 0;
   int search_point_ = 0;
 };
@@ -902,7 +1118,7 @@ class IdlePlan final : public Plan {
 
  private:
   /// Idle robots keep this far (m) from every row of cells: beyond the staging points (1.3 m),
-  /// the queue in front of them (2.3 m) and the backing-off robots (2.4 m).
+  /// the queue in front of them (2.8 m) and the backing-off robots (2.4 m).
   static constexpr double kClearance = 4.0;
   /// Idle robots keep their centres this far (m) from other robots: a gap wide enough for a
   /// robot carrying a block to pass between two of them.

@@ -25,6 +25,7 @@ endforeach()
 collbing_add_test_suite(app_tests
   cost_functions_test.cpp
   oracle_test.cpp
+  recovery_test.cpp
   scenario_test.cpp
   simulation_test.cpp
   trace_test.cpp

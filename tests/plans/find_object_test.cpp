@@ -151,6 +151,27 @@ TEST_CASE("find-object-A wanders the search area until it finds a distant A") {
   CHECK(rig.world.block(a).shoved < 0.05);  // found by looking, not by bumping into it
 }
 
+TEST_CASE("find-object-A sweeps the whole search area: an A at its edge is found in one pass") {
+  // The search area (x 1..11, y 1..8) is 5 x 4 squares of 2 m: one pass is about 20 squares,
+  // some 45 m, under 600 turns at cruise speed. Blocks at the edges and in the corners are
+  // found within that, from any start.
+  for (const Vec2 at :
+       {Vec2{1.2, 1.2}, Vec2{10.8, 1.2}, Vec2{10.8, 7.8}, Vec2{1.2, 7.8}, Vec2{6.0, 7.9}}) {
+    for (const Vec2 start : {Vec2{6.0, 4.5}, Vec2{1.5, 7.5}, Vec2{10.5, 1.5}}) {
+      CAPTURE(at.x);
+      CAPTURE(at.y);
+      CAPTURE(start.x);
+      CAPTURE(start.y);
+      Rig rig(start, 13);
+      rig.knowledge.totals = {1, 0, 0};
+      rig.world.addBlock(BlockType::A, at);
+      auto plan = rig.make("Find-object-A");
+      plan->start(task("Find-object-A", {{"n", "1"}}));
+      CHECK(rig.run(*plan, 900) == PlanStatus::kAchieved);
+    }
+  }
+}
+
 TEST_CASE("halting find-object-A stops the robot") {
   Rig rig({6.0, 4.0});
   rig.knowledge.totals = {1, 0, 0};
