@@ -509,16 +509,6 @@ class DeliverPlan final : public Plan {
     lost_at_ = estimate_;
     search_ring_ = 0;
     search_point_ = 0;
-    // Never seen by this plan, the block is most likely where a robot carrying it stopped: on
-    // the way from where it was found to its destination. Walk that way first, then the rings.
-    path_points_.clear();
-    if (!seen_ && !cfg_.gate) {
-      const Vec2 to_dest = stagingOf(0) - lost_at_;
-      const int n = static_cast<int>(physics::length(to_dest) / kRingStep);
-      for (int i = n; i >= 1; --i) {  // consumed from the back: nearest first
-        path_points_.push_back(lost_at_ + to_dest * (static_cast<double>(i) / (n + 1)));
-      }
-    }
   }
 
   /// The search walks rings of growing radius around where the block was last seen, kRingStep
@@ -563,15 +553,6 @@ class DeliverPlan final : public Plan {
       return PlanStatus::kRunning;
     }
     const Vec2 pos = env_.caps.location->position();
-    while (!path_points_.empty()) {
-      if (dist(pos, path_points_.back()) < 0.5 || nav_.stalled()) {
-        path_points_.pop_back();
-        nav_.reset();
-        continue;
-      }
-      nav_.drive(path_points_.back(), env_.settings.cruise_speed, true);
-      return PlanStatus::kRunning;
-    }
     Vec2 target = detail::clampInto(searchPoint(), env_.settings.arena, 0.6);
     if (dist(pos, target) < 0.5 || nav_.stalled()) {
       nextSearchPoint();
@@ -1082,7 +1063,6 @@ class DeliverPlan final : public Plan {
   int push_step_ = 0;
   int search_ring_ = 0;
   int search_point_ = 0;
-  std::vector<Vec2> path_points_;  ///< Search waypoints toward the destination, nearest last.
 };
 
 // ---------------------------------------------------------------------------------------------

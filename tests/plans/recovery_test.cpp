@@ -86,31 +86,6 @@ TEST_CASE("a block moved away before the robot gets there is found by searching 
   CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 0);
 }
 
-TEST_CASE("a block a failed carrier dropped on its way is looked for on that way first") {
-  Rig rig({8.0, 3.0});
-  rig.knowledge.totals = {1, 0, 0};
-  // Found at (7, 5); a robot carrying it to the building died near (4.6, 9), on the way there.
-  const std::uint32_t a = rig.world.addBlock(BlockType::A, {4.6, 9.0});
-  auto plan = startDeliver(rig, "Push-object-A", a, {7.0, 5.0});
-  int search_from = -1;
-  int search_to = -1;
-  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
-    const bool searching = plan->phase() == "search block";
-    if (search_from < 0 && searching) {
-      search_from = rig.turns_run;
-    }
-    if (search_from >= 0 && search_to < 0 && !searching) {
-      search_to = rig.turns_run;
-    }
-    return false;
-  });
-  CHECK(s == PlanStatus::kAchieved);
-  CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 0);
-  REQUIRE(search_from > 0);
-  // Along the way it is seen within a few metres; the rings around (7, 5) alone take 141 turns.
-  CHECK(search_to - search_from < 100);
-}
-
 TEST_CASE("a block knocked off the prod while carrying is fetched again from where it fell") {
   Rig rig({6.0, 2.0});
   rig.knowledge.totals = {1, 0, 0};
