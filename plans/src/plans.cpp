@@ -390,11 +390,22 @@ class DeliverPlan final : public Plan {
     dock_since_ = 0;
   }
 
+  /// This turn's sonar readings, scanned once per turn however often the plan asks (the world
+  /// does not move within a turn).
+  const std::vector<caps::SonarReading>& readings() const {
+    const core::Turn now = env_.caps.clock->turns();
+    if (now != scan_turn_) {
+      scan_ = env_.caps.sonar->scan();
+      scan_turn_ = now;
+    }
+    return scan_;
+  }
+
   /// Updates the block's estimated centre from sonar rays that hit it. Returns whether seen.
   bool look() {
     int hits = 0;
     Vec2 sum{0, 0};
-    for (const auto& r : env_.caps.sonar->scan()) {
+    for (const auto& r : readings()) {
       if (r.kind == HitKind::Block && r.id == block_id_) {
         const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
         sum = sum + r.point + dir * (env_.settings.block_size * 0.5);
@@ -914,7 +925,7 @@ class DeliverPlan final : public Plan {
   std::optional<Vec2> robotCentreNear(Vec2 point, double radius) const {
     std::optional<Vec2> best;
     double best_d = radius;
-    for (const auto& r : env_.caps.sonar->scan()) {
+    for (const auto& r : readings()) {
       if (r.kind != HitKind::Robot) {
         continue;
       }
@@ -930,7 +941,7 @@ class DeliverPlan final : public Plan {
 
   /// Whether the sonar sees another robot whose centre is within `radius` of `point`.
   bool robotNear(Vec2 point, double radius) const {
-    for (const auto& r : env_.caps.sonar->scan()) {
+    for (const auto& r : readings()) {
       if (r.kind != HitKind::Robot) {
         continue;
       }
@@ -1053,7 +1064,9 @@ class DeliverPlan final : public Plan {
   bool give_up_ = false;
   core::Turn search_started_ = 0;
   Vec2 lost_at_;
-  Vec2 last_held_;        ///< Where the held block was last seen on the prod.
+  Vec2 last_held_;  ///< Where the held block was last seen on the prod.
+  mutable std::vector<caps::SonarReading> scan_;  ///< readings() of turn scan_turn_.
+  mutable core::Turn scan_turn_ = -1;
   bool blocked_ = false;  ///< Every free lane found taken by a robot, first at blocked_from_.
   core::Turn blocked_from_ = 0;
   Vec2 push_dir_;
