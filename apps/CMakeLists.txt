@@ -20,6 +20,7 @@ add_library(collbing_app STATIC
   src/scenario.cpp
   src/simulation.cpp
   src/trace.cpp
+  src/view_record.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/app_default_configs.cpp
 )
 add_library(collbing::app ALIAS collbing_app)
@@ -40,10 +41,27 @@ target_include_directories(collbing_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
 target_link_libraries(collbing_batch PUBLIC collbing_app PRIVATE pugixml::pugixml Threads::Threads)
 collbing_target_defaults(collbing_batch)
 
-# CLI11 is heavy to compile: it is included by main.cpp, commands.cpp and frames.cpp only.
-add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp)
+# The viewer's page (apps/web/) compiled into the program: regenerated when a web file changes.
+file(GLOB collbing_web_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/*.html
+     ${CMAKE_CURRENT_SOURCE_DIR}/web/*.js ${CMAKE_CURRENT_SOURCE_DIR}/web/*.css)
+string(REPLACE ";" "|" collbing_web_list "${collbing_web_files}")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp
+          "-DFILES=${collbing_web_list}" -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
+  DEPENDS ${collbing_web_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
+  COMMENT "Embedding the viewer's web page" VERBATIM)
+
+# CLI11 is heavy to compile: it is included by main.cpp, commands.cpp, frames.cpp and watch.cpp
+# only. cpp-httplib: Debian's libcpp-httplib-dev is a shared library whose header must be read
+# with the library's own definitions (TLS, zlib, brotli), so it comes from pkg-config.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp src/watch.cpp
+               src/view_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
 target_include_directories(collbing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(collbing PRIVATE collbing_app collbing_batch CLI11::CLI11)
+target_link_libraries(collbing PRIVATE collbing_app collbing_batch CLI11::CLI11 PkgConfig::HTTPLIB
+                                       Threads::Threads)
 if(TARGET collbing_render)
   target_link_libraries(collbing PRIVATE collbing::render)
   target_compile_definitions(collbing PRIVATE COLLBING_HAVE_RENDER=1)

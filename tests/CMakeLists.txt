@@ -13,7 +13,7 @@ function(collbing_add_test_suite name)
                          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(module core organization physics capabilities plans render apps)
+foreach(module core organization physics capabilities plans render apps browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(module STREQUAL "render" AND NOT TARGET collbing_render)
       continue()

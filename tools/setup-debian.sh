@@ -3,10 +3,13 @@
 set -euo pipefail
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
+# ffmpeg: --video; libcpp-httplib-dev: collbing view / run --serve; chromium, chromium-driver and
+# python3-selenium: the viewer's browser tests (tests/browser).
 apt-get install -y -qq --no-install-recommends \
   cmake ninja-build g++ pkg-config git ca-certificates \
   libbox2d-dev libeigen3-dev libpugixml-dev libcli11-dev doctest-dev \
   libspdlog-dev libfmt-dev nlohmann-json3-dev \
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core \
-  libbenchmark-dev gnuplot-nox >/dev/null
+  libbenchmark-dev gnuplot-nox \
+  libcpp-httplib-dev ffmpeg chromium chromium-driver python3-selenium >/dev/null
 echo "collbing: build dependencies installed"

@@ -10,6 +10,7 @@
 #include "collbing/app/simulation.h"
 #include "collbing/organization/model_io.h"
 #include "commands.h"
+#include "watch.h"
 
 namespace {
 
@@ -108,6 +109,8 @@ int main(int argc, char** argv) {
                   "an omniscient, lossless central planner (the baseline)")
       ->check(CLI::IsMember({"demircf", "central"}));
   app::addFrameOptions(*run, frames);
+  app::WatchOptions watch;
+  app::addWatchOptions(*run, watch);
 
   CLI::App* validate = cli.add_subcommand("validate", "check configuration files without running");
   std::vector<std::string> to_validate;
@@ -124,7 +127,8 @@ int main(int argc, char** argv) {
   tree->add_option("file", tree_file, "goal model (default: built in)");
   tree->add_flag("--dot", dot, "Graphviz DOT instead of text");
 
-  const auto extra = app::addBatchCommands(cli);
+  auto extra = app::addBatchCommands(cli);
+  extra.push_back(app::addViewCommand(cli));
 
   try {
     cli.parse(argc, argv);
@@ -172,6 +176,12 @@ int main(int argc, char** argv) {
     std::cerr << ")\n";
     return 2;
   }
+  std::string watch_error;
+  auto watcher = app::RunWatcher::make(watch, *load.scenario, options, &watch_error);
+  if (!watcher) {
+    std::cerr << watch_error << "\n";
+    return 2;
+  }
   app::Simulation sim(*load.scenario, options);
   std::string frame_error;
   auto recorder = app::attachFrames(sim, *load.scenario, frames, &frame_error);
@@ -179,7 +189,7 @@ int main(int argc, char** argv) {
     std::cerr << frame_error << "\n";
     return 2;
   }
-  const app::RunSummary summary = sim.run();
+  const app::RunSummary summary = watcher->run(sim);
   if (recorder) {
     const std::string note = app::finishFrames(*recorder, frames);
     if (!note.empty()) {

@@ -14,6 +14,7 @@
 #include "collbing/app/oracle.h"
 #include "collbing/app/trace.h"
 #include "robot.h"
+#include "view_record.h"
 
 namespace collbing::app {
 
@@ -75,7 +76,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         costs(s.costs, CostFunctionRegistry::builtin(),
               CostSettings{s.environment.building.cellCentre(0), seed}),
         trace(o.trace_path),
+        view(o.pose_period),
         started(std::chrono::steady_clock::now()) {
+    trace.setListener(o.trace_listener);
     for (const auto& b : world.blocks()) {
       (void)b;
       ++blocks_total;
@@ -118,14 +121,18 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         schedule.emplace(*f.recover, std::pair{f.robot, false});
       }
     }
-    trace.write(
-        0,
-        {{"type", "start"}, {"seed", seed}, {"robots", robots.size()}, {"blocks", blocks_total}});
+    trace.write(0, {{"type", "start"},
+                    {"seed", seed},
+                    {"robots", robots.size()},
+                    {"blocks", blocks_total},
+                    {"schema", detail::ViewRecorder::kSchema}});
+    view.scene(trace, scenario, robots);
     if (!central) {
       for (auto& r : robots) {
         r->control().initialize();
       }
     }
+    view.afterTurn(trace, world, robots, false);
   }
 
   // --- RobotEvents ------------------------------------------------------------------------
@@ -176,6 +183,19 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   // --- core::Observer ---------------------------------------------------------------------
   void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,
                         core::TaskState to, core::Turn now) override {
+    if (to == core::TaskState::kOthersAuctioned || to == core::TaskState::kOthersInexec) {
+      // Who the model names as auctioneer or executor (OthersInexec(B)).
+      const auto it = by_name.find(agent.value);
+      const auto model = it == by_name.end() ? std::nullopt : it->second->framework().task(task.id);
+      const std::string by = model ? model->executor.value : std::string();
+      trace.write(now, {{"type", "task_state"},
+                        {"robot", agent.value},
+                        {"task", task.id.value},
+                        {"from", core::nameOf(from)},
+                        {"to", core::nameOf(to)},
+                        {"by", by}});
+      return;
+    }
     trace.write(now, {{"type", "task_state"},
                       {"robot", agent.value},
                       {"task", task.id.value},
@@ -357,6 +377,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     if (over && !reason.empty()) {
       trace.write(world.turn(), {{"type", "incomplete"}, {"reason", reason}});
     }
+    view.afterTurn(trace, world, robots, over);
     if (after_turn) {
       after_turn(*owner);
     }
@@ -398,6 +419,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   detail::Radio radio;
   TaskCostFunction costs;
   Trace trace;
+  detail::ViewRecorder view;
   std::unique_ptr<detail::CentralPlanner> central;
   PhaseTimes phases;
   std::chrono::steady_clock::time_point lap_start;

@@ -74,6 +74,15 @@ void Trace::write(std::int64_t turn, std::span<const Field> fields) {
         appendString(line_, value);
       }
       line_ += '}';
+    } else if (const auto* list = std::get_if<const IntList*>(&f.value)) {
+      line_ += '[';
+      for (std::size_t e = 0; e < (*list)->size(); ++e) {
+        if (e > 0) {
+          line_ += ',';
+        }
+        appendInt(line_, (**list)[e]);
+      }
+      line_ += ']';
     } else {
       // Numbers as nlohmann prints them (shortest round trip, its exponent style, null for
       // NaN and infinities).
@@ -102,6 +111,9 @@ void Trace::finish() {
   ++records_;
   if (out_) {
     out_ << line_ << '\n';
+  }
+  if (listener_) {
+    listener_(line_);
   }
 }
 

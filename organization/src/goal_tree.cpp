@@ -59,6 +59,7 @@ void GoalTree::setState(InstanceId i, GoalState s) {
     }
   }
   instances_[i].state = s;
+  ++changes_;
   track(i);
 }
 
@@ -124,6 +125,7 @@ InstanceId GoalTree::newInstance(SpecId spec, std::optional<InstanceId> parent,
   }
   by_spec_[spec].push_back(g.id);
   instances_.push_back(std::move(g));
+  ++changes_;
   track(instances_.size() - 1);
   if (parent) {
     instances_[*parent].children.push_back(instances_.size() - 1);

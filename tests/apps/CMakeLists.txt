@@ -86,3 +86,20 @@ add_test(NAME "collbing_cli: the trace records every kind of event and each agen
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_and_logs.sh $<TARGET_FILE:collbing>
                  ${CMAKE_CURRENT_BINARY_DIR}/trace_and_logs
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Watching runs (issue 15): the trace's viewer records, --serve leaving the run unchanged, real
+# videos checked with ffprobe.
+add_test(NAME "collbing_cli: the trace holds the viewer's records (schema 2)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_schema.sh $<TARGET_FILE:collbing>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trace_schema
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME "collbing_cli: serving a run to the browser does not change it"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_same.sh $<TARGET_FILE:collbing>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+if(TARGET collbing_render)
+  add_test(NAME "collbing_cli: --video makes an MP4 and a GIF that ffprobe reads back"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video.sh $<TARGET_FILE:collbing>
+                   ${CMAKE_CURRENT_BINARY_DIR}/video
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("collbing_cli: --video makes an MP4 and a GIF that ffprobe reads back"
+                       PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -98,3 +98,42 @@ TEST_CASE("a trace without a file hashes what it would have written") {
   CHECK(none.hash() == file.hash());
   std::filesystem::remove(path);
 }
+
+TEST_CASE("a list of whole numbers is printed as nlohmann prints the same array") {
+  Trace fast;
+  Trace tree;
+  std::string fast_line, tree_line;
+  fast.setListener([&](std::string_view l) { fast_line = l; });
+  tree.setListener([&](std::string_view l) { tree_line = l; });
+  const Trace::IntList robots = {1500, -2, 0, 9000000000};
+  const Trace::IntList none;
+  fast.write(5, {{"type", "poses"}, {"robots", robots}, {"blocks", none}});
+  tree.writeJson(5, {{"type", "poses"},
+                     {"robots", std::vector<std::int64_t>{1500, -2, 0, 9000000000}},
+                     {"blocks", nlohmann::json::array()}});
+  CHECK(fast_line == R"({"turn":5,"blocks":[],"robots":[1500,-2,0,9000000000],"type":"poses"})");
+  CHECK(fast_line == tree_line);
+  CHECK(fast.hash() == tree.hash());
+}
+
+TEST_CASE("the listener sees every record as written and leaves the hash alone") {
+  const auto path = scratch("collbing_trace_listener.jsonl");
+  std::string seen;
+  std::uint64_t with = 0;
+  {
+    Trace t(path.string());
+    t.setListener([&](std::string_view line) {
+      seen += line;
+      seen += '\n';
+    });
+    t.write(0, {{"type", "start"}});
+    t.write(3, {{"type", "fail"}, {"robot", "b1"}});
+    with = t.hash();
+  }
+  Trace without;
+  without.write(0, {{"type", "start"}});
+  without.write(3, {{"type", "fail"}, {"robot", "b1"}});
+  CHECK(seen == readAll(path));
+  CHECK(with == without.hash());
+  std::filesystem::remove(path);
+}

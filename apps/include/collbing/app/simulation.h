@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "collbing/app/scenario.h"
@@ -41,6 +42,10 @@ struct RunOptions {
   /// Measure where the wall time of each turn goes (RunSummary::time_*). Costs two clock reads
   /// per phase per turn.
   bool profile = false;
+  /// Turns between two "poses" records of the trace (docs/trace.md).
+  core::Turn pose_period = 5;
+  /// Sees every trace line as it is recorded (e.g. `collbing run --serve`); only reads it.
+  std::function<void(std::string_view)> trace_listener;
 };
 
 /// Wall seconds spent in each phase of Simulation::step(), when RunOptions::profile is set.

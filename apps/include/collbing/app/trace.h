@@ -4,12 +4,14 @@
 
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <span>
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +21,10 @@ class Trace {
  public:
   /// Names and values, printed as a JSON object of strings.
   using StringMap = std::map<std::string, std::string>;
+  /// Whole numbers, printed as a JSON array (poses in millimetres, see docs/trace.md).
+  using IntList = std::vector<std::int64_t>;
+  /// Sees every line (without its newline) as it is recorded, e.g. to stream a live run.
+  using Listener = std::function<void(std::string_view line)>;
   /// One field of a record: a key and a string, integer, floating-point or string-map value.
   struct Field {
     Field(std::string_view k, std::string_view v) : key(k), value(v) {}
@@ -33,8 +39,11 @@ class Trace {
     Field(std::string_view k, bool v) = delete;  // nlohmann prints true/false: not needed yet
     Field(std::string_view k, double v) : key(k), value(v) {}
     Field(std::string_view k, const StringMap& v) : key(k), value(&v) {}
+    Field(std::string_view k, const IntList& v) : key(k), value(&v) {}
     std::string_view key;
-    std::variant<std::string_view, std::int64_t, std::uint64_t, double, const StringMap*> value;
+    std::variant<std::string_view, std::int64_t, std::uint64_t, double, const StringMap*,
+                 const IntList*>
+        value;
   };
 
   /// With an empty path, records are hashed but not written.
@@ -50,6 +59,8 @@ class Trace {
   void write(std::int64_t turn, std::span<const Field> fields);
   /// The same from a JSON object, for other values.
   void writeJson(std::int64_t turn, const nlohmann::json& record);
+  /// Every later record is also passed to `listener` (empty: none). Does not change the hash.
+  void setListener(Listener listener) { listener_ = std::move(listener); }
   std::uint64_t hash() const { return hash_; }
   std::uint64_t records() const { return records_; }
 
@@ -58,6 +69,7 @@ class Trace {
   std::string path_;
   std::ofstream out_;
   std::string line_;  ///< The record being built; its capacity is reused.
+  Listener listener_;
   std::uint64_t hash_ = 0xcbf29ce484222325ull;
   std::uint64_t records_ = 0;
 };

@@ -111,6 +111,8 @@ class GoalTree {
   const InstanceGoal& instance(InstanceId id) const { return instances_.at(id); }
   const std::vector<InstanceGoal>& instances() const { return instances_; }
   std::size_t size() const { return instances_.size(); }
+  /// Grows whenever an instance is created or changes state: equal values, equal states.
+  std::uint64_t changes() const { return changes_; }
   /// How many instances of `spec` were ever created (whatever their state now).
   std::size_t count(SpecId spec) const {
     return spec < by_spec_.size() ? by_spec_[spec].size() : 0;
@@ -169,6 +171,7 @@ class GoalTree {
   std::vector<std::pair<InstanceId, bool>> touched_;
   std::vector<std::vector<InstanceId>> by_spec_;  // per spec: its instances, in id order
   std::vector<int> counters_;                     // per spec: last number used
+  std::uint64_t changes_ = 0;
 };
 
 }  // namespace collbing::org
