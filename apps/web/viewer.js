@@ -26,6 +26,8 @@ const T = {
   poses: [],         // {turn, robots, blocks}
   jumps: { auction: [], failure: [], overlap: [] },
   final: null,       // "complete" / "incomplete" record
+  msgs: [],          // send and lost records, in trace order
+  msgFirst: [],      // msgFirst[t]: index in msgs of turn t's first one (if any)
 };
 
 class TraceError extends Error {}
@@ -74,6 +76,11 @@ function addRecord(rec, lineNo) {
   }
   for (let t = T.ends.length; t < rec.turn; ++t) T.ends[t] = n;
   T.ends[rec.turn] = n + 1;
+  if (rec.type === 'send' || rec.type === 'lost') {
+    // Message records by turn, so drawing a turn's messages skips its other records.
+    if (T.msgFirst[rec.turn] === undefined) T.msgFirst[rec.turn] = T.msgs.length;
+    T.msgs.push(rec);
+  }
   T.maxTurn = rec.turn;
   T.records.push(rec);
 }
@@ -303,92 +310,128 @@ function draw() {
   [x0, y0] = toScreen(0, a.height);
   ctx.fillStyle = COLOURS.floor;
   ctx.fillRect(x0, y0, a.width * k, a.height * k);
-  // Structures and their cells.
+  // Structures and their cells: one path for all cells, filled and stroked once.
   ctx.lineWidth = 1;
   ctx.font = '12px system-ui, sans-serif';
+  ctx.beginPath();
   for (const st of s.structures) {
     const h = st.cell_size / 2;
     for (let c = 0; c < st.cells; ++c) {
       const cx = st.origin[0] + st.direction[0] * st.cell_size * c;
       const cy = st.origin[1] + st.direction[1] * st.cell_size * c;
       const [px, py] = toScreen(cx - h, cy + h);
-      ctx.fillStyle = COLOURS.cell;
-      ctx.fillRect(px, py, st.cell_size * k, st.cell_size * k);
-      ctx.strokeStyle = COLOURS.cellLine;
-      ctx.strokeRect(px, py, st.cell_size * k, st.cell_size * k);
+      ctx.rect(px, py, st.cell_size * k, st.cell_size * k);
     }
-    const [lx, ly] = toScreen(st.origin[0] - h, st.origin[1] - h);
-    ctx.fillStyle = COLOURS.cellLine;
+  }
+  ctx.fillStyle = COLOURS.cell;
+  ctx.fill();
+  ctx.strokeStyle = COLOURS.cellLine;
+  if (k * s.structures[0].cell_size > 3) ctx.stroke();
+  ctx.fillStyle = COLOURS.cellLine;
+  for (const st of s.structures) {
+    const [lx, ly] = toScreen(st.origin[0] - st.cell_size / 2, st.origin[1] - st.cell_size / 2);
     ctx.fillText(st.name, lx, ly + 13);
   }
   const p = posesAt(M.turn);
   if (!p) return;
-  // Blocks: colour by type once found, grey before; a white frame while held.
-  const bs = s.block_size;
+  // Blocks: colour by type once found, grey before; a white frame while held. One path per
+  // colour; corners computed here rather than by canvas transforms (700 blocks stay cheap).
+  const bs = s.block_size, w = bs * k, half = bs / 2;
+  const onScreen = (px, py, m) => px > -m && py > -m && px < V.width + m && py < V.height + m;
+  const paths = new Map();
+  const held = [];
+  const letters = [];
   for (let i = 0; i < s.blocks.length; ++i) {
     const bx = p.blocks[4 * i] / 1000, by = p.blocks[4 * i + 1] / 1000;
     const ang = p.blocks[4 * i + 2] / 1000, flags = p.blocks[4 * i + 3];
     const [px, py] = toScreen(bx, by);
-    ctx.save();
-    ctx.translate(px, py);
-    ctx.rotate(-ang);
-    const w = bs * k;
-    ctx.fillStyle = (flags & 1) ? COLOURS[s.blocks[i]] : COLOURS.unknown;
-    ctx.fillRect(-w / 2, -w / 2, w, w);
-    ctx.lineWidth = (flags & 2) ? 2 : 1;
-    ctx.strokeStyle = (flags & 2) ? '#fff' : COLOURS.outline;
-    ctx.strokeRect(-w / 2, -w / 2, w, w);
-    if (w > 9) {
-      ctx.fillStyle = '#fff';
-      ctx.font = `bold ${Math.min(14, w * 0.7) | 0}px system-ui, sans-serif`;
-      ctx.textAlign = 'center';
-      ctx.textBaseline = 'middle';
-      ctx.fillText((flags & 1) ? s.blocks[i] : '?', 0, 0);
-      ctx.textAlign = 'start';
-      ctx.textBaseline = 'alphabetic';
-    }
-    ctx.restore();
+    if (!onScreen(px, py, w)) continue;
+    const key = (flags & 1) ? s.blocks[i] : 'unknown';
+    if (!paths.has(key)) paths.set(key, new Path2D());
+    const path = paths.get(key);
+    const c = Math.cos(ang) * half * k, d = Math.sin(ang) * half * k;
+    // Corners of the square rotated by `ang` (screen y points down).
+    path.moveTo(px + c - d, py - d - c);
+    path.lineTo(px - c - d, py + d - c);
+    path.lineTo(px - c + d, py + d + c);
+    path.lineTo(px + c + d, py - d + c);
+    path.closePath();
+    if (flags & 2) held.push([px, py]);
+    if (w > 9) letters.push([px, py, (flags & 1) ? s.blocks[i] : '?']);
+  }
+  ctx.lineWidth = 1;
+  ctx.strokeStyle = COLOURS.outline;
+  for (const [key, path] of paths) {
+    ctx.fillStyle = COLOURS[key];
+    ctx.fill(path);
+    if (w > 4) ctx.stroke(path);
+  }
+  if (held.length) {
+    ctx.beginPath();
+    for (const [px, py] of held) ctx.rect(px - w / 2 - 1, py - w / 2 - 1, w + 2, w + 2);
+    ctx.strokeStyle = '#fff';
+    ctx.lineWidth = 2;
+    ctx.stroke();
+  }
+  if (letters.length) {
+    ctx.fillStyle = '#fff';
+    ctx.font = `bold ${Math.min(14, w * 0.7) | 0}px system-ui, sans-serif`;
+    ctx.textAlign = 'center';
+    ctx.textBaseline = 'middle';
+    for (const [px, py, t] of letters) ctx.fillText(t, px, py);
+    ctx.textAlign = 'start';
+    ctx.textBaseline = 'alphabetic';
   }
   const rad = s.robot_radius;
   const pos = (i) => [p.robots[3 * i] / 1000, p.robots[3 * i + 1] / 1000];
+  const r = Math.max(rad * k, 1.5);
+  // Screen positions of the robots in view (null for the others).
+  const screen = T.names.map((_, i) => {
+    const q = toScreen(...pos(i));
+    return onScreen(q[0], q[1], r + 40) ? q : null;
+  });
   if (shown.sonar && s.sonar) {
+    const sonar = new Path2D();
+    const sr = s.sonar.range * k;
+    for (let i = 0; i < T.names.length; ++i) {
+      if (M.robots[i].failed || !screen[i]) continue;
+      const [px, py] = screen[i];
+      sonar.moveTo(px + sr, py);
+      sonar.arc(px, py, sr, 0, 2 * Math.PI);
+    }
     ctx.strokeStyle = 'rgba(106,90,205,0.35)';
     ctx.lineWidth = 1;
-    for (let i = 0; i < T.names.length; ++i) {
-      if (M.robots[i].failed) continue;
-      const [px, py] = toScreen(...pos(i));
-      ctx.beginPath();
-      ctx.arc(px, py, s.sonar.range * k, 0, 2 * Math.PI);
-      ctx.stroke();
-    }
+    ctx.stroke(sonar);
   }
   if (shown.messages) drawMessages(pos, rad);
   // Robots: one path per colour keeps 600 robots cheap.
   const groups = new Map();
   for (let i = 0; i < T.names.length; ++i) {
+    if (!screen[i]) continue;
     const key = M.robots[i].failed ? 'failed' : s.robots[i].type;
-    if (!groups.has(key)) groups.set(key, []);
-    groups.get(key).push(i);
+    if (!groups.has(key)) groups.set(key, new Path2D());
+    const [px, py] = screen[i];
+    const path = groups.get(key);
+    path.moveTo(px + r, py);
+    path.arc(px, py, r, 0, 2 * Math.PI);
   }
-  const r = Math.max(rad * k, 1.5);
-  for (const [key, ids] of groups) {
-    ctx.beginPath();
-    for (const i of ids) {
-      const [px, py] = toScreen(...pos(i));
-      ctx.moveTo(px + r, py);
-      ctx.arc(px, py, r, 0, 2 * Math.PI);
-    }
+  ctx.strokeStyle = COLOURS.outline;
+  ctx.lineWidth = 1;
+  for (const [key, path] of groups) {
     ctx.fillStyle = COLOURS[key] || COLOURS.unknown;
-    ctx.fill();
-    if (r > 3) { ctx.strokeStyle = COLOURS.outline; ctx.lineWidth = 1; ctx.stroke(); }
+    ctx.fill(path);
+    if (r > 3) ctx.stroke(path);
   }
   // Headings, failure crosses.
   ctx.beginPath();
   for (let i = 0; i < T.names.length; ++i) {
-    const [px, py] = toScreen(...pos(i));
+    if (!screen[i]) continue;
+    const [px, py] = screen[i];
     const h = p.robots[3 * i + 2] / 1000;
-    ctx.moveTo(px, py);
-    ctx.lineTo(px + Math.cos(h) * r * 1.3, py - Math.sin(h) * r * 1.3);
+    if (r > 2) {
+      ctx.moveTo(px, py);
+      ctx.lineTo(px + Math.cos(h) * r * 1.3, py - Math.sin(h) * r * 1.3);
+    }
     if (M.robots[i].failed) {
       ctx.moveTo(px - r, py - r); ctx.lineTo(px + r, py + r);
       ctx.moveTo(px + r, py - r); ctx.lineTo(px - r, py + r);
@@ -415,7 +458,8 @@ function draw() {
   if (shown.labels && r >= 6) {
     ctx.font = '11px system-ui, sans-serif';
     for (let i = 0; i < T.names.length; ++i) {
-      const [px, py] = toScreen(...pos(i));
+      if (!screen[i]) continue;
+      const [px, py] = screen[i];
       const m = M.robots[i];
       const text = m.failed ? `${T.names[i]} (failed)` :
         (m.task ? `${T.names[i]}: ${shortTask(m.task)}${m.stage ? ' / ' + m.stage : ''}` : T.names[i]);
@@ -437,41 +481,40 @@ function shortTask(id) {
 // copies (recorded when the radio delivers, one turn later) dashed.
 function drawMessages(pos, rad) {
   const t = M.turn;
-  const from = t >= 1 ? (T.ends[t - 1] || 0) : 0;
-  const to = T.ends[t] === undefined ? T.records.length : T.ends[t];
-  ctx.lineWidth = 1;
   const k = V.scale;
-  for (let n = from; n < to; ++n) {
-    const rec = T.records[n];
-    if (rec.turn !== t) continue;
+  const ring = Math.max(rad * 2.2 * k, 4);
+  const sent = new Path2D(), lost = new Path2D();
+  const first = T.msgFirst[t];
+  for (let n = first === undefined ? T.msgs.length : first; n < T.msgs.length; ++n) {
+    const rec = T.msgs[n];
+    if (rec.turn !== t) break;
     if (rec.type === 'send') {
       const a = T.index.get(rec.from);
       if (a === undefined) continue;
       const [ax, ay] = toScreen(...pos(a));
-      ctx.strokeStyle = COLOURS.message;
-      ctx.setLineDash([]);
-      ctx.beginPath();
       if (rec.to) {
         const b = T.index.get(rec.to);
         if (b === undefined) continue;
         const [bx, by] = toScreen(...pos(b));
-        ctx.moveTo(ax, ay); ctx.lineTo(bx, by);
+        sent.moveTo(ax, ay); sent.lineTo(bx, by);
       } else {
-        ctx.arc(ax, ay, Math.max(rad * 2.2 * k, 4), 0, 2 * Math.PI);
+        sent.moveTo(ax + ring, ay);
+        sent.arc(ax, ay, ring, 0, 2 * Math.PI);
       }
-      ctx.stroke();
     } else if (rec.type === 'lost') {
       const a = T.index.get(rec.from), b = T.index.get(rec.to);
       if (a === undefined || b === undefined) continue;
       const [ax, ay] = toScreen(...pos(a));
       const [bx, by] = toScreen(...pos(b));
-      ctx.strokeStyle = COLOURS.lost;
-      ctx.setLineDash([5, 4]);
-      ctx.beginPath();
-      ctx.moveTo(ax, ay); ctx.lineTo(bx, by);
-      ctx.stroke();
+      lost.moveTo(ax, ay); lost.lineTo(bx, by);
     }
   }
+  ctx.lineWidth = 1;
+  ctx.strokeStyle = COLOURS.message;
+  ctx.stroke(sent);
+  ctx.strokeStyle = COLOURS.lost;
+  ctx.setLineDash([5, 4]);
+  ctx.stroke(lost);
   ctx.setLineDash([]);
 }
 
