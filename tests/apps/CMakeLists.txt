@@ -92,6 +92,10 @@ add_test(NAME "collbing_cli: the trace holds the viewer's records (schema 2)"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_schema.sh $<TARGET_FILE:collbing>
                  ${CMAKE_CURRENT_BINARY_DIR}/trace_schema
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+collbing_cli_test("view of a missing trace exits 2 naming it" 2
+                  "nope.jsonl: cannot read the trace" view nope.jsonl --port 0)
+collbing_cli_test("--progress prints the turn, blocks placed and rate" 0
+                  "turn [0-9]+  blocks 7/7  [0-9]+ turns/s" run --progress)
 add_test(NAME "collbing_cli: serving a run to the browser does not change it"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_same.sh $<TARGET_FILE:collbing>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
