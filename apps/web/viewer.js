@@ -525,7 +525,7 @@ const panelDrawn = [{ key: '' }, { key: '' }];
 function select(slot, name) {
   sel[slot] = name;
   $(slot === 0 ? 'pick-a' : 'pick-b').value = name;
-  panelDrawn[0].key = panelDrawn[1].key = '';
+  panelDrawn[0].key = panelDrawn[1].key = panelDrawn[0].beliefs = panelDrawn[1].beliefs = '';
   dirty = true;
 }
 
@@ -569,11 +569,16 @@ function goalTreeHtml(m, other) {
     if (!kids.has(p)) kids.set(p, []);
     kids.get(p).push(g);
   }
+  // Instance ids and numbers follow each replica's creation order: goals are matched across
+  // robots by goal name and parameters, as DEMiR-CF matches tasks.
+  const identity = (g) => g.label.replace(/\[\d+\]$/, '') + paramsText(g.params);
+  const others = new Map();
+  if (other) for (const g of other.goals.values()) others.set(identity(g), g);
   let html = '';
   const walk = (parent, depth) => {
     for (const g of kids.get(parent) || []) {
-      const o = other && other.goals.get(g.id);
-      const differs = other && (!o || o.state !== g.state || o.label !== g.label);
+      const o = other && others.get(identity(g));
+      const differs = other && (!o || o.state !== g.state);
       html += `<div class="g${differs ? ' diff' : ''}" data-goal="${g.id}" style="padding-left:${depth * 14}px">` +
         `${esc(g.label)} <span class="st ${g.state}">${g.state}</span> <span class="params">${esc(paramsText(g.params))}</span></div>`;
       walk(g.id, depth + 1);
@@ -598,9 +603,17 @@ function renderPanel(slot) {
   const otherName = sel[1 - slot];
   const oi = T.index.get(otherName);
   const other = oi === undefined ? null : M.robots[oi];
-  const key = `${name}|${M.turn}|${m.changed}|${other ? other.changed : ''}`;
-  if (panelDrawn[slot].key === key) return;
-  panelDrawn[slot].key = key;
+  const beliefs = `${name}|${m.changed}|${other ? other.changed : ''}|${otherName}`;
+  const key = `${beliefs}|${M.turn}`;
+  const drawn = panelDrawn[slot];
+  if (drawn.key === key) return;
+  // While playing, a panel whose beliefs did not change (only the turn: position, messages) is
+  // redrawn at most 4 times a second: a robot of a large team has hundreds of goals.
+  const now = performance.now();
+  if (drawn.beliefs === beliefs && now - (drawn.at || 0) < 250) return;
+  drawn.key = key;
+  drawn.beliefs = beliefs;
+  drawn.at = now;
   const def = T.scene.robots[i];
   const p = posesAt(M.turn);
   const x = p ? (p.robots[3 * i] / 1000).toFixed(2) : '?', y = p ? (p.robots[3 * i + 1] / 1000).toFixed(2) : '?';
@@ -676,10 +689,10 @@ function frame(now) {
   if (dirty) {
     dirty = false;
     draw();
-    renderPanel(0);
-    renderPanel(1);
     publish();
   }
+  renderPanel(0);
+  renderPanel(1);
   requestAnimationFrame(frame);
 }
 
