@@ -56,12 +56,16 @@ add_custom_command(
 # only. cpp-httplib: Debian's libcpp-httplib-dev is a shared library whose header must be read
 # with the library's own definitions (TLS, zlib, brotli), so it comes from pkg-config.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp src/watch.cpp
-               src/view_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+# The viewer's server and its page (linked by collbing and tests/apps).
+add_library(collbing_view STATIC src/view_server.cpp ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+target_include_directories(collbing_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(collbing_view PUBLIC Threads::Threads
+                                    PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+collbing_target_defaults(collbing_view)
+add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp src/watch.cpp)
 target_include_directories(collbing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(collbing PRIVATE collbing_app collbing_batch CLI11::CLI11 PkgConfig::HTTPLIB
-                                       Threads::Threads)
+target_link_libraries(collbing PRIVATE collbing_app collbing_batch collbing_view CLI11::CLI11)
 if(TARGET collbing_render)
   target_link_libraries(collbing PRIVATE collbing::render)
   target_compile_definitions(collbing PRIVATE COLLBING_HAVE_RENDER=1)

@@ -142,6 +142,7 @@ struct ViewServer::Impl {
   std::thread thread;
   int port = 0;
   std::atomic<bool> stopping{false};
+  std::atomic<bool> listened{false};  ///< listen_after_bind() has returned
 
   void routes() {
     // Only the assets below are served: anything naming a parent directory is refused
@@ -260,6 +261,12 @@ struct ViewServer::Impl {
 std::unique_ptr<ViewServer> ViewServer::start(const ViewServerConfig& config, std::string* error) {
   auto impl = std::make_unique<Impl>();
   impl->config = config;
+  // httplib's default also sets SO_REUSEPORT, with which a second server on a busy port binds
+  // too and the two share its connections: address reuse only, so a busy port is an error.
+  impl->server.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   impl->routes();
   if (config.port == 0) {
     impl->port = impl->server.bind_to_any_port(config.host);
@@ -272,7 +279,15 @@ std::unique_ptr<ViewServer> ViewServer::start(const ViewServerConfig& config, st
     return nullptr;
   }
   Impl* raw = impl.get();
-  impl->thread = std::thread([raw] { raw->server.listen_after_bind(); });
+  impl->thread = std::thread([raw] {
+    raw->server.listen_after_bind();
+    raw->listened = true;
+  });
+  // httplib's stop() does nothing before the listening loop runs: wait for it, so that a
+  // server stopped right after starting really stops.
+  while (!impl->server.is_running() && !impl->listened) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   return std::unique_ptr<ViewServer>(new ViewServer(std::move(impl)));
 }
 

@@ -31,6 +31,11 @@ collbing_add_test_suite(app_tests
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
 
+# The viewer's server (issue 15): the live feed's controls and pacing, the page and trace
+# served, paths outside them refused.
+collbing_add_test_suite(view_tests view_server_test.cpp)
+target_link_libraries(view_tests PRIVATE collbing_view PkgConfig::HTTPLIB)
+
 # Golden completion times: tests/golden/completion_times.csv, checked exactly.
 collbing_add_test_suite(golden_tests golden_test.cpp)
 target_link_libraries(golden_tests PRIVATE collbing::app)
