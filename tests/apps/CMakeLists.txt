@@ -32,6 +32,11 @@ collbing_add_test_suite(app_tests
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
 
+# The viewer's server (issue 15): the live feed's controls and pacing, the page and trace
+# served, paths outside them refused.
+collbing_add_test_suite(view_tests view_server_test.cpp)
+target_link_libraries(view_tests PRIVATE collbing_view PkgConfig::HTTPLIB)
+
 # Golden completion times: tests/golden/completion_times.csv, checked exactly.
 collbing_add_test_suite(golden_tests golden_test.cpp)
 target_link_libraries(golden_tests PRIVATE collbing::app)
@@ -87,3 +92,24 @@ add_test(NAME "collbing_cli: the trace records every kind of event and each agen
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_and_logs.sh $<TARGET_FILE:collbing>
                  ${CMAKE_CURRENT_BINARY_DIR}/trace_and_logs
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# Watching runs (issue 15): the trace's viewer records, --serve leaving the run unchanged, real
+# videos checked with ffprobe.
+add_test(NAME "collbing_cli: the trace holds the viewer's records (schema 2)"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_schema.sh $<TARGET_FILE:collbing>
+                 ${CMAKE_CURRENT_BINARY_DIR}/trace_schema
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+collbing_cli_test("view of a missing trace exits 2 naming it" 2
+                  "nope.jsonl: cannot read the trace" view nope.jsonl --port 0)
+collbing_cli_test("--progress prints the turn, blocks placed and rate" 0
+                  "turn [0-9]+  blocks 7/7  [0-9]+ turns/s" run --progress)
+add_test(NAME "collbing_cli: serving a run to the browser does not change it"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_same.sh $<TARGET_FILE:collbing>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+if(TARGET collbing_render)
+  add_test(NAME "collbing_cli: --video makes an MP4 and a GIF that ffprobe reads back"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/video.sh $<TARGET_FILE:collbing>
+                   ${CMAKE_CURRENT_BINARY_DIR}/video
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("collbing_cli: --video makes an MP4 and a GIF that ffprobe reads back"
+                       PROPERTIES SKIP_RETURN_CODE 77)
+endif()
