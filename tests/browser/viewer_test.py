@@ -155,7 +155,9 @@ def robots_drawn_where_traced(driver, records, turn):
             a = k * math.pi / 4 + math.pi / 8
             got = pixel(driver, r["x"] + 0.7 * radius * math.cos(a), r["y"] + 0.7 * radius * math.sin(a))
             hits += max(abs(c - w) for c, w in zip(got, want)) <= 12
-        if hits < 6:
+        # A failed robot's cross and heading tick can cover three of the eight points,
+        # depending on its heading; a live robot's tick covers at most two.
+        if hits < (5 if r["failed"] else 6):
             wrong.append((r["name"], hits))
     check(not wrong, f"the canvas shows each of the {len(v['robots'])} robots in its colour at its "
           f"traced position{': ' + str(wrong) if wrong else ''}")
