@@ -27,15 +27,17 @@ if(TARGET collbing::physics AND NOT TARGET wander_bench)
   target_link_libraries(wander_bench PRIVATE collbing_bench_wander nlohmann_json::nlohmann_json)
   collbing_target_defaults(wander_bench)
 
-  # The benchmark's determinism as a test (the only bench entry ctest runs; about 20 ms): two
-  # fresh worlds of 40 robots give the same hash after 200 ticks, and it is the hash the physics
-  # gave when this test was written (also with one castRay per ray on the physics before
-  # castRays). A deliberate change of simulation results must update it. The top-level
-  # include(CTest) comes after this folder, hence enable_testing() here.
+  # The benchmark's determinism as a test (the only bench entry ctest runs; about 80 ms): two
+  # fresh worlds of 40 robots give the same hash after 400 ticks, and it is the hash the code
+  # gave with the foot-bot's proximity reading (issue 18). 400 ticks, because over the first 200
+  # the generic sensor's exp(-d) made the same turns (hash 1140c27a4d6d3551 either way); after
+  # 400 the generic sensor gives e12ab0071b3d797c. A deliberate change of simulation results
+  # must update it. The top-level include(CTest) comes after this folder, hence enable_testing()
+  # here.
   if(COLLBING_BUILD_TESTS)
     enable_testing()
     add_test(NAME "wander_bench: the same seed gives the same world hash"
-             COMMAND wander_bench --robots 40 --ticks 200 --runs 2 --expect-hash 1140c27a4d6d3551)
+             COMMAND wander_bench --robots 40 --ticks 400 --runs 2 --expect-hash 1a38949474ce326b)
   endif()
 endif()
 

@@ -35,6 +35,25 @@ double median(std::vector<double> v) {
   return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The foot-bot's proximity reading of an obstacle d metres from the sensor (the ray's start on
+// the robot's edge), as ARGoS's `footbot_proximity` default sensor computes it
+// (ilpincy/argos3 at 421bd763, the commit of anchors.md section 6:
+// src/plugins/robots/foot-bot/simulator/footbot_proximity_default_sensor.cpp,
+// CProximitySensorImpl::CalculateReading; issue 18 gives the same constants rounded): 1 up to
+// about 1 cm, then 0.0100527 / (d + 0.000163144), which is 0.1 at the 0.1 m range. A miss reads 0.
+// (The generic proximity sensor's exp(-d), used before, reads about 0.9 at every distance within
+// range.)
+constexpr double kFootBotSaturationDistance = 0.009889556;  ///< m; closer reads 1.
+constexpr double kFootBotReadingScale = 0.0100527;          ///< m
+constexpr double kFootBotReadingOffset = 0.000163144;       ///< m
+
+double footBotProximityReading(double distance) {
+  if (distance < kFootBotSaturationDistance) {
+    return 1.0;
+  }
+  return kFootBotReadingScale / (distance + kFootBotReadingOffset);
+}
+
 double peakRssMib() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -175,11 +194,11 @@ WanderRun runWander(const WanderConfig& c) {
       signed char decision = 0;
       if (hit_count > 0) {
         run.ray_hits += hit_count;
-        // Readings exp(-d) (0 for no hit), summed as vectors in the robot's frame.
+        // The foot-bot's readings (0 for no hit), summed as vectors in the robot's frame.
         Vec2 sum;
         for (std::size_t k = 0; k < rays; ++k) {
           if (hits[k].kind != physics::HitKind::None) {
-            const double value = std::exp(-hits[k].distance);
+            const double value = footBotProximityReading(hits[k].distance);
             sum.x += value * ring[k].x;
             sum.y += value * ring[k].y;
           }
