@@ -9,4 +9,7 @@ apt-get install -y -qq --no-install-recommends \
   libspdlog-dev libfmt-dev nlohmann-json3-dev \
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core \
   libbenchmark-dev gnuplot-nox >/dev/null
+# A single-node Slurm for tools/test-slurm.sh (CI's last step), which starts and stops the
+# daemons itself; no service needs to run.
+apt-get install -y -qq --no-install-recommends slurm-wlm munge >/dev/null
 echo "collbing: build dependencies installed"

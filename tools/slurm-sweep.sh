@@ -11,8 +11,13 @@
 #   sbatch --array=1-16 tools/slurm-sweep.sh configs/experiments/seed-design.xml results/seed-design
 #   build/apps/collbing merge results/seed-design/shard-*.csv -o results/seed-design.csv
 #
-# Environment: COLLBING (default build/apps/collbing), extra `collbing batch` options after the
-# output folder (e.g. --seeds 100). A task that is requeued or rerun resumes its shard file.
+# Environment: COLLBING (default build/apps/collbing; every node must reach the same path),
+# extra `collbing batch` options after the output folder (e.g. --seeds 100). A task that is
+# requeued or rerun resumes its shard file. For `submit`: SWEEP_CPUS sets the CPUs per array
+# task (default: the header's 4), SWEEP_SBATCH_OPTIONS adds sbatch options to both jobs (e.g.
+# "--partition=short --account=proj42"), and sbatch's own SBATCH_PARTITION, SBATCH_ACCOUNT,
+# SBATCH_QOS, SBATCH_TIMELIMIT and SBATCH_MEM_PER_CPU work as usual. The array tasks write their
+# logs into OUTDIR. tools/test-slurm.sh runs `submit` against a real single-node Slurm.
 #SBATCH --job-name=collbing-sweep
 #SBATCH --cpus-per-task=4
 #SBATCH --mem-per-cpu=500M
@@ -36,17 +41,39 @@ if [[ "${1:-}" == "submit" ]]; then
   shift 4
   [[ "$shards" =~ ^[1-9][0-9]*$ ]] || { echo "N must be a positive whole number" >&2; exit 2; }
   [[ -x "$COLLBING" ]] || { echo "$COLLBING is not built (or set COLLBING)" >&2; exit 2; }
+  [[ -f "$experiment" ]] || { echo "$experiment: no such experiment file" >&2; exit 2; }
+  # Absolute paths: the jobs may start in another folder than this one (sbatch --chdir).
+  COLLBING=$(realpath "$COLLBING") experiment=$(realpath "$experiment")
+  outdir=$(realpath -m "$outdir")
   # Check the sweep before queueing anything: bad input fails here, not on the nodes.
   "$COLLBING" batch "$experiment" --dry-run "$@" >/dev/null
+  site=()
+  read -ra site <<<"${SWEEP_SBATCH_OPTIONS:-}"
+  cpus=()
+  if [[ -n "${SWEEP_CPUS:-}" ]]; then
+    [[ "$SWEEP_CPUS" =~ ^[1-9][0-9]*$ ]] ||
+      { echo "SWEEP_CPUS must be a positive whole number" >&2; exit 2; }
+    cpus=(--cpus-per-task="$SWEEP_CPUS")
+  fi
   mkdir -p "$outdir"
-  array=$(sbatch --parsable --array="1-$shards" --export=ALL,COLLBING="$COLLBING" \
+  array=$(sbatch --parsable --array="1-$shards" "${cpus[@]}" "${site[@]}" \
+                 --output="$outdir/slurm-%A_%a.out" --export=ALL,COLLBING="$COLLBING" \
                  "$0" "$experiment" "$outdir" "$@")
   array=${array%%;*}
-  merge=$(sbatch --parsable --dependency="afterok:$array" --job-name=collbing-merge \
-                 --output="$outdir/merge-%j.out" \
-                 --wrap="'$COLLBING' merge '$outdir'/shard-*-of-$shards.csv -o '$outdir.csv'")
+  printf -v merge_command '%q merge %q/shard-*-of-%d.csv -o %q' \
+    "$COLLBING" "$outdir" "$shards" "$outdir.csv"
+  merge=$(sbatch --parsable --dependency="afterok:$array" --job-name=collbing-merge "${site[@]}" \
+                 --output="$outdir/merge-%j.out" --wrap="$merge_command")
   merge=${merge%%;*}
   echo "submitted array job $array ($shards shards into $outdir/) and merge job $merge ($outdir.csv)"
+  # A request the partition can never satisfy stays pending forever: say so now.
+  reason=$(squeue --noheader --jobs="$array" --format=%r 2>/dev/null | head -n 1 || true)
+  case "$reason" in
+    PartitionConfig | PartitionNodeLimit | PartitionTimeLimit | BadConstraints)
+      echo "warning: array job $array is pending ($reason): it asks for more than the partition" \
+           "has (CPUs per task: SWEEP_CPUS; time: SBATCH_TIMELIMIT). To withdraw it:" \
+           "scancel $array $merge" >&2 ;;
+  esac
   exit 0
 fi
 
