@@ -123,7 +123,7 @@ munged --foreground --key-file="$tmp/munge/munge.key" --socket="$socket" \
 pids+=($!)
 wait_for 10 test -S "$socket" || fail "munged did not start"
 
-# --- slurm.conf: this host is the controller and the only node.
+# --- slurm.conf: this host is the controller and the only node, in partition "sweeps".
 node=$(hostname -s)
 memory=$(awk '/^MemTotal:/ { printf "%d", $2 / 1024 * 0.9 }' /proc/meminfo)
 ctld_port=$(free_port 16817)
@@ -163,7 +163,7 @@ MinJobAge=600
 KillWait=5
 MailProg=/bin/true
 NodeName=$node NodeAddr=127.0.0.1 CPUs=2 RealMemory=$memory State=UNKNOWN
-PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
+PartitionName=sweeps Nodes=$node Default=NO MaxTime=INFINITE State=UP
 EOF
 
 slurmctld -D -f "$SLURM_CONF" >>"$tmp/log/slurmctld.out" 2>&1 &
@@ -178,8 +178,10 @@ say "single-node Slurm up: $node, controller port $ctld_port, $tmp"
 
 # --- the sweep on the cluster
 out=$tmp/out
-# The node has 2 CPUs, fewer than the script's default of 4 per task: set them as a site would.
-submitted=$(SWEEP_CPUS=2 tools/slurm-sweep.sh submit "$shards" "$experiment" "$out" 2>&1) ||
+# As a site would: the node has 2 CPUs, fewer than the script's default of 4 per task, and the
+# cluster has no default partition, so a job without --partition is refused.
+submitted=$(SWEEP_CPUS=2 SWEEP_SBATCH_OPTIONS="--partition=sweeps" \
+  tools/slurm-sweep.sh submit "$shards" "$experiment" "$out" 2>&1) ||
   fail "submit: $submitted"
 say "$submitted"
 [[ $submitted =~ array\ job\ ([0-9]+).*merge\ job\ ([0-9]+) ]] || fail "no job ids in: $submitted"
