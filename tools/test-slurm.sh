@@ -54,7 +54,7 @@ cleanup() {
     kill "${pids[i]}" 2>/dev/null
   done
   # Job steps of this cluster (and nothing else): their environment names this slurm.conf.
-  for pid in $(pgrep -x slurmstepd || true); do
+  for pid in $(grep -lx slurmstepd /proc/[0-9]*/comm 2>/dev/null | cut -d/ -f3); do
     if tr '\0' '\n' 2>/dev/null <"/proc/$pid/environ" | grep -qxF "SLURM_CONF=$SLURM_CONF"; then
       say "stopping job step process $pid" >&2
       kill -KILL "$pid" 2>/dev/null
@@ -88,10 +88,10 @@ cleanup() {
 trap cleanup EXIT
 trap 'say "interrupted" >&2; exit 130' INT TERM
 
-# A free TCP port at or above $1.
+# A TCP port at or above $1 that nothing on this host listens on (bash's /dev/tcp: no ss needed).
 free_port() {
   local port=$1
-  while ss -Htan "sport = :$port" | grep -q .; do
+  while (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; do
     port=$((port + 1))
   done
   echo "$port"
