@@ -12,4 +12,7 @@ apt-get install -y -qq --no-install-recommends \
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core \
   libbenchmark-dev gnuplot-nox \
   libcpp-httplib-dev ffmpeg chromium chromium-driver python3-selenium >/dev/null
+# A single-node Slurm for tools/test-slurm.sh (CI's last step), which starts and stops the
+# daemons itself; no service needs to run.
+apt-get install -y -qq --no-install-recommends slurm-wlm munge >/dev/null
 echo "collbing: build dependencies installed"
