@@ -15,6 +15,7 @@ configure_file(src/app_default_configs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/app_de
 add_library(collbing_app STATIC
   src/central.cpp
   src/cost_functions.cpp
+  src/option_values.cpp
   src/oracle.cpp
   src/robot.cpp
   src/scenario.cpp

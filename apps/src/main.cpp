@@ -10,6 +10,7 @@
 #include "collbing/app/simulation.h"
 #include "collbing/organization/model_io.h"
 #include "commands.h"
+#include "option_values.h"
 
 namespace {
 
@@ -93,13 +94,19 @@ int main(int argc, char** argv) {
   std::vector<std::string> fails;
   bool json = false;
   app::FrameOptions frames;
-  run->add_option("--seed", seed, "random seed (default: the environment's)");
+  // Checked on the text before CLI11 converts it: "-1" is no seed, "nan" no loss rate.
+  const auto checked = [](std::string (*check)(const std::string&), const char* what) {
+    return CLI::Validator([check](std::string& text) { return check(text); }, what);
+  };
+  run->add_option("--seed", seed, "random seed (default: the environment's)")
+      ->check(checked(app::checkSeedOption, "UINT64"));
   run->add_option("--loss", loss, "message loss probability per receiver")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(checked(app::checkLossOption, "[0, 1]"));
   run->add_option("--range", range, "radio range in metres (0: unlimited)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(checked(app::checkRangeOption, "[0, 1e6]"));
   run->add_option("--fail", fails, "fail NAME at TURN, optionally recovering: NAME@TURN[-TURN]");
-  run->add_option("--max-turns", options.max_turns, "turn limit")->check(CLI::PositiveNumber);
+  run->add_option("--max-turns", options.max_turns, "turn limit")
+      ->check(checked(app::checkMaxTurnsOption, "[1, 1e8]"));
   run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
   run->add_option("--log-dir", options.log_dir, "write per-agent DEMiR-CF logs here");
   run->add_flag("--json", json, "print the summary as one JSON object");

@@ -21,6 +21,13 @@ constexpr std::array<std::string_view, 12> kCapabilities = {
 constexpr std::size_t kBaseCapabilityCount = 10;
 
 constexpr core::Turn kMaxTurns = 1'000'000;
+/// Agents in one file (the start-pose check compares every pair).
+constexpr std::size_t kMaxAgents = 1000;
+/// Sensor reaches, m: rays longer than this cost Box2D's float ray casts their precision.
+constexpr double kMaxSensorRange = 100.0;
+constexpr double kMaxReach = 10.0;  ///< blob-finder tolerance, prod reach, noise
+
+namespace limits = physics::limits;
 
 bool isKnownCapability(std::string_view name) {
   return std::find(kCapabilities.begin(), kCapabilities.end(), name) != kCapabilities.end();
@@ -42,7 +49,7 @@ void readTiming(XmlReader& r, const pugi::xml_node& node, core::TimingConfig& t)
 
 void readRadio(XmlReader& r, const pugi::xml_node& node, RadioSettings& s) {
   r.onlyAttributes(node, {"range", "loss"});
-  s.range = r.real(node, "range", s.range, Bounds::nonNegative());
+  s.range = r.real(node, "range", s.range, Bounds::in(0.0, kMaxRadioRange));
   s.loss = r.real(node, "loss", s.loss, Bounds::unit());
 }
 
@@ -50,12 +57,15 @@ void readSensors(XmlReader& r, const pugi::xml_node& node, SensorSettings& s) {
   r.onlyAttributes(node, {"sonarRays", "sonarRange", "blobFinderRange", "blobFinderTolerance",
                           "prodReach", "locationNoise", "headingNoise"});
   s.sonar_rays = static_cast<int>(r.integer(node, "sonarRays", s.sonar_rays, 1, 360));
-  s.sonar_range = r.real(node, "sonarRange", s.sonar_range, Bounds::positive());
-  s.blob_range = r.real(node, "blobFinderRange", s.blob_range, Bounds::positive());
-  s.blob_tolerance = r.real(node, "blobFinderTolerance", s.blob_tolerance, Bounds::positive());
-  s.prod_reach = r.real(node, "prodReach", s.prod_reach, Bounds::nonNegative());
-  s.location_noise = r.real(node, "locationNoise", s.location_noise, Bounds::nonNegative());
-  s.heading_noise = r.real(node, "headingNoise", s.heading_noise, Bounds::nonNegative());
+  const Bounds range = Bounds::positiveUpTo(kMaxSensorRange);
+  const Bounds reach = Bounds::in(0.0, kMaxReach);
+  s.sonar_range = r.real(node, "sonarRange", s.sonar_range, range);
+  s.blob_range = r.real(node, "blobFinderRange", s.blob_range, range);
+  s.blob_tolerance =
+      r.real(node, "blobFinderTolerance", s.blob_tolerance, Bounds::positiveUpTo(kMaxReach));
+  s.prod_reach = r.real(node, "prodReach", s.prod_reach, reach);
+  s.location_noise = r.real(node, "locationNoise", s.location_noise, reach);
+  s.heading_noise = r.real(node, "headingNoise", s.heading_noise, reach);
 }
 
 std::optional<AgentDef> readAgent(XmlReader& r, const pugi::xml_node& node) {
@@ -72,9 +82,10 @@ std::optional<AgentDef> readAgent(XmlReader& r, const pugi::xml_node& node) {
                         "' (expected SearcherAgent, ACAgent or BAgent)");
     }
   }
-  const std::optional<double> x = r.real(node, "x", Bounds::any());
-  const std::optional<double> y = r.real(node, "y", Bounds::any());
-  a.heading = r.real(node, "heading", 0.0, Bounds::any());
+  const Bounds coordinate = Bounds::symmetric(limits::kMaxCoordinate);
+  const std::optional<double> x = r.real(node, "x", coordinate);
+  const std::optional<double> y = r.real(node, "y", coordinate);
+  a.heading = r.real(node, "heading", 0.0, Bounds::symmetric(limits::kMaxAngle));
   if (type) {
     a.capabilities = defaultCapabilities(*type);
   }
@@ -207,6 +218,10 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
     } else if (name == "sensors") {
       readSensors(r, child, config.sensors);
     } else if (name == "agent") {
+      if (config.agents.size() == kMaxAgents) {
+        r.error(child, "more than " + std::to_string(kMaxAgents) + " agents");
+        break;
+      }
       std::optional<AgentDef> agent = readAgent(r, child);
       if (!agent) {
         continue;

@@ -1,6 +1,7 @@
 #include "collbing/physics/environment.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -15,6 +16,15 @@ using detail::Bounds;
 using detail::XmlReader;
 
 constexpr int kMaxPlacementAttempts = 10000;
+/// Random positions tried for all <random> blocks together: bounds the time a crowded search
+/// area can take (each try tests every placed block and structure cell).
+constexpr int kMaxTotalPlacementAttempts = 200000;
+
+const Bounds kCoordinate = Bounds::symmetric(limits::kMaxCoordinate);
+const Bounds kAngle = Bounds::symmetric(limits::kMaxAngle);
+const Bounds kBodySize = Bounds::in(limits::kMinBodySize, limits::kMaxBodySize);
+const Bounds kDensity = Bounds::in(limits::kMinDensity, limits::kMaxDensity);
+const Bounds kFriction = Bounds::in(0.0, limits::kMaxFriction);
 /// Free space kept around randomly placed blocks, m.
 constexpr double kRandomClearance = 0.1;
 
@@ -25,29 +35,32 @@ struct PlacedBlock {
 
 void readArena(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env) {
   r.onlyAttributes(node, {"width", "height", "wallThickness"});
-  env.arena_width = r.real(node, "width", Bounds::positive()).value_or(env.arena_width);
-  env.arena_height = r.real(node, "height", Bounds::positive()).value_or(env.arena_height);
-  env.wall_thickness = r.real(node, "wallThickness", env.wall_thickness, Bounds::positive());
+  const Bounds side = Bounds::in(limits::kMinArena, limits::kMaxArena);
+  env.arena_width = r.real(node, "width", side).value_or(env.arena_width);
+  env.arena_height = r.real(node, "height", side).value_or(env.arena_height);
+  env.wall_thickness = r.real(node, "wallThickness", env.wall_thickness,
+                              Bounds::in(limits::kMinWall, limits::kMaxWall));
 }
 
 void readPhysics(XmlReader& r, const pugi::xml_node& node, PhysicsSettings& p) {
   r.onlyAttributes(
       node, {"turnSeconds", "stepsPerTurn", "velocityIterations", "positionIterations", "gravity"});
-  p.turn_seconds = r.real(node, "turnSeconds", p.turn_seconds, Bounds::positive());
+  p.turn_seconds = r.real(node, "turnSeconds", p.turn_seconds,
+                          Bounds::in(limits::kMinTurnSeconds, limits::kMaxTurnSeconds));
   p.steps_per_turn = static_cast<int>(r.integer(node, "stepsPerTurn", p.steps_per_turn, 1, 1000));
   p.velocity_iterations =
       static_cast<int>(r.integer(node, "velocityIterations", p.velocity_iterations, 1, 100));
   p.position_iterations =
       static_cast<int>(r.integer(node, "positionIterations", p.position_iterations, 1, 100));
-  p.gravity = r.real(node, "gravity", p.gravity, Bounds::nonNegative());
+  p.gravity = r.real(node, "gravity", p.gravity, Bounds::in(0.0, limits::kMaxGravity));
 }
 
 void readRobots(XmlReader& r, const pugi::xml_node& node, RobotSettings& s) {
   r.onlyAttributes(node, {"radius", "maxSpeed", "density", "friction"});
-  s.radius = r.real(node, "radius", s.radius, Bounds::positive());
-  s.max_speed = r.real(node, "maxSpeed", s.max_speed, Bounds::positive());
-  s.density = r.real(node, "density", s.density, Bounds::positive());
-  s.friction = r.real(node, "friction", s.friction, Bounds::nonNegative());
+  s.radius = r.real(node, "radius", s.radius, kBodySize);
+  s.max_speed = r.real(node, "maxSpeed", s.max_speed, Bounds::positiveUpTo(limits::kMaxSpeed));
+  s.density = r.real(node, "density", s.density, kDensity);
+  s.friction = r.real(node, "friction", s.friction, kFriction);
 }
 
 std::optional<BlockType> readType(XmlReader& r, const pugi::xml_node& node) {
@@ -72,10 +85,10 @@ void readBlocks(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env,
                 std::vector<PlacedBlock>& fixed, std::vector<RandomRequest>& random) {
   r.onlyAttributes(node, {"size", "density", "groundFriction", "friction"});
   BlockSettings& s = env.block_settings;
-  s.size = r.real(node, "size", s.size, Bounds::positive());
-  s.density = r.real(node, "density", s.density, Bounds::positive());
-  s.ground_friction = r.real(node, "groundFriction", s.ground_friction, Bounds::nonNegative());
-  s.friction = r.real(node, "friction", s.friction, Bounds::nonNegative());
+  s.size = r.real(node, "size", s.size, kBodySize);
+  s.density = r.real(node, "density", s.density, kDensity);
+  s.ground_friction = r.real(node, "groundFriction", s.ground_friction, kFriction);
+  s.friction = r.real(node, "friction", s.friction, kFriction);
   for (const pugi::xml_node child : node.children()) {
     if (child.type() != pugi::node_element) {
       continue;
@@ -84,16 +97,16 @@ void readBlocks(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env,
     if (name == "block") {
       r.onlyAttributes(child, {"type", "x", "y", "angle"});
       const std::optional<BlockType> type = readType(r, child);
-      const std::optional<double> x = r.real(child, "x", Bounds::any());
-      const std::optional<double> y = r.real(child, "y", Bounds::any());
-      const double angle = r.real(child, "angle", 0.0, Bounds::any());
+      const std::optional<double> x = r.real(child, "x", kCoordinate);
+      const std::optional<double> y = r.real(child, "y", kCoordinate);
+      const double angle = r.real(child, "angle", 0.0, kAngle);
       if (type && x && y) {
         fixed.push_back({{*type, {*x, *y}, angle}, r.line(child)});
       }
     } else if (name == "random") {
       r.onlyAttributes(child, {"type", "count"});
       const std::optional<BlockType> type = readType(r, child);
-      const std::optional<std::int64_t> count = r.integer(child, "count", 1, 1000);
+      const std::optional<std::int64_t> count = r.integer(child, "count", 1, limits::kMaxBlocks);
       if (type && count) {
         random.push_back({*type, static_cast<int>(*count), r.line(child)});
       }
@@ -105,10 +118,10 @@ void readBlocks(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env,
 
 void readSearchArea(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env) {
   r.onlyAttributes(node, {"x", "y", "width", "height"});
-  const std::optional<double> x = r.real(node, "x", Bounds::any());
-  const std::optional<double> y = r.real(node, "y", Bounds::any());
-  const std::optional<double> w = r.real(node, "width", Bounds::positive());
-  const std::optional<double> h = r.real(node, "height", Bounds::positive());
+  const std::optional<double> x = r.real(node, "x", kCoordinate);
+  const std::optional<double> y = r.real(node, "y", kCoordinate);
+  const std::optional<double> w = r.real(node, "width", Bounds::positiveUpTo(limits::kMaxArena));
+  const std::optional<double> h = r.real(node, "height", Bounds::positiveUpTo(limits::kMaxArena));
   if (x && y && w && h) {
     env.search_area = {{*x, *y}, {*x + *w, *y + *h}};
   }
@@ -119,14 +132,14 @@ bool readStructure(XmlReader& r, const pugi::xml_node& node, StructureDef& s) {
   r.onlyAttributes(
       node, {"x", "y", "directionX", "directionY", "normalX", "normalY", "cellSize", "cells"});
   bool ok = true;
-  const std::optional<double> x = r.real(node, "x", Bounds::any());
-  const std::optional<double> y = r.real(node, "y", Bounds::any());
+  const std::optional<double> x = r.real(node, "x", kCoordinate);
+  const std::optional<double> y = r.real(node, "y", kCoordinate);
   ok = ok && x && y;
   if (x && y) {
     s.origin = {*x, *y};
   }
-  const Vec2 dir{r.real(node, "directionX", 1.0, Bounds::any()),
-                 r.real(node, "directionY", 0.0, Bounds::any())};
+  const Vec2 dir{r.real(node, "directionX", 1.0, kCoordinate),
+                 r.real(node, "directionY", 0.0, kCoordinate)};
   if (length(dir) < 1e-9) {
     r.error(node, "direction (directionX, directionY) must not be zero");
     ok = false;
@@ -134,8 +147,8 @@ bool readStructure(XmlReader& r, const pugi::xml_node& node, StructureDef& s) {
     s.direction = normalized(dir);
   }
   // Default normal: the direction turned -90 degrees.
-  const Vec2 normal{r.real(node, "normalX", s.direction.y, Bounds::any()),
-                    r.real(node, "normalY", -s.direction.x, Bounds::any())};
+  const Vec2 normal{r.real(node, "normalX", s.direction.y, kCoordinate),
+                    r.real(node, "normalY", -s.direction.x, kCoordinate)};
   if (length(normal) < 1e-9) {
     r.error(node, "approach normal (normalX, normalY) must not be zero");
     ok = false;
@@ -146,15 +159,24 @@ bool readStructure(XmlReader& r, const pugi::xml_node& node, StructureDef& s) {
       ok = false;
     }
   }
-  s.cell_size = r.real(node, "cellSize", s.cell_size, Bounds::positive());
-  s.cell_count = static_cast<int>(r.integer(node, "cells", 0, 1, 10000));
+  s.cell_size = r.real(node, "cellSize", s.cell_size, kBodySize);
+  s.cell_count = static_cast<int>(r.integer(node, "cells", 0, 1, limits::kMaxCells));
   return ok;
+}
+
+/// Squares whose bounding circles are apart cannot overlap: a cheap test before the exact one
+/// (the loader compares up to kMaxBlocks blocks with 3 * kMaxCells cells).
+bool mayOverlap(const Square& a, const Square& b) {
+  const double reach = 0.7072 * (a.size + b.size);  // half diagonals, rounded up
+  const Vec2 d = a.centre - b.centre;
+  return d.x * d.x + d.y * d.y < reach * reach;
 }
 
 bool overlapsAny(const Square& sq, const std::vector<PlacedBlock>& blocks, double size,
                  double clearance) {
   for (const PlacedBlock& b : blocks) {
-    if (overlaps(sq, {b.def.position, size + 2.0 * clearance, b.def.angle})) {
+    const Square other{b.def.position, size + 2.0 * clearance, b.def.angle};
+    if (mayOverlap(sq, other) && overlaps(sq, other)) {
       return true;
     }
   }
@@ -164,7 +186,8 @@ bool overlapsAny(const Square& sq, const std::vector<PlacedBlock>& blocks, doubl
 bool overlapsStructures(const Square& sq, const EnvironmentDef& env) {
   for (const StructureDef* s : {&env.building, &env.b_tower, &env.c_tower}) {
     for (int i = 0; i < s->cell_count; ++i) {
-      if (overlaps(sq, s->cellSquare(i))) {
+      const Square cell = s->cellSquare(i);
+      if (mayOverlap(sq, cell) && overlaps(sq, cell)) {
         return true;
       }
     }
@@ -276,6 +299,29 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   if (!have_arena) {
     r.error(root, "missing element <arena>");
   }
+  // Box2D moves no body more than kMaxStepTravel in one step: a faster robot would silently
+  // be slowed down.
+  const double step_travel =
+      env.robots.max_speed * env.physics.turn_seconds / env.physics.steps_per_turn;
+  if (step_travel > limits::kMaxStepTravel) {
+    const pugi::xml_node at = root.child("robots") ? root.child("robots") : root.child("physics");
+    r.error(at, "a robot at maxSpeed " + detail::formatNumber(env.robots.max_speed) +
+                    " m/s would move " + detail::formatNumber(step_travel) +
+                    " m in one physics step (turnSeconds / stepsPerTurn); at most " +
+                    detail::formatNumber(limits::kMaxStepTravel) +
+                    " m: lower maxSpeed or turnSeconds, or raise stepsPerTurn");
+  }
+  {
+    std::int64_t total = static_cast<std::int64_t>(fixed.size());
+    for (const RandomRequest& q : random) {
+      total += q.count;
+    }
+    if (total > limits::kMaxBlocks) {
+      r.error(root.child("blocks"), std::to_string(total) + " blocks; at most " +
+                                        std::to_string(limits::kMaxBlocks) + " are allowed");
+      return out;
+    }
+  }
   for (const StructureSlot& slot : slots) {
     if (!slot.seen) {
       r.error(root, std::string("missing element <") + slot.element + ">");
@@ -305,7 +351,8 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
       ok = false;
     }
     for (const PlacedBlock& other : placed) {
-      if (overlaps(sq, {other.def.position, size, other.def.angle})) {
+      const Square osq{other.def.position, size, other.def.angle};
+      if (mayOverlap(sq, osq) && overlaps(sq, osq)) {
         out.diagnostics.add(
             r.file(), b.line,
             "<block>: block overlaps the block at line " + std::to_string(other.line));
@@ -357,7 +404,9 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
         bool hit = false;
         for (int i = 0; i < slots[a].def->cell_count && !hit; ++i) {
           for (int j = 0; j < slots[b].def->cell_count && !hit; ++j) {
-            hit = overlaps(slots[a].def->cellSquare(i), slots[b].def->cellSquare(j));
+            const Square ca = slots[a].def->cellSquare(i);
+            const Square cb = slots[b].def->cellSquare(j);
+            hit = mayOverlap(ca, cb) && overlaps(ca, cb);
           }
         }
         if (hit) {
@@ -372,14 +421,28 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
     core::Rng rng(core::Rng::deriveSeed(env.seed, "environment.blocks"));
     const Rect& area = env.search_area;
     const double h = 0.5 * size;
+    int budget = kMaxTotalPlacementAttempts;
+    // Random blocks' centres are at least size + clearance apart: each needs that square.
+    double needed_area = 0.0;
+    const double footprint = (size + kRandomClearance) * (size + kRandomClearance);
     for (const RandomRequest& q : random) {
+      needed_area += footprint * q.count;
       if (area.width() < size || area.height() < size) {
         out.diagnostics.add(r.file(), q.line, "<random>: the search area is smaller than a block");
         break;
       }
-      for (int n = 0; n < q.count; ++n) {
+      if (needed_area > area.width() * area.height()) {
+        out.diagnostics.add(r.file(), q.line,
+                            "<random>: the random blocks, " +
+                                detail::formatNumber(kRandomClearance) +
+                                " m apart, cannot fit in the search area");
+        break;
+      }
+      bool placed_all = true;
+      for (int n = 0; n < q.count && placed_all; ++n) {
         bool done = false;
-        for (int attempt = 0; attempt < kMaxPlacementAttempts && !done; ++attempt) {
+        for (int attempt = 0; attempt < kMaxPlacementAttempts && !done && budget > 0;
+             ++attempt, --budget) {
           const Vec2 p{rng.uniform(area.min.x + h, area.max.x - h),
                        rng.uniform(area.min.y + h, area.max.y - h)};
           const Square sq{p, size + 2.0 * kRandomClearance, 0.0};
@@ -392,8 +455,11 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
           out.diagnostics.add(r.file(), q.line,
                               "<random>: could not place block " + std::to_string(n + 1) + " of " +
                                   std::to_string(q.count) + " in the search area without overlap");
-          break;
+          placed_all = false;
         }
+      }
+      if (!placed_all) {
+        break;  // one report is enough; later requests would only fail the same way
       }
     }
   }

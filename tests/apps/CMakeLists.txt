@@ -64,6 +64,23 @@ collbing_cli_test("an unknown agent in --fail exits 2 naming the agents file" 2
                   run --fail ghost@10)
 collbing_cli_test("a malformed --fail exits 2" 2 "expected NAME@TURN" run --fail ac1)
 collbing_cli_test("a missing file exits 2 naming it" 2 "nope.xml: cannot" run --env nope.xml)
+# Hostile numbers: refused with file:line (or the option's name) and exit 2, never a crash.
+collbing_cli_test("an arena of 1e308 m exits 2 with file and line" 2
+                  "tests/apps/data/huge-arena.xml:4: <arena>: attribute 'width' = 1e\\+308 must be in \\[1, 1000\\]"
+                  run --env tests/apps/data/huge-arena.xml)
+collbing_cli_test("a negative seed exits 2" 2 "--seed: '-1' is not a seed" run --seed -1)
+collbing_cli_test("a seed above 2^64 - 1 exits 2" 2 "--seed: '18446744073709551616' is not a seed"
+                  run --seed 18446744073709551616)
+collbing_cli_test("a loss rate that is not a number exits 2" 2
+                  "--loss: 'nan' is not a number in \\[0, 1\\]" run --loss nan)
+collbing_cli_test("a radio range that is not a number exits 2" 2
+                  "--range: 'nan' is not a number in \\[0, 1e\\+06\\]" run --range nan)
+collbing_cli_test("a turn limit that is not a whole number exits 2" 2
+                  "--max-turns: '1e3' is not a whole number in \\[1, 100000000\\]"
+                  run --max-turns 1e3)
+collbing_cli_test("a failure turn beyond 12 digits exits 2" 2
+                  "--fail 'ac1@1234567890123': the turn must be a whole number"
+                  run --fail ac1@1234567890123)
 collbing_cli_test("validate accepts the shipped configuration" 0 "scenario OK" validate)
 collbing_cli_test("validate summarizes goal and role model files" 0 "goal model"
                   validate configs/CollBingGoals.xml configs/CollBingRoles.xml)

@@ -180,3 +180,46 @@ TEST_CASE("robots starting outside the arena or on a block are reported") {
   CHECK(d.mentions("a.xml:3: <agent>: 's1' starts outside the arena"));
   CHECK(d.mentions("a.xml:4: <agent>: 's2' starts on a block A at (3, 6)"));
 }
+
+// --- Hostile input: numbers the simulation cannot represent --------------------------------
+
+TEST_CASE("agent positions, headings and sensor reaches beyond the limits are refused") {
+  const std::string xml = join({
+      "<agents>",
+      R"(  <communication range="1e308" loss="nan"/>)",
+      R"(  <sensors sonarRange="1e30" blobFinderTolerance="0" locationNoise="1e9"/>)",
+      R"(  <agent name="s1" type="SearcherAgent" x="1e308" y="1" heading="1e300"/>)",
+      "</agents>",
+  });
+  const AgentsLoad load = parseAgents(xml, "a.xml");
+  INFO(load.diagnostics.str());
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.size() == 7);
+  CHECK(load.diagnostics.mentions(
+      "a.xml:2: <communication>: attribute 'range' = 1e+308 must be in [0, 1e+06]"));
+  CHECK(load.diagnostics.mentions(
+      "a.xml:2: <communication>: attribute 'loss' = \"nan\" is not a finite number"));
+  CHECK(load.diagnostics.mentions(
+      "a.xml:3: <sensors>: attribute 'sonarRange' = 1e+30 must be in (0, 100]"));
+  CHECK(load.diagnostics.mentions(
+      "a.xml:3: <sensors>: attribute 'blobFinderTolerance' = 0 must be in (0, 10]"));
+  CHECK(load.diagnostics.mentions(
+      "a.xml:3: <sensors>: attribute 'locationNoise' = 1e+09 must be in [0, 10]"));
+  CHECK(load.diagnostics.mentions(
+      "a.xml:4: <agent>: attribute 'x' = 1e+308 must be in [-1e+06, 1e+06]"));
+  CHECK(load.diagnostics.mentions(
+      "a.xml:4: <agent>: attribute 'heading' = 1e+300 must be in [-1000, 1000]"));
+}
+
+TEST_CASE("more than 1000 agents are refused at the first one too many") {
+  std::string xml = "<agents>\n";
+  for (int i = 0; i < 1002; ++i) {
+    xml +=
+        R"(<agent name="s)" + std::to_string(i) + R"(" type="SearcherAgent" x="1" y="1"/>)" + "\n";
+  }
+  xml += "</agents>\n";
+  const AgentsLoad load = parseAgents(xml, "many.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.size() == 1);
+  CHECK(load.diagnostics.mentions("many.xml:1002: <agent>: more than 1000 agents"));
+}

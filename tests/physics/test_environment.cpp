@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "collbing/physics/environment.h"
+#include "collbing/physics/world.h"
 
 using namespace collbing::physics;
 
@@ -98,7 +99,8 @@ TEST_CASE("a negative arena size is reported") {
                        R"(<arena width="-10" height="10"/>)"),
       "env.xml");
   CHECK_FALSE(load.environment.has_value());
-  CHECK(load.diagnostics.mentions("env.xml:2: <arena>: attribute 'width' = -10 must be > 0"));
+  CHECK(load.diagnostics.mentions(
+      "env.xml:2: <arena>: attribute 'width' = -10 must be in [1, 1000]"));
 }
 
 TEST_CASE("overlapping blocks are reported at the later block") {
@@ -226,5 +228,172 @@ TEST_CASE("random blocks that cannot fit are reported at the random element") {
   xml.replace(xml.find(area), area.size(), R"(width="0.8" height="0.8")");
   const EnvironmentLoad load = parseEnvironment(xml, "r.xml");
   CHECK_FALSE(load.environment.has_value());
-  CHECK(load.diagnostics.mentions("r.xml:5: <random>: could not place block"));
+  CHECK(load.diagnostics.mentions(
+      "r.xml:5: <random>: the random blocks, 0.1 m apart, cannot fit in the search area"));
+}
+
+// --- Hostile input: every number within what the float physics can represent ----------------
+
+TEST_CASE("an arena of 1e308 m is refused at its line instead of reaching Box2D") {
+  const EnvironmentLoad load = parseEnvironment(
+      smallEnvironment(R"(<block type="A" x="2" y="3"/>)", R"(<block type="B" x="4" y="3"/>)",
+                       R"(<arena width="1e308" height="1e308"/>)"),
+      "env.xml");
+  CHECK_FALSE(load.environment.has_value());
+  CHECK(load.diagnostics.mentions(
+      "env.xml:2: <arena>: attribute 'width' = 1e+308 must be in [1, 1000]"));
+  CHECK(load.diagnostics.mentions(
+      "env.xml:2: <arena>: attribute 'height' = 1e+308 must be in [1, 1000]"));
+}
+
+TEST_CASE("numbers outside the physics limits are refused, each at its element") {
+  struct Case {
+    std::string element;  // replaces line 2 (the arena) together with a valid arena
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {R"(<physics turnSeconds="inf"/>)",
+       "<physics>: attribute 'turnSeconds' = \"inf\" is not a finite number"},
+      {R"(<physics turnSeconds="100"/>)",
+       "<physics>: attribute 'turnSeconds' = 100 must be in [0.001, 10]"},
+      {R"(<physics gravity="1e9"/>)", "<physics>: attribute 'gravity' = 1e+09 must be in [0, 100]"},
+      {R"(<robots radius="1e-9"/>)", "<robots>: attribute 'radius' = 1e-09 must be in [0.02, 10]"},
+      {R"(<robots maxSpeed="1e30"/>)",
+       "<robots>: attribute 'maxSpeed' = 1e+30 must be in (0, 100]"},
+      {R"(<robots density="1e40"/>)",
+       "<robots>: attribute 'density' = 1e+40 must be in [0.01, 100000]"},
+      {R"(<robots friction="-1"/>)", "<robots>: attribute 'friction' = -1 must be in [0, 10]"},
+      {R"(<searchArea x="0" y="0" width="1e300" height="2"/>)",
+       "<searchArea>: attribute 'width' = 1e+300 must be in (0, 1000]"},
+      {R"(<arena width="10" height="10" wallThickness="1e-30"/>)",
+       "<arena>: attribute 'wallThickness' = 1e-30 must be in [0.05, 100]"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.element);
+    const std::string arena = c.element.rfind("<arena", 0) == 0
+                                  ? c.element
+                                  : R"(<arena width="10" height="10"/>)" + c.element;
+    const EnvironmentLoad load =
+        parseEnvironment(smallEnvironment(R"(<block type="A" x="2" y="3"/>)",
+                                          R"(<block type="B" x="4" y="3"/>)", arena),
+                         "env.xml");
+    INFO(load.diagnostics.str());
+    CHECK_FALSE(load.environment.has_value());
+    CHECK(load.diagnostics.mentions("env.xml:2: " + c.message));
+  }
+}
+
+TEST_CASE("block and structure positions and angles beyond the limits are refused") {
+  const EnvironmentLoad load =
+      parseEnvironment(smallEnvironment(R"(<block type="A" x="1e300" y="3" angle="1e20"/>)",
+                                        R"(<block type="B" x="-inf" y="3"/>)"),
+                       "env.xml");
+  CHECK_FALSE(load.environment.has_value());
+  CHECK(load.diagnostics.mentions(
+      "env.xml:4: <block>: attribute 'x' = 1e+300 must be in [-1e+06, 1e+06]"));
+  CHECK(load.diagnostics.mentions(
+      "env.xml:4: <block>: attribute 'angle' = 1e+20 must be in [-1000, 1000]"));
+  CHECK(load.diagnostics.mentions("env.xml:5: <block>: attribute 'x' = \"-inf\" is not a finite"));
+
+  std::string xml = smallEnvironment();
+  const std::string building = R"(<building x="2" y="9" cells="4"/>)";
+  xml.replace(xml.find(building), building.size(),
+              R"(<building x="2" y="9" directionX="1e308" directionY="1e308" cells="4"/>)");
+  const EnvironmentLoad dir = parseEnvironment(xml, "env.xml");
+  CHECK_FALSE(dir.environment.has_value());
+  CHECK(dir.diagnostics.mentions(
+      "env.xml:7: <building>: attribute 'directionX' = 1e+308 must be in [-1e+06, 1e+06]"));
+}
+
+TEST_CASE("a structure with more than 1000 cells is refused") {
+  std::string xml = smallEnvironment();
+  const std::string building = R"(<building x="2" y="9" cells="4"/>)";
+  xml.replace(xml.find(building), building.size(), R"(<building x="2" y="9" cells="1001"/>)");
+  const EnvironmentLoad load = parseEnvironment(xml, "env.xml");
+  CHECK_FALSE(load.environment.has_value());
+  CHECK(load.diagnostics.mentions(
+      "env.xml:7: <building>: attribute 'cells' = 1001 must be in [1, 1000]"));
+}
+
+TEST_CASE("a robot that would move more than 2 m in one physics step is refused") {
+  const EnvironmentLoad load = parseEnvironment(
+      smallEnvironment(
+          R"(<block type="A" x="2" y="3"/>)", R"(<block type="B" x="4" y="3"/>)",
+          R"(<arena width="10" height="10"/><physics turnSeconds="1" stepsPerTurn="1"/>)"
+          R"(<robots maxSpeed="50"/>)"),
+      "env.xml");
+  CHECK_FALSE(load.environment.has_value());
+  CHECK(load.diagnostics.size() == 1);
+  CHECK(load.diagnostics.mentions(
+      "env.xml:2: <robots>: a robot at maxSpeed 50 m/s would move 50 m in one physics step"));
+}
+
+TEST_CASE("more than 1000 blocks in all are refused before any is placed") {
+  const EnvironmentLoad load = parseEnvironment(
+      smallEnvironment(R"(<random type="A" count="600"/>)", R"(<random type="B" count="401"/>)",
+                       R"(<arena width="100" height="100"/>)"),
+      "env.xml");
+  CHECK_FALSE(load.environment.has_value());
+  CHECK(load.diagnostics.size() == 1);
+  CHECK(load.diagnostics.mentions("env.xml:3: <blocks>: 1001 blocks; at most 1000 are allowed"));
+}
+
+TEST_CASE("random blocks with no free spot are reported once, not once per random element") {
+  // 25 fixed blocks tile the 2 m x 2 m search area edge to edge: no room is left.
+  std::string fixed;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 5; ++j) {
+      fixed += R"(<block type="A" x=")" + std::to_string(1.2 + 0.4 * i) + R"(" y=")" +
+               std::to_string(1.2 + 0.4 * j) + R"("/>)";
+    }
+  }
+  const std::string xml = join({
+      R"(<environment seed="3">)",
+      R"(  <arena width="20" height="20"/>)",
+      R"(  <blocks size="0.4">)" + fixed,
+      R"(    <random type="B" count="1"/>)",
+      R"(    <random type="C" count="1"/>)",
+      R"(  </blocks>)",
+      R"(  <searchArea x="1" y="1" width="2" height="2"/>)",
+      R"(  <building x="2" y="18" cells="30"/>)",
+      R"(  <bTower x="2" y="9"/>)",
+      R"(  <cTower x="4" y="9"/>)",
+      R"(</environment>)",
+  });
+  const EnvironmentLoad load = parseEnvironment(xml, "crowded.xml");
+  INFO(load.diagnostics.str());
+  CHECK_FALSE(load.environment.has_value());
+  CHECK(load.diagnostics.size() == 1);
+  CHECK(load.diagnostics.mentions(
+      "crowded.xml:4: <random>: could not place block 1 of 1 in the search area without overlap"));
+}
+
+TEST_CASE("an environment at the edge of every limit loads and steps in Box2D") {
+  // The largest arena, the smallest bodies, the heaviest, the fastest a step allows.
+  const std::string xml = join({
+      R"(<environment seed="5">)",
+      R"(  <arena width="1000" height="1000" wallThickness="100"/>)",
+      R"(  <physics turnSeconds="10" stepsPerTurn="1000" gravity="100"/>)",
+      R"(  <robots radius="0.02" maxSpeed="100" density="100000" friction="10"/>)",
+      R"(  <blocks size="0.02" density="100000" groundFriction="10" friction="10">)",
+      R"(    <block type="A" x="999.985" y="0.015" angle="1000"/>)",
+      R"(    <random type="B" count="3"/>)",
+      R"(  </blocks>)",
+      R"(  <building x="500" y="990" cellSize="10" cells="4"/>)",
+      R"(  <bTower x="0.01" y="999.99" cellSize="0.02"/>)",
+      R"(  <cTower x="999.99" y="999.99" cellSize="0.02"/>)",
+      R"(</environment>)",
+  });
+  const EnvironmentLoad load = parseEnvironment(xml, "edge.xml");
+  INFO(load.diagnostics.str());
+  REQUIRE(load.environment.has_value());
+  World world(*load.environment);
+  const RobotId robot = world.addRobot({500.0, 500.0}, -1000.0);
+  world.commandVelocity(robot, {100.0, 0.0});
+  world.step();
+  world.step();
+  const Vec2 p = world.robotPosition(robot);
+  // 1000 m a turn at 100 m/s: it crosses to the east wall and stops there, inside the arena.
+  CHECK(p.x == doctest::Approx(1000.0 - 0.02).epsilon(1e-4));
+  CHECK(p.y == doctest::Approx(500.0).epsilon(1e-4));
 }

@@ -50,6 +50,9 @@ struct AgentDef {
   std::optional<double> score(std::string_view capability) const;
 };
 
+/// Largest radio range, m, in an agents file or on the command line (docs/configs.md).
+inline constexpr double kMaxRadioRange = 1e6;
+
 struct RadioSettings {
   double range = 0.0;  ///< m; 0 = unlimited.
   double loss = 0.0;   ///< Per-receiver loss probability in [0, 1].

@@ -15,6 +15,32 @@
 
 namespace collbing::physics {
 
+/// What the loaders accept (docs/configs.md, "Limits"). Box2D computes in single precision
+/// and is tuned for bodies of 0.1 to 10 m moving at most 2 m per step; outside these ranges it
+/// asserts or silently misbehaves, so a file that leaves them is refused at load time.
+namespace limits {
+inline constexpr double kMaxCoordinate = 1e6;  ///< |x|, |y| of any position or direction, m
+inline constexpr double kMaxAngle = 1000.0;    ///< |angle| or |heading|, rad
+inline constexpr double kMinArena = 1.0;       ///< arena width and height, m
+inline constexpr double kMaxArena = 1000.0;
+inline constexpr double kMinWall = 0.05;  ///< wall thickness, m
+inline constexpr double kMaxWall = 100.0;
+inline constexpr double kMinBodySize = 0.02;  ///< robot radius, block side, cell side, m
+inline constexpr double kMaxBodySize = 10.0;
+inline constexpr double kMinDensity = 0.01;  ///< kg/m^2
+inline constexpr double kMaxDensity = 1e5;
+inline constexpr double kMaxFriction = 10.0;  ///< contact and floor friction coefficients
+inline constexpr double kMaxGravity = 100.0;  ///< m/s^2
+inline constexpr double kMinTurnSeconds = 1e-3;
+inline constexpr double kMaxTurnSeconds = 10.0;
+inline constexpr double kMaxSpeed = 100.0;  ///< robot maxSpeed, m/s
+/// Box2D's b2_maxTranslation: no body moves further in one step, whatever its velocity, so
+/// maxSpeed * turnSeconds / stepsPerTurn must stay below it.
+inline constexpr double kMaxStepTravel = 2.0;
+inline constexpr int kMaxBlocks = 1000;  ///< fixed plus random blocks in one environment
+inline constexpr int kMaxCells = 1000;   ///< cells of one structure
+}  // namespace limits
+
 /// Box2D stepping. One turn lasts `turn_seconds` and is split into `steps_per_turn` steps.
 struct PhysicsSettings {
   double turn_seconds = 0.1;  ///< Simulated seconds per turn (> 0).

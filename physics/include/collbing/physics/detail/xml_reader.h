@@ -30,6 +30,12 @@ struct Bounds {
   static Bounds positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
   static Bounds nonNegative() { return {0.0, std::numeric_limits<double>::infinity()}; }
   static Bounds unit() { return {0.0, 1.0}; }
+  /// [lo, hi].
+  static Bounds in(double lo, double hi) { return {lo, hi}; }
+  /// (0, hi].
+  static Bounds positiveUpTo(double hi) { return {0.0, hi, true, false}; }
+  /// [-m, m].
+  static Bounds symmetric(double m) { return {-m, m}; }
   static Bounds any() { return {}; }
 };
 
