@@ -169,27 +169,28 @@ InstanceId GoalTree::place(SpecId s, InstanceId q, const Params& p) {
   return i;
 }
 
-std::string GoalTree::triggerNew(InstanceId g, SpecId s, const Params& p) {
+std::string GoalTree::resolveParent(InstanceId g, SpecId s, InstanceId& parent) const {
   const SpecId parent_spec = *model_.goal(s).parent;
-  std::optional<InstanceId> q;
   for (std::optional<InstanceId> a = g; a; a = instances_[*a].parent) {
     if (instances_[*a].spec == parent_spec) {
-      q = *a;
-      break;
+      parent = *a;
+      return {};
     }
   }
-  if (!q) {
-    const auto scope = related(g, parent_spec);
-    if (scope.size() != 1) {
-      return "cannot place a new " + model_.goal(s).name + ": " + std::to_string(scope.size()) +
-             " instances of " + model_.goal(parent_spec).name + " are in scope of " + label(g);
-    }
-    q = scope.front();
+  const auto scope = related(g, parent_spec);
+  if (scope.size() != 1) {
+    return "cannot place a new " + model_.goal(s).name + ": " + std::to_string(scope.size()) +
+           " instances of " + model_.goal(parent_spec).name + " are in scope of " + label(g);
   }
+  parent = scope.front();
+  return {};
+}
+
+void GoalTree::triggerNew(SpecId s, InstanceId q, const Params& p) {
   if (options_.merge_duplicates) {
     Params full;
     for (const auto& name : model_.goal(s).params) {
-      if (auto it = instances_[*q].params.find(name); it != instances_[*q].params.end()) {
+      if (auto it = instances_[q].params.find(name); it != instances_[q].params.end()) {
         full[name] = it->second;
       }
     }
@@ -197,16 +198,15 @@ std::string GoalTree::triggerNew(InstanceId g, SpecId s, const Params& p) {
       full[k] = v;
     }
     const std::uint64_t full_hash = paramsHash(full);
-    for (InstanceId c : instances_[*q].children) {
+    for (InstanceId c : instances_[q].children) {
       const auto& ci = instances_[c];
       if (ci.spec == s && ci.params_hash == full_hash && ci.params == full &&
           ci.state != GoalState::kRemoved) {
-        return {};
+        return;
       }
     }
   }
-  place(s, *q, p);
-  return {};
+  place(s, q, p);
 }
 
 void GoalTree::obviateBelow(InstanceId p) {
@@ -474,15 +474,43 @@ TreeChanges GoalTree::raise(InstanceId goal, const std::string& event, const Par
       return "event " + event + " is not declared on " + model_.goal(spec).name +
              " or its ancestors";
     }
-    std::string error;
-    for (const TriggerSpec* t : model_.triggersFor(spec, event, true)) {
-      std::string e = triggerNew(goal, t->to, params);
-      if (!e.empty() && error.empty()) {
-        error = e;
+    const auto positive = model_.triggersFor(spec, event, true);
+    const auto negative = model_.triggersFor(spec, event, false);
+    // The parameters must be the ones every trigger of the event declares, no more, no fewer.
+    for (const auto* list : {&positive, &negative}) {
+      for (const TriggerSpec* t : *list) {
+        const std::set<std::string> declared(t->params.begin(), t->params.end());
+        std::set<std::string> given;
+        for (const auto& [name, value] : params) {
+          given.insert(name);
+        }
+        if (given != declared) {
+          const auto names = [](const std::set<std::string>& set) {
+            std::string out;
+            for (const std::string& n : set) {
+              out += (out.empty() ? "" : ", ") + n;
+            }
+            return "(" + out + ")";
+          };
+          return "event " + event + " takes the parameters " + names(declared) + " (its " +
+                 (t->positive ? "trigger" : "negative trigger") + " of " + model_.goal(t->to).name +
+                 "), not " + names(given);
+        }
       }
     }
+    // Every new instance's parent is found before anything changes, against the tree as it is
+    // when the event is raised: a refused event changes nothing.
+    std::vector<InstanceId> parents(positive.size());
+    for (std::size_t k = 0; k < positive.size(); ++k) {
+      if (std::string e = resolveParent(goal, positive[k]->to, parents[k]); !e.empty()) {
+        return e;
+      }
+    }
+    for (std::size_t k = 0; k < positive.size(); ++k) {
+      triggerNew(positive[k]->to, parents[k], params);
+    }
     std::vector<InstanceId> victims;
-    for (const TriggerSpec* t : model_.triggersFor(spec, event, false)) {
+    for (const TriggerSpec* t : negative) {
       for (InstanceId i : related(goal, t->to)) {
         const auto& ig = instances_[i];
         if (ig.params == params &&
@@ -495,7 +523,7 @@ TreeChanges GoalTree::raise(InstanceId goal, const std::string& event, const Par
     for (InstanceId i : victims) {
       removeTree(i);
     }
-    return error;
+    return {};
   });
 }
 

@@ -424,3 +424,25 @@ TEST_CASE("the object construction models run to completion with the seed's thre
   CHECK(team.executor["Push-object-B(object=B1,x=1,y=2)"] == "b");
   CHECK(team.executor["Push-object-A(object=A1,x=1,y=1)"] == "ac");
 }
+
+TEST_CASE("an event with parameters its trigger does not declare is refused and changes nothing") {
+  const GoalModel goals = modelFrom(kGoals);
+  const RoleModel roles = rolesFrom(kRoles);
+  Team team;
+  team.add("solo", goals, roles, {{"Move", 1.0}}, {0, 0});
+  team.start();
+  ControlComponent& c = *team.robots[0]->control;
+  const auto setup = c.goalTree().activeLeaves();
+  REQUIRE(setup.size() == 1);
+  const core::TaskId id = c.taskOf(setup.front()).id;
+  const std::size_t before = c.goalTree().size();
+  CHECK_FALSE(c.raiseEvent(id, "spawn", {{"count", "1"}}));
+  CHECK(c.goalTree().size() == before);
+  CHECK(countSpec(c.goalTree(), "Search") == 0);
+  REQUIRE(c.problems().size() == 1);
+  CHECK(c.problems().front() ==
+        "event spawn from Setup refused: event spawn takes the parameters (n) (its trigger of "
+        "Search), not (count)");
+  CHECK(c.raiseEvent(id, "spawn", {{"n", "1"}}));
+  CHECK(countSpec(c.goalTree(), "Search") == 1);
+}

@@ -303,3 +303,56 @@ TEST_CASE("equal parameters hash alike and a shifted split between name and valu
   CHECK(paramsHash({{"n", "1"}}) != paramsHash({{"n", "2"}}));
   CHECK(paramsHash({}) != paramsHash({{"", ""}}));
 }
+
+TEST_CASE("a partly refused event changes nothing: no trigger, no removal, no settling") {
+  // go triggers Fetch (placeable) and Item, whose parent Box has two instances in scope once a
+  // second Box is learned from outside: Item cannot be placed, so the whole event is refused.
+  GoalTree tree(modelFrom(R"(<goalModel>
+    <goal name="Root" type="and">
+      <goal name="Watch">
+        <trigger event="go" target="Fetch"/>
+        <trigger event="go" target="Item"/>
+        <negativeTrigger event="go" target="Keep"/>
+      </goal>
+      <goal name="Fetch"/>
+      <goal name="Box" type="and"><goal name="Keep"/><goal name="Item"/></goal>
+    </goal></goalModel>)"));
+  tree.initialize();
+  REQUIRE(tree.create(*tree.model().find("Box"), {}).ok());
+  check(tree, {.active = "Root[1] Watch[1] Box[1] Keep[1] Box[2] Keep[2]"});
+  const std::size_t before = tree.size();
+  const TreeChanges c = tree.raise(id(tree, "Watch[1]"), "go", {});
+  CHECK_FALSE(c.ok());
+  CHECK(c.error == "cannot place a new Item: 2 instances of Box are in scope of Watch[1]");
+  CHECK(c.created.empty());
+  CHECK(c.added.empty());
+  CHECK(c.removed.empty());
+  CHECK(tree.size() == before);
+  CHECK(tree.count(*tree.model().find("Fetch")) == 0);
+  check(tree, {.active = "Root[1] Watch[1] Box[1] Keep[1] Box[2] Keep[2]"});
+}
+
+TEST_CASE("an event's parameters must be exactly those its trigger declares") {
+  GoalTree tree(modelFrom(R"(<goalModel>
+    <goal name="Root" type="and">
+      <goal name="Search">
+        <trigger event="found" target="Fetch"><parameter name="item"/><parameter name="x"/></trigger>
+        <negativeTrigger event="lost" target="Fetch"><parameter name="item"/></negativeTrigger>
+      </goal>
+      <goal name="Fetch"><parameter name="item"/><parameter name="x"/></goal>
+    </goal></goalModel>)"));
+  tree.initialize();
+  const InstanceId search = id(tree, "Search[1]");
+  TreeChanges c = tree.raise(search, "found", {{"item", "a"}});
+  CHECK(c.error == "event found takes the parameters (item, x) (its trigger of Fetch), not (item)");
+  c = tree.raise(search, "found", {{"item", "a"}, {"x", "1"}, {"colour", "red"}});
+  CHECK(c.error ==
+        "event found takes the parameters (item, x) (its trigger of Fetch), not (colour, item, x)");
+  c = tree.raise(search, "lost", {});
+  CHECK(c.error ==
+        "event lost takes the parameters (item) (its negative trigger of Fetch), not ()");
+  CHECK(tree.size() == 2);
+  c = tree.raise(search, "found", {{"item", "a"}, {"x", "1"}});
+  REQUIRE(c.ok());
+  CHECK(labelsOf(tree, c.added) == "Fetch[1]");
+}

@@ -95,7 +95,8 @@ class GoalTree {
   /// User event `event(params)` raised by an Active instance: creates an instance of every
   /// goal its positive triggers name, and removes the live related instances whose parameters
   /// equal `params` for its negative triggers. The event must be declared on the instance's
-  /// goal or one of its ancestors.
+  /// goal or one of its ancestors, and the names in `params` must be exactly the parameters
+  /// each of its triggers declares. Atomic: a refused event (error set) changes nothing.
   TreeChanges raise(InstanceId goal, const std::string& event, const Params& params);
 
   /// Achievement learned from outside (another robot): like achieve(), but also accepted for
@@ -141,7 +142,11 @@ class GoalTree {
   TreeChanges apply(Op&& op);
   InstanceId newInstance(SpecId spec, std::optional<InstanceId> parent, const Params& trigger);
   void formTree(InstanceId x);
-  std::string triggerNew(InstanceId g, SpecId s, const Params& p);
+  /// The instance under which an event of `g` places a new instance of `s` (its parent
+  /// goal's instance on g's path, else the one in scope); an error when there is none or many.
+  std::string resolveParent(InstanceId g, SpecId s, InstanceId& parent) const;
+  /// Places a new instance of `s` under `q`, unless merge_duplicates finds an equal one.
+  void triggerNew(SpecId s, InstanceId q, const Params& p);
   InstanceId place(SpecId s, InstanceId q, const Params& p);
   void finish(InstanceId p, GoalState state);
   void obviateBelow(InstanceId p);
