@@ -1,5 +1,6 @@
 #include "collbing/organization/model_io.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -11,6 +12,13 @@
 namespace collbing::org {
 
 namespace {
+
+/// Elements of one kind (goals, roles, capabilities, agent types) a model file may declare,
+/// and how deep <goal> elements may nest: keeps the loaders' and GoalTree's recursion shallow.
+constexpr std::size_t kMaxModelElements = 1000;
+constexpr int kMaxGoalDepth = 100;
+/// Goal preferences lie in [0, kMaxPreference].
+constexpr double kMaxPreference = 1e6;
 
 std::string quoted(const std::string& s) {
   return "'" + s + "'";
@@ -105,7 +113,44 @@ struct Ctx {
       error(n, std::string(attr) + "=" + quoted(v) + " is not a number");
       return fallback;
     }
+    if (!std::isfinite(d)) {
+      error(n, std::string(attr) + "=" + quoted(v) + " is not a finite number");
+      return fallback;
+    }
     return d;
+  }
+  /// A goal's preference: a finite number in [0, kMaxPreference].
+  double preference(const pugi::xml_node& n) {
+    const double p = number(n, "preference", 1.0);
+    if (!(p >= 0.0 && p <= kMaxPreference)) {
+      error(n, "preference=" + quoted(trim(n.attribute("preference").value())) +
+                   " must be in [0, 1e6]");
+      return 1.0;
+    }
+    return p;
+  }
+  /// Reports (at `root`) a file declaring more than kMaxModelElements elements `tag`, counted
+  /// anywhere below `root`; true when within the limit.
+  bool withinLimit(const pugi::xml_node& root, const char* tag, const char* what) {
+    std::size_t count = 0;
+    // Every element below root, in document order, without recursion.
+    for (pugi::xml_node d = root.first_child(); d;) {
+      count += d.type() == pugi::node_element && std::string_view(d.name()) == tag ? 1 : 0;
+      if (d.first_child()) {
+        d = d.first_child();
+        continue;
+      }
+      while (d != root && !d.next_sibling()) {
+        d = d.parent();
+      }
+      d = d == root ? pugi::xml_node() : d.next_sibling();
+    }
+    if (count > kMaxModelElements) {
+      error(root, "more than " + std::to_string(kMaxModelElements) + " " + what + " (" +
+                      std::to_string(count) + ")");
+      return false;
+    }
+    return true;
   }
 };
 
@@ -131,8 +176,12 @@ pugi::xml_node rootElement(const pugi::xml_document& doc) {
 
 // --- collbing <goalModel> ---------------------------------------------------------------------
 
-void parseOurGoal(Ctx& ctx, const pugi::xml_node& n, const std::string& parent,
-                  GoalModelBuilder& b) {
+void parseOurGoal(Ctx& ctx, const pugi::xml_node& n, const std::string& parent, GoalModelBuilder& b,
+                  int depth) {
+  if (depth > kMaxGoalDepth) {
+    ctx.error(n, "goals nest more than " + std::to_string(kMaxGoalDepth) + " levels deep");
+    return;
+  }
   ctx.onlyAttributes(n, {"name", "type", "auctioned", "preference"});
   const std::string name = ctx.required(n, "name");
   Decomposition d = Decomposition::kAnd;
@@ -143,7 +192,7 @@ void parseOurGoal(Ctx& ctx, const pugi::xml_node& n, const std::string& parent,
     ctx.error(n, "type=" + quoted(type) + " of goal " + quoted(name) + " must be and or or");
   }
   const bool auctioned = ctx.boolean(n, "auctioned", true);
-  const double preference = ctx.number(n, "preference", 1.0);
+  const double preference = ctx.preference(n);
   std::vector<std::string> params;
   for (const auto& c : n.children()) {
     if (c.type() != pugi::node_element) {
@@ -170,7 +219,7 @@ void parseOurGoal(Ctx& ctx, const pugi::xml_node& n, const std::string& parent,
       continue;
     }
     if (tag == "goal") {
-      parseOurGoal(ctx, c, name, b);
+      parseOurGoal(ctx, c, name, b, depth + 1);
     } else if (tag == "trigger" || tag == "negativeTrigger") {
       ctx.onlyAttributes(c, {"event", "target"});
       const std::string event = ctx.required(c, "event");
@@ -212,6 +261,9 @@ void parseOurGoal(Ctx& ctx, const pugi::xml_node& n, const std::string& parent,
 
 std::optional<GoalModel> parseOurGoals(Ctx& ctx, const pugi::xml_node& root) {
   const std::size_t start = ctx.diags.size();
+  if (!ctx.withinLimit(root, "goal", "goals")) {
+    return std::nullopt;
+  }
   ctx.onlyAttributes(root, {"name", "root", "version"});
   GoalModelBuilder b(trim(root.attribute("name").value()));
   const std::string root_name = trim(root.attribute("root").value());
@@ -226,7 +278,7 @@ std::optional<GoalModel> parseOurGoals(Ctx& ctx, const pugi::xml_node& root) {
     const std::string tag = c.name();
     if (tag == "goal") {
       any = true;
-      parseOurGoal(ctx, c, "", b);
+      parseOurGoal(ctx, c, "", b, 1);
     } else if (tag != "description") {
       ctx.error(c, "unexpected <" + tag + "> in <goalModel>");
     }
@@ -254,6 +306,9 @@ std::vector<std::string> childRefs(const pugi::xml_node& rel) {
 
 std::optional<GoalModel> parseAgentToolGoals(Ctx& ctx, const pugi::xml_node& root) {
   const std::size_t start = ctx.diags.size();
+  if (!ctx.withinLimit(root, "Goal", "goals") || !ctx.withinLimit(root, "child", "references")) {
+    return std::nullopt;
+  }
   GoalModelBuilder b(trim(root.attribute("name").value()));
   // Pass 1: ids -> names (ids are unique only within this file; references may point forward).
   std::map<std::string, std::string> name_of;
@@ -296,7 +351,7 @@ std::optional<GoalModel> parseAgentToolGoals(Ctx& ctx, const pugi::xml_node& roo
       ctx.error(g, "goal " + quoted(name) + " has both <and> and <or> children");
     }
     b.addGoal(name, "", has_or ? Decomposition::kOr : Decomposition::kAnd, params, ctx.at(g), true,
-              ctx.number(g, "preference", 1.0));
+              ctx.preference(g));
     for (const auto& rel : g.children()) {
       if (rel.type() != pugi::node_element) {
         continue;
@@ -352,6 +407,11 @@ std::optional<GoalModel> parseAgentToolGoals(Ctx& ctx, const pugi::xml_node& roo
 
 std::optional<RoleModel> parseOurRoles(Ctx& ctx, const pugi::xml_node& root) {
   const std::size_t start = ctx.diags.size();
+  if (!ctx.withinLimit(root, "role", "roles") ||
+      !ctx.withinLimit(root, "capability", "capabilities") ||
+      !ctx.withinLimit(root, "agent", "agent types")) {
+    return std::nullopt;
+  }
   ctx.onlyAttributes(root, {"name", "version"});
   RoleModelBuilder b(trim(root.attribute("name").value()));
   for (const auto& c : root.children()) {
@@ -435,6 +495,11 @@ std::optional<RoleModel> parseOurRoles(Ctx& ctx, const pugi::xml_node& root) {
 
 std::optional<RoleModel> parseAgentToolRoles(Ctx& ctx, const pugi::xml_node& root) {
   const std::size_t start = ctx.diags.size();
+  if (!ctx.withinLimit(root, "Role", "roles") ||
+      !ctx.withinLimit(root, "Capability", "capabilities") ||
+      !ctx.withinLimit(root, "child", "references")) {
+    return std::nullopt;
+  }
   RoleModelBuilder b(trim(root.attribute("name").value()));
   std::map<std::string, std::string> caps, goals, roles;  // file-scoped id -> name
   std::set<std::string> ids;

@@ -187,3 +187,67 @@ TEST_CASE("malformed XML is reported at its line") {
   INFO(diags.str());
   CHECK(diags.mentions("m.xml:3: malformed XML"));
 }
+
+// --- Hostile input ----------------------------------------------------------------------------
+
+TEST_CASE("a preference or score that is not a finite number is reported at its line") {
+  core::Diagnostics diags;
+  CHECK_FALSE(parseGoalModel(R"(<goalModel>
+<goal name="Root" preference="nan"><goal name="A" preference="1e400"/><goal name="B" preference="-2"/></goal>
+</goalModel>)",
+                             "p.xml", diags)
+                  .has_value());
+  INFO(diags.str());
+  CHECK(diags.size() == 3);
+  CHECK(diags.mentions("p.xml:2: preference='nan' is not a finite number"));
+  CHECK(diags.mentions("p.xml:2: preference='1e400' is not a finite number"));
+  CHECK(diags.mentions("p.xml:2: preference='-2' must be in [0, 1e6]"));
+
+  core::Diagnostics roles;
+  CHECK_FALSE(parseRoleModel(R"(<roleModel>
+<capability name="Move"/>
+<role name="R"><requires capability="Move"/><achieves goal="G" score="nan"/></role>
+<agent name="T"><possesses capability="Move" score="inf"/></agent>
+</roleModel>)",
+                             "r.xml", roles)
+                  .has_value());
+  INFO(roles.str());
+  CHECK(roles.mentions("r.xml:3: score='nan' is not a finite number"));
+  CHECK(roles.mentions("r.xml:4: score='inf' is not a finite number"));
+}
+
+TEST_CASE("goals nested more than 100 deep are refused instead of recursing without bound") {
+  std::string xml = "<goalModel>";
+  for (int i = 0; i < 150; ++i) {
+    xml += "<goal name=\"G" + std::to_string(i) + "\">";
+  }
+  for (int i = 0; i < 150; ++i) {
+    xml += "</goal>";
+  }
+  xml += "</goalModel>";
+  core::Diagnostics diags;
+  CHECK_FALSE(parseGoalModel(xml, "deep.xml", diags).has_value());
+  CHECK(diags.mentions("deep.xml:1: goals nest more than 100 levels deep"));
+}
+
+TEST_CASE("a model file with more than 1000 goals or roles is refused") {
+  std::string goals = "<goalModel><goal name=\"Root\">";
+  for (int i = 0; i < 1001; ++i) {
+    goals += "<goal name=\"G" + std::to_string(i) + "\"/>";
+  }
+  goals += "</goal></goalModel>";
+  core::Diagnostics diags;
+  CHECK_FALSE(parseGoalModel(goals, "many.xml", diags).has_value());
+  CHECK(diags.size() == 1);
+  CHECK(diags.mentions("many.xml:1: more than 1000 goals (1002)"));
+
+  std::string roles = "<RoleDiagram>";
+  for (int i = 0; i < 1001; ++i) {
+    roles += "<Role id=\"r" + std::to_string(i) + "\" name=\"R" + std::to_string(i) + "\"/>";
+  }
+  roles += "</RoleDiagram>";
+  core::Diagnostics rdiags;
+  CHECK_FALSE(parseRoleModel(roles, "many.role", rdiags).has_value());
+  CHECK(rdiags.size() == 1);
+  CHECK(rdiags.mentions("many.role:1: more than 1000 roles (1001)"));
+}
