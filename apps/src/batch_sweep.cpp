@@ -227,6 +227,20 @@ core::Diagnostics checkSweep(const Sweep& sweep, std::string_view where) {
   if (sweep.max_turns < 1) {
     d.add(file, 0, "max turns must be at least 1");
   }
+  // Every run is expanded into memory before the first one starts.
+  constexpr double kMaxRuns = 1e6;
+  const double runs =
+      static_cast<double>(sweep.scenarios.size()) * static_cast<double>(sweep.allocators.size()) *
+      static_cast<double>(sweep.failures.size()) * static_cast<double>(sweep.losses.size()) *
+      static_cast<double>(sweep.seeds.size());
+  if (runs > kMaxRuns) {
+    const std::string count =
+        runs < 1e18 ? std::to_string(static_cast<std::uint64_t>(runs)) : formatReal(runs);
+    d.add(file, 0,
+          "the sweep has " + count +
+              " runs; at most 1000000 are allowed (split it into several "
+              "experiments)");
+  }
   return d;
 }
 
@@ -448,7 +462,8 @@ SweepLoad parseExperiment(std::string_view xml, std::string_view filename,
   }
   sweep.max_turns = r.integer(root, "maxTurns", sweep.max_turns, 1, 100000000);
   if (root.attribute("range")) {
-    sweep.range = r.real(root, "range", 0.0, physics::detail::Bounds::nonNegative());
+    sweep.range =
+        r.real(root, "range", 0.0, physics::detail::Bounds::in(0.0, caps::kMaxRadioRange));
   }
   bool seen_loss = false, seen_seeds = false, seen_allocators = false, seen_failures = false;
   const auto once = [&](const pugi::xml_node& node, bool& seen) {

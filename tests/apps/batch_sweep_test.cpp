@@ -231,6 +231,11 @@ TEST_CASE("bad experiment files are reported with their file and line") {
        "bad.xml:2: <scenario>: unknown attribute 'lable'"},
       {"<experiment>\n  <loss values=\"0\">\n</experiment>", "bad.xml:3: malformed XML"},
       {"<sweep/>", "bad.xml:1: <sweep>: the root element must be <experiment>"},
+      // Hostile sizes: a sweep too big to expand, a radio range beyond the limit.
+      {"<experiment>\n  <loss values=\"0 0.5\"/>\n  <seeds count=\"1000000\"/>\n</experiment>",
+       "bad.xml: the sweep has 2000000 runs; at most 1000000 are allowed"},
+      {"<experiment range=\"1e300\"/>",
+       "bad.xml:1: <experiment>: attribute 'range' = 1e+300 must be in [0, 1e+06]"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.xml);
