@@ -21,5 +21,12 @@ function(collbing_target_defaults target)
                                               -fno-omit-frame-pointer -fno-sanitize-recover=all)
       target_link_options(${target} PUBLIC -fsanitize=${COLLBING_SANITIZE})
     endif()
+    if(COLLBING_BUILD_FUZZERS)
+      # Coverage for libFuzzer in every library a fuzz target links; the targets themselves
+      # link the fuzzer's main (fuzz/CMakeLists.txt).
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                               -fno-omit-frame-pointer -fno-sanitize-recover=all)
+      target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+    endif()
   endif()
 endfunction()

@@ -9,4 +9,6 @@ apt-get install -y -qq --no-install-recommends \
   libspdlog-dev libfmt-dev nlohmann-json3-dev \
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core \
   libbenchmark-dev gnuplot-nox >/dev/null
+# clang and its libFuzzer/sanitizer runtimes: tools/run-fuzzers.sh (docs/fuzzing.md).
+apt-get install -y -qq --no-install-recommends clang-14 libclang-rt-14-dev >/dev/null
 echo "collbing: build dependencies installed"
