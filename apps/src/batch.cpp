@@ -13,6 +13,7 @@
 #include "batch_stats.h"
 #include "batch_sweep.h"
 #include "commands.h"
+#include "option_values.h"
 
 namespace collbing::app {
 
@@ -230,9 +231,9 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
   batch->add_option("--seed-list", args->seed_list, "explicit seeds, e.g. 4,9");
   batch->add_option("--allocator", args->allocator, "demircf, central, or both: demircf,central");
   batch->add_option("--max-turns", args->max_turns, "turn limit per run (default 20000)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator([](std::string& t) { return checkMaxTurnsOption(t); }, "[1, 1e8]"));
   batch->add_option("--range", args->range, "radio range in metres (0: unlimited)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Validator([](std::string& t) { return checkRangeOption(t); }, "[0, 1e6]"));
   batch->add_option("--env", args->files.environment, "environment file (default: built in)");
   batch->add_option("--agents", args->files.agents, "agents file (default: built in)");
   batch->add_option("--costs", args->files.costs, "cost-function file (default: built in)");

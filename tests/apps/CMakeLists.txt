@@ -78,6 +78,9 @@ collbing_cli_test("a radio range that is not a number exits 2" 2
 collbing_cli_test("a turn limit that is not a whole number exits 2" 2
                   "--max-turns: '1e3' is not a whole number in \\[1, 100000000\\]"
                   run --max-turns 1e3)
+collbing_cli_test("batch refuses a radio range that is not a number" 2
+                  "--range: 'nan' is not a number in \\[0, 1e\\+06\\]"
+                  batch --range nan --seeds 1 --out batch-range-nan.csv)
 collbing_cli_test("a failure turn beyond 12 digits exits 2" 2
                   "--fail 'ac1@1234567890123': the turn must be a whole number"
                   run --fail ac1@1234567890123)
