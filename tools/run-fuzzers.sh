@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ with clang, AddressSanitizer and UndefinedBehaviorSanitizer
 # into their own build folder, and runs each for SECONDS (default 25) from a seed corpus of the
-# shipped configuration files and test data. Fails on any crash, leak, timeout (an input taking
+# shipped configuration files and test data, with the format's dictionary (fuzz/dict/). Fails on any crash, leak, timeout (an input taking
 # more than 10 s) or out-of-memory (more than 2 GB). Prints the executions per target.
 #   tools/run-fuzzers.sh [SECONDS] [TARGET...]       e.g. tools/run-fuzzers.sh 25
 # Environment: BUILD_DIR (default build-fuzz), CXX (default clang++-14), FUZZ_JOBS (build jobs, 2).
@@ -51,7 +51,8 @@ for t in "${targets[@]}"; do
   if ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
      UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
      "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-       -max_len=16384 -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1; then
+       -max_len=16384 -dict="fuzz/dict/$t.dict" -print_final_stats=1 \
+       -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1; then
     runs=$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+)/\1/p' "$log" | tail -n 1)
     summary+=("$(printf '%-15s %10s executions in %s s' "$t" "${runs:-?}" "$seconds")")
   else
