@@ -24,12 +24,14 @@ endforeach()
 # whole runs through the library.
 collbing_add_test_suite(app_tests
   cost_functions_test.cpp
+  option_values_test.cpp
   oracle_test.cpp
   scenario_test.cpp
   simulation_test.cpp
   trace_test.cpp
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)  # option_values.h
 
 # Golden completion times: tests/golden/completion_times.csv, checked exactly.
 collbing_add_test_suite(golden_tests golden_test.cpp)
