@@ -15,4 +15,6 @@ apt-get install -y -qq --no-install-recommends \
 # A single-node Slurm for tools/test-slurm.sh (CI's last step), which starts and stops the
 # daemons itself; no service needs to run.
 apt-get install -y -qq --no-install-recommends slurm-wlm munge >/dev/null
+# clang and its libFuzzer/sanitizer runtimes: tools/run-fuzzers.sh (docs/fuzzing.md).
+apt-get install -y -qq --no-install-recommends clang-14 libclang-rt-14-dev >/dev/null
 echo "collbing: build dependencies installed"

@@ -24,6 +24,7 @@ endforeach()
 # whole runs through the library.
 collbing_add_test_suite(app_tests
   cost_functions_test.cpp
+  option_values_test.cpp
   oracle_test.cpp
   recovery_test.cpp
   scenario_test.cpp
@@ -31,6 +32,7 @@ collbing_add_test_suite(app_tests
   trace_test.cpp
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)  # option_values.h
 
 # The viewer's server (issue 15): the live feed's controls and pacing, the page and trace
 # served, paths outside them refused.
@@ -70,6 +72,26 @@ collbing_cli_test("an unknown agent in --fail exits 2 naming the agents file" 2
                   run --fail ghost@10)
 collbing_cli_test("a malformed --fail exits 2" 2 "expected NAME@TURN" run --fail ac1)
 collbing_cli_test("a missing file exits 2 naming it" 2 "nope.xml: cannot" run --env nope.xml)
+# Hostile numbers: refused with file:line (or the option's name) and exit 2, never a crash.
+collbing_cli_test("an arena of 1e308 m exits 2 with file and line" 2
+                  "tests/apps/data/huge-arena.xml:4: <arena>: attribute 'width' = 1e\\+308 must be in \\[1, 1000\\]"
+                  run --env tests/apps/data/huge-arena.xml)
+collbing_cli_test("a negative seed exits 2" 2 "--seed: '-1' is not a seed" run --seed -1)
+collbing_cli_test("a seed above 2^64 - 1 exits 2" 2 "--seed: '18446744073709551616' is not a seed"
+                  run --seed 18446744073709551616)
+collbing_cli_test("a loss rate that is not a number exits 2" 2
+                  "--loss: 'nan' is not a number in \\[0, 1\\]" run --loss nan)
+collbing_cli_test("a radio range that is not a number exits 2" 2
+                  "--range: 'nan' is not a number in \\[0, 1e\\+06\\]" run --range nan)
+collbing_cli_test("a turn limit that is not a whole number exits 2" 2
+                  "--max-turns: '1e3' is not a whole number in \\[1, 100000000\\]"
+                  run --max-turns 1e3)
+collbing_cli_test("batch refuses a radio range that is not a number" 2
+                  "--range: 'nan' is not a number in \\[0, 1e\\+06\\]"
+                  batch --range nan --seeds 1 --out batch-range-nan.csv)
+collbing_cli_test("a failure turn beyond 12 digits exits 2" 2
+                  "--fail 'ac1@1234567890123': the turn must be a whole number"
+                  run --fail ac1@1234567890123)
 collbing_cli_test("validate accepts the shipped configuration" 0 "scenario OK" validate)
 collbing_cli_test("validate summarizes goal and role model files" 0 "goal model"
                   validate configs/CollBingGoals.xml configs/CollBingRoles.xml)
