@@ -15,6 +15,7 @@ configure_file(src/app_default_configs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/app_de
 add_library(collbing_app STATIC
   src/central.cpp
   src/cost_functions.cpp
+  src/generator.cpp
   src/oracle.cpp
   src/robot.cpp
   src/scenario.cpp
@@ -40,8 +41,10 @@ target_include_directories(collbing_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src
 target_link_libraries(collbing_batch PUBLIC collbing_app PRIVATE pugixml::pugixml Threads::Threads)
 collbing_target_defaults(collbing_batch)
 
-# CLI11 is heavy to compile: it is included by main.cpp, commands.cpp and frames.cpp only.
-add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp)
+# CLI11 is heavy to compile: it is included by main.cpp, commands.cpp, frames.cpp, batch.cpp and
+# scenario_command.cpp only.
+add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp
+  src/scenario_command.cpp)
 target_include_directories(collbing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing PRIVATE collbing_app collbing_batch CLI11::CLI11)
 if(TARGET collbing_render)

@@ -28,10 +28,10 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.h"
+#include "collbing/app/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/agents_config.h"
-#include "collbing/core/random.h"
 #include "collbing/physics/world.h"
 
 namespace {
@@ -113,7 +113,8 @@ Options parse(int argc, char** argv) {
   return o;
 }
 
-/// The scaled scenario: see the file comment.
+/// The scaled scenario: see the file comment. Sizes above 6 come from the shared generator
+/// (collbing/app/generator.h: row layout, robots in rows).
 Scenario scaledScenario(int robots, std::uint64_t seed) {
   const auto load = collbing::app::loadScenario({}, seed);
   if (!load.scenario) {
@@ -121,94 +122,19 @@ Scenario scaledScenario(int robots, std::uint64_t seed) {
     std::exit(1);
   }
   Scenario sc = *load.scenario;
-  const int s = robots / 6;
-  if (s == 1) {
+  if (robots == 6) {
     return sc;
   }
-  namespace ph = collbing::physics;
-  ph::EnvironmentDef& env = sc.environment;
-  const double cell = env.building.cell_size;
-  const int n_a = 3 * s, n_b = 2 * s, n_c = 2 * s, n_blocks = n_a + n_b + n_c;
-  // Row along the north wall: cTower, 2.25 m, building, 2.25 m, bTower (the default's layout:
-  // cTower at x = 4, building at 7, bTower at 12.5 for s = 1).
-  const double row_end =
-      4.0 + cell * (n_c - 1) + 2.75 + cell * (n_blocks - 1) + 2.75 + cell * (n_b - 1) + 0.25;
-  const double side = 20.0 * std::sqrt(static_cast<double>(s));
-  const double width = std::max(side, row_end + 4.0);
-  const double height = side * side / width;
-  env.arena_width = width;
-  env.arena_height = height;
-  const double y_row = height - 2.5;
-  const auto row = [&](ph::StructureDef& st, double x, int cells) {
-    st.origin = {x, y_row};
-    st.cell_count = cells;
-    return x + cell * (cells - 1);
-  };
-  double x = row(env.c_tower, 4.0, n_c);
-  x = row(env.building, x + 2.25 + 0.5, n_blocks);
-  row(env.b_tower, x + 2.25 + 0.5, n_b);
-  // Robots: rows from the south wall, 1.2 m apart, searchers, then A/C, then B (as the default).
-  sc.agents.agents.clear();
-  const int per_row = static_cast<int>((width - 2.0) / 1.2);
-  const char* kinds[3] = {"searcher", "ac", "b"};
-  const collbing::caps::AgentType types[3] = {collbing::caps::AgentType::Searcher,
-                                              collbing::caps::AgentType::AC,
-                                              collbing::caps::AgentType::B};
-  double top_robot = 0.0;
-  for (int k = 0; k < 3; ++k) {
-    for (int i = 0; i < 2 * s; ++i) {
-      const int idx = static_cast<int>(sc.agents.agents.size());
-      collbing::caps::AgentDef a;
-      a.name = std::string(kinds[k]) + std::to_string(i + 1);
-      a.type = types[k];
-      a.position = {1.5 + 1.2 * (idx % per_row), 1.0 + 1.2 * (idx / per_row)};
-      a.heading = 1.5708;
-      a.capabilities = collbing::caps::defaultCapabilities(a.type);
-      top_robot = std::max(top_robot, a.position.y);
-      sc.agents.agents.push_back(std::move(a));
-    }
-  }
-  // Search area: the default's fractions of the arena, starting above the robots' rows.
-  const double y0 = std::max(0.125 * height, top_robot + 1.5);
-  const double y1 = std::min(0.75 * height, y_row - 2.0);
-  env.search_area = {{0.05 * width, y0}, {0.95 * width, y1}};
-  // Blocks: uniform in the search area, centres at least 1 m apart (a grid of 1 m cells).
-  env.blocks.clear();
-  collbing::core::Rng rng(collbing::core::Rng::deriveSeed(seed, "mission_bench_blocks"));
-  const int gw = static_cast<int>(width) + 2;
-  std::vector<std::vector<ph::Vec2>> grid(static_cast<std::size_t>(gw) *
-                                          (static_cast<int>(height) + 2));
-  const auto cellOf = [&](ph::Vec2 p) {
-    return static_cast<std::size_t>(static_cast<int>(p.y) * gw + static_cast<int>(p.x));
-  };
-  for (int i = 0; i < n_blocks; ++i) {
-    ph::BlockDef b;
-    b.type = i < n_a ? ph::BlockType::A : (i < n_a + n_b ? ph::BlockType::B : ph::BlockType::C);
-    for (;;) {
-      const ph::Vec2 p{rng.uniform(0.05 * width + 0.5, 0.95 * width - 0.5),
-                       rng.uniform(y0 + 0.5, y1 - 0.5)};
-      bool clear = true;
-      for (int dy = -1; dy <= 1 && clear; ++dy) {
-        for (int dx = -1; dx <= 1 && clear; ++dx) {
-          const ph::Vec2 q{p.x + dx, p.y + dy};
-          for (const ph::Vec2& o : grid[cellOf(q)]) {
-            clear = clear && std::hypot(o.x - p.x, o.y - p.y) >= 1.0;
-          }
-        }
-      }
-      if (clear) {
-        b.position = p;
-        grid[cellOf(p)].push_back(p);
-        break;
-      }
-    }
-    env.blocks.push_back(b);
-  }
-  const auto problems = collbing::caps::checkAgainstEnvironment(sc.agents, env, "mission_bench");
-  if (!problems.empty()) {
-    std::fprintf(stderr, "mission_bench: the scaled scenario is invalid\n");
+  collbing::app::GeneratorOptions g;
+  g.robots = robots;
+  g.seed = seed;
+  auto generated = collbing::app::generateScenario(g);
+  if (!generated.scenario) {
+    std::fprintf(stderr, "mission_bench: %s\n", generated.error.c_str());
     std::exit(1);
   }
+  sc.environment = std::move(generated.scenario->environment);
+  sc.agents = std::move(generated.scenario->agents);
   return sc;
 }
 

@@ -30,6 +30,8 @@ struct ExtraCommand {
 
 /// `collbing batch`, `collbing merge`, `collbing summarize` (batch.cpp).
 std::vector<ExtraCommand> addBatchCommands(CLI::App& cli);
+/// `collbing scenario` (scenario_command.cpp).
+ExtraCommand addScenarioCommand(CLI::App& cli);
 
 /// Frame dumping options of `collbing run`.
 struct FrameOptions {

@@ -124,7 +124,8 @@ int main(int argc, char** argv) {
   tree->add_option("file", tree_file, "goal model (default: built in)");
   tree->add_flag("--dot", dot, "Graphviz DOT instead of text");
 
-  const auto extra = app::addBatchCommands(cli);
+  auto extra = app::addBatchCommands(cli);
+  extra.push_back(app::addScenarioCommand(cli));
 
   try {
     cli.parse(argc, argv);

@@ -24,6 +24,7 @@ endforeach()
 # whole runs through the library.
 collbing_add_test_suite(app_tests
   cost_functions_test.cpp
+  generator_test.cpp
   oracle_test.cpp
   scenario_test.cpp
   simulation_test.cpp
@@ -63,6 +64,9 @@ collbing_cli_test("an unknown agent in --fail exits 2 naming the agents file" 2
                   "--fail: no agent called 'ghost' in <built-in CollBing-Agents.xml>"
                   run --fail ghost@10)
 collbing_cli_test("a malformed --fail exits 2" 2 "expected NAME@TURN" run --fail ac1)
+collbing_cli_test("an unsound scenario request exits 2 saying why" 2
+                  "A and C blocks need at least one ACAgent"
+                  scenario --team 2,0,2 --out ${CMAKE_CURRENT_BINARY_DIR}/unsound-scenario)
 collbing_cli_test("a missing file exits 2 naming it" 2 "nope.xml: cannot" run --env nope.xml)
 collbing_cli_test("validate accepts the shipped configuration" 0 "scenario OK" validate)
 collbing_cli_test("validate summarizes goal and role model files" 0 "goal model"

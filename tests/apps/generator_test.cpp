@@ -1,0 +1,187 @@
+#include "collbing/app/generator.h"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "collbing/app/scenario.h"
+
+using namespace collbing;
+using namespace collbing::app;
+
+namespace {
+
+GeneratedScenario generate(const GeneratorOptions& o) {
+  GeneratorResult g = generateScenario(o);
+  INFO(describeOptions(o) << ": " << g.error);
+  REQUIRE(g.scenario.has_value());
+  return std::move(*g.scenario);
+}
+
+std::string refusal(const GeneratorOptions& o) {
+  const GeneratorResult g = generateScenario(o);
+  CHECK_FALSE(g.scenario.has_value());
+  return g.error;
+}
+
+double distanceToCells(physics::Vec2 p, const physics::StructureDef& s) {
+  double best = 1e9;
+  for (int i = 0; i < s.cell_count; ++i) {
+    best = std::min(best, physics::distanceToSquare(p, s.cellSquare(i)));
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "every layout and placement gives a scenario that reads back exactly and keeps its "
+    "clearances") {
+  for (const auto layout :
+       {StructureLayout::kRow, StructureLayout::kMiddle, StructureLayout::kScattered}) {
+    for (const auto placement : {Placement::kRows, Placement::kRandom}) {
+      for (const int robots : {6, 12, 30}) {
+        for (const std::uint64_t seed : {1u, 2u, 3u}) {
+          GeneratorOptions o;
+          o.robots = robots;
+          o.layout = layout;
+          o.placement = placement;
+          o.seed = seed;
+          const GeneratedScenario g = generate(o);
+          INFO(describeOptions(o));
+          const auto& e = g.environment;
+          const int s = robots / 6;
+          CHECK(g.agents.agents.size() == static_cast<std::size_t>(robots));
+          CHECK(e.count(physics::BlockType::A) == 3 * s);
+          CHECK(e.count(physics::BlockType::B) == 2 * s);
+          CHECK(e.count(physics::BlockType::C) == 2 * s);
+          CHECK(e.arena_width * e.arena_height == doctest::Approx(400.0 * s));
+          CHECK(e.building.cell_count == 7 * s);
+          // Read back through the loaders: no diagnostics, the same blocks and robots.
+          const auto env = physics::parseEnvironment(environmentXml(e, "test"), "env.xml");
+          const auto agents = caps::parseAgents(agentsXml(g.agents, "test"), "agents.xml");
+          REQUIRE(env.diagnostics.str() == "");
+          REQUIRE(agents.diagnostics.str() == "");
+          CHECK(caps::checkAgainstEnvironment(*agents.agents, *env.environment, "a").ok());
+          REQUIRE(env.environment->blocks.size() == e.blocks.size());
+          for (std::size_t i = 0; i < e.blocks.size(); ++i) {
+            CHECK(env.environment->blocks[i].position == e.blocks[i].position);
+            CHECK(env.environment->blocks[i].type == e.blocks[i].type);
+          }
+          REQUIRE(agents.agents->agents.size() == g.agents.agents.size());
+          for (std::size_t i = 0; i < g.agents.agents.size(); ++i) {
+            CHECK(agents.agents->agents[i].position == g.agents.agents[i].position);
+            CHECK(agents.agents->agents[i].type == g.agents.agents[i].type);
+          }
+          CHECK(env.environment->building.origin == e.building.origin);
+          CHECK(env.environment->b_tower.approach_normal == e.b_tower.approach_normal);
+          // Clearances: blocks 1 m apart, 1.5 m from the walls, 1 m from every cell, in the
+          // search area; robots 0.75 m from the walls.
+          for (std::size_t i = 0; i < e.blocks.size(); ++i) {
+            const auto p = e.blocks[i].position;
+            CHECK(p.x >= 1.5);
+            CHECK(p.y >= 1.5);
+            CHECK(p.x <= e.arena_width - 1.5);
+            CHECK(p.y <= e.arena_height - 1.5);
+            CHECK(e.search_area.contains(p));
+            for (const auto* st : {&e.building, &e.b_tower, &e.c_tower}) {
+              CHECK(distanceToCells(p, *st) >= 1.0);
+            }
+            for (std::size_t j = 0; j < i; ++j) {
+              CHECK(physics::dist(p, e.blocks[j].position) >= 1.0);
+            }
+          }
+          for (const auto& a : g.agents.agents) {
+            CHECK(a.position.x >= 0.75);
+            CHECK(a.position.y >= 0.75);
+            CHECK(a.position.x <= e.arena_width - 0.75);
+            CHECK(a.position.y <= e.arena_height - 0.75);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("the same options give the same scenario and another seed moves the blocks") {
+  GeneratorOptions o;
+  o.robots = 12;
+  o.placement = Placement::kRandom;
+  o.layout = StructureLayout::kScattered;
+  o.seed = 7;
+  const auto a = generate(o);
+  const auto b = generate(o);
+  CHECK(environmentXml(a.environment, "") == environmentXml(b.environment, ""));
+  CHECK(agentsXml(a.agents, "") == agentsXml(b.agents, ""));
+  o.seed = 8;
+  const auto c = generate(o);
+  CHECK(environmentXml(a.environment, "") != environmentXml(c.environment, ""));
+  CHECK(agentsXml(a.agents, "") != agentsXml(c.agents, ""));
+}
+
+TEST_CASE("the team splits evenly and explicit block counts and arenas are kept") {
+  GeneratorOptions o;
+  o.robots = 8;
+  o.blocks = std::array<int, 3>{5, 0, 1};
+  o.arena = std::array<double, 2>{30.0, 20.0};
+  const auto g = generate(o);
+  int types[3] = {0, 0, 0};
+  for (const auto& a : g.agents.agents) {
+    ++types[static_cast<int>(a.type)];
+  }
+  CHECK(types[0] == 2);
+  CHECK(types[1] == 3);
+  CHECK(types[2] == 3);
+  CHECK(g.environment.count(physics::BlockType::A) == 5);
+  CHECK(g.environment.count(physics::BlockType::B) == 0);
+  CHECK(g.environment.count(physics::BlockType::C) == 1);
+  CHECK(g.environment.b_tower.cell_count == 1);
+  CHECK(g.environment.arena_width == 30.0);
+  CHECK(g.environment.arena_height == 20.0);
+}
+
+TEST_CASE("unsound requests are refused with the reason") {
+  GeneratorOptions o;
+  o.team = std::array<int, 3>{2, 0, 2};
+  CHECK(refusal(o) == "A and C blocks need at least one ACAgent (the team has none)");
+  o.team = std::array<int, 3>{2, 2, 0};
+  CHECK(refusal(o) == "B blocks need at least one BAgent (the team has none)");
+  o.blocks = std::array<int, 3>{3, 0, 2};
+  CHECK(generateScenario(o).scenario.has_value());  // no B blocks: no BAgent needed
+  o = {};
+  o.blocks = std::array<int, 3>{0, 0, 0};
+  CHECK(refusal(o) == "there must be at least one block");
+  o = {};
+  o.arena = std::array<double, 2>{10.0, 10.0};
+  CHECK(refusal(o).find("needs an arena at least 17.75 m wide; it is 10 m") != std::string::npos);
+  o = {};
+  o.placement = Placement::kRandom;
+  o.blocks = std::array<int, 3>{60, 0, 0};
+  o.arena = std::array<double, 2>{44.0, 6.0};  // the row and its lane leave two small patches
+  CHECK(refusal(o).find(" of 60 blocks fit the free floor") != std::string::npos);
+  o = {};
+  o.robots = 0;
+  CHECK(refusal(o) == "--robots must be at least 1");
+}
+
+TEST_CASE("generated files load as a scenario") {
+  GeneratorOptions o;
+  o.robots = 12;
+  o.layout = StructureLayout::kMiddle;
+  o.placement = Placement::kRandom;
+  const auto g = generate(o);
+  const auto dir = std::filesystem::temp_directory_path() / "collbing_generator_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "environment.xml") << environmentXml(g.environment, "generated -- test");
+  std::ofstream(dir / "agents.xml") << agentsXml(g.agents, "");
+  ScenarioFiles files;
+  files.environment = (dir / "environment.xml").string();
+  files.agents = (dir / "agents.xml").string();
+  const auto load = loadScenario(files);
+  CHECK(load.diagnostics.str() == "");
+  REQUIRE(load.scenario.has_value());
+  CHECK(load.scenario->agents.agents.size() == 12);
+  CHECK(load.scenario->environment.blocks.size() == 14);
+}
