@@ -18,6 +18,7 @@ add_library(collbing_app STATIC
   src/generator.cpp
   src/oracle.cpp
   src/robot.cpp
+  src/run_limits.cpp
   src/scenario.cpp
   src/simulation.cpp
   src/trace.cpp

@@ -229,7 +229,11 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
   batch->add_option("--seeds", args->seeds, "seeds 1..N")->check(CLI::Range(1, 1000000));
   batch->add_option("--seed-list", args->seed_list, "explicit seeds, e.g. 4,9");
   batch->add_option("--allocator", args->allocator, "demircf, central, or both: demircf,central");
-  batch->add_option("--max-turns", args->max_turns, "turn limit per run (default 20000)")
+  batch
+      ->add_option(
+          "--max-turns", args->max_turns,
+          "turn limit per run (default: the experiment's maxTurns, else each scenario's, as "
+          "in collbing run --help)")
       ->check(CLI::PositiveNumber);
   batch->add_option("--range", args->range, "radio range in metres (0: unlimited)")
       ->check(CLI::NonNegativeNumber);

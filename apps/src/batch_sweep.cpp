@@ -224,7 +224,7 @@ core::Diagnostics checkSweep(const Sweep& sweep, std::string_view where) {
           "the failure window " + std::to_string(sweep.window.from) + "-" +
               std::to_string(sweep.window.to) + " is empty or negative");
   }
-  if (sweep.max_turns < 1) {
+  if (sweep.max_turns && *sweep.max_turns < 1) {
     d.add(file, 0, "max turns must be at least 1");
   }
   return d;
@@ -446,7 +446,9 @@ SweepLoad parseExperiment(std::string_view xml, std::string_view filename,
   if (const auto a = root.attribute("name")) {
     sweep.name = a.value();
   }
-  sweep.max_turns = r.integer(root, "maxTurns", sweep.max_turns, 1, 100000000);
+  if (root.attribute("maxTurns")) {
+    sweep.max_turns = r.integer(root, "maxTurns", kBaseMaxTurns, 1, 100000000);
+  }
   if (root.attribute("range")) {
     sweep.range = r.real(root, "range", 0.0, physics::detail::Bounds::nonNegative());
   }

@@ -52,7 +52,8 @@ struct Sweep {
   std::vector<double> losses;
   std::vector<std::uint64_t> seeds;
   FailureWindow window;
-  core::Turn max_turns = 20000;
+  /// Turn limit of every run; default: each scenario's defaultMaxTurns.
+  std::optional<core::Turn> max_turns;
   std::optional<double> range;  ///< Radio range for every run (default: the agents file's).
 };
 

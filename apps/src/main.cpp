@@ -99,7 +99,17 @@ int main(int argc, char** argv) {
   run->add_option("--range", range, "radio range in metres (0: unlimited)")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--fail", fails, "fail NAME at TURN, optionally recovering: NAME@TURN[-TURN]");
-  run->add_option("--max-turns", options.max_turns, "turn limit")->check(CLI::PositiveNumber);
+  run->add_option("--max-turns", options.max_turns,
+                  "turn limit (default: 20000 x (blocks / 7) x (sqrt(arena area) / 20 m) x "
+                  "(4 / robots with ACProd or BProd), rounded up to a thousand, at least 20000; "
+                  "the default scenario gets 20000)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--stall-turns", options.stall_turns,
+                  "end the run (exit 1) when no block came 0.5 m closer to its place, none was "
+                  "found or placed and no task reached a new state for this many turns; 0: never "
+                  "(default: max(3000, the plans' give-up time + 1000) = " +
+                      std::to_string(app::defaultStallTurns()) + ")")
+      ->check(CLI::NonNegativeNumber);
   run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
   run->add_option("--log-dir", options.log_dir, "write per-agent DEMiR-CF logs here");
   run->add_flag("--json", json, "print the summary as one JSON object");

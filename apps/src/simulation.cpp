@@ -14,6 +14,7 @@
 #include "collbing/app/oracle.h"
 #include "collbing/app/trace.h"
 #include "robot.h"
+#include "run_limits.h"
 
 namespace collbing::app {
 
@@ -75,7 +76,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         costs(s.costs, CostFunctionRegistry::builtin(),
               CostSettings{s.environment.building.cellCentre(0), seed}),
         trace(o.trace_path),
-        started(std::chrono::steady_clock::now()) {
+        started(std::chrono::steady_clock::now()),
+        max_turns(o.max_turns.value_or(defaultMaxTurns(s))),
+        progress(world, o.stall_turns.value_or(defaultStallTurns())) {
     for (const auto& b : world.blocks()) {
       (void)b;
       ++blocks_total;
@@ -176,6 +179,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   // --- core::Observer ---------------------------------------------------------------------
   void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,
                         core::TaskState to, core::Turn now) override {
+    progress.taskState(task.id, to, now);
     trace.write(now, {{"type", "task_state"},
                       {"robot", agent.value},
                       {"task", task.id.value},
@@ -263,15 +267,33 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       unidentified = unidentified || !world.identified(b);
     }
     if ((unplaced[0] + unplaced[2]) > 0 && !can("ACProd")) {
-      return std::string("no living robot can push A or C blocks (none has ACProd)");
+      return "no living robot can push A or C blocks (none has ACProd). " + stuck(0b101);
     }
     if (unplaced[1] > 0 && !can("BProd")) {
-      return std::string("B blocks cannot be pushed: no living robot has BProd");
+      return "B blocks cannot be pushed: no living robot has BProd. " + stuck(0b010);
+    }
+    for (auto b : world.blocks()) {
+      const auto p = world.blockPosition(b);
+      if (p.x < 0.0 || p.y < 0.0 || p.x > world.environment().arena_width ||
+          p.y > world.environment().arena_height) {
+        return std::string(physics::blockTypeName(world.blockType(b))) + " block " +
+               std::to_string(b.value) + " lies outside the arena. " + stuck(0b111);
+      }
     }
     if (unidentified && !(can("BlobFinder") && can("Sonar"))) {
       return std::string("no living robot can find blocks (BlobFinder and Sonar)");
     }
     return std::nullopt;
+  }
+
+  /// The blocks of `types` not in place and the robots that could move them, for a reason.
+  std::string stuck(unsigned types) const {
+    std::vector<detail::RobotView> views;
+    for (const auto& r : robots) {
+      views.push_back({r->name(), r->def().has("ACProd"), r->def().has("BProd"), r->failed(),
+                       r->executing() ? r->executing()->kind : std::string()});
+    }
+    return detail::describeStuck(world, check.placed, types, views);
   }
 
   /// Adds the wall time since the last call to `slot` (when profiling).
@@ -349,9 +371,16 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         over = true;
       }
     }
-    if (!over && world.turn() >= options.max_turns) {
-      reason = "the mission did not complete within " + std::to_string(options.max_turns) +
-               " turns (" + check.missing + ")";
+    if (!over && progress.stalled(world, check.placed, static_cast<int>(achieved.size()))) {
+      reason = "no progress for " + std::to_string(progress.window()) +
+               " turns (no block came closer to its place, none was found or placed, no task "
+               "reached a new state): " +
+               stuck(0b111);
+      over = true;
+    }
+    if (!over && world.turn() >= max_turns) {
+      reason = "the mission did not complete within " + std::to_string(max_turns) + " turns (" +
+               check.missing + ")";
       over = true;
     }
     if (over && !reason.empty()) {
@@ -420,6 +449,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   std::string reason;
   std::function<void(const Simulation&)> after_turn;
   const Simulation* owner = nullptr;
+  core::Turn max_turns;
+  detail::ProgressWatch progress;
 };
 
 Simulation::Simulation(const Scenario& scenario, const RunOptions& options)

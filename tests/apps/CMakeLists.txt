@@ -26,6 +26,7 @@ collbing_add_test_suite(app_tests
   cost_functions_test.cpp
   generator_test.cpp
   oracle_test.cpp
+  run_limits_test.cpp
   scenario_test.cpp
   simulation_test.cpp
   trace_test.cpp
@@ -52,6 +53,9 @@ collbing_cli_test("a robot failing and recovering still completes" 0 "Tower comp
 collbing_cli_test("failing every BAgent ends early saying B blocks cannot be pushed" 1
                   "B blocks cannot be pushed: no living robot has BProd"
                   run --fail b1@100 --fail b2@100)
+collbing_cli_test("a run that cannot progress ends early naming the blocks and robots" 1
+                  "no progress for 500 turns .*robots that can move them: ac1 idle, ac2 idle"
+                  run --agents tests/apps/data/no-ac-prod-agents.xml --stall-turns 500)
 collbing_cli_test("the summary prints as one JSON object" 0
                   "^\\{\"completed\":true,\"turns\":[0-9]+,\"sim_seconds\"" run --json)
 collbing_cli_test("malformed environment XML exits 2 with file and line" 2

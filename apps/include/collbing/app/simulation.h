@@ -27,12 +27,28 @@ struct FailureSpec {
 /// Parses "NAME@TURN" or "NAME@TURN-RECOVERTURN". nullopt with `error` set when malformed.
 std::optional<FailureSpec> parseFailure(std::string_view text, std::string* error);
 
+/// The turn limit of the default scenario (7 blocks, 20 x 20 m, 4 constructors).
+inline constexpr core::Turn kBaseMaxTurns = 20000;
+
+/// The default turn limit of a scenario: kBaseMaxTurns x (blocks / 7) x (sqrt(arena area) / 20 m)
+/// x (4 / constructors), rounded up to a whole thousand and never below kBaseMaxTurns.
+/// Constructors are the agents with ACProd or BProd. The default scenario gets 20000.
+core::Turn defaultMaxTurns(const Scenario& scenario);
+
+/// The default no-progress window: max(3000, the plans' give-up time + 1000) turns, so that a
+/// plan that stalls can give up and its task be auctioned again before the run is judged.
+core::Turn defaultStallTurns();
+
 struct RunOptions {
   std::optional<std::uint64_t> seed;  ///< Default: the environment's seed.
   std::optional<double> loss;         ///< Default: the agents file's radio loss.
   std::optional<double> range;        ///< Default: the agents file's radio range (0: unlimited).
   std::vector<FailureSpec> failures;
-  core::Turn max_turns = 20000;
+  /// Turn limit. Default: defaultMaxTurns(scenario).
+  std::optional<core::Turn> max_turns;
+  /// End the run when nothing progressed for this many turns (0: never). Default:
+  /// defaultStallTurns(). What counts as progress: apps/src/run_limits.h.
+  std::optional<core::Turn> stall_turns;
   std::string trace_path;  ///< JSON lines; empty: not written (still hashed).
   std::string log_dir;     ///< Per-agent DEMiR-CF logs; empty: no logs.
   /// "demircf" (default): every robot allocates through its DEMiR-CF instance. "central": an

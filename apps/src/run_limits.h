@@ -1,0 +1,60 @@
+// When a run ends without completing, besides the impossible cases Simulation checks itself:
+// the no-progress watch of the record phase, and the names of the blocks and robots a reason
+// gives. The turn limits are in collbing/app/simulation.h (defaultMaxTurns, defaultStallTurns).
+#pragma once
+
+#include <set>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "collbing/core/states.h"
+#include "collbing/core/types.h"
+#include "collbing/physics/world.h"
+
+namespace collbing::app::detail {
+
+/// What a reason says about a robot.
+struct RobotView {
+  std::string name;
+  bool ac_prod = false;  ///< Can move A and C blocks.
+  bool b_prod = false;   ///< Can move B blocks.
+  bool failed = false;
+  std::string task;  ///< Goal of the executed task; empty when idle.
+};
+
+/// "C block 12 at (4.1, 33.0), A block 3 at (...); robots ac1 idle, ac2 failed": the blocks of
+/// `types` (bit i for BlockType i) that are not in place (in the oracle's finished part of the
+/// building, cells 0..placed-1), and the robots that could move them. Lists are cut after a
+/// few names ("and 5 more").
+std::string describeStuck(const physics::World& world, int placed, unsigned types,
+                          std::span<const RobotView> robots);
+
+/// Watches for progress, once per turn in the record phase. Progress is any of: a block comes
+/// 0.5 m closer to its place than it has ever been (A: the building; B and C: their tower, then
+/// the building), a block is identified, the finished part of the tower grows, a task is
+/// achieved, or a task reaches a state it has never been in (in any robot's view). A run with
+/// no progress for `window` turns cannot progress any more.
+class ProgressWatch {
+ public:
+  ProgressWatch(const physics::World& world, core::Turn window);
+
+  void taskState(const core::TaskId& task, core::TaskState state, core::Turn now);
+  /// True once `window` turns passed without progress. REQUIRES: called once per turn.
+  bool stalled(const physics::World& world, int placed, int achieved);
+  core::Turn window() const { return window_; }
+
+ private:
+  double potential(const physics::World& world, physics::BlockId block) const;
+
+  core::Turn window_;
+  core::Turn last_progress_ = 0;
+  std::vector<double> best_;  ///< Per block, the lowest potential so far.
+  int placed_ = 0;
+  int achieved_ = 0;
+  int identified_ = 0;
+  std::set<std::pair<core::TaskId, core::TaskState>> seen_;
+};
+
+}  // namespace collbing::app::detail
