@@ -4,6 +4,7 @@
 // not), 1 some runs raised errors (batch; they have no row, --resume retries them), 2 bad input.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -24,6 +25,7 @@ struct BatchArgs {
   std::string label;
   bool shuffle_robots = false;
   std::string loss, failures, seed_list, allocator, window, shard = "1/1", progress = "auto";
+  std::string scenarios;  ///< --scenarios: labels to keep
   std::optional<int> seeds;
   std::optional<core::Turn> max_turns;
   std::optional<double> range;
@@ -127,6 +129,29 @@ std::optional<Sweep> buildSweep(const BatchArgs& a, int* code) {
   }
   if (a.max_turns) {
     sweep.max_turns = *a.max_turns;
+  }
+  if (!a.scenarios.empty()) {
+    std::vector<ScenarioSpec> kept;
+    std::string cur;
+    for (char c : a.scenarios + ",") {
+      if (c != ',') {
+        cur += c;
+        continue;
+      }
+      const auto it = std::find_if(sweep.scenarios.begin(), sweep.scenarios.end(),
+                                   [&](const ScenarioSpec& s) { return s.label == cur; });
+      if (it == sweep.scenarios.end()) {
+        std::string labels;
+        for (const auto& s : sweep.scenarios) {
+          labels += " " + s.label;
+        }
+        fail("--scenarios: no scenario labelled '" + cur + "' (scenarios:" + labels + ")");
+        return std::nullopt;
+      }
+      kept.push_back(*it);
+      cur.clear();
+    }
+    sweep.scenarios = std::move(kept);
   }
   if (a.range) {
     sweep.range = a.range;
@@ -237,6 +262,8 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
       ->check(CLI::PositiveNumber);
   batch->add_option("--range", args->range, "radio range in metres (0: unlimited)")
       ->check(CLI::NonNegativeNumber);
+  batch->add_option("--scenarios", args->scenarios,
+                    "run only the experiment's scenarios with these labels, e.g. r06,r12");
   batch->add_option("--env", args->files.environment, "environment file (default: built in)");
   batch->add_option("--agents", args->files.agents, "agents file (default: built in)");
   batch->add_option("--costs", args->files.costs, "cost-function file (default: built in)");

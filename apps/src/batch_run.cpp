@@ -54,6 +54,22 @@ core::Diagnostics prepareRuns(const Sweep& sweep, const std::vector<RunSpec>& ru
     }
     const ScenarioSpec& spec = sweep.scenarios[run.scenario];
     ScenarioLoad load = loadScenario(spec.files, run.key.seed);
+    if (load.scenario && spec.generate) {
+      GeneratorOptions g = *spec.generate;
+      if (!spec.generate_seed) {
+        g.seed = run.key.seed;
+      }
+      GeneratorResult generated = generateScenario(g);
+      if (!generated.scenario) {
+        d.add(
+            sweep.source, spec.line,
+            "scenario '" + spec.label + "': " + generated.error + " (" + describeOptions(g) + ")");
+        broken.insert(run.scenario);
+        continue;
+      }
+      load.scenario->environment = std::move(generated.scenario->environment);
+      load.scenario->agents = std::move(generated.scenario->agents);
+    }
     if (!load.scenario) {
       d.append(load.diagnostics);
       d.add(sweep.source, spec.line,

@@ -426,6 +426,82 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+/// A <generate> child of <scenario>: the generator's options (collbing/app/generator.h).
+void readGenerate(XmlReader& r, const pugi::xml_node& scenario, ScenarioSpec& s) {
+  for (const pugi::xml_node g : scenario.children()) {
+    if (g.type() != pugi::node_element) {
+      continue;
+    }
+    if (std::string_view(g.name()) != "generate") {
+      r.error(g, "unknown element inside <scenario> (expected <generate>)");
+      continue;
+    }
+    if (s.generate) {
+      r.error(g, "may appear only once in a <scenario>");
+      continue;
+    }
+    if (!s.files.environment.empty() || !s.files.agents.empty()) {
+      r.error(g, "a generated scenario has no 'environment' or 'agents' file");
+    }
+    r.onlyAttributes(g, {"robots", "team", "blocks", "arena", "layout", "placement", "seed"});
+    GeneratorOptions o;
+    const bool has_robots = static_cast<bool>(g.attribute("robots"));
+    if (has_robots) {
+      o.robots = static_cast<int>(r.integer(g, "robots", 6, 1, 100000));
+    }
+    if (const auto a = g.attribute("team")) {
+      o.team = parseCounts(a.value());
+      if (!o.team) {
+        r.error(g, "attribute 'team' = \"" + std::string(a.value()) +
+                       "\" must be SEARCHERS,AC,B (e.g. 4,4,4)");
+      } else if (has_robots && (*o.team)[0] + (*o.team)[1] + (*o.team)[2] != o.robots) {
+        r.error(g, "'team' and 'robots' disagree on the team size");
+      }
+    } else if (!has_robots) {
+      r.error(g, "give 'robots' or 'team'");
+    }
+    if (const auto a = g.attribute("blocks")) {
+      o.blocks = parseCounts(a.value());
+      if (!o.blocks) {
+        r.error(g, "attribute 'blocks' = \"" + std::string(a.value()) +
+                       "\" must be A,B,C block counts (e.g. 6,4,4)");
+      }
+    }
+    if (const auto a = g.attribute("arena")) {
+      o.arena = parseArenaSize(a.value());
+      if (!o.arena) {
+        r.error(g, "attribute 'arena' = \"" + std::string(a.value()) +
+                       "\" must be WIDTHxHEIGHT in m (e.g. 30x25)");
+      }
+    }
+    if (const auto a = g.attribute("layout")) {
+      if (auto l = parseLayout(a.value())) {
+        o.layout = *l;
+      } else {
+        r.error(g, "attribute 'layout' = \"" + std::string(a.value()) +
+                       "\" must be row, middle or scattered");
+      }
+    }
+    if (const auto a = g.attribute("placement")) {
+      if (auto p = parsePlacement(a.value())) {
+        o.placement = *p;
+      } else {
+        r.error(
+            g, "attribute 'placement' = \"" + std::string(a.value()) + "\" must be rows or random");
+      }
+    }
+    if (g.attribute("seed")) {
+      o.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, std::int64_t{1} << 62));
+      s.generate_seed = true;
+    }
+    s.generate = o;
+  }
+}
+
+}  // namespace
+
 SweepLoad parseExperiment(std::string_view xml, std::string_view filename,
                           const std::string& base_dir) {
   SweepLoad out;
@@ -486,6 +562,7 @@ SweepLoad parseExperiment(std::string_view xml, std::string_view filename,
                   "attribute 'shuffleRobots' = \"" + std::string(v) + "\" must be true or false");
         }
       }
+      readGenerate(r, child, s);
       sweep.scenarios.push_back(std::move(s));
     } else if (name == "loss") {
       once(child, seen_loss);

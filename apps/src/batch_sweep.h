@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "collbing/app/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/agents_config.h"
@@ -25,6 +26,10 @@ struct ScenarioSpec {
   /// Per seed, permute the robots' start poses among themselves (the set of start poses stays,
   /// so the start is always valid; who starts where changes).
   bool shuffle_robots = false;
+  /// A generated environment and team (<generate .../>) instead of files.environment and
+  /// files.agents. Its seed is the run's seed unless `generate_seed` fixes it.
+  std::optional<GeneratorOptions> generate;
+  bool generate_seed = false;
   int line = 0;  ///< Line of its <scenario> element (0 from the command line).
 };
 

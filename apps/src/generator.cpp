@@ -576,6 +576,44 @@ std::string agentsXml(const caps::AgentsConfig& a, std::string_view comment) {
   return out.str();
 }
 
+std::optional<std::array<int, 3>> parseCounts(std::string_view text) {
+  std::array<int, 3> v{};
+  std::size_t pos = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t end = text.find(',', pos);
+    const std::string_view part =
+        text.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos);
+    const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v[i]);
+    if (part.empty() || part.size() > 6 || ec != std::errc() || ptr != part.data() + part.size() ||
+        v[i] < 0) {
+      return std::nullopt;
+    }
+    if ((i < 2) != (end != std::string_view::npos)) {
+      return std::nullopt;
+    }
+    pos = end + 1;
+  }
+  return v;
+}
+
+std::optional<std::array<double, 2>> parseArenaSize(std::string_view text) {
+  const std::size_t x = text.find('x');
+  if (x == std::string_view::npos) {
+    return std::nullopt;
+  }
+  std::array<double, 2> v{};
+  const std::string_view parts[2] = {text.substr(0, x), text.substr(x + 1)};
+  for (int i = 0; i < 2; ++i) {
+    const auto [ptr, ec] = std::from_chars(parts[i].data(), parts[i].data() + parts[i].size(), v[i],
+                                           std::chars_format::general);
+    if (parts[i].empty() || ec != std::errc() || ptr != parts[i].data() + parts[i].size() ||
+        !(v[i] > 0.0) || !(v[i] <= 10000.0)) {
+      return std::nullopt;
+    }
+  }
+  return v;
+}
+
 std::optional<StructureLayout> parseLayout(std::string_view name) {
   for (auto l : {StructureLayout::kRow, StructureLayout::kMiddle, StructureLayout::kScattered}) {
     if (name == layoutName(l)) {

@@ -76,7 +76,7 @@ std::string describeStuck(const physics::World& world, int placed, unsigned type
     const auto p = world.blockPosition(b);
     blocks.push_back(std::string(physics::blockTypeName(t)) + " block " + std::to_string(b.value) +
                      " at (" + fixed1(p.x) + ", " + fixed1(p.y) + ")" +
-                     (world.holder(b) ? " held" : ""));
+                     (world.holder(b) ? " held" : "") + (world.identified(b) ? "" : " not found"));
   }
   std::vector<std::string> movers;
   for (const RobotView& r : robots) {

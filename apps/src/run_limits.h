@@ -24,7 +24,8 @@ struct RobotView {
   std::string task;  ///< Goal of the executed task; empty when idle.
 };
 
-/// "C block 12 at (4.1, 33.0), A block 3 at (...); robots ac1 idle, ac2 failed": the blocks of
+/// "C block 12 at (4.1, 33.0) not found, A block 3 at (...) held; robots ac1 idle, ac2 failed,
+/// ac3 Push-object-A": the blocks of
 /// `types` (bit i for BlockType i) that are not in place (in the oracle's finished part of the
 /// building, cells 0..placed-1), and the robots that could move them. Lists are cut after a
 /// few names ("and 5 more").

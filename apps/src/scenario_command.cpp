@@ -19,46 +19,6 @@ struct ScenarioArgs {
   std::string team, blocks, arena, layout = "row", placement = "rows", out;
 };
 
-/// "A,B,C" as three non-negative whole numbers.
-std::optional<std::array<int, 3>> parseTriple(const std::string& text) {
-  std::array<int, 3> v{};
-  std::size_t pos = 0;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t end = text.find(',', pos);
-    const std::string part =
-        text.substr(pos, end == std::string::npos ? std::string::npos : end - pos);
-    if (part.empty() || part.size() > 6 ||
-        part.find_first_not_of("0123456789") != std::string::npos) {
-      return std::nullopt;
-    }
-    v[i] = std::stoi(part);
-    if ((i < 2) != (end != std::string::npos)) {
-      return std::nullopt;
-    }
-    pos = end + 1;
-  }
-  return v;
-}
-
-std::optional<std::array<double, 2>> parseArena(const std::string& text) {
-  const std::size_t x = text.find('x');
-  if (x == std::string::npos) {
-    return std::nullopt;
-  }
-  try {
-    std::size_t a = 0, b = 0;
-    const std::string w = text.substr(0, x), h = text.substr(x + 1);
-    const double width = std::stod(w, &a), height = std::stod(h, &b);
-    if (a != w.size() || b != h.size() || !(width > 0.0) || !(height > 0.0) || width > 10000.0 ||
-        height > 10000.0) {
-      return std::nullopt;
-    }
-    return std::array<double, 2>{width, height};
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-}
-
 int refuse(const std::string& why) {
   std::cerr << "collbing scenario: " << why << "\n";
   return 2;
@@ -73,7 +33,7 @@ bool writeFile(const std::filesystem::path& path, const std::string& text) {
 int runScenario(ScenarioArgs& a, bool robots_given) {
   GeneratorOptions& o = a.options;
   if (!a.team.empty()) {
-    o.team = parseTriple(a.team);
+    o.team = parseCounts(a.team);
     if (!o.team) {
       return refuse("--team '" + a.team + "': expected SEARCHERS,AC,B, e.g. 4,4,4");
     }
@@ -87,13 +47,13 @@ int runScenario(ScenarioArgs& a, bool robots_given) {
     return refuse("give --robots N or --team SEARCHERS,AC,B");
   }
   if (!a.blocks.empty()) {
-    o.blocks = parseTriple(a.blocks);
+    o.blocks = parseCounts(a.blocks);
     if (!o.blocks) {
       return refuse("--blocks '" + a.blocks + "': expected A,B,C counts, e.g. 6,4,4");
     }
   }
   if (!a.arena.empty()) {
-    o.arena = parseArena(a.arena);
+    o.arena = parseArenaSize(a.arena);
     if (!o.arena) {
       return refuse("--arena '" + a.arena + "': expected WIDTHxHEIGHT in metres, e.g. 30x25");
     }

@@ -231,6 +231,19 @@ TEST_CASE("bad experiment files are reported with their file and line") {
        "bad.xml:2: <scenario>: unknown attribute 'lable'"},
       {"<experiment>\n  <loss values=\"0\">\n</experiment>", "bad.xml:3: malformed XML"},
       {"<sweep/>", "bad.xml:1: <sweep>: the root element must be <experiment>"},
+      {"<experiment>\n  <scenario>\n    <generate robots=\"6\" layout=\"round\"/>\n"
+       "  </scenario>\n</experiment>",
+       "bad.xml:3: <generate>: attribute 'layout' = \"round\" must be row, middle or scattered"},
+      {"<experiment>\n  <scenario><generate placement=\"rows\"/></scenario>\n</experiment>",
+       "bad.xml:2: <generate>: give 'robots' or 'team'"},
+      {"<experiment>\n  <scenario environment=\"e.xml\">\n    <generate robots=\"6\"/>\n"
+       "  </scenario>\n</experiment>",
+       "bad.xml:3: <generate>: a generated scenario has no 'environment' or 'agents' file"},
+      {"<experiment>\n  <scenario><generate robots=\"6\" blocks=\"1,2\"/></scenario>\n"
+       "</experiment>",
+       "bad.xml:2: <generate>: attribute 'blocks' = \"1,2\" must be A,B,C block counts"},
+      {"<experiment>\n  <scenario><generat robots=\"6\"/></scenario>\n</experiment>",
+       "bad.xml:2: <generat>: unknown element inside <scenario> (expected <generate>)"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.xml);
@@ -246,7 +259,7 @@ TEST_CASE("bad experiment files are reported with their file and line") {
 TEST_CASE("the shipped experiment files load and their scenarios load for every seed") {
   for (const char* path :
        {"configs/experiments/seed-design.xml", "configs/experiments/random-placement.xml",
-        "configs/experiments/smoke.xml"}) {
+        "configs/experiments/smoke.xml", "configs/experiments/scale.xml"}) {
     CAPTURE(path);
     const auto load = loadExperiment(path);
     INFO(load.diagnostics.str());
@@ -262,6 +275,72 @@ TEST_CASE("the shipped experiment files load and their scenarios load for every 
   // Loss x failures x seeds, with DEMiR-CF and with the central baseline.
   CHECK(design.sweep->allocators == std::vector<std::string>{"demircf", "central"});
   CHECK(expandSweep(*design.sweep).size() == 4 * 3 * 30 * 2);
+}
+
+TEST_CASE(
+    "the completion sweep covers four team sizes, both allocators, three losses and two "
+    "failure counts over ten seeds") {
+  const auto load = loadExperiment("configs/experiments/scale.xml");
+  REQUIRE(load.sweep);
+  CHECK(expandSweep(*load.sweep).size() == 4 * 2 * 3 * 2 * 10);
+  CHECK_FALSE(load.sweep->max_turns.has_value());  // each scenario's default limit
+  std::vector<int> robots;
+  for (const auto& s : load.sweep->scenarios) {
+    REQUIRE(s.generate);
+    CHECK(s.generate->placement == Placement::kRandom);
+    robots.push_back(s.generate->robots);
+  }
+  CHECK(robots == std::vector<int>{6, 12, 30, 60});
+}
+
+TEST_CASE("a generated scenario takes the run's seed unless its <generate> fixes one") {
+  const char* xml = R"(<experiment>
+  <scenario label="free"><generate robots="12" placement="random" layout="middle"/></scenario>
+  <scenario label="fixed"><generate team="2,3,3" blocks="4,2,2" seed="5"/></scenario>
+  <seeds values="1 2"/>
+</experiment>)";
+  const auto load = parseExperiment(xml, "g.xml", "");
+  INFO(load.diagnostics.str());
+  REQUIRE(load.sweep);
+  ScenarioCache cache;
+  const auto runs = expandSweep(*load.sweep);
+  REQUIRE(runs.size() == 4);
+  REQUIRE(prepareRuns(*load.sweep, runs, cache).ok());
+  const RunPlan free1 = planRun(*load.sweep, runs[0], cache);
+  const RunPlan free2 = planRun(*load.sweep, runs[1], cache);
+  const RunPlan fixed1 = planRun(*load.sweep, runs[2], cache);
+  const RunPlan fixed2 = planRun(*load.sweep, runs[3], cache);
+  GeneratorOptions o;
+  o.robots = 12;
+  o.placement = Placement::kRandom;
+  o.layout = StructureLayout::kMiddle;
+  o.seed = 2;
+  const auto expected = generateScenario(o);
+  REQUIRE(expected.scenario);
+  CHECK(environmentXml(free2.scenario.environment, "") ==
+        environmentXml(expected.scenario->environment, ""));
+  CHECK(agentsXml(free2.scenario.agents, "") == agentsXml(expected.scenario->agents, ""));
+  CHECK(free1.scenario.environment.blocks[0].position !=
+        free2.scenario.environment.blocks[0].position);
+  CHECK(fixed1.scenario.agents.agents.size() == 8);
+  CHECK(fixed1.scenario.environment.blocks.size() == 8);
+  CHECK(fixed1.scenario.environment.blocks[0].position ==
+        fixed2.scenario.environment.blocks[0].position);
+  CHECK(fixed2.options.seed == 2);  // the run's own seed still drives the run
+}
+
+TEST_CASE("an unsound generated scenario is reported at its <scenario> line") {
+  const char* xml =
+      "<experiment>\n  <scenario label=\"g\"><generate team=\"2,0,2\"/></scenario>"
+      "\n</experiment>";
+  const auto load = parseExperiment(xml, "u.xml", "");
+  REQUIRE(load.sweep);
+  ScenarioCache cache;
+  const auto d = prepareRuns(*load.sweep, expandSweep(*load.sweep), cache);
+  INFO(d.str());
+  CHECK(
+      d.mentions("u.xml:2: scenario 'g': A and C blocks need at least one ACAgent (the team "
+                 "has none) (--team 2,0,2 --layout row --placement rows --seed 1)"));
 }
 
 TEST_CASE("random placement puts the blocks differently for different seeds") {

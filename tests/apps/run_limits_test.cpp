@@ -100,7 +100,7 @@ TEST_CASE("a run that becomes impossible names the blocks left and the failed ro
   CHECK(s.turns == 110);
   CHECK(s.reason ==
         "no living robot can push A or C blocks (none has ACProd). 7 of 7 blocks not in place: "
-        "A block 0 at (3.0, 6.0), A block 1 at (10.0, 9.0), A block 2 at (16.5, 13.0), C block 5 "
-        "at (8.5, 4.0), C block 6 at (13.0, 10.5); robots that can move them: ac1 failed, ac2 "
-        "failed");
+        "A block 0 at (3.0, 6.0), A block 1 at (10.0, 9.0) not found, A block 2 at (16.5, 13.0) "
+        "not found, C block 5 at (8.5, 4.0) not found, C block 6 at (13.0, 10.5) not found; "
+        "robots that can move them: ac1 failed, ac2 failed");
 }

@@ -74,6 +74,10 @@ GeneratorResult generateScenario(const GeneratorOptions& options);
 std::string environmentXml(const physics::EnvironmentDef& environment, std::string_view comment);
 std::string agentsXml(const caps::AgentsConfig& agents, std::string_view comment);
 
+/// "A,B,C": three non-negative whole numbers (block counts, or searchers, AC and B robots).
+std::optional<std::array<int, 3>> parseCounts(std::string_view text);
+/// "WIDTHxHEIGHT" in m, both positive and at most 10000.
+std::optional<std::array<double, 2>> parseArenaSize(std::string_view text);
 std::optional<StructureLayout> parseLayout(std::string_view name);
 std::optional<Placement> parsePlacement(std::string_view name);
 std::string_view layoutName(StructureLayout layout);
