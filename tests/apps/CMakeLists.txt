@@ -24,6 +24,7 @@ endforeach()
 # whole runs through the library.
 collbing_add_test_suite(app_tests
   cost_functions_test.cpp
+  generated_runs_test.cpp
   generator_test.cpp
   oracle_test.cpp
   run_limits_test.cpp

@@ -1,0 +1,72 @@
+// Generated scenarios of the completion sweep (configs/experiments/scale.xml) that complete:
+// random placement, the run's seed places the robots and blocks, default turn limit.
+// The seeds are ones on which both allocators complete at loss 0 and 0.5 today; the sweep's
+// table in docs/experiments.md lists those that do not.
+#include <doctest/doctest.h>
+
+#include "collbing/app/generator.h"
+#include "collbing/app/scenario.h"
+#include "collbing/app/simulation.h"
+
+using namespace collbing;
+using namespace collbing::app;
+
+namespace {
+
+RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& allocator, double loss) {
+  auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  GeneratorOptions o;
+  o.robots = robots;
+  o.placement = Placement::kRandom;
+  o.seed = seed;
+  auto g = generateScenario(o);
+  REQUIRE(g.scenario.has_value());
+  load.scenario->environment = std::move(g.scenario->environment);
+  load.scenario->agents = std::move(g.scenario->agents);
+  RunOptions ro;
+  ro.seed = seed;
+  ro.loss = loss;
+  ro.allocator = allocator;
+  Simulation sim(*load.scenario, ro);
+  return sim.run();
+}
+
+void checkCompletes(int robots, std::uint64_t seed, const std::string& allocator, double loss) {
+  const RunSummary s = runGenerated(robots, seed, allocator, loss);
+  INFO(robots << " robots, seed " << seed << ", " << allocator << ", loss " << loss << ": "
+              << s.turns << " turns; " << s.reason);
+  CHECK(s.completed);
+  CHECK(s.blocks_placed == 7 * robots / 6);
+}
+
+}  // namespace
+
+TEST_CASE("generated 6-robot scenarios complete with DEMiR-CF with and without message loss") {
+  for (const std::uint64_t seed : {1u, 5u, 7u}) {
+    for (const double loss : {0.0, 0.5}) {
+      checkCompletes(6, seed, "demircf", loss);
+    }
+  }
+}
+
+TEST_CASE("generated 6-robot scenarios complete with the central planner") {
+  for (const std::uint64_t seed : {1u, 5u, 7u}) {
+    checkCompletes(6, seed, "central", 0.0);
+  }
+}
+
+TEST_CASE("a generated 12-robot scenario (seed 5) completes with DEMiR-CF with and without loss") {
+  checkCompletes(12, 5, "demircf", 0.0);
+  checkCompletes(12, 5, "demircf", 0.5);
+}
+
+TEST_CASE("a generated 12-robot scenario (seed 8) completes with DEMiR-CF with and without loss") {
+  checkCompletes(12, 8, "demircf", 0.0);
+  checkCompletes(12, 8, "demircf", 0.5);
+}
+
+TEST_CASE("generated 12-robot scenarios complete with the central planner") {
+  checkCompletes(12, 5, "central", 0.0);
+  checkCompletes(12, 8, "central", 0.0);
+}
