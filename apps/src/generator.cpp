@@ -44,13 +44,14 @@ bool rectsApart(const Rect& a, const Rect& b, double gap) {
          b.max.y + gap <= a.min.y;
 }
 
-/// Points at least `spacing` apart, looked up in a grid of `spacing`-sized cells.
+/// Points at least `spacing` apart, looked up in a grid of cells of at least `spacing` (and
+/// at most about a million cells, however large the arena).
 class PointSet {
  public:
   PointSet(double width, double height, double spacing)
-      : spacing_(spacing),
-        nx_(static_cast<int>(width / spacing) + 2),
-        ny_(static_cast<int>(height / spacing) + 2),
+      : spacing_(std::max(spacing, std::sqrt(width * height / 1e6))),
+        nx_(static_cast<int>(width / spacing_) + 2),
+        ny_(static_cast<int>(height / spacing_) + 2),
         cells_(static_cast<std::size_t>(nx_) * ny_) {}
   bool clear(Vec2 p, double spacing) const {
     const int cx = cellX(p), cy = cellY(p);
