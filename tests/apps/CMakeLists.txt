@@ -81,6 +81,10 @@ collbing_cli_test("a frame directory that cannot be created exits 2" 2 "cannot c
 add_test(NAME "collbing_cli: the same seed gives the same completion turn and trace hash"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_seed.sh $<TARGET_FILE:collbing>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME "collbing_cli: a generated scenario is written the same way twice, loads and completes"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenario_cli.sh $<TARGET_FILE:collbing>
+                 ${CMAKE_CURRENT_BINARY_DIR}/scenario_cli
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME "collbing_cli: frames do not change the run"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frames_same.sh $<TARGET_FILE:collbing>
                  ${CMAKE_CURRENT_BINARY_DIR}/frames_same
