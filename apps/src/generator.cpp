@@ -305,7 +305,9 @@ struct Builder {
       for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
         const Vec2 p{rng.uniform(0.05 * width + 0.5, 0.95 * width - 0.5),
                      rng.uniform(y0 + 0.5, y1 - 0.5)};
-        if (set.clear(p, c.block_block)) {
+        // In arenas narrower than 20 m the 5% margin is less than the wall clearance.
+        const bool off_walls = p.x >= c.block_wall && p.x <= width - c.block_wall;
+        if (off_walls && set.clear(p, c.block_block)) {
           b.position = p;
           set.add(p);
           ok = true;

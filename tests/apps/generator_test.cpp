@@ -105,6 +105,20 @@ TEST_CASE(
   }
 }
 
+TEST_CASE("blocks keep 1.5 m from the walls in an arena narrower than 20 m") {
+  GeneratorOptions o;
+  o.robots = 6;
+  o.arena = std::array<double, 2>{18.0, 20.0};
+  for (const std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
+    o.seed = seed;
+    const auto g = generate(o);
+    for (const auto& b : g.environment.blocks) {
+      CHECK(b.position.x >= 1.5);
+      CHECK(b.position.x <= 16.5);
+    }
+  }
+}
+
 TEST_CASE("the same options give the same scenario and another seed moves the blocks") {
   GeneratorOptions o;
   o.robots = 12;
