@@ -16,8 +16,10 @@ add_library(collbing_app STATIC
   src/central.cpp
   src/cost_functions.cpp
   src/option_values.cpp
+  src/generator.cpp
   src/oracle.cpp
   src/robot.cpp
+  src/run_limits.cpp
   src/scenario.cpp
   src/simulation.cpp
   src/trace.cpp
@@ -53,9 +55,10 @@ add_custom_command(
   DEPENDS ${collbing_web_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_assets.cmake
   COMMENT "Embedding the viewer's web page" VERBATIM)
 
-# CLI11 is heavy to compile: it is included by main.cpp, commands.cpp, frames.cpp and watch.cpp
-# only. cpp-httplib: Debian's libcpp-httplib-dev is a shared library whose header must be read
-# with the library's own definitions (TLS, zlib, brotli), so it comes from pkg-config.
+# CLI11 is heavy to compile: it is included by main.cpp, commands.cpp, frames.cpp, batch.cpp,
+# watch.cpp and scenario_command.cpp only. cpp-httplib: Debian's libcpp-httplib-dev is a shared
+# library whose header must be read with the library's own definitions (TLS, zlib, brotli), so it
+# comes from pkg-config.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 # The viewer's server and its page (linked by collbing and tests/apps).
@@ -64,7 +67,8 @@ target_include_directories(collbing_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing_view PUBLIC Threads::Threads
                                     PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 collbing_target_defaults(collbing_view)
-add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp src/watch.cpp)
+add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp src/watch.cpp
+  src/scenario_command.cpp)
 target_include_directories(collbing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing PRIVATE collbing_app collbing_batch collbing_view CLI11::CLI11)
 if(TARGET collbing_render)

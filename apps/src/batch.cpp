@@ -4,6 +4,7 @@
 // not), 1 some runs raised errors (batch; they have no row, --resume retries them), 2 bad input.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -25,6 +26,7 @@ struct BatchArgs {
   std::string label;
   bool shuffle_robots = false;
   std::string loss, failures, seed_list, allocator, window, shard = "1/1", progress = "auto";
+  std::string scenarios;  ///< --scenarios: labels to keep
   std::optional<int> seeds;
   std::optional<core::Turn> max_turns;
   std::optional<double> range;
@@ -129,6 +131,29 @@ std::optional<Sweep> buildSweep(const BatchArgs& a, int* code) {
   if (a.max_turns) {
     sweep.max_turns = *a.max_turns;
   }
+  if (!a.scenarios.empty()) {
+    std::vector<ScenarioSpec> kept;
+    std::string cur;
+    for (char c : a.scenarios + ",") {
+      if (c != ',') {
+        cur += c;
+        continue;
+      }
+      const auto it = std::find_if(sweep.scenarios.begin(), sweep.scenarios.end(),
+                                   [&](const ScenarioSpec& s) { return s.label == cur; });
+      if (it == sweep.scenarios.end()) {
+        std::string labels;
+        for (const auto& s : sweep.scenarios) {
+          labels += " " + s.label;
+        }
+        fail("--scenarios: no scenario labelled '" + cur + "' (scenarios:" + labels + ")");
+        return std::nullopt;
+      }
+      kept.push_back(*it);
+      cur.clear();
+    }
+    sweep.scenarios = std::move(kept);
+  }
   if (a.range) {
     sweep.range = a.range;
   }
@@ -230,10 +255,16 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
   batch->add_option("--seeds", args->seeds, "seeds 1..N")->check(CLI::Range(1, 1000000));
   batch->add_option("--seed-list", args->seed_list, "explicit seeds, e.g. 4,9");
   batch->add_option("--allocator", args->allocator, "demircf, central, or both: demircf,central");
-  batch->add_option("--max-turns", args->max_turns, "turn limit per run (default 20000)")
+  batch
+      ->add_option(
+          "--max-turns", args->max_turns,
+          "turn limit per run (default: the experiment's maxTurns, else each scenario's, as "
+          "in collbing run --help)")
       ->check(CLI::Validator([](std::string& t) { return checkMaxTurnsOption(t); }, "[1, 1e8]"));
   batch->add_option("--range", args->range, "radio range in metres (0: unlimited)")
       ->check(CLI::Validator([](std::string& t) { return checkRangeOption(t); }, "[0, 1e6]"));
+  batch->add_option("--scenarios", args->scenarios,
+                    "run only the experiment's scenarios with these labels, e.g. r06,r12");
   batch->add_option("--env", args->files.environment, "environment file (default: built in)");
   batch->add_option("--agents", args->files.agents, "agents file (default: built in)");
   batch->add_option("--costs", args->files.costs, "cost-function file (default: built in)");

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "collbing/app/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/agents_config.h"
@@ -25,6 +26,10 @@ struct ScenarioSpec {
   /// Per seed, permute the robots' start poses among themselves (the set of start poses stays,
   /// so the start is always valid; who starts where changes).
   bool shuffle_robots = false;
+  /// A generated environment and team (<generate .../>) instead of files.environment and
+  /// files.agents. Its seed is the run's seed unless `generate_seed` fixes it.
+  std::optional<GeneratorOptions> generate;
+  bool generate_seed = false;
   int line = 0;  ///< Line of its <scenario> element (0 from the command line).
 };
 
@@ -52,7 +57,8 @@ struct Sweep {
   std::vector<double> losses;
   std::vector<std::uint64_t> seeds;
   FailureWindow window;
-  core::Turn max_turns = 20000;
+  /// Turn limit of every run; default: each scenario's defaultMaxTurns.
+  std::optional<core::Turn> max_turns;
   std::optional<double> range;  ///< Radio range for every run (default: the agents file's).
 };
 

@@ -24,9 +24,12 @@ endforeach()
 # whole runs through the library.
 collbing_add_test_suite(app_tests
   cost_functions_test.cpp
+  generated_runs_test.cpp
+  generator_test.cpp
   option_values_test.cpp
   oracle_test.cpp
   recovery_test.cpp
+  run_limits_test.cpp
   scenario_test.cpp
   simulation_test.cpp
   trace_test.cpp
@@ -59,6 +62,9 @@ collbing_cli_test("a robot failing and recovering still completes" 0 "Tower comp
 collbing_cli_test("failing every BAgent ends early saying B blocks cannot be pushed" 1
                   "B blocks cannot be pushed: no living robot has BProd"
                   run --fail b1@100 --fail b2@100)
+collbing_cli_test("a run that cannot progress ends early naming the blocks and robots" 1
+                  "no progress for 500 turns .*robots that can move them: ac1 idle, ac2 Find-object-B, b1 idle"
+                  run --agents tests/apps/data/no-ac-prod-agents.xml --stall-turns 500)
 collbing_cli_test("the summary prints as one JSON object" 0
                   "^\\{\"completed\":true,\"turns\":[0-9]+,\"sim_seconds\"" run --json)
 collbing_cli_test("malformed environment XML exits 2 with file and line" 2
@@ -71,6 +77,9 @@ collbing_cli_test("an unknown agent in --fail exits 2 naming the agents file" 2
                   "--fail: no agent called 'ghost' in <built-in CollBing-Agents.xml>"
                   run --fail ghost@10)
 collbing_cli_test("a malformed --fail exits 2" 2 "expected NAME@TURN" run --fail ac1)
+collbing_cli_test("an unsound scenario request exits 2 saying why" 2
+                  "A and C blocks need at least one ACAgent"
+                  scenario --team 2,0,2 --out ${CMAKE_CURRENT_BINARY_DIR}/unsound-scenario)
 collbing_cli_test("a missing file exits 2 naming it" 2 "nope.xml: cannot" run --env nope.xml)
 # Hostile numbers: refused with file:line (or the option's name) and exit 2, never a crash.
 collbing_cli_test("an arena of 1e308 m exits 2 with file and line" 2
@@ -99,6 +108,10 @@ collbing_cli_test("a frame directory that cannot be created exits 2" 2 "cannot c
                   run --frames /proc/collbing-frames --max-turns 5)
 add_test(NAME "collbing_cli: the same seed gives the same completion turn and trace hash"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_seed.sh $<TARGET_FILE:collbing>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME "collbing_cli: a generated scenario is written the same way twice, loads and completes"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenario_cli.sh $<TARGET_FILE:collbing>
+                 ${CMAKE_CURRENT_BINARY_DIR}/scenario_cli
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_test(NAME "collbing_cli: frames do not change the run"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/frames_same.sh $<TARGET_FILE:collbing>
