@@ -13,7 +13,9 @@ configure_file(src/app_default_configs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/app_de
                @ONLY)
 
 add_library(collbing_app STATIC
-  src/central.cpp
+  src/allocators/central.cpp
+  src/allocators/demircf.cpp
+  src/allocators/registry.cpp
   src/cost_functions.cpp
   src/oracle.cpp
   src/robot.cpp

@@ -2,8 +2,6 @@
 
 #include <spdlog/sinks/basic_file_sink.h>
 
-#include "central.h"
-
 namespace collbing::app::detail {
 
 namespace {
@@ -56,10 +54,7 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
       id_(world_.addRobot(def.position, def.heading)),
       caps_(caps::makeRobotCapabilities(world_, id_, def, shared.scenario.agents.sensors,
                                         shared.seed)),
-      rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)),
-      control_(core::AgentId{def.name}, shared.scenario.goals, shared.scenario.roles, scoresOf(def),
-               *this) {
-  central_ = shared.central;
+      rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)) {
   last_position_ = world_.robotPosition(id_);
   if (caps_.prod) {
     traced_prod_ = std::make_unique<TracedProd>(*caps_.prod,
@@ -88,11 +83,7 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
     totals_[static_cast<std::size_t>(t)] = scenario_.environment.count(t);
   }
 
-  core::LogConfig log = shared.log;
-  demircf_ = std::make_unique<core::DEMiRCF>(
-      core::AgentId{def.name}, control_.capabilities(), scenario_.agents.timing,
-      core::DEMiRCF::Dependencies{control_, *this, *this, *this, shared.observer}, log);
-  control_.attach(*demircf_);
+  allocator_ = shared.allocator.join(*this, shared.log, shared.observer);
 }
 
 Robot::~Robot() = default;
@@ -101,10 +92,12 @@ std::string_view Robot::phase() const {
   return plan_ ? plan_->phase() : std::string_view{};
 }
 
-void Robot::decide(std::span<const core::Message* const> inbox) {
-  if (central_ == nullptr) {
-    control_.step(caps_.location->position(), inbox);
-  }
+org::Possesses Robot::scores() const {
+  return scoresOf(def_);
+}
+
+void Robot::decide(std::span<const RadioMessage* const> inbox) {
+  allocator_->decide(caps_.location->position(), inbox);
 }
 
 void Robot::recordMotion() {
@@ -128,17 +121,10 @@ void Robot::act() {
   }
   const core::TaskId id = task_->id;
   endPlan(plans::nameOf(s));
-  const bool achieved = s == plans::PlanStatus::kAchieved;
-  if (central_ != nullptr) {
-    if (achieved) {
-      central_->achieved(id);
-    } else {
-      central_->released(def_.name, id, true);
-    }
-  } else if (achieved) {
-    control_.achieved(id);
+  if (s == plans::PlanStatus::kAchieved) {
+    allocator_->achieved(id);
   } else {
-    control_.unachievable(id);
+    allocator_->unachievable(id);
   }
 }
 
@@ -157,24 +143,12 @@ void Robot::fail() {
   }
   const std::optional<core::Task> was = task_;
   endPlan("robot failed");
-  if (central_ != nullptr) {
-    if (was) {
-      central_->released(def_.name, was->id, false);
-    }
-    return;
-  }
-  demircf_->agentFailed();
-  if (was) {
-    // Silenced: DEMiR-CF forgets the task without telling anyone.
-    control_.executionCanceled(was->id);
-  }
+  allocator_->failed(was);
 }
 
 void Robot::recover() {
   failed_ = false;
-  if (central_ == nullptr) {
-    demircf_->agentRecovered();
-  }
+  allocator_->recovered();
 }
 
 void Robot::start(const core::Task& task, const org::Params& params) {
@@ -236,11 +210,7 @@ void Robot::raise(std::string_view event, const core::TaskParams& params) {
     return;
   }
   events_.goalEvent(def_.name, *task_, event, params);
-  if (central_ != nullptr) {
-    central_->raise(task_->id, std::string(event), params);
-  } else {
-    control_.raiseEvent(task_->id, std::string(event), params);
-  }
+  allocator_->raised(task_->id, std::string(event), params);
 }
 
 int Robot::total(physics::BlockType type) const {
@@ -248,16 +218,17 @@ int Robot::total(physics::BlockType type) const {
 }
 
 int Robot::found(physics::BlockType type) const {
-  if (central_ != nullptr) {
-    return central_->instances(std::string("Push-object-") +
-                               static_cast<char>('A' + static_cast<int>(type)));
-  }
-  return static_cast<int>(control_.goalTree().count(push_specs_[static_cast<std::size_t>(type)]));
+  return static_cast<int>(allocator_->instances(push_specs_[static_cast<std::size_t>(type)]));
 }
 
 void Robot::broadcast(core::Message m) {
   events_.sent(def_.name, m);
-  radio_.broadcast(id_, std::make_shared<const core::Message>(std::move(m)));
+  radio_.broadcast(id_, std::make_shared<const CoreRadioMessage>(std::move(m)));
+}
+
+void Robot::send(SharedMessage m) {
+  events_.sent(def_.name, *m);
+  radio_.broadcast(id_, std::move(m));
 }
 
 }  // namespace collbing::app::detail

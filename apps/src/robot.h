@@ -1,5 +1,5 @@
 // One simulated robot of the object construction application: capabilities on the World, the
-// plan runner (the execution component), the organization replica and DEMiR-CF.
+// plan runner (the execution component), and the allocator that decides what it executes.
 #pragma once
 
 #include <array>
@@ -10,18 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "allocator.h"
 #include "collbing/app/cost_functions.h"
 #include "collbing/app/scenario.h"
 #include "collbing/capabilities/radio.h"
 #include "collbing/capabilities/simulated.h"
-#include "collbing/core/demircf.h"
 #include "collbing/core/random.h"
 #include "collbing/organization/control_component.h"
 #include "collbing/plans/plan.h"
 
 namespace collbing::app::detail {
-
-class CentralPlanner;
 
 /// What a robot reports to the simulation (for the trace and the metrics).
 class RobotEvents {
@@ -35,10 +33,12 @@ class RobotEvents {
   virtual void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
                          const core::TaskParams& params) = 0;
   virtual void sent(const std::string& robot, const core::Message& m) = 0;
+  /// A message of an allocator that does not speak core::Message.
+  virtual void sent(const std::string& robot, const RadioMessage& m) = 0;
 };
 
 /// Messages are shared, not copied per receiver: every copy of a broadcast is the same object.
-using SharedMessage = std::shared_ptr<const core::Message>;
+using SharedMessage = std::shared_ptr<const RadioMessage>;
 using Radio = caps::Radio<SharedMessage>;
 
 class Robot final : public org::ExecutionComponent,
@@ -57,8 +57,8 @@ class Robot final : public org::ExecutionComponent,
     std::uint64_t seed;
     core::LogConfig log;
     core::Observer* observer = nullptr;
-    /// Set for `--allocator central`: the planner assigns tasks; DEMiR-CF stays unused.
-    CentralPlanner* central = nullptr;
+    /// Gives the robot its allocator at the end of its construction; outlives the robot.
+    TeamAllocator& allocator;
   };
   Robot(const Shared& shared, const caps::AgentDef& def);
   ~Robot() override;
@@ -76,12 +76,13 @@ class Robot final : public org::ExecutionComponent,
   double distance() const { return distance_; }
   /// Adds this turn's displacement to distance().
   void recordMotion();
-  core::DEMiRCF& framework() { return *demircf_; }
-  const core::DEMiRCF& framework() const { return *demircf_; }
-  org::ControlComponent& control() { return control_; }
+  /// The capability scores of the agents file (OMACS possesses).
+  org::Possesses scores() const;
+  Allocator& allocator() { return *allocator_; }
+  const Allocator& allocator() const { return *allocator_; }
 
-  /// Sense and decide: location, this turn's messages, DEMiR-CF tick.
-  void decide(std::span<const core::Message* const> inbox);
+  /// Sense and decide: the location and this turn's messages go to the allocator.
+  void decide(std::span<const RadioMessage* const> inbox);
   /// Act: the plan ticks.
   void act();
   void fail();
@@ -98,6 +99,8 @@ class Robot final : public org::ExecutionComponent,
   int found(physics::BlockType type) const override;
   // core::MessageOutput
   void broadcast(core::Message m) override;
+  /// Sends an allocator's own message (one that is no core::Message).
+  void send(SharedMessage m);
   // core::Clock
   core::Turn now() const override { return world_.turn(); }
   // core::CostFunction: the scenario's cost functions, except that this robot's own costs
@@ -120,17 +123,15 @@ class Robot final : public org::ExecutionComponent,
   std::unique_ptr<caps::Prod> traced_prod_;
   core::Rng rng_;
   plans::PlanEnv env_;
-  org::ControlComponent control_;
-  std::unique_ptr<core::DEMiRCF> demircf_;
   std::unique_ptr<plans::Plan> plan_;
   std::unique_ptr<plans::Plan> idle_;  ///< Runs while no task's plan does.
   std::optional<core::Task> task_;
   bool failed_ = false;
-  CentralPlanner* central_ = nullptr;
   core::Vec2 last_position_;
   double distance_ = 0.0;
-  std::vector<org::SpecId> push_specs_;  // Push-object-A/B/C spec ids (for found())
-  std::array<int, 3> totals_{};          // blocks of each type in the scenario (for total())
+  std::vector<org::SpecId> push_specs_;   // Push-object-A/B/C spec ids (for found())
+  std::array<int, 3> totals_{};           // blocks of each type in the scenario (for total())
+  std::unique_ptr<Allocator> allocator_;  // last: made from this robot, destroyed first
 };
 
 }  // namespace collbing::app::detail

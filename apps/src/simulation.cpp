@@ -10,7 +10,7 @@
 
 #include <spdlog/sinks/basic_file_sink.h>
 
-#include "central.h"
+#include "collbing/app/allocators.h"
 #include "collbing/app/oracle.h"
 #include "collbing/app/trace.h"
 #include "robot.h"
@@ -82,23 +82,23 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     }
     radio.setObserver([this](physics::RobotId from, physics::RobotId to,
                              const detail::SharedMessage& shared, bool lost) {
-      const core::Message& m = *shared;
+      const detail::RadioMessage& m = *shared;
       deliveries.push_back({from, to, lost});
       if (lost) {
         trace.write(world.turn(), {{"type", "lost"},
                                    {"from", robots[from.value]->name()},
                                    {"to", robots[to.value]->name()},
-                                   {"message", core::nameOf(m.type)},
-                                   {"task", m.task.id.value}});
+                                   {"message", m.name()},
+                                   {"task", m.task()}});
       }
     });
     core::LogConfig log;
     if (!o.log_dir.empty()) {
       std::filesystem::create_directories(o.log_dir);
     }
-    if (o.allocator == "central") {
-      central = std::make_unique<detail::CentralPlanner>(s, costs);
-    }
+    const AllocatorRegistry::Entry* method = AllocatorRegistry::builtin().find(o.allocator);
+    assert(method != nullptr && "RunOptions::allocator names a registered allocator");
+    allocator = method->make(detail::AllocatorSetup{s, costs, seed});
     for (const auto& def : s.agents.agents) {
       if (!o.log_dir.empty()) {
         log.sink = std::make_shared<spdlog::sinks::basic_file_sink_st>(
@@ -107,7 +107,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         log.sink->set_pattern("[%n] [%l] %v");
         log.level = spdlog::level::debug;
       }
-      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, central.get()};
+      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, *allocator};
       robots.push_back(std::make_unique<Robot>(shared, def));
       problems_seen.resize(robots.size(), 0);
       by_name[def.name] = robots.back().get();
@@ -121,10 +121,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     trace.write(
         0,
         {{"type", "start"}, {"seed", seed}, {"robots", robots.size()}, {"blocks", blocks_total}});
-    if (!central) {
-      for (auto& r : robots) {
-        r->control().initialize();
-      }
+    for (auto& r : robots) {
+      r->allocator().start();
     }
   }
 
@@ -172,6 +170,13 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       fields[n++] = {"cost", m.cost};
     }
     trace.write(world.turn(), std::span<const Trace::Field>(fields.data(), n));
+  }
+  void sent(const std::string& robot, const detail::RadioMessage& m) override {
+    if (const core::Message* c = m.coreMessage()) {
+      sent(robot, *c);
+      return;
+    }
+    trace.write(world.turn(), {{"type", "send"}, {"from", robot}, {"message", m.name()}});
   }
   // --- core::Observer ---------------------------------------------------------------------
   void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,
@@ -226,7 +231,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   /// Organization-layer problems (refused events, inconsistencies) go into the trace.
   void recordProblems() {
     for (std::size_t i = 0; i < robots.size(); ++i) {
-      const auto& problems = robots[i]->control().problems();
+      const auto problems = robots[i]->allocator().problems();
       for (std::size_t k = problems_seen[i]; k < problems.size(); ++k) {
         trace.write(world.turn(),
                     {{"type", "org_problem"}, {"robot", robots[i]->name()}, {"what", problems[k]}});
@@ -309,14 +314,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       inbox[to.value].push_back(m.get());
     });
     lap(phases.radio);
-    // 3. Sense and decide (with the central baseline: the planner decides for everyone).
-    if (central) {
-      std::vector<Robot*> all;
-      for (auto& r : robots) {
-        all.push_back(r.get());
-      }
-      central->assign(all, world.turn());
-    }
+    // 3. Sense and decide (a team-wide allocator, such as the central planner, first).
+    allocator->beginDecide(world.turn());
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (!robots[i]->failed()) {
         robots[i]->decide(inbox[i]);
@@ -398,7 +397,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   detail::Radio radio;
   TaskCostFunction costs;
   Trace trace;
-  std::unique_ptr<detail::CentralPlanner> central;
+  std::unique_ptr<detail::TeamAllocator> allocator;  // outlives the robots (declared first)
   PhaseTimes phases;
   std::chrono::steady_clock::time_point lap_start;
   std::chrono::steady_clock::time_point started;
@@ -406,8 +405,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   std::map<std::string, Robot*> by_name;
   std::multimap<core::Turn, std::pair<std::string, bool>> schedule;  // turn -> (robot, fail?)
   std::vector<DeliveryRecord> deliveries;
-  std::vector<detail::SharedMessage> delivered;          // this turn's messages
-  std::vector<std::vector<const core::Message*>> inbox;  // per robot, into `delivered`
+  std::vector<detail::SharedMessage> delivered;                 // this turn's messages
+  std::vector<std::vector<const detail::RadioMessage*>> inbox;  // per robot, into `delivered`
   std::vector<std::size_t> problems_seen;
   std::set<core::TaskId> achieved;
   std::set<core::TaskId> overlapping;

@@ -35,8 +35,7 @@ struct RunOptions {
   core::Turn max_turns = 20000;
   std::string trace_path;  ///< JSON lines; empty: not written (still hashed).
   std::string log_dir;     ///< Per-agent DEMiR-CF logs; empty: no logs.
-  /// "demircf" (default): every robot allocates through its DEMiR-CF instance. "central": an
-  /// omniscient, lossless central planner allocates instead (the baseline for experiments).
+  /// The allocation method: a name of AllocatorRegistry::builtin() (collbing/app/allocators.h).
   std::string allocator = "demircf";
   /// Measure where the wall time of each turn goes (RunSummary::time_*). Costs two clock reads
   /// per phase per turn.
@@ -68,7 +67,7 @@ struct RunSummary {
   double wall_seconds = 0.0;
   /// Metres travelled by all robots together.
   double distance_m = 0.0;
-  std::string allocator;  ///< "demircf" or "central"
+  std::string allocator;  ///< RunOptions::allocator
   std::uint64_t seed = 0;
   std::uint64_t trace_hash = 0;
   std::uint64_t world_hash = 0;

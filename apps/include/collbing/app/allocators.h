@@ -1,0 +1,50 @@
+// The task-allocation methods a run can use, by name (`--allocator`, the experiment file's
+// <allocators>, `collbing validate --list`). Each allocator lives in one source file of
+// apps/src/allocators/ and is listed once in apps/src/allocators/registry.cpp.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace collbing::app {
+
+namespace detail {
+class TeamAllocator;
+struct AllocatorSetup;
+}  // namespace detail
+
+class AllocatorRegistry {
+ public:
+  /// A setting the agents file may give in <allocator name="NAME" SETTING="VALUE"/>.
+  struct Setting {
+    std::string name;
+    std::string description;
+    double default_value = 0.0;
+    double min = 0.0;  ///< Values below are rejected by the scenario loader.
+    double max = 0.0;  ///< Values above are rejected.
+    bool integer = false;
+  };
+  using Factory = std::unique_ptr<detail::TeamAllocator> (*)(const detail::AllocatorSetup&);
+  struct Entry {
+    std::string name;
+    std::string description;
+    Factory make = nullptr;
+    std::vector<Setting> settings;
+  };
+  /// The built-in allocators, in registration order (demircf first: the default).
+  static const AllocatorRegistry& builtin();
+  void add(Entry e) { entries_.push_back(std::move(e)); }
+  const Entry* find(std::string_view name) const;
+  const std::vector<Entry>& entries() const { return entries_; }
+  /// The names, in order.
+  std::vector<std::string> names() const;
+  /// "a, b or c", for messages.
+  std::string namesText(std::string_view last = " or ") const;
+
+ private:
+  std::vector<Entry> entries_;
+};
+
+}  // namespace collbing::app

@@ -1,0 +1,102 @@
+// The seam between a robot and the method that allocates tasks to it (DEMiR-CF, the central
+// baseline, CBBA, ...). A robot knows no allocator by name: it tells its Allocator what
+// happens to it (messages heard, goal events its plan raised, a task achieved or
+// unachievable, failing and recovering) and executes what the allocator decides, which the
+// allocator says through the robot's org::ExecutionComponent (start(task), stop(task)).
+//
+// One TeamAllocator per run (made by the AllocatorRegistry entry named in
+// RunOptions::allocator) gives each robot its Allocator, and may act for the whole team once
+// per turn before the robots decide (the central planner assigns there). See
+// docs/architecture.md, "Allocators", for adding one.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "collbing/app/scenario.h"
+#include "collbing/core/config.h"
+#include "collbing/core/demircf.h"  // core::LogConfig
+#include "collbing/core/interfaces.h"
+#include "collbing/core/message.h"
+#include "collbing/organization/goal_model.h"
+
+namespace collbing::app::detail {
+
+class Robot;
+
+/// One radio message, whatever the allocator. Shared, not copied, between receivers.
+class RadioMessage {
+ public:
+  virtual ~RadioMessage() = default;
+  /// The message's name for the trace ("Bid", "Execution", ...).
+  virtual std::string_view name() const = 0;
+  /// The id of the task it is about, for the trace; empty when it is about none or many.
+  virtual std::string_view task() const { return {}; }
+  /// The core (DEMiR-CF) message, when this is one.
+  virtual const core::Message* coreMessage() const { return nullptr; }
+};
+
+/// A core::Message on the radio.
+class CoreRadioMessage final : public RadioMessage {
+ public:
+  explicit CoreRadioMessage(core::Message m) : message(std::move(m)) {}
+  std::string_view name() const override { return core::nameOf(message.type); }
+  std::string_view task() const override { return message.task.id.value; }
+  const core::Message* coreMessage() const override { return &message; }
+  core::Message message;
+};
+
+/// A robot's allocator. Every call is made by the robot (or the simulation for it) in the turn
+/// phase named; the robot is never failed during decide() or the plan events.
+class Allocator {
+ public:
+  virtual ~Allocator() = default;
+  /// Once, after every robot of the team exists, before the first turn.
+  virtual void start() {}
+  /// Decide phase of every turn the robot is alive: its sensed location and the messages it
+  /// heard (sent last turn). Decisions go to the robot's ExecutionComponent.
+  virtual void decide(core::Vec2 location, std::span<const RadioMessage* const> inbox) = 0;
+  /// The robot's plan raised `event(params)` while executing `task`.
+  virtual void raised(const core::TaskId& task, const std::string& event,
+                      const core::TaskParams& params) = 0;
+  /// The robot's plan achieved `task` (its plan has ended).
+  virtual void achieved(const core::TaskId& task) = 0;
+  /// The robot's plan gave up on `task` (it has ended): it is unachievable for this robot.
+  virtual void unachievable(const core::TaskId& task) = 0;
+  /// The robot failed; `was` is the task whose plan was halted, if any.
+  virtual void failed(const std::optional<core::Task>& was) = 0;
+  /// The robot recovered from a failure.
+  virtual void recovered() = 0;
+  /// How many instance goals of `spec` this robot's allocator knows (e.g. Push-object-A:
+  /// blocks of type A found so far).
+  virtual std::size_t instances(org::SpecId spec) const = 0;
+  /// Problems met so far (refused goal events, inconsistencies), one sentence each, in order.
+  virtual std::span<const std::string> problems() const { return {}; }
+};
+
+/// What a TeamAllocator may use: the scenario and the team's cost function (the one that does
+/// not know where a robot's plan believes its object is: each robot is a core::CostFunction
+/// that does).
+struct AllocatorSetup {
+  const Scenario& scenario;
+  const core::CostFunction& costs;
+  std::uint64_t seed = 0;
+};
+
+/// The allocation method of one run.
+class TeamAllocator {
+ public:
+  virtual ~TeamAllocator() = default;
+  /// The allocator of `robot`, called once per robot in id order at the end of its
+  /// construction. `observer` (may be null) wants task-state changes for the trace; `log`
+  /// configures per-robot logs. The robot outlives the allocator.
+  virtual std::unique_ptr<Allocator> join(Robot& robot, const core::LogConfig& log,
+                                          core::Observer* observer) = 0;
+  /// Every turn, in the decide phase, before any robot decides.
+  virtual void beginDecide(core::Turn /*now*/) {}
+};
+
+}  // namespace collbing::app::detail

@@ -1,0 +1,82 @@
+// `--allocator demircf` (the default): every robot allocates with its own DEMiR-CF instance and
+// organization replica (org::ControlComponent), talking to the others only by radio.
+#include <vector>
+
+#include "allocator.h"
+#include "collbing/app/allocators.h"
+#include "collbing/core/demircf.h"
+#include "collbing/organization/control_component.h"
+#include "robot.h"
+
+namespace collbing::app::detail {
+
+namespace {
+
+class DemircfAllocator final : public Allocator {
+ public:
+  DemircfAllocator(Robot& robot, const Scenario& scenario, const core::LogConfig& log,
+                   core::Observer* observer)
+      : control_(core::AgentId{robot.name()}, scenario.goals, scenario.roles, robot.scores(),
+                 robot),
+        demircf_(core::AgentId{robot.name()}, control_.capabilities(), scenario.agents.timing,
+                 core::DEMiRCF::Dependencies{control_, robot, robot, robot, observer}, log) {
+    control_.attach(demircf_);
+  }
+
+  void start() override { control_.initialize(); }
+  void decide(core::Vec2 location, std::span<const RadioMessage* const> inbox) override {
+    messages_.clear();
+    for (const RadioMessage* m : inbox) {
+      if (const core::Message* c = m->coreMessage()) {
+        messages_.push_back(c);
+      }
+    }
+    control_.step(location, messages_);
+  }
+  void raised(const core::TaskId& task, const std::string& event,
+              const core::TaskParams& params) override {
+    control_.raiseEvent(task, event, params);
+  }
+  void achieved(const core::TaskId& task) override { control_.achieved(task); }
+  void unachievable(const core::TaskId& task) override { control_.unachievable(task); }
+  void failed(const std::optional<core::Task>& was) override {
+    demircf_.agentFailed();
+    if (was) {
+      // Silenced: DEMiR-CF forgets the task without telling anyone.
+      control_.executionCanceled(was->id);
+    }
+  }
+  void recovered() override { demircf_.agentRecovered(); }
+  std::size_t instances(org::SpecId spec) const override { return control_.goalTree().count(spec); }
+  std::span<const std::string> problems() const override { return control_.problems(); }
+
+ private:
+  org::ControlComponent control_;
+  core::DEMiRCF demircf_;
+  std::vector<const core::Message*> messages_;  // this turn's, reused
+};
+
+class DemircfTeam final : public TeamAllocator {
+ public:
+  explicit DemircfTeam(const Scenario& scenario) : scenario_(scenario) {}
+  std::unique_ptr<Allocator> join(Robot& robot, const core::LogConfig& log,
+                                  core::Observer* observer) override {
+    return std::make_unique<DemircfAllocator>(robot, scenario_, log, observer);
+  }
+
+ private:
+  const Scenario& scenario_;
+};
+
+}  // namespace
+
+AllocatorRegistry::Entry demircfAllocator() {
+  return {"demircf",
+          "every robot allocates with its own DEMiR-CF instance and organization replica",
+          [](const AllocatorSetup& s) -> std::unique_ptr<TeamAllocator> {
+            return std::make_unique<DemircfTeam>(s.scenario);
+          },
+          {}};
+}
+
+}  // namespace collbing::app::detail
