@@ -12,6 +12,7 @@
 #include "batch_run.h"
 #include "batch_stats.h"
 #include "batch_sweep.h"
+#include "collbing/app/allocators.h"
 #include "commands.h"
 
 namespace collbing::app {
@@ -63,7 +64,7 @@ std::optional<Sweep> buildSweep(const BatchArgs& a, int* code) {
     s.label = a.label.empty() ? "default" : a.label;
     s.shuffle_robots = a.shuffle_robots;
     sweep.scenarios = {s};
-    sweep.allocators = {"demircf"};
+    sweep.allocators = {AllocatorRegistry::builtin().entries().front().name};
     sweep.failures = {FailureSetting{"0", 0, {}, 0}};
     sweep.losses = {0.0};
     sweep.seeds = {1};
@@ -228,7 +229,8 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
                     "turns in which per-seed failures happen, FROM-TO (default 100-1500)");
   batch->add_option("--seeds", args->seeds, "seeds 1..N")->check(CLI::Range(1, 1000000));
   batch->add_option("--seed-list", args->seed_list, "explicit seeds, e.g. 4,9");
-  batch->add_option("--allocator", args->allocator, "demircf, central, or both: demircf,central");
+  batch->add_option("--allocator", args->allocator,
+                    "allocators, comma-separated: " + AllocatorRegistry::builtin().namesText(", "));
   batch->add_option("--max-turns", args->max_turns, "turn limit per run (default 20000)")
       ->check(CLI::PositiveNumber);
   batch->add_option("--range", args->range, "radio range in metres (0: unlimited)")
@@ -305,8 +307,11 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
                                 "Completed: count (rate). msgs/task: messages sent / tasks "
                                 "achieved, all runs. overlaps/run: mean episodes of a task "
                                 "executed twice at once. mean m: metres travelled by the team, "
-                                "completed runs only. x / central: mean over mean of the "
-                                "central cell with the same failures and loss.\n\n";
+                                "completed runs only. x / "
+                             << AllocatorRegistry::builtin().baseline()
+                             << ": mean over mean of the "
+                             << AllocatorRegistry::builtin().baseline()
+                             << " cell with the same failures and loss.\n\n";
                    std::cout << formatTable(cells, *markdown);
                    if (!plots->empty()) {
                      const PlotOutcome p = writePlots(cells, *plots);

@@ -13,6 +13,8 @@
 #include <numeric>
 #include <sstream>
 
+#include "collbing/app/allocators.h"
+
 namespace collbing::app {
 
 namespace {
@@ -87,8 +89,10 @@ std::string failureTitle(const std::string& label) {
   return label + (label == "1" ? " failure" : " failures");
 }
 
+/// The cell of the baseline allocator (the ratios' denominator).
 bool isCentral(const CellStats& c) {
-  return c.allocator == "central";
+  static const std::string baseline = AllocatorRegistry::builtin().baseline();
+  return !baseline.empty() && c.allocator == baseline;
 }
 
 double meanOf(const std::vector<double>& values) {
@@ -232,7 +236,8 @@ std::string formatTable(const std::vector<CellStats>& cells, bool markdown) {
   header.insert(header.end(), {"allocator", "failures", "loss", "runs", "completed", "median s",
                                "mean s ± 95% CI", "msgs/task", "overlaps/run", "mean m"});
   if (central) {
-    header.insert(header.end(), {"time / central", "distance / central"});
+    const std::string baseline = AllocatorRegistry::builtin().baseline();
+    header.insert(header.end(), {"time / " + baseline, "distance / " + baseline});
   }
   std::vector<std::vector<std::string>> table;
   for (const auto& c : cells) {

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "collbing/app/allocators.h"
 #include "collbing/core/random.h"
 #include "collbing/physics/detail/xml_reader.h"
 
@@ -185,8 +186,10 @@ core::Diagnostics checkSweep(const Sweep& sweep, std::string_view where) {
   }
   std::set<std::string> allocators;
   for (const auto& a : sweep.allocators) {
-    if (a != "demircf" && a != "central") {
-      d.add(file, 0, "unknown allocator '" + a + "' (expected demircf or central)");
+    if (AllocatorRegistry::builtin().find(a) == nullptr) {
+      d.add(file, 0,
+            "unknown allocator '" + a + "' (expected " + AllocatorRegistry::builtin().namesText() +
+                ")");
     } else if (!allocators.insert(a).second) {
       d.add(file, 0, "allocator '" + a + "' is listed twice");
     }
@@ -521,8 +524,9 @@ SweepLoad parseExperiment(std::string_view xml, std::string_view filename,
       if (const auto text = r.text(child, "values")) {
         sweep.allocators = splitList(*text);
         for (const auto& a : sweep.allocators) {
-          if (a != "demircf" && a != "central") {
-            r.error(child, "unknown allocator '" + a + "' (expected demircf or central)");
+          if (AllocatorRegistry::builtin().find(a) == nullptr) {
+            r.error(child, "unknown allocator '" + a + "' (expected " +
+                               AllocatorRegistry::builtin().namesText() + ")");
           }
         }
       }
@@ -591,7 +595,7 @@ SweepLoad parseExperiment(std::string_view xml, std::string_view filename,
     sweep.scenarios.push_back(ScenarioSpec{});
   }
   if (sweep.allocators.empty()) {
-    sweep.allocators = {"demircf"};
+    sweep.allocators = {AllocatorRegistry::builtin().entries().front().name};
   }
   if (sweep.failures.empty()) {
     sweep.failures.push_back(FailureSetting{"0", 0, {}, 0});

@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "collbing/app/allocators.h"
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/organization/model_io.h"
 #include "collbing/organization/render.h"
@@ -47,6 +48,14 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
     std::cout << "Cost functions:\n";
     for (const auto& c : CostFunctionRegistry::builtin().entries()) {
       std::cout << "  " << c.name << ": " << c.description << "\n";
+    }
+    std::cout << "Allocators (--allocator, <allocators>):\n";
+    for (const auto& a : AllocatorRegistry::builtin().entries()) {
+      std::cout << "  " << a.name << ": " << a.description << "\n";
+      for (const auto& s : a.settings) {
+        std::cout << "    <allocator name=\"" << a.name << "\" " << s.name << "=...> "
+                  << s.description << "\n";
+      }
     }
     if (paths.empty()) {
       return 0;

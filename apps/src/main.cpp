@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "collbing/app/allocators.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/organization/model_io.h"
@@ -103,10 +104,14 @@ int main(int argc, char** argv) {
   run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
   run->add_option("--log-dir", options.log_dir, "write per-agent DEMiR-CF logs here");
   run->add_flag("--json", json, "print the summary as one JSON object");
-  run->add_option("--allocator", options.allocator,
-                  "demircf (default): every robot allocates with its DEMiR-CF instance; central: "
-                  "an omniscient, lossless central planner (the baseline)")
-      ->check(CLI::IsMember({"demircf", "central"}));
+  std::string allocators_help = "the task allocation method:";
+  for (const auto& e : app::AllocatorRegistry::builtin().entries()) {
+    allocators_help += " " + e.name + (e.name == options.allocator ? " (default)" : "") + ": " +
+                       e.description + ";";
+  }
+  allocators_help.back() = '.';
+  run->add_option("--allocator", options.allocator, allocators_help)
+      ->check(CLI::IsMember(app::AllocatorRegistry::builtin().names()));
   app::addFrameOptions(*run, frames);
 
   CLI::App* validate = cli.add_subcommand("validate", "check configuration files without running");

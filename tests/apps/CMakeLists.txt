@@ -23,6 +23,7 @@ endforeach()
 # The application: cost functions, the scenario loader, the mission oracle, failure specs and
 # whole runs through the library.
 collbing_add_test_suite(app_tests
+  allocators_test.cpp
   cost_functions_test.cpp
   oracle_test.cpp
   scenario_test.cpp
@@ -86,3 +87,9 @@ add_test(NAME "collbing_cli: the trace records every kind of event and each agen
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/trace_and_logs.sh $<TARGET_FILE:collbing>
                  ${CMAKE_CURRENT_BINARY_DIR}/trace_and_logs
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The allocators come from their registry: validate --list shows them, --allocator checks them.
+collbing_cli_test("validate --list shows the central allocator as the baseline" 0
+                  "^  central: .*\\(the baseline\\)$" validate --list)
+collbing_cli_test("an unknown allocator exits with the registered names" 2
+                  "--allocator: greedy not in \\{demircf,central" run --allocator greedy)

@@ -198,7 +198,8 @@ AllocatorRegistry::Entry centralAllocator() {
           [](const AllocatorSetup& s) -> std::unique_ptr<TeamAllocator> {
             return std::make_unique<CentralPlanner>(s.scenario, s.costs);
           },
-          {}};
+          {},
+          /*baseline=*/true};
 }
 
 }  // namespace collbing::app::detail

@@ -43,6 +43,15 @@ std::vector<std::string> AllocatorRegistry::names() const {
   return out;
 }
 
+std::string AllocatorRegistry::baseline() const {
+  for (const Entry& e : entries_) {
+    if (e.baseline) {
+      return e.name;
+    }
+  }
+  return {};
+}
+
 std::string AllocatorRegistry::namesText(std::string_view last) const {
   std::string out;
   for (std::size_t i = 0; i < entries_.size(); ++i) {

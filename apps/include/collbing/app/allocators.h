@@ -32,6 +32,8 @@ class AllocatorRegistry {
     std::string description;
     Factory make = nullptr;
     std::vector<Setting> settings;
+    /// The reference the batch summaries divide by (time / baseline, distance / baseline).
+    bool baseline = false;
   };
   /// The built-in allocators, in registration order (demircf first: the default).
   static const AllocatorRegistry& builtin();
@@ -40,6 +42,8 @@ class AllocatorRegistry {
   const std::vector<Entry>& entries() const { return entries_; }
   /// The names, in order.
   std::vector<std::string> names() const;
+  /// The name of the baseline entry; empty when there is none.
+  std::string baseline() const;
   /// "a, b or c", for messages.
   std::string namesText(std::string_view last = " or ") const;
 
