@@ -190,21 +190,28 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
 
   // --- the turn -----------------------------------------------------------------------------
   void applySchedule() {
-    const core::Turn now = world.turn();
-    for (auto [it, end] = schedule.equal_range(now); it != end; ++it) {
-      Robot* r = by_name.at(it->second.first);
-      const bool fail = it->second.second;
-      if (fail && !r->failed()) {
-        world.setFailed(r->id(), true);
-        r->fail();
-        ++robots_failed;
-        trace.write(now, {{"type", "fail"}, {"robot", r->name()}});
-      } else if (!fail && r->failed()) {
-        world.setFailed(r->id(), false);
-        r->recover();
-        trace.write(now, {{"type", "recover"}, {"robot", r->name()}});
-      }
+    for (auto [it, end] = schedule.equal_range(world.turn()); it != end; ++it) {
+      setFailed(*by_name.at(it->second.first), it->second.second);
     }
+  }
+
+  /// Fails or recovers `r` now; false when it already is so.
+  bool setFailed(Robot& r, bool fail) {
+    const core::Turn now = world.turn();
+    if (fail && !r.failed()) {
+      world.setFailed(r.id(), true);
+      r.fail();
+      ++robots_failed;
+      trace.write(now, {{"type", "fail"}, {"robot", r.name()}});
+      return true;
+    }
+    if (!fail && r.failed()) {
+      world.setFailed(r.id(), false);
+      r.recover();
+      trace.write(now, {{"type", "recover"}, {"robot", r.name()}});
+      return true;
+    }
+    return false;
   }
 
   void countOverlaps() {
@@ -297,6 +304,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       lap_start = std::chrono::steady_clock::now();
     }
     deliveries.clear();
+    for (const auto& hook : pre_step) {
+      hook(*owner);
+    }
     // 1. Failures and recoveries.
     applySchedule();
     lap(phases.failures);
@@ -359,6 +369,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     if (after_turn) {
       after_turn(*owner);
     }
+    for (const auto& hook : post_step) {
+      hook(*owner);
+    }
     lap(phases.record);
     return !over;
   }
@@ -418,7 +431,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   bool over = false;
   std::string reason;
   std::function<void(const Simulation&)> after_turn;
-  const Simulation* owner = nullptr;
+  std::vector<Simulation::Hook> pre_step;
+  std::vector<Simulation::Hook> post_step;
+  Simulation* owner = nullptr;
 };
 
 Simulation::Simulation(const Scenario& scenario, const RunOptions& options)
@@ -493,6 +508,24 @@ std::vector<RobotState> Simulation::robots() const {
 
 void Simulation::setAfterTurn(std::function<void(const Simulation&)> hook) {
   impl_->after_turn = std::move(hook);
+}
+
+void Simulation::addPreStep(Hook hook) {
+  impl_->pre_step.push_back(std::move(hook));
+}
+
+void Simulation::addPostStep(Hook hook) {
+  impl_->post_step.push_back(std::move(hook));
+}
+
+bool Simulation::failRobot(const std::string& name) {
+  const auto it = impl_->by_name.find(name);
+  return it != impl_->by_name.end() && impl_->setFailed(*it->second, true);
+}
+
+bool Simulation::recoverRobot(const std::string& name) {
+  const auto it = impl_->by_name.find(name);
+  return it != impl_->by_name.end() && impl_->setFailed(*it->second, false);
 }
 
 }  // namespace collbing::app

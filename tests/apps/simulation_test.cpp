@@ -104,3 +104,39 @@ TEST_CASE("under 75% message loss a robot carrying a block keeps it and every to
     CHECK(s.completed);
   }
 }
+
+TEST_CASE("a pre-step hook that fails and recovers a robot gives the scheduled failure's run") {
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  RunOptions scheduled;
+  scheduled.max_turns = 400;
+  scheduled.failures = {{"b1", 100, 250}};
+  const RunSummary expected = Simulation(*load.scenario, scheduled).run();
+
+  RunOptions o;
+  o.max_turns = 400;
+  Simulation sim(*load.scenario, o);
+  std::vector<std::string> calls;
+  sim.addPreStep([&](Simulation& s) {
+    if (s.turn() == 100) {
+      calls.push_back(s.failRobot("b1") ? "failed" : "refused");
+      calls.push_back(s.failRobot("b1") ? "failed again" : "refused");
+      calls.push_back(s.failRobot("nobody") ? "failed nobody" : "refused");
+    } else if (s.turn() == 250) {
+      calls.push_back(s.recoverRobot("b1") ? "recovered" : "refused");
+    }
+  });
+  int post = 0;
+  core::Turn last_seen = -1;
+  sim.addPostStep([&](Simulation& s) {
+    ++post;
+    last_seen = s.turn();
+  });
+  const RunSummary got = sim.run();
+  CHECK(calls == std::vector<std::string>{"failed", "refused", "refused", "recovered"});
+  CHECK(post == 400);
+  CHECK(last_seen == 400);
+  CHECK(got.robots_failed == 1);
+  CHECK(got.trace_hash == expected.trace_hash);
+  CHECK(got.world_hash == expected.world_hash);
+}

@@ -92,6 +92,10 @@ struct DeliveryRecord {
   bool lost = false;
 };
 
+/// Lifetimes: the Scenario passed to the constructor must outlive the Simulation (it is held by
+/// reference; RunOptions are copied). Inside, the team allocator outlives the robots, and each
+/// robot outlives its allocator. Hooks are owned by the Simulation; whatever a hook captures must
+/// outlive the Simulation or the hook's last call. A hook must not call step() or run().
 class Simulation {
  public:
   /// REQUIRES: every failure names an agent of the scenario (check with findUnknownRobot).
@@ -113,6 +117,7 @@ class Simulation {
   ///     events, reports achievement);
   ///  5. the world steps (physics.steps_per_turn Box2D steps);
   ///  6. record: the oracle checks the tower, overlaps are counted, the turn is traced.
+  /// Pre-step hooks run before 1, post-step hooks after 6 (after the setAfterTurn hook).
   /// Returns false once the run is over (complete, impossible, or out of turns).
   bool step();
   /// Runs step() until the run is over and summarizes it.
@@ -129,6 +134,20 @@ class Simulation {
 
   /// Called after every step(), e.g. to write frames. Must not change the simulation.
   void setAfterTurn(std::function<void(const Simulation&)> hook);
+
+  /// An experiment's hook on the loop (as ARGoS's loop functions): observes the run and may
+  /// perturb it through failRobot() and recoverRobot(). Hooks of one kind run in the order added.
+  using Hook = std::function<void(Simulation&)>;
+  /// Runs at the start of every step() that is not past the end, before the scheduled failures:
+  /// a robot it fails is failed for the whole turn.
+  void addPreStep(Hook hook);
+  /// Runs at the end of every step(), after the record phase (the turn's outcome is known).
+  void addPostStep(Hook hook);
+  /// Fails the named robot now, as a scheduled failure would (its plan halts, its allocator
+  /// is told, the trace records it). False when it is already failed or no robot has the name.
+  bool failRobot(const std::string& name);
+  /// Recovers the named robot now. False when it is not failed or no robot has the name.
+  bool recoverRobot(const std::string& name);
 
  private:
   struct Impl;
