@@ -1,6 +1,7 @@
 # core: DEMiR-CF. Needs only the standard library and spdlog: no physics, no simulator.
 add_library(demircf
   src/allocation.cpp
+  src/cbba.cpp
   src/consistency.cpp
   src/demircf.cpp
   src/dptss.cpp

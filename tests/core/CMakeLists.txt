@@ -1,5 +1,6 @@
 collbing_add_test_suite(core_tests
   allocation_test.cpp
+  cbba_test.cpp
   config_test.cpp
   consistency_test.cpp
   dptss_test.cpp
