@@ -13,6 +13,7 @@ configure_file(src/app_default_configs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/app_de
                @ONLY)
 
 add_library(collbing_app STATIC
+  src/allocators/cbba.cpp
   src/allocators/central.cpp
   src/allocators/demircf.cpp
   src/allocators/registry.cpp

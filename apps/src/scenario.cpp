@@ -1,5 +1,6 @@
 #include "collbing/app/scenario.h"
 
+#include "collbing/app/allocators.h"
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/organization/model_io.h"
 #include "collbing/plans/plan.h"
@@ -45,6 +46,9 @@ ScenarioLoad loadScenario(const ScenarioFiles& files, std::optional<std::uint64_
 
   if (env.environment && agents.agents) {
     d.append(caps::checkAgainstEnvironment(*agents.agents, *env.environment, agents_name));
+  }
+  if (agents.agents) {
+    d.append(AllocatorRegistry::builtin().check(*agents.agents, agents_name));
   }
   if (goals && roles) {
     org::checkModels(*goals, *roles, d);

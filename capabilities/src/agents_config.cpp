@@ -206,6 +206,24 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
       readRadio(r, child, config.radio);
     } else if (name == "sensors") {
       readSensors(r, child, config.sensors);
+    } else if (name == "allocator") {
+      AllocatorSettings a;
+      a.line = r.line(child);
+      if (const auto n = r.text(child, "name")) {
+        a.name = *n;
+        for (const pugi::xml_attribute attr : child.attributes()) {
+          if (std::string_view(attr.name()) != "name") {
+            a.values[attr.name()] = attr.value();
+          }
+        }
+        const bool twice = std::any_of(config.allocators.begin(), config.allocators.end(),
+                                       [&](const AllocatorSettings& o) { return o.name == a.name; });
+        if (twice) {
+          r.error(child, "allocator '" + a.name + "' has settings twice");
+        } else {
+          config.allocators.push_back(std::move(a));
+        }
+      }
     } else if (name == "agent") {
       std::optional<AgentDef> agent = readAgent(r, child);
       if (!agent) {

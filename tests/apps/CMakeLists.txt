@@ -93,3 +93,6 @@ collbing_cli_test("validate --list shows the central allocator as the baseline" 
                   "^  central: .*\\(the baseline\\)$" validate --list)
 collbing_cli_test("an unknown allocator exits with the registered names" 2
                   "--allocator: greedy not in \\{demircf,central" run --allocator greedy)
+collbing_cli_test("CBBA completes the default scenario" 0 "Tower complete" run --allocator cbba)
+collbing_cli_test("CBBA completes with half the messages lost and a robot failing" 0
+                  "Tower complete" run --allocator cbba --loss 0.5 --fail ac1@300)

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -179,4 +180,31 @@ TEST_CASE("robots starting outside the arena or on a block are reported") {
   const core::Diagnostics d = checkAgainstEnvironment(*load.agents, *env.environment, "a.xml");
   CHECK(d.mentions("a.xml:3: <agent>: 's1' starts outside the arena"));
   CHECK(d.mentions("a.xml:4: <agent>: 's2' starts on a block A at (3, 6)"));
+}
+
+TEST_CASE("allocator settings are kept as text per allocator, with their line") {
+  const std::string xml = join({"<agents>", R"(  <allocator name="cbba" bundleSize="3" x="y"/>)",
+                                R"(  <agent name="s1" type="SearcherAgent" x="1" y="1"/>)",
+                                R"(  <allocator name="other"/>)", "</agents>"});
+  const AgentsLoad load = parseAgents(xml, "a.xml");
+  REQUIRE_MESSAGE(load.agents.has_value(), load.diagnostics.str());
+  const auto& a = load.agents->allocators;
+  REQUIRE(a.size() == 2);
+  CHECK(a[0].name == "cbba");
+  CHECK(a[0].line == 2);
+  CHECK(a[0].values == std::map<std::string, std::string>{{"bundleSize", "3"}, {"x", "y"}});
+  CHECK(a[1].name == "other");
+  CHECK(a[1].values.empty());
+}
+
+TEST_CASE("an allocator element without a name or given twice is an error at its line") {
+  const std::string xml =
+      join({"<agents>", R"(  <allocator bundleSize="3"/>)", R"(  <allocator name="cbba"/>)",
+            R"(  <allocator name="cbba"/>)",
+            R"(  <agent name="s1" type="SearcherAgent" x="1" y="1"/>)", "</agents>"});
+  const AgentsLoad load = parseAgents(xml, "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.str() ==
+        "a.xml:2: <allocator>: missing attribute 'name'\n"
+        "a.xml:4: <allocator>: allocator 'cbba' has settings twice\n");
 }

@@ -8,6 +8,9 @@
 #include <string_view>
 #include <vector>
 
+#include "collbing/capabilities/agents_config.h"
+#include "collbing/core/diagnostics.h"
+
 namespace collbing::app {
 
 namespace detail {
@@ -44,6 +47,14 @@ class AllocatorRegistry {
   std::vector<std::string> names() const;
   /// The name of the baseline entry; empty when there is none.
   std::string baseline() const;
+  /// The agents file's value of `setting` for `entry`, or the setting's default. REQUIRES: the
+  /// settings passed check() (values are numbers) and `setting` is one of the entry's.
+  static double value(const Entry& entry, const caps::AgentsConfig& agents,
+                      std::string_view setting);
+  /// Every problem of the agents file's <allocator> elements, as `filename:line: what`: an
+  /// unknown allocator, an unknown setting, a value that is no number, out of range, or not
+  /// whole where it must be.
+  core::Diagnostics check(const caps::AgentsConfig& agents, std::string_view filename) const;
   /// "a, b or c", for messages.
   std::string namesText(std::string_view last = " or ") const;
 

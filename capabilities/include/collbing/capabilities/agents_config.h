@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -65,10 +66,20 @@ struct SensorSettings {
   double heading_noise = 0.0;   ///< Standard deviation, rad
 };
 
+/// <allocator name="NAME" SETTING="VALUE" .../>: settings of one allocation method, as text.
+/// The application checks names and values against its allocator registry.
+struct AllocatorSettings {
+  std::string name;
+  std::map<std::string, std::string> values;
+  int line = 0;  ///< Line of the element (for later diagnostics).
+};
+
 struct AgentsConfig {
   core::TimingConfig timing;
   RadioSettings radio;
   SensorSettings sensors;
+  /// In file order, at most one per name.
+  std::vector<AllocatorSettings> allocators;
   /// In file order; robot i of the run is agents[i].
   std::vector<AgentDef> agents;
 };
