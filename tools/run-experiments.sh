@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces docs/experiments.md: builds collbing (Release, into build/ unless BUILD_DIR is set),
-# runs the seed's experimental design (configs/experiments/seed-design.xml, 720 runs) and the
-# randomized-placement sweep (random-placement.xml, 240 runs), both with DEMiR-CF and the
-# centralized baseline (the files' <allocators>), on every core, then prints the tables and writes the plots that the
-# document shows. Rerunning resumes: runs already in a CSV are not redone (delete it to start
+# runs the seed's experimental design (configs/experiments/seed-design.xml, 1080 runs) and the
+# randomized-placement sweep (random-placement.xml, 360 runs), both with DEMiR-CF, the
+# centralized baseline and CBBA (the files' <allocators>), on every core, then prints the tables
+# and writes the plots that the document shows. Rerunning resumes: runs already in a CSV are not redone (delete it to start
 # again; a CSV from before the distance_m column cannot be resumed and must be deleted).
 #   tools/run-experiments.sh                          # both sweeps of the document
 #   tools/run-experiments.sh EXPERIMENT.xml [batch options...]

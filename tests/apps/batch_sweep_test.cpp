@@ -259,9 +259,9 @@ TEST_CASE("the shipped experiment files load and their scenarios load for every 
   }
   const auto design = loadExperiment("configs/experiments/seed-design.xml");
   REQUIRE(design.sweep);
-  // Loss x failures x seeds, with DEMiR-CF and with the central baseline.
-  CHECK(design.sweep->allocators == std::vector<std::string>{"demircf", "central"});
-  CHECK(expandSweep(*design.sweep).size() == 4 * 3 * 30 * 2);
+  // Loss x failures x seeds, with DEMiR-CF, the central baseline and CBBA.
+  CHECK(design.sweep->allocators == std::vector<std::string>{"demircf", "central", "cbba"});
+  CHECK(expandSweep(*design.sweep).size() == 4 * 3 * 30 * 3);
 }
 
 TEST_CASE("random placement puts the blocks differently for different seeds") {

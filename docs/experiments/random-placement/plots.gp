@@ -10,34 +10,43 @@ set output 'completion-time.png'
 set title 'Completion time of completed runs (mean, 95% t interval)'
 set ylabel 'simulated seconds'
 set yrange [0:*]
-plot 'summary.dat' index 0 using ($1+-0.022500000000000003):2:3 with yerrorlines lw 2 pt 7 dt 2 title "central, 0 failures", \
-     'summary.dat' index 1 using ($1+-0.013500000000000002):2:3 with yerrorlines lw 2 pt 7 dt 2 title "central, 1 failure", \
-     'summary.dat' index 2 using ($1+-0.0045000000000000005):2:3 with yerrorlines lw 2 pt 7 dt 2 title "central, ac1-down-and-back", \
-     'summary.dat' index 3 using ($1+0.0045000000000000005):2:3 with yerrorlines lw 2 pt 7 title "demircf, 0 failures", \
-     'summary.dat' index 4 using ($1+0.013500000000000002):2:3 with yerrorlines lw 2 pt 7 title "demircf, 1 failure", \
-     'summary.dat' index 5 using ($1+0.022500000000000003):2:3 with yerrorlines lw 2 pt 7 title "demircf, ac1-down-and-back"
+plot 'summary.dat' index 0 using ($1+-0.036000000000000004):2:3 with yerrorlines lw 2 pt 7 title "cbba, 0 failures", \
+     'summary.dat' index 1 using ($1+-0.027000000000000003):2:3 with yerrorlines lw 2 pt 7 title "cbba, 1 failure", \
+     'summary.dat' index 2 using ($1+-0.018000000000000002):2:3 with yerrorlines lw 2 pt 7 title "cbba, ac1-down-and-back", \
+     'summary.dat' index 3 using ($1+-0.009000000000000001):2:3 with yerrorlines lw 2 pt 7 dt 2 title "central, 0 failures", \
+     'summary.dat' index 4 using ($1+0):2:3 with yerrorlines lw 2 pt 7 dt 2 title "central, 1 failure", \
+     'summary.dat' index 5 using ($1+0.009000000000000001):2:3 with yerrorlines lw 2 pt 7 dt 2 title "central, ac1-down-and-back", \
+     'summary.dat' index 6 using ($1+0.018000000000000002):2:3 with yerrorlines lw 2 pt 7 title "demircf, 0 failures", \
+     'summary.dat' index 7 using ($1+0.027000000000000003):2:3 with yerrorlines lw 2 pt 7 title "demircf, 1 failure", \
+     'summary.dat' index 8 using ($1+0.036000000000000004):2:3 with yerrorlines lw 2 pt 7 title "demircf, ac1-down-and-back"
 unset label 1
 
 set output 'completion-rate.png'
 set title 'Runs that completed the tower (95% Wilson interval)'
 set ylabel 'completed runs (%)'
 set yrange [0:105]
-plot 'summary.dat' index 0 using ($1+-0.022500000000000003):5:6:7 with yerrorlines lw 2 pt 7 dt 2 title "central, 0 failures", \
-     'summary.dat' index 1 using ($1+-0.013500000000000002):5:6:7 with yerrorlines lw 2 pt 7 dt 2 title "central, 1 failure", \
-     'summary.dat' index 2 using ($1+-0.0045000000000000005):5:6:7 with yerrorlines lw 2 pt 7 dt 2 title "central, ac1-down-and-back", \
-     'summary.dat' index 3 using ($1+0.0045000000000000005):5:6:7 with yerrorlines lw 2 pt 7 title "demircf, 0 failures", \
-     'summary.dat' index 4 using ($1+0.013500000000000002):5:6:7 with yerrorlines lw 2 pt 7 title "demircf, 1 failure", \
-     'summary.dat' index 5 using ($1+0.022500000000000003):5:6:7 with yerrorlines lw 2 pt 7 title "demircf, ac1-down-and-back"
+plot 'summary.dat' index 0 using ($1+-0.036000000000000004):5:6:7 with yerrorlines lw 2 pt 7 title "cbba, 0 failures", \
+     'summary.dat' index 1 using ($1+-0.027000000000000003):5:6:7 with yerrorlines lw 2 pt 7 title "cbba, 1 failure", \
+     'summary.dat' index 2 using ($1+-0.018000000000000002):5:6:7 with yerrorlines lw 2 pt 7 title "cbba, ac1-down-and-back", \
+     'summary.dat' index 3 using ($1+-0.009000000000000001):5:6:7 with yerrorlines lw 2 pt 7 dt 2 title "central, 0 failures", \
+     'summary.dat' index 4 using ($1+0):5:6:7 with yerrorlines lw 2 pt 7 dt 2 title "central, 1 failure", \
+     'summary.dat' index 5 using ($1+0.009000000000000001):5:6:7 with yerrorlines lw 2 pt 7 dt 2 title "central, ac1-down-and-back", \
+     'summary.dat' index 6 using ($1+0.018000000000000002):5:6:7 with yerrorlines lw 2 pt 7 title "demircf, 0 failures", \
+     'summary.dat' index 7 using ($1+0.027000000000000003):5:6:7 with yerrorlines lw 2 pt 7 title "demircf, 1 failure", \
+     'summary.dat' index 8 using ($1+0.036000000000000004):5:6:7 with yerrorlines lw 2 pt 7 title "demircf, ac1-down-and-back"
 
 set output 'distance.png'
 set title 'Distance travelled by the team in completed runs (mean, 95% t interval)'
 set ylabel 'metres (all robots)'
 set yrange [0:*]
-plot 'summary.dat' index 0 using ($1+-0.022500000000000003):10:11 with yerrorlines lw 2 pt 7 dt 2 title "central, 0 failures", \
-     'summary.dat' index 1 using ($1+-0.013500000000000002):10:11 with yerrorlines lw 2 pt 7 dt 2 title "central, 1 failure", \
-     'summary.dat' index 2 using ($1+-0.0045000000000000005):10:11 with yerrorlines lw 2 pt 7 dt 2 title "central, ac1-down-and-back", \
-     'summary.dat' index 3 using ($1+0.0045000000000000005):10:11 with yerrorlines lw 2 pt 7 title "demircf, 0 failures", \
-     'summary.dat' index 4 using ($1+0.013500000000000002):10:11 with yerrorlines lw 2 pt 7 title "demircf, 1 failure", \
-     'summary.dat' index 5 using ($1+0.022500000000000003):10:11 with yerrorlines lw 2 pt 7 title "demircf, ac1-down-and-back"
+plot 'summary.dat' index 0 using ($1+-0.036000000000000004):10:11 with yerrorlines lw 2 pt 7 title "cbba, 0 failures", \
+     'summary.dat' index 1 using ($1+-0.027000000000000003):10:11 with yerrorlines lw 2 pt 7 title "cbba, 1 failure", \
+     'summary.dat' index 2 using ($1+-0.018000000000000002):10:11 with yerrorlines lw 2 pt 7 title "cbba, ac1-down-and-back", \
+     'summary.dat' index 3 using ($1+-0.009000000000000001):10:11 with yerrorlines lw 2 pt 7 dt 2 title "central, 0 failures", \
+     'summary.dat' index 4 using ($1+0):10:11 with yerrorlines lw 2 pt 7 dt 2 title "central, 1 failure", \
+     'summary.dat' index 5 using ($1+0.009000000000000001):10:11 with yerrorlines lw 2 pt 7 dt 2 title "central, ac1-down-and-back", \
+     'summary.dat' index 6 using ($1+0.018000000000000002):10:11 with yerrorlines lw 2 pt 7 title "demircf, 0 failures", \
+     'summary.dat' index 7 using ($1+0.027000000000000003):10:11 with yerrorlines lw 2 pt 7 title "demircf, 1 failure", \
+     'summary.dat' index 8 using ($1+0.036000000000000004):10:11 with yerrorlines lw 2 pt 7 title "demircf, ac1-down-and-back"
 unset label 1
 unset output
