@@ -43,10 +43,11 @@ struct CellStats {
   /// build the tower; none completed: nullopt), with the 95% t half-width (n < 2: nullopt).
   std::optional<double> mean_distance;
   std::optional<double> distance_ci;
-  /// mean_time / mean_time of the "central" cell with the same scenario, failures and loss;
-  /// only for non-central cells when both have completed runs.
+  /// mean_time / mean_time of the baseline allocator's cell (AllocatorRegistry::baseline())
+  /// with the same scenario, failures and loss; only for other cells when both have completed
+  /// runs.
   std::optional<double> time_ratio;
-  /// mean_distance / mean_distance of that same central cell, under the same conditions.
+  /// mean_distance / mean_distance of that same baseline cell, under the same conditions.
   std::optional<double> distance_ratio;
 };
 

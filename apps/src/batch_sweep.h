@@ -47,7 +47,7 @@ struct Sweep {
   std::string name = "sweep";
   std::string source = "command line";  ///< The experiment file, for diagnostics.
   std::vector<ScenarioSpec> scenarios;
-  std::vector<std::string> allocators;  ///< "demircf" and/or "central".
+  std::vector<std::string> allocators;  ///< Names of AllocatorRegistry::builtin().
   std::vector<FailureSetting> failures;
   std::vector<double> losses;
   std::vector<std::uint64_t> seeds;

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <iostream>
 
 #include "collbing/app/allocators.h"
@@ -53,8 +54,10 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
     for (const auto& a : AllocatorRegistry::builtin().entries()) {
       std::cout << "  " << a.name << ": " << a.description << "\n";
       for (const auto& s : a.settings) {
-        std::cout << "    <allocator name=\"" << a.name << "\" " << s.name << "=...> "
-                  << s.description << "\n";
+        char value[32];
+        std::snprintf(value, sizeof value, "%g", s.default_value);
+        std::cout << "    " << s.name << " (agents file <allocator name=\"" << a.name
+                  << "\">, default " << value << "): " << s.description << "\n";
       }
     }
     if (paths.empty()) {

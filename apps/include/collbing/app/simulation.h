@@ -1,5 +1,5 @@
 // One run of the object construction application: the Box2D world, the robots (each with its
-// capabilities, plans, DEMiR-CF instance and organization replica), the radio, the failure
+// capabilities, plans and allocator), the run's allocation method, the radio, the failure
 // schedule, the mission oracle and the trace. The turn order is written once, in
 // Simulation::step().
 #pragma once
@@ -35,7 +35,8 @@ struct RunOptions {
   core::Turn max_turns = 20000;
   std::string trace_path;  ///< JSON lines; empty: not written (still hashed).
   std::string log_dir;     ///< Per-agent DEMiR-CF logs; empty: no logs.
-  /// The allocation method: a name of AllocatorRegistry::builtin() (collbing/app/allocators.h).
+  /// The allocation method: a name of AllocatorRegistry::builtin() (collbing/app/allocators.h);
+  /// the default is the registry's first entry.
   std::string allocator = "demircf";
   /// Measure where the wall time of each turn goes (RunSummary::time_*). Costs two clock reads
   /// per phase per turn.
@@ -111,8 +112,9 @@ class Simulation {
   /// One turn, in this order:
   ///  1. failures and recoveries scheduled for this turn take effect;
   ///  2. the radio delivers the messages sent last turn (each copy may be lost);
-  ///  3. every live robot, in id order, senses its location and decides: DEMiR-CF receives its
-  ///     messages and ticks (timeouts, DPTSS, auctions), the organization replica updates;
+  ///  3. the team's allocator acts for the team if it does (the central planner assigns), then
+  ///     every live robot, in id order, senses its location and its allocator decides with the
+  ///     messages it heard (DEMiR-CF: receive and tick, the organization replica updates);
   ///  4. every live robot acts: its plan ticks (commands motion, grabs, drops, raises goal
   ///     events, reports achievement);
   ///  5. the world steps (physics.steps_per_turn Box2D steps);
