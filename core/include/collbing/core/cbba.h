@@ -19,6 +19,13 @@
 // increase along a bundle (the paper's diminishing marginal gain, which its convergence
 // theorem needs). Tasks are executed in bundle order: the head is the task to execute now.
 //
+// Convergence (the paper's Theorem 1, checked in tests/core/cbba_test.cpp): for a static task
+// set, scores that do not depend on the rest of the bundle, no loss and every agent sending every
+// round (heartbeat = 1), all agents agree on a conflict-free assignment, the sequential greedy
+// one, within min(N_t, L_t * N_u) * D rounds (N_t tasks, N_u agents, L_t = bundle_size, D the
+// network's diameter), plus the first round, in which nothing has been heard yet. Under loss the
+// same assignment is reached once every table has got through.
+//
 // Dynamics, beyond the paper's static setting:
 //  - new tasks: addTask() (found here) or learned from a message (the listener is told); the
 //    bundle is rebuilt on every change, as the paper's iterations would;
