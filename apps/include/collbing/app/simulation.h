@@ -147,6 +147,8 @@ class Simulation {
   void addPostStep(Hook hook);
   /// Fails the named robot now, as a scheduled failure would (its plan halts, its allocator
   /// is told, the trace records it). False when it is already failed or no robot has the name.
+  /// The run's check for an impossible mission knows only scheduled recoveries: a hook that
+  /// fails every robot able to do some task ends the run unless it recovers one first.
   bool failRobot(const std::string& name);
   /// Recovers the named robot now. False when it is not failed or no robot has the name.
   bool recoverRobot(const std::string& name);
