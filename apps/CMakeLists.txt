@@ -13,7 +13,10 @@ configure_file(src/app_default_configs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/app_de
                @ONLY)
 
 add_library(collbing_app STATIC
-  src/central.cpp
+  src/allocators/cbba.cpp
+  src/allocators/central.cpp
+  src/allocators/demircf.cpp
+  src/allocators/registry.cpp
   src/cost_functions.cpp
   src/option_values.cpp
   src/generator.cpp

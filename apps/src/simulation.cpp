@@ -10,7 +10,7 @@
 
 #include <spdlog/sinks/basic_file_sink.h>
 
-#include "central.h"
+#include "collbing/app/allocators.h"
 #include "collbing/app/oracle.h"
 #include "collbing/app/trace.h"
 #include "robot.h"
@@ -88,23 +88,23 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     }
     radio.setObserver([this](physics::RobotId from, physics::RobotId to,
                              const detail::SharedMessage& shared, bool lost) {
-      const core::Message& m = *shared;
+      const detail::RadioMessage& m = *shared;
       deliveries.push_back({from, to, lost});
       if (lost) {
         trace.write(world.turn(), {{"type", "lost"},
                                    {"from", robots[from.value]->name()},
                                    {"to", robots[to.value]->name()},
-                                   {"message", core::nameOf(m.type)},
-                                   {"task", m.task.id.value}});
+                                   {"message", m.name()},
+                                   {"task", m.task()}});
       }
     });
     core::LogConfig log;
     if (!o.log_dir.empty()) {
       std::filesystem::create_directories(o.log_dir);
     }
-    if (o.allocator == "central") {
-      central = std::make_unique<detail::CentralPlanner>(s, costs);
-    }
+    const AllocatorRegistry::Entry* method = AllocatorRegistry::builtin().find(o.allocator);
+    assert(method != nullptr && "RunOptions::allocator names a registered allocator");
+    allocator = method->make(detail::AllocatorSetup{s, costs, seed});
     for (const auto& def : s.agents.agents) {
       if (!o.log_dir.empty()) {
         log.sink = std::make_shared<spdlog::sinks::basic_file_sink_st>(
@@ -113,7 +113,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         log.sink->set_pattern("[%n] [%l] %v");
         log.level = spdlog::level::debug;
       }
-      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, central.get()};
+      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, *allocator};
       robots.push_back(std::make_unique<Robot>(shared, def));
       problems_seen.resize(robots.size(), 0);
       by_name[def.name] = robots.back().get();
@@ -130,10 +130,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
                     {"blocks", blocks_total},
                     {"schema", detail::ViewRecorder::kSchema}});
     view.scene(trace, scenario, robots);
-    if (!central) {
-      for (auto& r : robots) {
-        r->control().initialize();
-      }
+    for (auto& r : robots) {
+      r->allocator().start();
     }
     view.afterTurn(trace, world, robots, false);
   }
@@ -183,6 +181,13 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     }
     trace.write(world.turn(), std::span<const Trace::Field>(fields.data(), n));
   }
+  void sent(const std::string& robot, const detail::RadioMessage& m) override {
+    if (const core::Message* c = m.coreMessage()) {
+      sent(robot, *c);
+      return;
+    }
+    trace.write(world.turn(), {{"type", "send"}, {"from", robot}, {"message", m.name()}});
+  }
   // --- core::Observer ---------------------------------------------------------------------
   void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,
                         core::TaskState to, core::Turn now) override {
@@ -190,7 +195,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     if (to == core::TaskState::kOthersAuctioned || to == core::TaskState::kOthersInexec) {
       // Who the model names as auctioneer or executor (OthersInexec(B)).
       const auto it = by_name.find(agent.value);
-      const auto model = it == by_name.end() ? std::nullopt : it->second->framework().task(task.id);
+      const core::DEMiRCF* framework =
+          it == by_name.end() ? nullptr : it->second->allocator().framework();
+      const auto model = framework == nullptr ? std::nullopt : framework->task(task.id);
       const std::string by = model ? model->executor.value : std::string();
       trace.write(now, {{"type", "task_state"},
                         {"robot", agent.value},
@@ -209,21 +216,28 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
 
   // --- the turn -----------------------------------------------------------------------------
   void applySchedule() {
-    const core::Turn now = world.turn();
-    for (auto [it, end] = schedule.equal_range(now); it != end; ++it) {
-      Robot* r = by_name.at(it->second.first);
-      const bool fail = it->second.second;
-      if (fail && !r->failed()) {
-        world.setFailed(r->id(), true);
-        r->fail();
-        ++robots_failed;
-        trace.write(now, {{"type", "fail"}, {"robot", r->name()}});
-      } else if (!fail && r->failed()) {
-        world.setFailed(r->id(), false);
-        r->recover();
-        trace.write(now, {{"type", "recover"}, {"robot", r->name()}});
-      }
+    for (auto [it, end] = schedule.equal_range(world.turn()); it != end; ++it) {
+      setFailed(*by_name.at(it->second.first), it->second.second);
     }
+  }
+
+  /// Fails or recovers `r` now; false when it already is so.
+  bool setFailed(Robot& r, bool fail) {
+    const core::Turn now = world.turn();
+    if (fail && !r.failed()) {
+      world.setFailed(r.id(), true);
+      r.fail();
+      ++robots_failed;
+      trace.write(now, {{"type", "fail"}, {"robot", r.name()}});
+      return true;
+    }
+    if (!fail && r.failed()) {
+      world.setFailed(r.id(), false);
+      r.recover();
+      trace.write(now, {{"type", "recover"}, {"robot", r.name()}});
+      return true;
+    }
+    return false;
   }
 
   void countOverlaps() {
@@ -250,7 +264,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   /// Organization-layer problems (refused events, inconsistencies) go into the trace.
   void recordProblems() {
     for (std::size_t i = 0; i < robots.size(); ++i) {
-      const auto& problems = robots[i]->control().problems();
+      const auto problems = robots[i]->allocator().problems();
       for (std::size_t k = problems_seen[i]; k < problems.size(); ++k) {
         trace.write(world.turn(),
                     {{"type", "org_problem"}, {"robot", robots[i]->name()}, {"what", problems[k]}});
@@ -334,6 +348,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       lap_start = std::chrono::steady_clock::now();
     }
     deliveries.clear();
+    for (const auto& hook : pre_step) {
+      hook(*owner);
+    }
     // 1. Failures and recoveries.
     applySchedule();
     lap(phases.failures);
@@ -351,14 +368,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       inbox[to.value].push_back(m.get());
     });
     lap(phases.radio);
-    // 3. Sense and decide (with the central baseline: the planner decides for everyone).
-    if (central) {
-      std::vector<Robot*> all;
-      for (auto& r : robots) {
-        all.push_back(r.get());
-      }
-      central->assign(all, world.turn());
-    }
+    // 3. Sense and decide (a team-wide allocator, such as the central planner, first).
+    allocator->beginDecide(world.turn());
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (!robots[i]->failed()) {
         robots[i]->decide(inbox[i]);
@@ -410,6 +421,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     if (after_turn) {
       after_turn(*owner);
     }
+    for (const auto& hook : post_step) {
+      hook(*owner);
+    }
     lap(phases.record);
     return !over;
   }
@@ -449,7 +463,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   TaskCostFunction costs;
   Trace trace;
   detail::ViewRecorder view;
-  std::unique_ptr<detail::CentralPlanner> central;
+  std::unique_ptr<detail::TeamAllocator> allocator;  // outlives the robots (declared first)
   PhaseTimes phases;
   std::chrono::steady_clock::time_point lap_start;
   std::chrono::steady_clock::time_point started;
@@ -457,8 +471,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   std::map<std::string, Robot*> by_name;
   std::multimap<core::Turn, std::pair<std::string, bool>> schedule;  // turn -> (robot, fail?)
   std::vector<DeliveryRecord> deliveries;
-  std::vector<detail::SharedMessage> delivered;          // this turn's messages
-  std::vector<std::vector<const core::Message*>> inbox;  // per robot, into `delivered`
+  std::vector<detail::SharedMessage> delivered;                 // this turn's messages
+  std::vector<std::vector<const detail::RadioMessage*>> inbox;  // per robot, into `delivered`
   std::vector<std::size_t> problems_seen;
   std::set<core::TaskId> achieved;
   std::set<core::TaskId> overlapping;
@@ -470,7 +484,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   bool over = false;
   std::string reason;
   std::function<void(const Simulation&)> after_turn;
-  const Simulation* owner = nullptr;
+  std::vector<Simulation::Hook> pre_step;
+  std::vector<Simulation::Hook> post_step;
+  Simulation* owner = nullptr;
   core::Turn max_turns;
   detail::ProgressWatch progress;
 };
@@ -547,6 +563,24 @@ std::vector<RobotState> Simulation::robots() const {
 
 void Simulation::setAfterTurn(std::function<void(const Simulation&)> hook) {
   impl_->after_turn = std::move(hook);
+}
+
+void Simulation::addPreStep(Hook hook) {
+  impl_->pre_step.push_back(std::move(hook));
+}
+
+void Simulation::addPostStep(Hook hook) {
+  impl_->post_step.push_back(std::move(hook));
+}
+
+bool Simulation::failRobot(const std::string& name) {
+  const auto it = impl_->by_name.find(name);
+  return it != impl_->by_name.end() && impl_->setFailed(*it->second, true);
+}
+
+bool Simulation::recoverRobot(const std::string& name) {
+  const auto it = impl_->by_name.find(name);
+  return it != impl_->by_name.end() && impl_->setFailed(*it->second, false);
 }
 
 }  // namespace collbing::app

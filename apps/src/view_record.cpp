@@ -93,7 +93,11 @@ void ViewRecorder::goals(Trace& trace, core::Turn now,
   goal_states_.resize(robots.size());
   goal_changes_.resize(robots.size(), ~std::uint64_t{0});
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    const auto& tree = robots[i]->control().goalTree();
+    const org::GoalTree* replica = robots[i]->allocator().goalTree();
+    if (replica == nullptr) {
+      continue;
+    }
+    const org::GoalTree& tree = *replica;
     if (tree.changes() == goal_changes_[i]) {
       continue;
     }
@@ -146,10 +150,10 @@ void ViewRecorder::poses(Trace& trace, const physics::World& world,
 void ViewRecorder::agentModels(Trace& trace, core::Turn now,
                                const std::vector<std::unique_ptr<Robot>>& robots) {
   for (const auto& r : robots) {
-    if (r->failed()) {
+    if (r->failed() || r->allocator().framework() == nullptr) {
       continue;
     }
-    const core::DEMiRCF& d = r->framework();
+    const core::DEMiRCF& d = *r->allocator().framework();
     nlohmann::json models = nlohmann::json::array();
     for (const auto& a : d.agents()) {
       models.push_back({a.id.value, std::string(core::nameOf(a.state)), milli(a.location.x),

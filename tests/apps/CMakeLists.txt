@@ -23,6 +23,7 @@ endforeach()
 # The application: cost functions, the scenario loader, the mission oracle, failure specs and
 # whole runs through the library.
 collbing_add_test_suite(app_tests
+  allocators_test.cpp
   cost_functions_test.cpp
   generated_runs_test.cpp
   generator_test.cpp
@@ -148,3 +149,12 @@ if(TARGET collbing_render)
   set_tests_properties("collbing_cli: --video makes an MP4 and a GIF that ffprobe reads back"
                        PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# The allocators come from their registry: validate --list shows them, --allocator checks them.
+collbing_cli_test("validate --list shows the central allocator as the baseline" 0
+                  "^  central: .*\\(the baseline\\)$" validate --list)
+collbing_cli_test("an unknown allocator exits with the registered names" 2
+                  "--allocator: greedy not in \\{demircf,central" run --allocator greedy)
+collbing_cli_test("CBBA completes the default scenario" 0 "Tower complete" run --allocator cbba)
+collbing_cli_test("CBBA completes with half the messages lost and a robot failing" 0
+                  "Tower complete" run --allocator cbba --loss 0.5 --fail ac1@300)

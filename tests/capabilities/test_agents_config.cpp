@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -222,4 +223,31 @@ TEST_CASE("more than 1000 agents are refused at the first one too many") {
   CHECK_FALSE(load.agents.has_value());
   CHECK(load.diagnostics.size() == 1);
   CHECK(load.diagnostics.mentions("many.xml:1002: <agent>: more than 1000 agents"));
+}
+
+TEST_CASE("allocator settings are kept as text per allocator, with their line") {
+  const std::string xml = join({"<agents>", R"(  <allocator name="cbba" bundleSize="3" x="y"/>)",
+                                R"(  <agent name="s1" type="SearcherAgent" x="1" y="1"/>)",
+                                R"(  <allocator name="other"/>)", "</agents>"});
+  const AgentsLoad load = parseAgents(xml, "a.xml");
+  REQUIRE_MESSAGE(load.agents.has_value(), load.diagnostics.str());
+  const auto& a = load.agents->allocators;
+  REQUIRE(a.size() == 2);
+  CHECK(a[0].name == "cbba");
+  CHECK(a[0].line == 2);
+  CHECK(a[0].values == std::map<std::string, std::string>{{"bundleSize", "3"}, {"x", "y"}});
+  CHECK(a[1].name == "other");
+  CHECK(a[1].values.empty());
+}
+
+TEST_CASE("an allocator element without a name or given twice is an error at its line") {
+  const std::string xml =
+      join({"<agents>", R"(  <allocator bundleSize="3"/>)", R"(  <allocator name="cbba"/>)",
+            R"(  <allocator name="cbba"/>)",
+            R"(  <agent name="s1" type="SearcherAgent" x="1" y="1"/>)", "</agents>"});
+  const AgentsLoad load = parseAgents(xml, "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.str() ==
+        "a.xml:2: <allocator>: missing attribute 'name'\n"
+        "a.xml:4: <allocator>: allocator 'cbba' has settings twice\n");
 }

@@ -1,5 +1,5 @@
 // One run of the object construction application: the Box2D world, the robots (each with its
-// capabilities, plans, DEMiR-CF instance and organization replica), the radio, the failure
+// capabilities, plans and allocator), the run's allocation method, the radio, the failure
 // schedule, the mission oracle and the trace. The turn order is written once, in
 // Simulation::step().
 #pragma once
@@ -52,8 +52,8 @@ struct RunOptions {
   std::optional<core::Turn> stall_turns;
   std::string trace_path;  ///< JSON lines; empty: not written (still hashed).
   std::string log_dir;     ///< Per-agent DEMiR-CF logs; empty: no logs.
-  /// "demircf" (default): every robot allocates through its DEMiR-CF instance. "central": an
-  /// omniscient, lossless central planner allocates instead (the baseline for experiments).
+  /// The allocation method: a name of AllocatorRegistry::builtin() (collbing/app/allocators.h);
+  /// the default is the registry's first entry.
   std::string allocator = "demircf";
   /// Measure where the wall time of each turn goes (RunSummary::time_*). Costs two clock reads
   /// per phase per turn.
@@ -89,7 +89,7 @@ struct RunSummary {
   double wall_seconds = 0.0;
   /// Metres travelled by all robots together.
   double distance_m = 0.0;
-  std::string allocator;  ///< "demircf" or "central"
+  std::string allocator;  ///< RunOptions::allocator
   std::uint64_t seed = 0;
   std::uint64_t trace_hash = 0;
   std::uint64_t world_hash = 0;
@@ -114,6 +114,10 @@ struct DeliveryRecord {
   bool lost = false;
 };
 
+/// Lifetimes: the Scenario passed to the constructor must outlive the Simulation (it is held by
+/// reference; RunOptions are copied). Inside, the team allocator outlives the robots, and each
+/// robot outlives its allocator. Hooks are owned by the Simulation; whatever a hook captures must
+/// outlive the Simulation or the hook's last call. A hook must not call step() or run().
 class Simulation {
  public:
   /// REQUIRES: every failure names an agent of the scenario (check with findUnknownRobot).
@@ -129,12 +133,14 @@ class Simulation {
   /// One turn, in this order:
   ///  1. failures and recoveries scheduled for this turn take effect;
   ///  2. the radio delivers the messages sent last turn (each copy may be lost);
-  ///  3. every live robot, in id order, senses its location and decides: DEMiR-CF receives its
-  ///     messages and ticks (timeouts, DPTSS, auctions), the organization replica updates;
+  ///  3. the team's allocator acts for the team if it does (the central planner assigns), then
+  ///     every live robot, in id order, senses its location and its allocator decides with the
+  ///     messages it heard (DEMiR-CF: receive and tick, the organization replica updates);
   ///  4. every live robot acts: its plan ticks (commands motion, grabs, drops, raises goal
   ///     events, reports achievement);
   ///  5. the world steps (physics.steps_per_turn Box2D steps);
   ///  6. record: the oracle checks the tower, overlaps are counted, the turn is traced.
+  /// Pre-step hooks run before 1, post-step hooks after 6 (after the setAfterTurn hook).
   /// Returns false once the run is over (complete, impossible, or out of turns).
   bool step();
   /// Runs step() until the run is over and summarizes it.
@@ -151,6 +157,22 @@ class Simulation {
 
   /// Called after every step(), e.g. to write frames. Must not change the simulation.
   void setAfterTurn(std::function<void(const Simulation&)> hook);
+
+  /// An experiment's hook on the loop (as ARGoS's loop functions): observes the run and may
+  /// perturb it through failRobot() and recoverRobot(). Hooks of one kind run in the order added.
+  using Hook = std::function<void(Simulation&)>;
+  /// Runs at the start of every step() that is not past the end, before the scheduled failures:
+  /// a robot it fails is failed for the whole turn.
+  void addPreStep(Hook hook);
+  /// Runs at the end of every step(), after the record phase (the turn's outcome is known).
+  void addPostStep(Hook hook);
+  /// Fails the named robot now, as a scheduled failure would (its plan halts, its allocator
+  /// is told, the trace records it). False when it is already failed or no robot has the name.
+  /// The run's check for an impossible mission knows only scheduled recoveries: a hook that
+  /// fails every robot able to do some task ends the run unless it recovers one first.
+  bool failRobot(const std::string& name);
+  /// Recovers the named robot now. False when it is not failed or no robot has the name.
+  bool recoverRobot(const std::string& name);
 
  private:
   struct Impl;
