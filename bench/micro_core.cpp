@@ -74,7 +74,7 @@ struct Modules {
   Context ctx{AgentId{"me"}, moveOnly(), TimingConfig{}, {agent, out, clock, cost}, {}};
   EventManager events;
   ModelManager models{ctx, events};
-  AuctionManager auctions{ctx, events, models};
+  AuctionManager auctions{ctx, events, models, [] { return true; }};
   Dptss dptss{ctx, models, auctions};
   SystemConsistencyMgr consistency{ctx, models, auctions, [](const TaskId&) {}};
 

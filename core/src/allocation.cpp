@@ -4,8 +4,9 @@
 
 namespace collbing::core::detail {
 
-AuctionManager::AuctionManager(Context& ctx, EventManager& events, ModelManager& models)
-    : ctx_(ctx), events_(events), models_(models) {}
+AuctionManager::AuctionManager(Context& ctx, EventManager& events, ModelManager& models,
+                               std::function<bool()> can_accept_more)
+    : ctx_(ctx), events_(events), models_(models), can_accept_more_(std::move(can_accept_more)) {}
 
 void AuctionManager::start(const Task& task, std::optional<double> own_cost, bool selected) {
   assert(!isOpen(task.id));
@@ -45,8 +46,10 @@ void AuctionManager::award(const TaskId& id) {
   }
   Auction& a = it->second;
   std::optional<std::pair<AgentId, double>> best;
-  if (a.own_cost) {
-    best = std::pair{ctx_.self, *a.own_cost};
+  // The own bid stands only if this agent may still take the task (it may have accepted an
+  // award while bidding ran), at its cost given what it is committed to now.
+  if (a.own_cost && can_accept_more_()) {
+    best = std::pair{ctx_.self, models_.commitmentCost(a.task)};
   }
   for (const auto& [bidder, cost] : a.bids) {
     if (!models_.alive(bidder)) {
@@ -59,7 +62,7 @@ void AuctionManager::award(const TaskId& id) {
   if (!best) {
     CB_DEBUG(ctx_.log.allocation, "auction '{}': no bids", id.value);
     ++ctx_.counters.auctions_canceled;
-    cancel(id);
+    abandon(id);
     return;
   }
   ++ctx_.counters.auctions_awarded;
@@ -99,7 +102,7 @@ void AuctionManager::onConfirm(const Message& confirm) {
 void AuctionManager::confirmTimeout(const TaskId& id) {
   CB_DEBUG(ctx_.log.allocation, "auction '{}': no confirm", id.value);
   ++ctx_.counters.auctions_canceled;
-  cancel(id);
+  abandon(id);
 }
 
 void AuctionManager::close(const TaskId& id) {
@@ -119,9 +122,19 @@ void AuctionManager::cancel(const TaskId& id) {
   }
 }
 
-void AuctionManager::cancelAll() {
+void AuctionManager::abandon(const TaskId& id) {
+  auto it = auctions_.find(id);
+  if (it == auctions_.end()) {
+    return;
+  }
+  const Task task = it->second.task;
+  cancel(id);
+  ctx_.send(ctx_.makeMessage(MessageType::kCancelExec, &task));
+}
+
+void AuctionManager::abandonAll() {
   while (!auctions_.empty()) {
-    cancel(auctions_.begin()->first);
+    abandon(auctions_.begin()->first);
   }
 }
 

@@ -3,6 +3,7 @@
 // included; ties go to the lower agent id), and the winner must confirm within confirmTimeout.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -25,7 +26,10 @@ struct Auction {
 
 class AuctionManager {
  public:
-  AuctionManager(Context& ctx, EventManager& events, ModelManager& models);
+  /// `can_accept_more()`: whether this agent may take on another task (the one-queued-award
+  /// limit); its own bid counts only when it may.
+  AuctionManager(Context& ctx, EventManager& events, ModelManager& models,
+                 std::function<bool()> can_accept_more);
 
   /// Opens an auction for `task` (REQUIRES: its model is free) and broadcasts Auction.
   /// `selected`: DPTSS chose the task for this agent; otherwise the auction announces a task
@@ -35,10 +39,15 @@ class AuctionManager {
   void onBid(const Message& bid);
   /// A Confirm addressed to this agent from the winner completes the auction.
   void onConfirm(const Message& confirm);
-  /// Closes the auction for `id` without a winner; the task goes back to Available when this
-  /// agent's model still shows it as SelfAuctioned.
+  /// Closes the auction for `id` without a winner and says nothing (the caller's message,
+  /// e.g. AchievedTask, tells the others); the task goes back to Available when this agent's
+  /// model still shows it as SelfAuctioned.
   void cancel(const TaskId& id);
-  void cancelAll();
+  /// Closes the auction for `id` without a winner and broadcasts CancelExec, so that the
+  /// agents holding it as OthersAuctioned (by this agent) free it at once.
+  void abandon(const TaskId& id);
+  /// abandon() for every open auction.
+  void abandonAll();
 
   bool isOpen(const TaskId& id) const { return auctions_.count(id) != 0; }
   /// True while an auction that DPTSS opened for this agent is open.
@@ -56,6 +65,7 @@ class AuctionManager {
   Context& ctx_;
   EventManager& events_;
   ModelManager& models_;
+  std::function<bool()> can_accept_more_;
   std::map<TaskId, Auction> auctions_;
 };
 

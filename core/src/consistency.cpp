@@ -8,7 +8,7 @@ SystemConsistencyMgr::SystemConsistencyMgr(Context& ctx, ModelManager& models,
     : ctx_(ctx), models_(models), auctions_(auctions), stop_execution_(std::move(stop_execution)) {}
 
 double SystemConsistencyMgr::ownCost(const Task& task) const {
-  return ctx_.ownCost(task, nullptr, &models_.agentViews());
+  return models_.commitmentCost(task);
 }
 
 bool SystemConsistencyMgr::ownExecutionWins(double own_cost, const AgentId& other,
@@ -35,6 +35,13 @@ void SystemConsistencyMgr::warn(const Message& about, WarningKind kind, const Ag
   }
   w.subject = subject;
   w.cost = cost;
+  if (kind == WarningKind::kExecutedBy) {
+    if (subject == ctx_.self) {
+      w.estimated_achievement = ctx_.agent.estimateAchievementTime(about.task);
+    } else if (const TaskModel* t = models_.find(about.task.id)) {
+      w.estimated_achievement = t->estimated_achievement;
+    }
+  }
   w.recipient = about.sender;
   w.known_agents = models_.liveAgentCount();
   CB_INFO(ctx_.log.consistency, "warning '{}' about '{}': {} {}", about.sender.value,
@@ -111,7 +118,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
     }
     // C3: our auction for a task somebody executes is pointless: cancel it.
     if (own_auction) {
-      auctions_.cancel(id);
+      auctions_.abandon(id);
       return Verdict::kConsistent;
     }
     return Verdict::kConsistent;
@@ -138,7 +145,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
       }
       CB_INFO(ctx_.log.consistency, "'{}' also auctions '{}' and wins: this agent yields",
               claimant.value, id.value);
-      auctions_.cancel(id);
+      auctions_.abandon(id);
       return Verdict::kConsistent;
     }
     // C6: an auction for a task a live agent is known to execute.
@@ -150,10 +157,12 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
     return Verdict::kConsistent;
   }
 
-  // C7: a cancellation counts only from the agent our model names, or for an Uncertain task.
+  // C7: a cancellation counts only from the agent our model names (and not when it is older
+  // than that agent's latest claim), or for an Uncertain task.
   if (m.type == MessageType::kCancelExec) {
-    const bool from_holder = t->executor == m.sender && (t->state == TaskState::kOthersInexec ||
-                                                         t->state == TaskState::kOthersAuctioned);
+    const bool from_holder =
+        t->executor == m.sender && m.sent_at >= t->claim_at &&
+        (t->state == TaskState::kOthersInexec || t->state == TaskState::kOthersAuctioned);
     return from_holder || t->state == TaskState::kUncertain ? Verdict::kConsistent
                                                             : Verdict::kInconsistent;
   }

@@ -17,7 +17,8 @@ enum class Verdict { kConsistent, kInconsistent };
 class SystemConsistencyMgr {
  public:
   /// `stop_execution(id)`: this agent loses a conflict over `id`, which it executes or was
-  /// awarded; the hook stops the execution side and clears this agent's current task.
+  /// awarded; the hook stops the execution side, clears this agent's current task and tells
+  /// the others with CancelExec (so that no bystander keeps this agent as the executor).
   SystemConsistencyMgr(Context& ctx, ModelManager& models, AuctionManager& auctions,
                        std::function<void(const TaskId&)> stop_execution);
 

@@ -2,6 +2,9 @@
 
 #include <cassert>
 #include <deque>
+#include <map>
+#include <stdexcept>
+#include <string>
 
 #include <spdlog/sinks/sink.h>
 
@@ -46,8 +49,8 @@ struct DEMiRCF::Impl {
        const LogConfig& log)
       : ctx(std::move(self), std::move(caps), timing, deps, log),
         models(ctx, events),
-        auctions(ctx, events, models),
-        consistency(ctx, models, auctions, [this](const TaskId& id) { stopExecution(id); }),
+        auctions(ctx, events, models, [this] { return canAcceptMore(); }),
+        consistency(ctx, models, auctions, [this](const TaskId& id) { yieldTask(id); }),
         update(
             ctx, models, auctions, consistency,
             {[this](const TaskId& id) { stopExecution(id); }, [this] { return canAcceptMore(); }}),
@@ -66,11 +69,16 @@ struct DEMiRCF::Impl {
   bool selection_needed = true;
   bool listening = false;
   std::deque<TaskId> local_queue;  ///< addTask tasks waiting for this agent to be free
+  /// Tasks this agent gave up (CancelExec sent), with the last turn at which the CancelExec is
+  /// repeated: one lost copy must not leave another agent holding this agent as executor.
+  std::map<TaskId, Turn> releases;
 
   void startCycles() {
     const Turn now = ctx.now();
-    events.scheduleCyclic(now, ctx.timing.exec_msg_cycle, EventType::kStatusCycle, "",
-                          [this] { models.broadcastStatus(); });
+    events.scheduleCyclic(now, ctx.timing.exec_msg_cycle, EventType::kStatusCycle, "", [this] {
+      repeatReleases();
+      models.broadcastStatus();
+    });
     events.scheduleCyclic(now + ctx.timing.achieved_task_cycle, ctx.timing.achieved_task_cycle,
                           EventType::kAchievedTaskCycle, "",
                           [this] { update.broadcastAchievedTasks(); });
@@ -108,6 +116,40 @@ struct DEMiRCF::Impl {
       ctx.agent.cancelTaskExecution(t->task);
     }
     selection_needed = true;
+  }
+
+  /// Broadcasts CancelExec for `t`, which this agent gave up, and repeats it with every status
+  /// broadcast for the next commsTimeout turns (by then the others' execution timeouts have
+  /// freed it anyway).
+  void release(const TaskModel& t) {
+    if (t.local) {
+      return;
+    }
+    ctx.send(ctx.makeMessage(MessageType::kCancelExec, &t.task));
+    releases[t.task.id] = ctx.now() + ctx.timing.comms_timeout;
+  }
+
+  void repeatReleases() {
+    for (auto it = releases.begin(); it != releases.end();) {
+      const TaskModel* t = models.find(it->first);
+      const bool retaken = t == nullptr || t->state == TaskState::kAchieved ||
+                           t->state == TaskState::kSelfAuctioned ||
+                           t->state == TaskState::kAwarded || t->state == TaskState::kSelfInexec;
+      if (retaken || it->second < ctx.now()) {
+        it = releases.erase(it);
+        continue;
+      }
+      ctx.send(ctx.makeMessage(MessageType::kCancelExec, &t->task));
+      ++it;
+    }
+  }
+
+  /// Rule C2 lost: another agent executes `id` at a lower cost.
+  void yieldTask(const TaskId& id) {
+    stopExecution(id);
+    if (const TaskModel* t = models.find(id)) {
+      release(*t);
+    }
   }
 
   void startExecution(const TaskModel& t) {
@@ -183,13 +225,14 @@ struct DEMiRCF::Impl {
     }
   }
 
-  void restartAfterRecovery() {
+  void restartAfterRecovery(const std::optional<TaskId>& resume) {
     events.cancelAll();
-    auctions.cancelAll();
+    auctions.abandonAll();
+    const std::optional<TaskId> was_current = models.current;
     models.current.reset();
     std::vector<TaskId> dropped;
     for (const auto& [id, t] : models.tasks()) {
-      if (t.state == TaskState::kSelfInexec || t.state == TaskState::kAwarded) {
+      if ((t.state == TaskState::kSelfInexec || t.state == TaskState::kAwarded) && id != resume) {
         dropped.push_back(id);
       }
     }
@@ -199,7 +242,18 @@ struct DEMiRCF::Impl {
       if (t->local) {
         local_queue.push_back(id);
       } else {
-        ctx.send(ctx.makeMessage(MessageType::kCancelExec, &t->task));
+        release(*t);
+      }
+    }
+    if (resume) {
+      // The client goes on with this task: it stays this agent's; its Execution message goes
+      // out at once, and rule C2 settles it with any agent that took it over meanwhile.
+      const TaskModel* t = models.find(*resume);
+      if (was_current == resume) {
+        models.current = resume;
+      }
+      if (!t->local) {
+        models.sendExecution(*t);
       }
     }
     for (const auto& [id, t] : models.tasks()) {
@@ -207,6 +261,8 @@ struct DEMiRCF::Impl {
         const TaskId tid = id;
         events.schedule(ctx.now() + ctx.timing.auction_timeout, EventType::kAuctionTimeout,
                         id.value, [this, tid] { models.apply(tid, TaskEvent::kAuctionTimeout); });
+      } else if (t.state == TaskState::kOthersInexec) {
+        models.scheduleExecutionTimeout(t);
       }
     }
     models.restartCommsTimeouts();
@@ -230,8 +286,10 @@ struct DEMiRCF::Impl {
     if (models.current == id) {
       models.current.reset();
     }
-    if (models.apply(id, TaskEvent::kSelfCanceled) && !t.local) {
-      ctx.send(ctx.makeMessage(MessageType::kCancelExec, &t.task));
+    if (auctions.isOpen(id)) {
+      auctions.abandon(id);  // SelfAuctioned: the auction ends with CancelExec
+    } else if (models.apply(id, TaskEvent::kSelfCanceled)) {
+      release(t);
     }
     selection_needed = true;
   }
@@ -239,7 +297,14 @@ struct DEMiRCF::Impl {
 
 DEMiRCF::DEMiRCF(AgentId self, CapabilitySet capabilities, TimingConfig timing, Dependencies deps,
                  LogConfig log) {
-  assert(validate(timing).empty() && "invalid DEMiR-CF timing configuration");
+  const auto problems = validate(timing);
+  if (!problems.empty()) {
+    std::string what = "invalid DEMiR-CF timing configuration";
+    for (const auto& p : problems) {
+      what.append(what.back() == 'n' ? ": " : "; ").append(p);
+    }
+    throw std::invalid_argument(what);
+  }
   impl_ = std::make_unique<Impl>(std::move(self), std::move(capabilities), timing, deps, log);
 }
 
@@ -267,13 +332,28 @@ void DEMiRCF::agentFailed() {
 }
 
 void DEMiRCF::agentRecovered() {
+  recover(std::nullopt);
+}
+
+void DEMiRCF::agentRecovered(const TaskId& resume) {
+  recover(resume);
+}
+
+void DEMiRCF::recover(const std::optional<TaskId>& resume) {
   if (!impl_->ctx.silenced) {
     return;
   }
   CB_INFO(impl_->ctx.log.root, "agent recovered: listening for {} turns",
           impl_->ctx.timing.comms_timeout);
   impl_->ctx.silenced = false;
-  impl_->restartAfterRecovery();
+  std::optional<TaskId> keep;
+  if (resume) {
+    const TaskModel* t = impl_->models.find(*resume);
+    if (t != nullptr && (t->state == TaskState::kSelfInexec || t->state == TaskState::kAwarded)) {
+      keep = resume;
+    }
+  }
+  impl_->restartAfterRecovery(keep);
 }
 
 void DEMiRCF::newTask(const Task& task, TaskOrigin origin) {

@@ -23,6 +23,8 @@ std::string_view nameOf(EventType t) {
       return "ListenEnd";
     case EventType::kReannounce:
       return "Reannounce";
+    case EventType::kExecutionTimeout:
+      return "ExecutionTimeout";
   }
   return "?";
 }

@@ -23,6 +23,7 @@ enum class EventType {
   kAchievedTaskCycle,  ///< Bucket-brigade broadcast of achieved tasks (achievedTaskCycle).
   kListenEnd,          ///< End of the listening period after recovery.
   kReannounce,         ///< Back-off before re-auctioning a task nobody bid on.
+  kExecutionTimeout,   ///< Another agent's claim to execute a task expired (commsTimeout).
 };
 
 std::string_view nameOf(EventType t);

@@ -33,6 +33,10 @@ std::string_view nameOf(TaskEvent e) {
       return "AuctionTimeout";
     case TaskEvent::kExecutorFailed:
       return "ExecutorFailed";
+    case TaskEvent::kExecutionSilent:
+      return "ExecutionSilent";
+    case TaskEvent::kExecutorIdle:
+      return "ExecutorIdle";
   }
   return "?";
 }
@@ -134,8 +138,10 @@ std::optional<TaskState> transition(TaskState from, TaskEvent event) {
         case E::kAwardedToSelf:
           return S::kAwarded;
         case E::kExecutorFailed:
+        case E::kExecutionSilent:
           return S::kUncertain;
         case E::kCancelExecReceived:
+        case E::kExecutorIdle:
           return S::kAvailable;
         case E::kAchieved:
           return S::kAchieved;
@@ -189,6 +195,12 @@ void ModelManager::introduce(TaskModel& t) {
 }
 
 bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, double cost) {
+  return apply(id, event, Claim{who, cost});
+}
+
+bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) {
+  const AgentId& who = claim.who;
+  const double cost = claim.cost;
   TaskModel* t = find(id);
   assert(t != nullptr);
   const TaskState from = t->state;
@@ -206,8 +218,15 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
   switch (*to) {
     case TaskState::kOthersAuctioned:
     case TaskState::kOthersInexec:
+      if (t->executor != who || from != *to) {
+        t->estimated_achievement = 0;
+      }
+      if (claim.estimate > 0) {
+        t->estimated_achievement = claim.estimate;
+      }
       t->executor = who;
       t->executor_cost = cost;
+      t->claim_at = claim.sent_at < 0 ? ctx_.now() : claim.sent_at;
       break;
     case TaskState::kAwarded:
     case TaskState::kSelfInexec:
@@ -225,6 +244,11 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
   } else if (from == TaskState::kOthersAuctioned) {
     events_.cancel(EventType::kAuctionTimeout, id.value);
   }
+  if (*to == TaskState::kOthersInexec) {
+    scheduleExecutionTimeout(*t);
+  } else if (from == TaskState::kOthersInexec) {
+    events_.cancel(EventType::kExecutionTimeout, id.value);
+  }
   if (from != *to) {
     CB_DEBUG(ctx_.log.model, "task '{}': {} -> {} on {}{}", id.value, nameOf(from), nameOf(*to),
              nameOf(event), who.empty() ? "" : " (" + who.value + ")");
@@ -236,6 +260,21 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
     on_change_(*t, from);
   }
   return true;
+}
+
+void ModelManager::scheduleExecutionTimeout(const TaskModel& t) {
+  // An executor sends Execution every execMsgCycle; commsTimeout (> execMsgCycle) is the
+  // silence the seed tolerates from an agent, and the same is tolerated from a task. An
+  // estimate more than auctionTimeout in the past also ends the claim.
+  Turn at = ctx_.now() + ctx_.timing.comms_timeout;
+  if (t.estimated_achievement > 0) {
+    at = std::min(at, t.estimated_achievement + ctx_.timing.auction_timeout);
+  }
+  const TaskId id = t.task.id;
+  events_.schedule(at, EventType::kExecutionTimeout, id.value, [this, id] {
+    CB_INFO(ctx_.log.model, "task '{}': its executor's claim timed out", id.value);
+    apply(id, TaskEvent::kExecutionSilent);
+  });
 }
 
 void ModelManager::scheduleCommsTimeout(AgentModel& a) {
@@ -292,6 +331,7 @@ AgentModel& ModelManager::heard(const Message& m) {
     case MessageType::kMyLocation:
       a.state = AgentState::kIdle;
       a.task = {};
+      releaseClaimsOf(m.sender, m.sent_at);
       break;
     case MessageType::kAchievedTask:
     case MessageType::kCancelExec:
@@ -312,6 +352,20 @@ AgentModel& ModelManager::heard(const Message& m) {
     CB_INFO(ctx_.log.model, "agent '{}' is heard again", a.id.value);
   }
   return a;
+}
+
+void ModelManager::releaseClaimsOf(const AgentId& id, Turn idle_since) {
+  std::vector<TaskId> released;
+  for (const TaskModel* t : inState(TaskState::kOthersInexec)) {
+    if (t->executor == id && t->claim_at < idle_since) {
+      released.push_back(t->task.id);
+    }
+  }
+  for (const auto& tid : released) {
+    CB_DEBUG(ctx_.log.model, "task '{}': its executor '{}' reports no commitment", tid.value,
+             id.value);
+    apply(tid, TaskEvent::kExecutorIdle);
+  }
 }
 
 void ModelManager::agentSilent(const AgentId& id) {
@@ -402,9 +456,17 @@ void ModelManager::broadcastStatus() {
 
 void ModelManager::sendExecution(const TaskModel& t) {
   Message m = ctx_.makeMessage(MessageType::kExecution, &t.task);
-  m.cost = ctx_.ownCost(t.task, nullptr, &agentViews());
+  m.cost = commitmentCost(t.task);
   m.estimated_achievement = ctx_.agent.estimateAchievementTime(t.task);
   ctx_.send(std::move(m));
+}
+
+}  // namespace collbing::core::detail
+
+namespace collbing::core::detail {
+
+double ModelManager::commitmentCost(const Task& task) const {
+  return ctx_.ownCost(task, currentTask(), &agentViews());
 }
 
 }  // namespace collbing::core::detail

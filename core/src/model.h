@@ -33,6 +33,9 @@ enum class TaskEvent {
   kSelfCanceled,        ///< This agent stopped it (cancel, unachievable, lost conflict, reset).
   kAuctionTimeout,      ///< Another agent's auction produced no Execution in time.
   kExecutorFailed,      ///< Its executor or auctioneer went silent.
+  kExecutionSilent,     ///< No Execution from its executor for commsTimeout turns, or the
+                        ///< executor's estimated achievement is more than auctionTimeout past.
+  kExecutorIdle,        ///< Its executor sent MyLocation (no commitment) after its last claim.
 };
 
 std::string_view nameOf(TaskEvent e);
@@ -40,12 +43,25 @@ std::string_view nameOf(TaskEvent e);
 /// The task FSM: the next state, or nullopt when `event` does not apply in `from` (ignored).
 std::optional<TaskState> transition(TaskState from, TaskEvent event);
 
+/// Who a message names as the task's executor or auctioneer, and what it says.
+struct Claim {
+  AgentId who;
+  double cost = 0.0;
+  /// When the claim was made (the message's sent_at); -1: now.
+  Turn sent_at = -1;
+  /// Execution: the executor's estimated achievement turn; 0: unknown.
+  Turn estimate = 0;
+};
+
 struct TaskModel {
   Task task;
   TaskState state = TaskState::kAvailable;
   AgentId executor;  ///< Executor or auctioneer named by the state (Others*, Awarded via msg).
   double executor_cost = 0.0;
-  Turn estimated_achievement = 0;
+  Turn estimated_achievement = 0;  ///< OthersInexec: the executor's estimate; 0: unknown.
+  /// Others*: when the newest message naming `executor` was sent. A MyLocation or CancelExec
+  /// from the executor sent before it is stale.
+  Turn claim_at = 0;
   Turn last_update = 0;
   bool local = false;       ///< addTask: every agent executes it, never auctioned or broadcast.
   bool introduced = false;  ///< Found here and given by newTask: announced if not taken soon.
@@ -79,6 +95,7 @@ class ModelManager {
   /// Applies `event` to the task's FSM. Returns whether the state changed or was refreshed.
   /// `who` and `cost` record the executor or auctioneer for the Others* states.
   bool apply(const TaskId& id, TaskEvent event, const AgentId& who = {}, double cost = 0.0);
+  bool apply(const TaskId& id, TaskEvent event, const Claim& claim);
   /// Every task model, in id order. Read-only: states change through apply(), which keeps
   /// the indexes below.
   const std::map<TaskId, TaskModel>& tasks() const { return tasks_; }
@@ -112,6 +129,11 @@ class ModelManager {
   void broadcastStatus();
   /// Sends one Execution message for `t` (this agent executes or was awarded it).
   void sendExecution(const TaskModel& t);
+  /// This agent's cost for `task` given its current commitment: the one basis of bids,
+  /// Execution messages and the conflict rules C2 and C5.
+  double commitmentCost(const Task& task) const;
+  /// (Re)starts the execution timeout of an OthersInexec task (see kExecutionSilent).
+  void scheduleExecutionTimeout(const TaskModel& t);
   /// Tasks this agent executes or has been awarded (non-local), in id order.
   std::vector<const TaskModel*> commitments() const;
   /// The task of `current`, when there is one.
@@ -121,6 +143,9 @@ class ModelManager {
 
  private:
   void scheduleCommsTimeout(AgentModel& a);
+  /// `id` said at `idle_since` that it holds no commitment: every OthersInexec task whose
+  /// claim by `id` is older becomes Available.
+  void releaseClaimsOf(const AgentId& id, Turn idle_since);
   Context& ctx_;
   EventManager& events_;
   std::map<TaskId, TaskModel> tasks_;

@@ -58,7 +58,6 @@ void ModelUpdateMgr::receive(const Message& m) {
       break;
     case MessageType::kExecution:
       onExecution(m, t, m.sender);
-      t.estimated_achievement = m.estimated_achievement;
       break;
     case MessageType::kAchievedTask:
       onAchieved(t);
@@ -75,7 +74,8 @@ void ModelUpdateMgr::receive(const Message& m) {
           onExecution(m, t, m.subject);
           break;
         case WarningKind::kAuctionedBy:
-          if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.subject)) {
+          if (models_.apply(t.task.id, TaskEvent::kAuctionReceived,
+                            Claim{m.subject, 0.0, m.sent_at})) {
             bidIfCapable(t);
           }
           break;
@@ -95,12 +95,12 @@ void ModelUpdateMgr::bidIfCapable(const TaskModel& t) {
   }
   Message bid = ctx_.makeMessage(MessageType::kBid, &t.task);
   bid.recipient = t.executor;
-  bid.cost = ctx_.ownCost(t.task, models_.currentTask(), &models_.agentViews());
+  bid.cost = models_.commitmentCost(t.task);
   ctx_.send(std::move(bid));
 }
 
 void ModelUpdateMgr::onAuction(const Message& m, TaskModel& t) {
-  if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.sender, m.cost)) {
+  if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, Claim{m.sender, m.cost, m.sent_at})) {
     bidIfCapable(t);
   }
 }
@@ -109,7 +109,7 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
   if (m.recipient != ctx_.self) {
     // Someone else won: the auction is still settling; keep the task off the free list.
     if (isFree(t.state)) {
-      models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.sender, m.cost);
+      models_.apply(t.task.id, TaskEvent::kAuctionReceived, Claim{m.sender, m.cost, m.sent_at});
     }
     return;
   }
@@ -128,12 +128,16 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
 }
 
 void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& executor) {
-  // A bystander that hears two executors keeps the cheaper one (the two settle it themselves).
+  // A bystander that hears two executors keeps the cheaper one (the two settle it themselves),
+  // but only while that one's claim is fresh: it was made at most execMsgCycle turns before
+  // this one, so it is still sending Execution messages.
   if (t.state == TaskState::kOthersInexec && t.executor != executor && models_.alive(t.executor) &&
+      m.sent_at - t.claim_at <= ctx_.timing.exec_msg_cycle &&
       beats(t.executor_cost, t.executor, m.cost, executor)) {
     return;
   }
-  models_.apply(t.task.id, TaskEvent::kExecutionReceived, executor, m.cost);
+  models_.apply(t.task.id, TaskEvent::kExecutionReceived,
+                Claim{executor, m.cost, m.sent_at, m.estimated_achievement});
 }
 
 void ModelUpdateMgr::onAchieved(TaskModel& t) {

@@ -144,3 +144,91 @@ TEST_CASE("a task known to all agents is never announced, only auctioned when se
   CHECK(capable.state("t") == TaskState::kSelfAuctioned);
   CHECK(capable.out.count(MessageType::kAuction) == 1);
 }
+
+TEST_CASE("an announcement nobody bids on ends with a CancelExec") {
+  Single s("r1", caps({"Other"}));
+  s.framework.newTask(makeTask("t", 3, 4));
+  s.step();
+  REQUIRE(s.out.count(MessageType::kAuction, "t") == 1);
+  s.step(9);
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 0);
+  s.step();  // bidTimeout
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
+  CHECK(s.state("t") == TaskState::kAvailable);
+}
+
+TEST_CASE("an auction whose winner does not confirm ends with a CancelExec") {
+  Single s;
+  const Task t = makeTask("t", 3, 4);
+  s.framework.newTask(t);
+  s.step();
+  s.framework.receive(bid("r2", t, 1.0, s.clock.t));
+  s.step(10);
+  REQUIRE(s.out.count(MessageType::kAwardCoalLeader, "t") == 1);
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 0);
+  s.step(5);  // confirmTimeout
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
+}
+
+TEST_CASE("an auction given up to a competing auctioneer or an executor ends with a CancelExec") {
+  Single s;
+  const Task t = makeTask("t", 3, 4);
+  s.framework.newTask(t);
+  s.step();
+  s.framework.receive(message(MessageType::kExecution, "r2", t, 1.0, s.clock.t));  // C3
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
+
+  Single c4("r3");
+  c4.framework.newTask(t);
+  c4.step();
+  Message a = message(MessageType::kAuction, "r2", t, 9.0, c4.clock.t);
+  a.known_agents = 1;  // equal counts: the lower id r2 wins C4
+  c4.framework.receive(a);
+  CHECK(c4.state("t") == TaskState::kOthersAuctioned);
+  CHECK(c4.out.count(MessageType::kCancelExec, "t") == 1);
+}
+
+TEST_CASE("a bystander frees a task at once when its auctioneer ends the auction without winner") {
+  Single s("r1", caps({"Other"}));
+  const Task t = makeTask("t", 3, 4);
+  s.framework.receive(message(MessageType::kAuction, "r2", t, 0.0, 0));
+  s.step(9);
+  CHECK(s.state("t") == TaskState::kOthersAuctioned);
+  s.framework.receive(message(MessageType::kCancelExec, "r2", t, 0.0, 10));
+  CHECK(s.state("t") == TaskState::kAvailable);
+}
+
+TEST_CASE("an auctioneer that holds a queued award does not award its own auction to itself") {
+  Single s;
+  s.agent.auto_ready = false;
+  const Task t = makeTask("t", 3, 4);
+  s.framework.newTask(t, TaskOrigin::kKnownToAll);  // never announced
+  s.step();                                         // turn 1: DPTSS auctions t with its own bid
+  REQUIRE(s.state("t") == TaskState::kSelfAuctioned);
+  for (const char* id : {"u", "v"}) {
+    Message award = message(MessageType::kAwardCoalLeader, "r2", makeTask(id, 1, 0), 1.0);
+    award.recipient = AgentId{"r1"};
+    s.framework.receive(award);
+    s.step();  // u goes to execution; v waits as the one queued award
+  }
+  REQUIRE(s.framework.currentTask() == TaskId{"u"});
+  REQUIRE(s.state("v") == TaskState::kAwarded);
+  s.step(10);  // bidding for t ends
+  CHECK(s.state("t") == TaskState::kAvailable);
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
+}
+
+TEST_CASE("a task under this agent's own auction that it cannot do ends the auction") {
+  Single s;
+  const Task t = makeTask("t", 3, 4);
+  s.framework.newTask(t);
+  s.step();
+  REQUIRE(s.state("t") == TaskState::kSelfAuctioned);
+  s.framework.taskUnachievable(t.id);
+  CHECK(s.state("t") == TaskState::kAvailable);
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
+  s.step(20);  // the bidding deadline passes without an award
+  CHECK(s.state("t") == TaskState::kAvailable);
+  CHECK(s.agent.changed.empty());
+  CHECK(s.framework.selfState() == SelfState::kIdle);
+}

@@ -3,6 +3,9 @@
 #include <doctest/doctest.h>
 
 #include "collbing/core/types.h"
+#include "test_support.h"
+
+#include <stdexcept>
 
 using namespace collbing::core;
 
@@ -51,4 +54,20 @@ TEST_CASE("capabilities with the same name are equal and sets compare by inclusi
   CHECK_FALSE(have.containsAll(CapabilitySet{makeCapability("BProd")}));
   CHECK(have.containsAll(CapabilitySet{}));
   CHECK(makeCapability("Sonar").name() == "Sonar");
+}
+
+TEST_CASE("a DEMiR-CF instance refuses an invalid timing configuration in every build") {
+  collbing::core::testing::ManualClock clock;
+  collbing::core::testing::RecordingOutput out;
+  collbing::core::testing::FakeAgent agent;
+  collbing::core::testing::DistanceCost cost;
+  TimingConfig c;
+  c.comms_timeout = 5;
+  c.auction_timeout = 19;
+  CHECK_THROWS_WITH_AS(DEMiRCF(AgentId{"r1"}, CapabilitySet{}, c, {agent, out, clock, cost}),
+                       "invalid DEMiR-CF timing configuration: auctionTimeout (19) must be at "
+                       "least bidTimeout + confirmTimeout + execMsgCycle (20); commsTimeout (5) "
+                       "must be greater than execMsgCycle (5)",
+                       std::invalid_argument);
+  CHECK_NOTHROW(DEMiRCF(AgentId{"r1"}, CapabilitySet{}, TimingConfig{}, {agent, out, clock, cost}));
 }

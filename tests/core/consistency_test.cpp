@@ -178,3 +178,102 @@ TEST_CASE("a cancellation moves an uncertain task to available") {
   s.framework.receive(message(MessageType::kCancelExec, "r3", t));
   CHECK(s.state("t") == TaskState::kAvailable);
 }
+
+namespace {
+/// Distance to the task, after finishing the current task first when there is one.
+struct CommitmentCost : CostFunction {
+  static Vec2 at(const Task& t) {
+    return Vec2{std::atof(t.params.at("x").c_str()), std::atof(t.params.at("y").c_str())};
+  }
+  double getCost(const Task& task, const CostContext& c) const override {
+    if (c.current_task == nullptr || c.current_task->id == task.id) {
+      return distance(c.location, at(task));
+    }
+    return distance(c.location, at(*c.current_task)) + distance(at(*c.current_task), at(task));
+  }
+};
+
+/// r1 at the origin executes c at (10, 0) and holds t at (1, 0) as its queued award.
+struct BusyWithQueuedAward {
+  ManualClock clock;
+  RecordingOutput out;
+  FakeAgent agent;
+  CommitmentCost cost;
+  DEMiRCF framework{AgentId{"r1"}, caps({"Move"}), TimingConfig{}, {agent, out, clock, cost}};
+  Task c = makeTask("c", 10, 0);
+  Task t = makeTask("t", 1, 0);
+  BusyWithQueuedAward() {
+    agent.framework = &framework;
+    agent.clock = &clock;
+    for (const Task* task : {&c, &t}) {
+      Message award = message(MessageType::kAwardCoalLeader, "r9", *task, 1.0);
+      award.recipient = AgentId{"r1"};
+      framework.receive(award);
+      if (task == &c) {
+        ++clock.t;
+        framework.tick();
+      }
+    }
+    REQUIRE(framework.currentTask() == c.id);
+    REQUIRE(framework.taskState(t.id) == TaskState::kAwarded);
+    out.clear();
+  }
+};
+}  // namespace
+
+TEST_CASE("Execution messages and rule C2 cost a queued award after the current task, as bids do") {
+  BusyWithQueuedAward s;
+  s.clock.t = 5;
+  s.framework.tick();  // status broadcast
+  const Message* e = nullptr;
+  for (const auto& m : s.out.sent) {
+    if (m.type == MessageType::kExecution && m.task.id == s.t.id) {
+      e = &m;
+    }
+  }
+  REQUIRE(e != nullptr);
+  CHECK(e->cost == doctest::Approx(19.0));  // 10 to c, then 9 back to t
+  // An agent already executing t at 5 beats 19, though 5 > 1 (t from here, ignoring c).
+  s.framework.receive(message(MessageType::kExecution, "r2", s.t, 5.0, 5));
+  CHECK(s.framework.taskState(s.t.id) == TaskState::kOthersInexec);
+  CHECK(s.framework.currentTask() == s.c.id);
+  CHECK(s.agent.canceled.empty());
+  CHECK(s.out.count(MessageType::kWarning) == 0);
+}
+
+TEST_CASE("an auction for a queued award is answered with the cost after the current task") {
+  BusyWithQueuedAward s;
+  s.framework.receive(message(MessageType::kAuction, "r2", s.t, 3.0));
+  const Message* w = s.out.last(MessageType::kWarning);
+  REQUIRE(w != nullptr);
+  CHECK(w->warning == WarningKind::kExecutedBy);
+  CHECK(w->cost == doctest::Approx(19.0));
+}
+
+TEST_CASE("the loser of rule C2 tells the others with a CancelExec") {
+  Executing s;
+  s.framework.receive(message(MessageType::kExecution, "r2", s.t, 1.0));
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
+}
+
+TEST_CASE("a bystander leaves a cheaper executor that stopped claiming for one that goes on") {
+  Single s("r1", caps({"Other"}));
+  const Task t = makeTask("t", 1, 1);
+  s.framework.receive(message(MessageType::kExecution, "rL", t, 2.0, 0));
+  s.step();
+  s.framework.receive(message(MessageType::kExecution, "rW", t, 5.0, 1));
+  CHECK(s.framework.task(t.id)->executor == AgentId{"rL"});  // both claims fresh: cheaper kept
+  s.step(5);
+  Message talk = message(MessageType::kBid, "rL", makeTask("u", 4, 4), 1.0, 6);
+  talk.recipient = AgentId{"r7"};
+  s.framework.receive(talk);  // rL is alive but no longer claims t
+  s.framework.receive(message(MessageType::kExecution, "rW", t, 5.0, 6));
+  CHECK(s.framework.task(t.id)->executor == AgentId{"rW"});
+  // rW fails: the task is uncertain, and an auction for it is not warned off as rL's.
+  s.step(10);
+  s.framework.receive(talk);
+  CHECK(s.state("t") == TaskState::kUncertain);
+  s.out.clear();
+  s.framework.receive(message(MessageType::kAuction, "r3", t, 4.0));
+  CHECK(s.out.count(MessageType::kWarning) == 0);
+}

@@ -19,7 +19,7 @@ struct DptssHarness {
   Context ctx{AgentId{"me"}, caps({"Move"}), TimingConfig{}, {agent, out, clock, cost}, {}};
   EventManager events;
   ModelManager models{ctx, events};
-  AuctionManager auctions{ctx, events, models};
+  AuctionManager auctions{ctx, events, models, [] { return true; }};
   Dptss dptss{ctx, models, auctions};
 
   TaskModel& add(const std::string& id, double x, double y,

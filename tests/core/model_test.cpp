@@ -82,7 +82,9 @@ TEST_CASE("the task state machine has exactly the documented transitions") {
       {S::kOthersInexec, E::kAuctionReceived, S::kOthersAuctioned},
       {S::kOthersInexec, E::kAwardedToSelf, S::kAwarded},
       {S::kOthersInexec, E::kExecutorFailed, S::kUncertain},
+      {S::kOthersInexec, E::kExecutionSilent, S::kUncertain},
       {S::kOthersInexec, E::kCancelExecReceived, S::kAvailable},
+      {S::kOthersInexec, E::kExecutorIdle, S::kAvailable},
       {S::kOthersInexec, E::kAchieved, S::kAchieved},
   };
   const std::vector<S> states = {S::kAvailable, S::kSelfAuctioned, S::kOthersAuctioned,
@@ -92,7 +94,7 @@ TEST_CASE("the task state machine has exactly the documented transitions") {
                                  E::kAwardedToOther,     E::kAuctionCanceled,   E::kReadyForExec,
                                  E::kAddedLocal,         E::kExecutionReceived, E::kAchieved,
                                  E::kCancelExecReceived, E::kSelfCanceled,      E::kAuctionTimeout,
-                                 E::kExecutorFailed};
+                                 E::kExecutorFailed,     E::kExecutionSilent,   E::kExecutorIdle};
   int checked = 0;
   for (S from : states) {
     for (E ev : events) {
@@ -110,11 +112,11 @@ TEST_CASE("the task state machine has exactly the documented transitions") {
       ++checked;
     }
   }
-  CHECK(checked == 8 * 13);
+  CHECK(checked == 8 * 15);
 }
 
 TEST_CASE("an achieved task ignores every event") {
-  for (int e = 0; e <= static_cast<int>(TaskEvent::kExecutorFailed); ++e) {
+  for (int e = 0; e <= static_cast<int>(TaskEvent::kExecutorIdle); ++e) {
     CHECK_FALSE(transition(TaskState::kAchieved, static_cast<TaskEvent>(e)).has_value());
   }
 }
@@ -187,6 +189,7 @@ TEST_CASE("a silent executor leaves its tasks uncertain") {
   h.models.learn(makeTask("u", 1, 1), false);
   h.models.heard(message(MessageType::kExecution, "r2", makeTask("t", 1, 1)));
   h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, AgentId{"r2"}, 1.0);
+  h.runTo(5);
   h.models.apply(TaskId{"u"}, TaskEvent::kExecutionReceived, AgentId{"r3"}, 1.0);
   h.runTo(10);
   CHECK(h.models.find(TaskId{"t"})->state == TaskState::kUncertain);

@@ -184,3 +184,156 @@ TEST_CASE("an agent's own achievement carries the tasks it created") {
   REQUIRE(a->created.size() == 1);
   CHECK(a->created[0].id == TaskId{"push"});
 }
+
+namespace {
+/// r1, which cannot execute "t" (so it never selects it), hears r2 claim it at turn 0.
+struct Bystander : Single {
+  Task t = makeTask("t", 1, 1);
+  Bystander() : Single("r1", caps({"Other"})) {
+    Message e = message(MessageType::kExecution, "r2", t, 1.0, 0);
+    e.estimated_achievement = 100;
+    framework.receive(e);
+    REQUIRE(state("t") == TaskState::kOthersInexec);
+  }
+  /// r2 keeps talking (a Bid for an unrelated task) without claiming t.
+  void r2Talks() {
+    Message b = message(MessageType::kBid, "r2", makeTask("other", 5, 5), 1.0, clock.t);
+    b.recipient = AgentId{"r7"};
+    framework.receive(b);
+  }
+};
+}  // namespace
+
+TEST_CASE(
+    "a task whose executor stops sending Execution messages is uncertain after commsTimeout") {
+  Bystander s;
+  for (int turn = 1; turn <= 9; ++turn) {
+    s.step();
+    s.r2Talks();  // r2 is alive: its comms timeout never fires
+  }
+  CHECK(s.state("t") == TaskState::kOthersInexec);
+  s.step();  // turn 10 = 0 + commsTimeout
+  CHECK(s.state("t") == TaskState::kUncertain);
+  CHECK(s.framework.agents().at(0).state != AgentState::kFailed);
+}
+
+TEST_CASE("each Execution message from the executor restarts its task's execution timeout") {
+  Bystander s;
+  for (int turn = 1; turn <= 30; ++turn) {
+    s.step();
+    if (turn % 5 == 0) {
+      Message e = message(MessageType::kExecution, "r2", s.t, 1.0, s.clock.t);
+      e.estimated_achievement = s.clock.t + 50;
+      s.framework.receive(e);
+    }
+  }
+  CHECK(s.state("t") == TaskState::kOthersInexec);
+}
+
+TEST_CASE("an executor that announces it has no commitment frees its task at once") {
+  Bystander s;
+  s.step(2);
+  Message stale = message(MessageType::kMyLocation, "r2", Task{}, 0.0, /*at=*/0);
+  s.framework.receive(stale);  // sent with the claim, not after it: proves nothing
+  CHECK(s.state("t") == TaskState::kOthersInexec);
+  Message idle = message(MessageType::kMyLocation, "r2", Task{}, 0.0, /*at=*/2);
+  s.framework.receive(idle);
+  CHECK(s.state("t") == TaskState::kAvailable);
+}
+
+TEST_CASE("a task whose executor's estimate is auctionTimeout turns past is uncertain") {
+  Bystander s;
+  // r2 keeps claiming t with an estimate of turn 3 that it never meets.
+  for (int turn = 1; turn <= 27; ++turn) {
+    s.step();
+    if (turn % 5 == 0) {
+      Message e = message(MessageType::kExecution, "r2", s.t, 1.0, s.clock.t);
+      e.estimated_achievement = 3;
+      s.framework.receive(e);
+    }
+  }
+  CHECK(s.state("t") == TaskState::kOthersInexec);
+  s.step();  // turn 28 = 3 + auctionTimeout
+  CHECK(s.state("t") == TaskState::kUncertain);
+}
+
+TEST_CASE("a cancellation older than the executor's latest claim is ignored") {
+  Bystander s;
+  s.step(4);
+  Message e = message(MessageType::kExecution, "r2", s.t, 1.0, 4);
+  s.framework.receive(e);
+  s.framework.receive(message(MessageType::kCancelExec, "r2", s.t, 0.0, 3));  // delayed
+  CHECK(s.state("t") == TaskState::kOthersInexec);
+  s.framework.receive(message(MessageType::kCancelExec, "r2", s.t, 0.0, 4));
+  CHECK(s.state("t") == TaskState::kAvailable);
+}
+
+TEST_CASE("a task given up is cancelled again with every status broadcast for commsTimeout turns") {
+  Single s;
+  const Task t = makeTask("t", 1, 1);
+  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
+  award.recipient = AgentId{"r1"};
+  s.framework.receive(award);
+  s.step();  // turn 1: executing
+  s.framework.taskUnachievable(t.id);
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
+  s.step(4);  // turn 5: status broadcast
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 2);
+  s.step(5);  // turn 10
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 3);
+  s.step(20);  // turn 11 = 1 + commsTimeout was the last turn to repeat it
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 3);
+}
+
+TEST_CASE("a recovered agent that resumes its task keeps it and reports it at once") {
+  Single s;
+  const Task t = makeTask("t", 1, 1);
+  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
+  award.recipient = AgentId{"r1"};
+  s.framework.receive(award);
+  s.step();
+  REQUIRE(s.state("t") == TaskState::kSelfInexec);
+  s.framework.agentFailed();
+  s.step(20);
+  s.out.clear();
+  s.framework.agentRecovered(t.id);
+  CHECK(s.state("t") == TaskState::kSelfInexec);
+  CHECK(s.framework.currentTask() == t.id);
+  CHECK(s.framework.selfState() == SelfState::kListening);
+  CHECK(s.out.count(MessageType::kExecution, "t") == 1);
+  CHECK(s.out.count(MessageType::kCancelExec) == 0);
+  CHECK(s.agent.canceled.empty());
+}
+
+TEST_CASE("a recovered agent drops every commitment it does not resume, each with a CancelExec") {
+  Single s;
+  s.agent.auto_ready = false;
+  const Task a = makeTask("a", 1, 1);
+  const Task b = makeTask("b", 2, 2);
+  for (const Task* t : {&a, &b}) {
+    Message award = message(MessageType::kAwardCoalLeader, "r2", *t, 5.0);
+    award.recipient = AgentId{"r1"};
+    s.framework.receive(award);
+    s.step();  // a goes to execution (not ready yet); b waits as the queued award
+  }
+  REQUIRE(s.framework.currentTask() == a.id);
+  REQUIRE(s.state("b") == TaskState::kAwarded);
+  s.framework.agentFailed();
+  s.step(3);
+  s.out.clear();
+  s.framework.agentRecovered();
+  CHECK(s.state("a") == TaskState::kAvailable);
+  CHECK(s.state("b") == TaskState::kAvailable);
+  CHECK_FALSE(s.framework.currentTask().has_value());
+  CHECK(s.out.count(MessageType::kCancelExec, "a") == 1);
+  CHECK(s.out.count(MessageType::kCancelExec, "b") == 1);
+  CHECK(s.out.count(MessageType::kExecution) == 0);
+}
+
+TEST_CASE("a recovered agent asked to resume a task it no longer holds drops everything") {
+  Single s;
+  s.framework.agentFailed();
+  s.framework.agentRecovered(TaskId{"never-heard-of"});
+  CHECK(s.framework.selfState() == SelfState::kListening);
+  CHECK(s.framework.tasks().empty());
+}

@@ -77,7 +77,8 @@ class DEMiRCF {
     Observer* observer = nullptr;
   };
 
-  /// REQUIRES: validate(timing) is empty (asserted).
+  /// Refuses an invalid timing configuration in every build: throws std::invalid_argument
+  /// naming every violated constraint of validate(timing) (seed 3.2.3).
   DEMiRCF(AgentId self, CapabilitySet capabilities, TimingConfig timing, Dependencies deps,
           LogConfig log = {});
   ~DEMiRCF();
@@ -97,9 +98,15 @@ class DEMiRCF {
   // --- Agent updates ------------------------------------------------------------------------
   /// This robot has failed: the instance sends nothing and ignores messages and events.
   void agentFailed();
-  /// This robot works again. Its old commitments are dropped (others have taken them over);
-  /// it listens for commsTimeout turns to repair its knowledge before it selects tasks.
+  /// This robot works again. Its old commitments are dropped, each with a CancelExec (others
+  /// have likely taken them over); it listens for commsTimeout turns to repair its knowledge
+  /// before it selects tasks.
   void agentRecovered();
+  /// The seed's agentRecovered(Task): as agentRecovered(), but the client goes on with
+  /// `resume`, which stays this agent's if it executed or was awarded it when it failed (its
+  /// Execution message goes out at once; rule C2 settles it with any agent that took it over).
+  /// Any other commitment is dropped. An unknown or no longer held `resume` is dropped too.
+  void agentRecovered(const TaskId& resume);
 
   // --- Task updates -------------------------------------------------------------------------
   /// A task to be allocated by auction. Known tasks are ignored (the same task may be learned
@@ -145,6 +152,7 @@ class DEMiRCF {
   const TimingConfig& timing() const;
 
  private:
+  void recover(const std::optional<TaskId>& resume);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

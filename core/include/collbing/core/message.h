@@ -45,7 +45,8 @@ struct Message {
   double cost = 0.0;
   /// Bid, Confirm: the auctioneer. AwardCoalLeader: the winner. Empty for broadcasts.
   AgentId recipient;
-  /// Execution: the turn at which the executor expects to achieve the task.
+  /// Execution and Warning kExecutedBy: the turn at which the executor expects to achieve the
+  /// task (0: unknown).
   Turn estimated_achievement = 0;
   /// Auction and Warning kAuctionedBy: how many agent models the auctioneer holds.
   int known_agents = 0;
