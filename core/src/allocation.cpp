@@ -122,13 +122,17 @@ void AuctionManager::cancel(const TaskId& id) {
   }
 }
 
-void AuctionManager::abandon(const TaskId& id) {
+void AuctionManager::abandon(const TaskId& id, bool free_task) {
   auto it = auctions_.find(id);
   if (it == auctions_.end()) {
     return;
   }
   const Task task = it->second.task;
-  cancel(id);
+  if (free_task) {
+    cancel(id);
+  } else {
+    close(id);
+  }
   ctx_.send(ctx_.makeMessage(MessageType::kCancelExec, &task));
 }
 

@@ -44,8 +44,10 @@ class AuctionManager {
   /// model still shows it as SelfAuctioned.
   void cancel(const TaskId& id);
   /// Closes the auction for `id` without a winner and broadcasts CancelExec, so that the
-  /// agents holding it as OthersAuctioned (by this agent) free it at once.
-  void abandon(const TaskId& id);
+  /// agents holding it as OthersAuctioned (by this agent) free it at once. `free_task`: the
+  /// task goes back to Available; false when the caller applies the claim that beat this
+  /// auction next (rules C3, C4), so the model moves straight to the claimed state.
+  void abandon(const TaskId& id, bool free_task = true);
   /// abandon() for every open auction.
   void abandonAll();
 

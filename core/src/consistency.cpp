@@ -118,7 +118,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
     }
     // C3: our auction for a task somebody executes is pointless: cancel it.
     if (own_auction) {
-      auctions_.abandon(id);
+      auctions_.abandon(id, /*free_task=*/false);  // applied next: SelfAuctioned -> OthersInexec
       return Verdict::kConsistent;
     }
     return Verdict::kConsistent;
@@ -127,6 +127,9 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
   if (claims_auction) {
     if (claimant == ctx_.self) {
       return Verdict::kInconsistent;
+    }
+    if (m.type == MessageType::kWarning && !models_.alive(claimant)) {
+      return Verdict::kInconsistent;  // we know that auctioneer failed
     }
     // C5: an auction for a task this agent executes or was awarded.
     if (executing_or_awarded) {
@@ -145,7 +148,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
       }
       CB_INFO(ctx_.log.consistency, "'{}' also auctions '{}' and wins: this agent yields",
               claimant.value, id.value);
-      auctions_.abandon(id);
+      auctions_.abandon(id, /*free_task=*/false);  // applied next: -> OthersAuctioned
       return Verdict::kConsistent;
     }
     // C6: an auction for a task a live agent is known to execute.

@@ -22,7 +22,7 @@ enum class EventType {
   kStatusCycle,        ///< Execution / MyLocation broadcast (execMsgCycle).
   kAchievedTaskCycle,  ///< Bucket-brigade broadcast of achieved tasks (achievedTaskCycle).
   kListenEnd,          ///< End of the listening period after recovery.
-  kReannounce,         ///< Back-off before re-auctioning a task nobody bid on.
+  kReannounce,         ///< After announcing a task: no new announcement for auctionTimeout.
   kExecutionTimeout,   ///< Another agent's claim to execute a task expired (commsTimeout).
 };
 

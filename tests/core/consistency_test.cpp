@@ -277,3 +277,50 @@ TEST_CASE("a bystander leaves a cheaper executor that stopped claiming for one t
   s.framework.receive(message(MessageType::kAuction, "r3", t, 4.0));
   CHECK(s.out.count(MessageType::kWarning) == 0);
 }
+
+namespace {
+struct Transitions : Observer {
+  std::vector<std::pair<TaskState, TaskState>> seen;
+  void taskStateChanged(const AgentId&, const Task&, TaskState from, TaskState to, Turn) override {
+    seen.emplace_back(from, to);
+  }
+};
+}  // namespace
+
+TEST_CASE("an auction beaten by an executor or a stronger auctioneer moves in one transition") {
+  for (const MessageType type : {MessageType::kExecution, MessageType::kAuction}) {
+    ManualClock clock;
+    RecordingOutput out;
+    FakeAgent agent;
+    DistanceCost cost;
+    Transitions seen;
+    DEMiRCF f(AgentId{"r3"}, caps({"Move"}), TimingConfig{}, {agent, out, clock, cost, &seen});
+    const Task t = makeTask("t", 3, 4);
+    f.newTask(t);
+    clock.t = 1;
+    f.tick();
+    REQUIRE(f.taskState(t.id) == TaskState::kSelfAuctioned);
+    seen.seen.clear();
+    Message m = message(type, "r2", t, 1.0, 1);
+    m.known_agents = 1;  // C4: equal counts, r2 < r3 wins
+    f.receive(m);
+    const TaskState to =
+        type == MessageType::kExecution ? TaskState::kOthersInexec : TaskState::kOthersAuctioned;
+    REQUIRE(seen.seen.size() == 1);
+    CHECK(seen.seen[0] == std::pair{TaskState::kSelfAuctioned, to});
+  }
+}
+
+TEST_CASE("a warning that a failed agent auctions a task is ignored") {
+  Single s;
+  const Task t = makeTask("t", 3, 4);
+  s.framework.addAgent(AgentId{"r2"}, caps({"Move"}), Vec2{});
+  s.step(10);  // r2 silent for commsTimeout: taken as failed
+  REQUIRE(s.framework.agents().at(0).state == AgentState::kFailed);
+  Message w = message(MessageType::kWarning, "r3", t);
+  w.warning = WarningKind::kAuctionedBy;
+  w.subject = AgentId{"r2"};
+  s.framework.receive(w);
+  CHECK(s.state("t") == TaskState::kAvailable);
+  CHECK(s.out.count(MessageType::kBid) == 0);
+}
