@@ -11,6 +11,11 @@ double SystemConsistencyMgr::ownCost(const Task& task) const {
   return models_.commitmentCost(task);
 }
 
+bool SystemConsistencyMgr::takenAsFailed(const AgentId& id) const {
+  const AgentModel* a = models_.agent(id);
+  return a != nullptr && a->state == AgentState::kFailed;
+}
+
 bool SystemConsistencyMgr::ownExecutionWins(double own_cost, const AgentId& other,
                                             double cost) const {
   return beats(own_cost, ctx_.self, cost, other);
@@ -99,7 +104,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
     if (claimant == ctx_.self) {
       return Verdict::kInconsistent;  // someone relays our own claim back to us
     }
-    if (m.type == MessageType::kWarning && !models_.alive(claimant)) {
+    if (m.type == MessageType::kWarning && takenAsFailed(claimant)) {
       return Verdict::kInconsistent;  // we know that executor failed
     }
     // C2: two agents execute the same single-robot task: the lower cost continues.
@@ -128,7 +133,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
     if (claimant == ctx_.self) {
       return Verdict::kInconsistent;
     }
-    if (m.type == MessageType::kWarning && !models_.alive(claimant)) {
+    if (m.type == MessageType::kWarning && takenAsFailed(claimant)) {
       return Verdict::kInconsistent;  // we know that auctioneer failed
     }
     // C5: an auction for a task this agent executes or was awarded.

@@ -31,6 +31,8 @@ class SystemConsistencyMgr {
   bool ownAuctionWins(const AgentId& other, int other_known) const;
 
  private:
+  /// True when this agent's model of `id` is Failed (an agent never heard of is not).
+  bool takenAsFailed(const AgentId& id) const;
   void warn(const Message& about, WarningKind kind, const AgentId& subject, double cost);
   double ownCost(const Task& task) const;
   Context& ctx_;

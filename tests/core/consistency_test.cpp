@@ -324,3 +324,75 @@ TEST_CASE("a warning that a failed agent auctions a task is ignored") {
   CHECK(s.state("t") == TaskState::kAvailable);
   CHECK(s.out.count(MessageType::kBid) == 0);
 }
+
+TEST_CASE("an auction for a task a live agent executes is warned off as that agent's (C6)") {
+  Single s("r1", caps({"Other"}));
+  const Task t = makeTask("t", 1, 1);
+  Message e = message(MessageType::kExecution, "r2", t, 3.0, 0);
+  e.estimated_achievement = 40;
+  s.framework.receive(e);
+  s.framework.receive(message(MessageType::kAuction, "r3", t, 1.0, 0));
+  const Message* w = s.out.last(MessageType::kWarning);
+  REQUIRE(w != nullptr);
+  CHECK(w->warning == WarningKind::kExecutedBy);
+  CHECK(w->subject == AgentId{"r2"});
+  CHECK(w->recipient == AgentId{"r3"});
+  CHECK(w->cost == doctest::Approx(3.0));
+  CHECK(w->estimated_achievement == 40);
+  CHECK(s.state("t") == TaskState::kOthersInexec);
+  CHECK(s.framework.task(t.id)->executor == AgentId{"r2"});
+}
+
+TEST_CASE("an auction for a task whose executor failed is not warned off (C6)") {
+  Single s("r1", caps({"Other"}));
+  const Task t = makeTask("t", 1, 1);
+  s.framework.receive(message(MessageType::kExecution, "r2", t, 3.0, 0));
+  s.step(10);  // r2 silent: failed, t uncertain
+  s.framework.receive(message(MessageType::kAuction, "r3", t, 1.0, 10));
+  CHECK(s.out.count(MessageType::kWarning) == 0);
+  CHECK(s.state("t") == TaskState::kOthersAuctioned);
+}
+
+TEST_CASE("a warning that another agent auctions a task is applied as its auction, with a bid") {
+  Single s;
+  const Task t = makeTask("t", 3, 4);
+  Message w = message(MessageType::kWarning, "r3", t);
+  w.warning = WarningKind::kAuctionedBy;
+  w.subject = AgentId{"r2"};
+  w.recipient = AgentId{"r4"};  // addressed to another agent: every receiver applies it
+  s.framework.receive(w);
+  CHECK(s.state("t") == TaskState::kOthersAuctioned);
+  CHECK(s.framework.task(t.id)->executor == AgentId{"r2"});
+  const Message* b = s.out.last(MessageType::kBid);
+  REQUIRE(b != nullptr);
+  CHECK(b->recipient == AgentId{"r2"});
+  CHECK(b->cost == doctest::Approx(5.0));
+}
+
+TEST_CASE("a warning that a failed agent executes a task is ignored") {
+  Single s("r1", caps({"Other"}));
+  const Task t = makeTask("t", 3, 4);
+  s.framework.addAgent(AgentId{"r2"}, caps({"Move"}), Vec2{});
+  s.step(10);
+  REQUIRE(s.framework.agents().at(0).state == AgentState::kFailed);
+  Message w = message(MessageType::kWarning, "r3", t, 2.0);
+  w.warning = WarningKind::kExecutedBy;
+  w.subject = AgentId{"r2"};
+  s.framework.receive(w);
+  CHECK(s.state("t") == TaskState::kAvailable);
+}
+
+TEST_CASE("a bystander keeps the cheaper of two executors that both keep claiming the task") {
+  Single s("r1", caps({"Other"}));
+  const Task t = makeTask("t", 1, 1);
+  for (Turn turn = 0; turn <= 20; turn += 5) {
+    s.clock.t = turn;
+    s.framework.tick();
+    s.framework.receive(message(MessageType::kExecution, "rA", t, 2.0, turn));
+    s.framework.receive(message(MessageType::kExecution, "rB", t, 4.0, turn));
+    CHECK(s.framework.task(t.id)->executor == AgentId{"rA"});
+  }
+  // At equal cost the lower id is kept.
+  s.framework.receive(message(MessageType::kExecution, "r0", t, 2.0, 20));
+  CHECK(s.framework.task(t.id)->executor == AgentId{"r0"});
+}

@@ -218,3 +218,56 @@ TEST_CASE("this agent broadcasts Execution for its task while executing and MyLo
   CHECK(e->cost == doctest::Approx(2.0));
   CHECK(e->estimated_achievement == e->sent_at + 100);
 }
+
+TEST_CASE("an execution message ends another agent's auction timeout") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.apply(TaskId{"t"}, TaskEvent::kAuctionReceived, AgentId{"r2"});
+  h.runTo(12);
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, AgentId{"r3"}, 1.0);
+  CHECK_FALSE(h.events.isScheduled(EventType::kAuctionTimeout, "t"));
+  CHECK(h.events.dueAt(EventType::kExecutionTimeout, "t") == 22);
+  h.runTo(21);
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kOthersInexec);
+  CHECK(h.models.find(TaskId{"t"})->executor == AgentId{"r3"});
+}
+
+TEST_CASE("a task leaving OthersInexec drops its execution timeout") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, AgentId{"r2"}, 1.0);
+  REQUIRE(h.events.isScheduled(EventType::kExecutionTimeout, "t"));
+  h.models.apply(TaskId{"t"}, TaskEvent::kAuctionReceived, AgentId{"r3"});
+  CHECK_FALSE(h.events.isScheduled(EventType::kExecutionTimeout, "t"));
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kOthersAuctioned);
+  h.runTo(24);
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kOthersAuctioned);
+}
+
+TEST_CASE("a failed auctioneer leaves its auction uncertain and its other tasks untouched") {
+  ModelHarness h;
+  h.models.learn(makeTask("a", 1, 1), false);
+  h.models.learn(makeTask("b", 1, 1), false);
+  h.models.heard(message(MessageType::kAuction, "r2", makeTask("a", 1, 1)));
+  h.models.apply(TaskId{"a"}, TaskEvent::kAuctionReceived, AgentId{"r2"});
+  h.models.apply(TaskId{"b"}, TaskEvent::kAuctionReceived, AgentId{"r3"});
+  h.runTo(10);  // r2's comms timeout; r3 was never heard, so only its auction timeout runs
+  CHECK(h.models.find(TaskId{"a"})->state == TaskState::kUncertain);
+  CHECK(h.models.find(TaskId{"b"})->state == TaskState::kOthersAuctioned);
+  CHECK(h.models.find(TaskId{"a"})->executor.empty());
+}
+
+TEST_CASE("a claim records when it was made and a newer claim by the same agent refreshes it") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, Claim{AgentId{"r2"}, 1.0, 3, 50});
+  CHECK(h.models.find(TaskId{"t"})->claim_at == 3);
+  CHECK(h.models.find(TaskId{"t"})->estimated_achievement == 50);
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, Claim{AgentId{"r2"}, 0.5, 8, 0});
+  CHECK(h.models.find(TaskId{"t"})->claim_at == 8);
+  CHECK(h.models.find(TaskId{"t"})->executor_cost == 0.5);
+  CHECK(h.models.find(TaskId{"t"})->estimated_achievement == 50);  // no new estimate: kept
+  // A new executor starts without the old one's estimate.
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, Claim{AgentId{"r3"}, 0.4, 9, 0});
+  CHECK(h.models.find(TaskId{"t"})->estimated_achievement == 0);
+}

@@ -337,3 +337,23 @@ TEST_CASE("a recovered agent asked to resume a task it no longer holds drops eve
   CHECK(s.framework.selfState() == SelfState::kListening);
   CHECK(s.framework.tasks().empty());
 }
+
+TEST_CASE("a task whose execution the agent cancels is released and may be selected again") {
+  Single s;
+  const Task t = makeTask("t", 3, 4);
+  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
+  award.recipient = AgentId{"r1"};
+  s.framework.receive(award);
+  s.step();
+  REQUIRE(s.state("t") == TaskState::kSelfInexec);
+  s.out.clear();
+  s.framework.taskExecutionCanceled(t.id);
+  CHECK(s.state("t") == TaskState::kAvailable);
+  CHECK_FALSE(s.framework.currentTask().has_value());
+  CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
+  CHECK(s.agent.canceled.empty());  // the execution side stopped it itself
+  // Unlike an unachievable task, it is not excluded: DPTSS auctions it again at once.
+  s.step();
+  CHECK(s.state("t") == TaskState::kSelfAuctioned);
+  CHECK(s.out.count(MessageType::kAuction, "t") == 1);
+}

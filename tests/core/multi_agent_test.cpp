@@ -198,12 +198,16 @@ TEST_CASE("the team achieves every task with 30 percent of messages dropped") {
 
 TEST_CASE("the team achieves every task when one agent fails mid-run") {
   Team team(4, 0.0, 7);
+  std::string dropped;
   team.run(3000, [&](Turn t) {
     if (t == 15) {
-      team.fail(0);  // r1 fails while it works on a task
+      REQUIRE(team.robots[0]->doing.has_value());  // r1 fails while it works on a task
+      dropped = team.robots[0]->doing->id.value;
+      team.fail(0);
     }
   });
   CHECK(team.allDone());
+  CHECK(team.completions[dropped] == 1);  // another robot did it
   CHECK(team.robots[0]->framework->selfState() == SelfState::kFailed);
 }
 

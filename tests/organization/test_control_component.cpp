@@ -4,10 +4,12 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 
 #include <doctest/doctest.h>
 
 #include "collbing/core/demircf.h"
+#include "collbing/core/random.h"
 #include "collbing/organization/control_component.h"
 #include "collbing/organization/model_io.h"
 #include "collbing/organization/render.h"
@@ -104,6 +106,9 @@ struct Team {
   std::vector<core::Message> next;
   std::map<std::string, int> executed;
   std::map<std::string, std::string> executor;
+  double loss = 0.0;  ///< Each message is lost for each receiver with this probability.
+  core::Rng rng{1};
+  std::set<std::string> failed;  ///< Robots that are down: they neither step nor act.
 
   void add(const std::string& name, const GoalModel& goals, const RoleModel& roles,
            const Possesses& scores, core::Vec2 at) {
@@ -132,9 +137,10 @@ struct Team {
     }
   }
 
+  /// Every working robot's replica is finished.
   bool allFinished() const {
     for (const auto& r : robots) {
-      if (!r->control->goalTree().finished()) {
+      if (!failed.count(r->name) && !r->control->goalTree().finished()) {
         return false;
       }
     }
@@ -145,19 +151,52 @@ struct Team {
   core::Turn run(core::Turn limit, const std::function<void()>& each = {}) {
     while (clock.turn < limit && !allFinished()) {
       ++clock.turn;
-      std::vector<core::Message> inbox;
-      inbox.swap(next);
+      std::vector<core::Message> sent;
+      sent.swap(next);
       for (auto& r : robots) {
+        if (failed.count(r->name)) {
+          continue;
+        }
+        std::vector<core::Message> inbox;
+        for (const auto& m : sent) {
+          if (m.sender.value != r->name && !rng.chance(loss)) {
+            inbox.push_back(m);
+          }
+        }
         r->control->step(r->at, inbox);
       }
       for (auto& r : robots) {
-        r->execution.act();
+        if (!failed.count(r->name)) {
+          r->execution.act();
+        }
       }
       if (each) {
         each();
       }
     }
     return clock.turn;
+  }
+
+  Robot& robot(const std::string& name) {
+    for (auto& r : robots) {
+      if (r->name == name) {
+        return *r;
+      }
+    }
+    FAIL("no robot " << name);
+    return *robots.front();
+  }
+
+  /// `name` fails as the application's robots do: DEMiR-CF is silenced, the plan dropped.
+  void fail(const std::string& name) {
+    Robot& r = robot(name);
+    failed.insert(name);
+    r.demircf->agentFailed();
+    if (r.execution.doing) {
+      const core::TaskId id = r.execution.doing->id;
+      r.execution.doing.reset();
+      r.control->executionCanceled(id);
+    }
   }
 };
 
@@ -276,13 +315,84 @@ TEST_CASE(
   }
   // Every robot ran its own Setup; each auctioned task was executed by a robot able to.
   CHECK(team.executed["Setup"] == 3);
+  // Without loss each auctioned task is executed exactly once.
   for (const char* id : {"Carry(item=i1,x=1,y=0)", "Carry(item=i2,x=2,y=0)", "Assemble"}) {
     INFO(id);
-    CHECK(team.executed[id] >= 1);
+    CHECK(team.executed[id] == 1);
     CHECK(team.executor[id] != "r2");
   }
-  CHECK(team.executed["Search(n=1)"] >= 1);
-  CHECK(team.executed["Search(n=2)"] >= 1);
+  CHECK(team.executed["Search(n=1)"] == 1);
+  CHECK(team.executed["Search(n=2)"] == 1);
+}
+
+TEST_CASE(
+    "with 40 percent of messages lost every replica completes the goal model and counts each "
+    "task once however often it was executed") {
+  const GoalModel goals = modelFrom(kGoals);
+  const RoleModel roles = rolesFrom(kRoles);
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    CAPTURE(seed);
+    Team team;
+    team.loss = 0.4;
+    team.rng = core::Rng(seed);
+    relayEffects(team);
+    team.add("r1", goals, roles, {{"Move", 1.0}, {"Lift", 1.0}}, {0, 0});
+    team.add("r2", goals, roles, {{"Move", 1.0}}, {1, 0});
+    team.add("r3", goals, roles, {{"Move", 1.0}, {"Lift", 0.5}}, {2, 0});
+    team.start();
+    const core::Turn turns = team.run(3000);
+    INFO("turns: " << turns);
+    REQUIRE(team.allFinished());
+    for (const auto& r : team.robots) {
+      INFO(r->name << "\n" << instanceTreeText(r->control->goalTree()));
+      const GoalTree& tree = r->control->goalTree();
+      CHECK(countSpec(tree, "Search") == 2);
+      CHECK(countSpec(tree, "Search", GoalState::kAchieved) == 2);
+      CHECK(countSpec(tree, "Carry") == 2);
+      CHECK(countSpec(tree, "Carry", GoalState::kAchieved) == 2);
+      CHECK(countSpec(tree, "Assemble", GoalState::kAchieved) == 1);
+      CHECK(r->control->problems().empty());
+    }
+    for (const char* id : {"Carry(item=i1,x=1,y=0)", "Carry(item=i2,x=2,y=0)", "Assemble"}) {
+      INFO(id);
+      CHECK(team.executed.count(id) == 1);  // executed (maybe twice under loss) ...
+      CHECK(team.executor[id] != "r2");     // ... and only by robots able to
+    }
+  }
+}
+
+TEST_CASE("a lifter that fails while carrying leaves the task to the other lifter") {
+  const GoalModel goals = modelFrom(kGoals);
+  const RoleModel roles = rolesFrom(kRoles);
+  for (double loss : {0.0, 0.3}) {
+    CAPTURE(loss);
+    Team team;
+    team.loss = loss;
+    relayEffects(team);
+    team.add("r1", goals, roles, {{"Move", 1.0}, {"Lift", 1.0}}, {0, 0});
+    team.add("r2", goals, roles, {{"Move", 1.0}}, {1, 0});
+    team.add("r3", goals, roles, {{"Move", 1.0}, {"Lift", 0.5}}, {2, 0});
+    team.start();
+    std::string dropped, victim;
+    team.run(3000, [&] {
+      for (const char* name : {"r1", "r3"}) {
+        FakeExecution& e = team.robot(name).execution;
+        if (victim.empty() && e.doing && e.doing->kind == "Carry") {
+          dropped = e.doing->id.value;
+          victim = name;
+          team.fail(name);
+        }
+      }
+    });
+    REQUIRE_FALSE(victim.empty());  // a lifter did fail while it was carrying
+    const std::string other = victim == "r1" ? "r3" : "r1";
+    CHECK(team.allFinished());
+    CHECK(team.executed[dropped] == 1);
+    CHECK(team.executor[dropped] == other);
+    CHECK(team.executor["Assemble"] == other);
+    CHECK(team.robot("r2").control->problems().empty());
+    CHECK(team.robot(other).control->problems().empty());
+  }
 }
 
 TEST_CASE(
