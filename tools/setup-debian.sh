@@ -8,5 +8,5 @@ apt-get install -y -qq --no-install-recommends \
   libbox2d-dev libeigen3-dev libpugixml-dev libcli11-dev doctest-dev \
   libspdlog-dev libfmt-dev nlohmann-json3-dev \
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core \
-  libbenchmark-dev gnuplot-nox >/dev/null
+  libbenchmark-dev gnuplot-nox librapidcheck-dev >/dev/null
 echo "collbing: build dependencies installed"

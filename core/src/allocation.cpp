@@ -96,7 +96,7 @@ void AuctionManager::onConfirm(const Message& confirm) {
   const double cost = it->second.winning_cost;
   CB_DEBUG(ctx_.log.allocation, "auction '{}' confirmed by '{}'", id.value, winner.value);
   close(id);
-  models_.apply(id, TaskEvent::kAwardedToOther, winner, cost);
+  models_.apply(id, TaskEvent::kAwardedToOther, Claim{winner, cost, confirm.sent_at});
 }
 
 void AuctionManager::confirmTimeout(const TaskId& id) {

@@ -40,6 +40,12 @@ void SystemConsistencyMgr::warn(const Message& about, WarningKind kind, const Ag
   }
   w.subject = subject;
   w.cost = cost;
+  w.claim_at = ctx_.now();
+  if (subject != ctx_.self && kind != WarningKind::kAchieved) {
+    if (const TaskModel* t = models_.find(about.task.id)) {
+      w.claim_at = t->claim_at;  // relayed: as old as the claim it repeats
+    }
+  }
   if (kind == WarningKind::kExecutedBy) {
     if (subject == ctx_.self) {
       w.estimated_achievement = ctx_.agent.estimateAchievementTime(about.task);

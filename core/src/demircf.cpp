@@ -203,7 +203,7 @@ struct DEMiRCF::Impl {
     const bool free_agent = !models.current;
     for (const TaskModel* t : models.introduced()) {
       const TaskId& id = t->task.id;
-      if (t->local || t->state != TaskState::kAvailable || auctions.isOpen(id) ||
+      if (t->local || !isFree(t->state) || auctions.isOpen(id) ||
           events.isScheduled(EventType::kReannounce, id.value)) {
         continue;
       }
@@ -286,9 +286,9 @@ struct DEMiRCF::Impl {
     if (models.current == id) {
       models.current.reset();
     }
-    if (auctions.isOpen(id)) {
-      auctions.abandon(id);  // SelfAuctioned: the auction ends with CancelExec
-    } else if (models.apply(id, TaskEvent::kSelfCanceled)) {
+    auctions.abandon(id);  // an own auction for it ends with a CancelExec
+    if ((t.state == TaskState::kAwarded || t.state == TaskState::kSelfInexec) &&
+        models.apply(id, TaskEvent::kSelfCanceled)) {
       release(t);
     }
     selection_needed = true;

@@ -244,6 +244,12 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) 
   } else if (from == TaskState::kOthersAuctioned) {
     events_.cancel(EventType::kAuctionTimeout, id.value);
   }
+  if (*to == TaskState::kUncertain && !t->local && !t->introduced) {
+    // Its claimant went silent: this agent adopts the task and announces it like one it
+    // found (while it stays free and this agent will not take it), so that the knowledge of
+    // it does not die with the claimant.
+    introduce(*t);
+  }
   if (*to == TaskState::kOthersInexec) {
     scheduleExecutionTimeout(*t);
   } else if (from == TaskState::kOthersInexec) {
@@ -264,9 +270,10 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) 
 
 void ModelManager::scheduleExecutionTimeout(const TaskModel& t) {
   // An executor sends Execution every execMsgCycle; commsTimeout (> execMsgCycle) is the
-  // silence the seed tolerates from an agent, and the same is tolerated from a task. An
-  // estimate more than auctionTimeout in the past also ends the claim.
-  Turn at = ctx_.now() + ctx_.timing.comms_timeout;
+  // silence the seed tolerates from an agent, and the same is tolerated from a task: the
+  // claim ends commsTimeout turns after it was made (a relayed claim is as old as the
+  // original). An estimate more than auctionTimeout in the past also ends it.
+  Turn at = t.claim_at + ctx_.timing.comms_timeout;
   if (t.estimated_achievement > 0) {
     at = std::min(at, t.estimated_achievement + ctx_.timing.auction_timeout);
   }

@@ -75,7 +75,7 @@ void ModelUpdateMgr::receive(const Message& m) {
           break;
         case WarningKind::kAuctionedBy:
           if (models_.apply(t.task.id, TaskEvent::kAuctionReceived,
-                            Claim{m.subject, 0.0, m.sent_at})) {
+                            Claim{m.subject, 0.0, m.claim_at})) {
             bidIfCapable(t);
           }
           break;
@@ -116,10 +116,14 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
   const bool already = t.state == TaskState::kAwarded || t.state == TaskState::kSelfInexec;
   if (!already) {
     if (t.excluded || !ctx_.canExecute(t.task) || !hooks_.can_accept_more() ||
-        !models_.apply(t.task.id, TaskEvent::kAwardedToSelf)) {
+        !transition(t.state, TaskEvent::kAwardedToSelf)) {
       CB_DEBUG(ctx_.log.modelupdate, "award of '{}' declined", t.task.id.value);
       return;
     }
+    // Won in another agent's auction while this agent's own auction for it is open: the own
+    // auction ends (its bystanders free the task; this agent's Execution follows).
+    auctions_.abandon(t.task.id, /*free_task=*/false);
+    models_.apply(t.task.id, TaskEvent::kAwardedToSelf);
   }
   Message confirm = ctx_.makeMessage(MessageType::kConfirm, &t.task);
   confirm.recipient = m.sender;
@@ -132,12 +136,14 @@ void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& 
   // but only while that one's claim is fresh: it was made at most execMsgCycle turns before
   // this one, so it is still sending Execution messages.
   if (t.state == TaskState::kOthersInexec && t.executor != executor && models_.alive(t.executor) &&
-      m.sent_at - t.claim_at <= ctx_.timing.exec_msg_cycle &&
+      (m.type == MessageType::kWarning ? m.claim_at : m.sent_at) - t.claim_at <=
+          ctx_.timing.exec_msg_cycle &&
       beats(t.executor_cost, t.executor, m.cost, executor)) {
     return;
   }
+  const Turn claim_at = m.type == MessageType::kWarning ? m.claim_at : m.sent_at;
   models_.apply(t.task.id, TaskEvent::kExecutionReceived,
-                Claim{executor, m.cost, m.sent_at, m.estimated_achievement});
+                Claim{executor, m.cost, claim_at, m.estimated_achievement});
 }
 
 void ModelUpdateMgr::onAchieved(TaskModel& t) {

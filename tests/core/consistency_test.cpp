@@ -169,12 +169,27 @@ TEST_CASE("a cancellation from an agent that is not the task's executor is ignor
   CHECK(s.state("t") == TaskState::kAvailable);
 }
 
+namespace {
+/// r1, which cannot execute t, heard r2 claim it at turn 0, then failed and recovered at turn
+/// 3: it listens until turn 13, so it does not announce t when the claim ends at turn 10.
+struct ListeningBystander : Single {
+  Task t = makeTask("t", 1, 1);
+  ListeningBystander() : Single("r1", caps({"Other"})) {
+    framework.receive(message(MessageType::kExecution, "r2", t, 3.0, 0));
+    step();
+    framework.agentFailed();
+    step(2);
+    framework.agentRecovered();
+    step(7);  // turn 10: the claim made at turn 0 ends
+    REQUIRE(framework.selfState() == SelfState::kListening);
+    REQUIRE(state("t") == TaskState::kUncertain);
+  }
+};
+}  // namespace
+
 TEST_CASE("a cancellation moves an uncertain task to available") {
-  Single s("r1", caps({"Other"}));  // cannot execute t, so it never selects it
-  const Task t = makeTask("t", 1, 1);
-  s.framework.receive(message(MessageType::kExecution, "r2", t, 1.0));
-  s.step(10);  // r2 silent for commsTimeout
-  CHECK(s.state("t") == TaskState::kUncertain);
+  ListeningBystander s;
+  const Task t = s.t;
   s.framework.receive(message(MessageType::kCancelExec, "r3", t));
   CHECK(s.state("t") == TaskState::kAvailable);
 }
@@ -269,13 +284,9 @@ TEST_CASE("a bystander leaves a cheaper executor that stopped claiming for one t
   s.framework.receive(talk);  // rL is alive but no longer claims t
   s.framework.receive(message(MessageType::kExecution, "rW", t, 5.0, 6));
   CHECK(s.framework.task(t.id)->executor == AgentId{"rW"});
-  // rW fails: the task is uncertain, and an auction for it is not warned off as rL's.
+  // rW goes silent: its claim (not rL's) ends, commsTimeout after it was made.
   s.step(10);
-  s.framework.receive(talk);
-  CHECK(s.state("t") == TaskState::kUncertain);
-  s.out.clear();
-  s.framework.receive(message(MessageType::kAuction, "r3", t, 4.0));
-  CHECK(s.out.count(MessageType::kWarning) == 0);
+  CHECK(s.log.when("t", TaskState::kOthersInexec, TaskState::kUncertain) == 16);
 }
 
 namespace {
@@ -343,11 +354,9 @@ TEST_CASE("an auction for a task a live agent executes is warned off as that age
   CHECK(s.framework.task(t.id)->executor == AgentId{"r2"});
 }
 
-TEST_CASE("an auction for a task whose executor failed is not warned off (C6)") {
-  Single s("r1", caps({"Other"}));
-  const Task t = makeTask("t", 1, 1);
-  s.framework.receive(message(MessageType::kExecution, "r2", t, 3.0, 0));
-  s.step(10);  // r2 silent: failed, t uncertain
+TEST_CASE("an auction for a task whose executor went silent is not warned off (C6)") {
+  ListeningBystander s;
+  const Task t = s.t;
   s.framework.receive(message(MessageType::kAuction, "r3", t, 1.0, 10));
   CHECK(s.out.count(MessageType::kWarning) == 0);
   CHECK(s.state("t") == TaskState::kOthersAuctioned);

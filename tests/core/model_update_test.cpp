@@ -213,8 +213,12 @@ TEST_CASE(
   }
   CHECK(s.state("t") == TaskState::kOthersInexec);
   s.step();  // turn 10 = 0 + commsTimeout
-  CHECK(s.state("t") == TaskState::kUncertain);
+  CHECK(s.log.when("t", TaskState::kOthersInexec, TaskState::kUncertain) == 10);
   CHECK(s.framework.agents().at(0).state != AgentState::kFailed);
+  // Unable to do it, this agent adopts the orphaned task and announces it with no own bid.
+  CHECK(s.state("t") == TaskState::kSelfAuctioned);
+  REQUIRE(s.out.last(MessageType::kAuction) != nullptr);
+  CHECK(s.out.last(MessageType::kAuction)->task.id == s.t.id);
 }
 
 TEST_CASE("each Execution message from the executor restarts its task's execution timeout") {
@@ -254,7 +258,7 @@ TEST_CASE("a task whose executor's estimate is auctionTimeout turns past is unce
   }
   CHECK(s.state("t") == TaskState::kOthersInexec);
   s.step();  // turn 28 = 3 + auctionTimeout
-  CHECK(s.state("t") == TaskState::kUncertain);
+  CHECK(s.log.when("t", TaskState::kOthersInexec, TaskState::kUncertain) == 28);
 }
 
 TEST_CASE("a cancellation older than the executor's latest claim is ignored") {

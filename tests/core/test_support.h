@@ -103,16 +103,40 @@ inline Message message(MessageType type, const std::string& sender, const Task& 
   return m;
 }
 
+/// Every task state change, with its turn.
+struct TransitionLog : Observer {
+  struct Change {
+    std::string task;
+    TaskState from, to;
+    Turn at;
+  };
+  std::vector<Change> changes;
+  void taskStateChanged(const AgentId&, const Task& task, TaskState from, TaskState to,
+                        Turn now) override {
+    changes.push_back({task.id.value, from, to, now});
+  }
+  /// The turn `task` last went from `from` to `to`, or -1.
+  Turn when(const std::string& task, TaskState from, TaskState to) const {
+    for (auto it = changes.rbegin(); it != changes.rend(); ++it) {
+      if (it->task == task && it->from == from && it->to == to) {
+        return it->at;
+      }
+    }
+    return -1;
+  }
+};
+
 /// One DEMiR-CF instance with its doubles, at the origin with capability "Move".
 struct Single {
   ManualClock clock;
   RecordingOutput out;
   FakeAgent agent;
   DistanceCost cost;
+  TransitionLog log;
   DEMiRCF framework;
   explicit Single(const std::string& name = "r1", CapabilitySet c = caps({"Move"}),
                   TimingConfig timing = {})
-      : framework(AgentId{name}, std::move(c), timing, {agent, out, clock, cost}) {
+      : framework(AgentId{name}, std::move(c), timing, {agent, out, clock, cost, &log}) {
     agent.framework = &framework;
     agent.clock = &clock;
   }

@@ -53,6 +53,9 @@ struct Message {
   WarningKind warning = WarningKind::kNone;
   /// Warning: the agent the warning is about (the executor or auctioneer).
   AgentId subject;
+  /// Warning kExecutedBy/kAuctionedBy: when `subject` made the claim the warning relays (its
+  /// own message's sent_at), so that a relayed claim expires when the original would.
+  Turn claim_at = 0;
   /// AchievedTask and Warning(achieved): the tasks that achieving `task` created (for goal
   /// models: the goals its events triggered). A receiver learns them before it applies the
   /// achievement, so no agent can hear that a task is achieved without hearing what it created.
