@@ -201,6 +201,20 @@ struct Robot : Agent, MessageOutput {
   }
 };
 
+/// Records, for P3, the last turn each agent held each task (Awarded or SelfInexec), also
+/// within a turn: a commitment can begin and end between two end-of-turn samples.
+struct HeldLog : Observer {
+  std::size_t agent = 0;
+  std::map<std::pair<std::size_t, std::string>, Turn>* last_held = nullptr;
+  static bool held(TaskState s) { return s == TaskState::kAwarded || s == TaskState::kSelfInexec; }
+  void taskStateChanged(const AgentId&, const Task& task, TaskState from, TaskState to,
+                        Turn now) override {
+    if (held(from) || held(to)) {
+      (*last_held)[{agent, task.id.value}] = now;
+    }
+  }
+};
+
 struct InFlight {
   Turn due;
   std::size_t receiver;
@@ -227,8 +241,12 @@ class Harness {
         c.insert(makeCapability("B"));
       }
       caps_.push_back(c);
-      r->framework = std::make_unique<DEMiRCF>(r->id, c, TimingConfig{},
-                                               DEMiRCF::Dependencies{*r, *r, clock_, cost_});
+      held_logs_.push_back(std::make_unique<HeldLog>());
+      held_logs_.back()->agent = i;
+      held_logs_.back()->last_held = &last_held_;
+      r->framework = std::make_unique<DEMiRCF>(
+          r->id, c, TimingConfig{},
+          DEMiRCF::Dependencies{*r, *r, clock_, cost_, held_logs_.back().get()});
       robots_.push_back(std::move(r));
     }
     for (std::size_t k = 0; k < s.tasks.size(); ++k) {
@@ -526,6 +544,7 @@ class Harness {
   std::optional<Turn> fates_out_;
   Turn calm_ = 0;
   std::map<std::pair<std::size_t, std::string>, Turn> last_held_;
+  std::vector<std::unique_ptr<HeldLog>> held_logs_;
   std::vector<std::string> schedule_;
   std::string violation_;
 };
@@ -559,7 +578,12 @@ struct Arbitrary<Scenario> {
 TEST_CASE("teams of 2 to 12 agents keep the protocol properties under loss, delay and failure") {
   // 2000 cases from a fixed seed, so that ctest is repeatable; RC_PARAMS explores others
   // (e.g. RC_PARAMS="max_success=5000 seed=42" build/tests/core/core_protocol_check).
+  // Debug (sanitizer) builds run 300, to keep CI's ASan+UBSan pass short.
+#ifdef NDEBUG
   setenv("RC_PARAMS", "max_success=2000 seed=2", /*overwrite=*/0);
+#else
+  setenv("RC_PARAMS", "max_success=300 seed=2", /*overwrite=*/0);
+#endif
   CHECK(
       rc::check("DEMiR-CF protocol properties P1-P4", [](const Scenario& s) { checkScenario(s); }));
 }
