@@ -8,7 +8,12 @@ SystemConsistencyMgr::SystemConsistencyMgr(Context& ctx, ModelManager& models,
     : ctx_(ctx), models_(models), auctions_(auctions), stop_execution_(std::move(stop_execution)) {}
 
 double SystemConsistencyMgr::ownCost(const Task& task) const {
-  return ctx_.ownCost(task, nullptr, &models_.agentViews());
+  return models_.commitmentCost(task);
+}
+
+bool SystemConsistencyMgr::takenAsFailed(const AgentId& id) const {
+  const AgentModel* a = models_.agent(id);
+  return a != nullptr && a->state == AgentState::kFailed;
 }
 
 bool SystemConsistencyMgr::ownExecutionWins(double own_cost, const AgentId& other,
@@ -35,6 +40,19 @@ void SystemConsistencyMgr::warn(const Message& about, WarningKind kind, const Ag
   }
   w.subject = subject;
   w.cost = cost;
+  w.claim_at = ctx_.now();
+  if (subject != ctx_.self && kind != WarningKind::kAchieved) {
+    if (const TaskModel* t = models_.find(about.task.id)) {
+      w.claim_at = t->claim_at;  // relayed: as old as the claim it repeats
+    }
+  }
+  if (kind == WarningKind::kExecutedBy) {
+    if (subject == ctx_.self) {
+      w.estimated_achievement = ctx_.agent.estimateAchievementTime(about.task);
+    } else if (const TaskModel* t = models_.find(about.task.id)) {
+      w.estimated_achievement = t->estimated_achievement;
+    }
+  }
   w.recipient = about.sender;
   w.known_agents = models_.liveAgentCount();
   CB_INFO(ctx_.log.consistency, "warning '{}' about '{}': {} {}", about.sender.value,
@@ -92,7 +110,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
     if (claimant == ctx_.self) {
       return Verdict::kInconsistent;  // someone relays our own claim back to us
     }
-    if (m.type == MessageType::kWarning && !models_.alive(claimant)) {
+    if (m.type == MessageType::kWarning && takenAsFailed(claimant)) {
       return Verdict::kInconsistent;  // we know that executor failed
     }
     // C2: two agents execute the same single-robot task: the lower cost continues.
@@ -111,7 +129,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
     }
     // C3: our auction for a task somebody executes is pointless: cancel it.
     if (own_auction) {
-      auctions_.cancel(id);
+      auctions_.abandon(id, /*free_task=*/false);  // applied next: SelfAuctioned -> OthersInexec
       return Verdict::kConsistent;
     }
     return Verdict::kConsistent;
@@ -120,6 +138,9 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
   if (claims_auction) {
     if (claimant == ctx_.self) {
       return Verdict::kInconsistent;
+    }
+    if (m.type == MessageType::kWarning && takenAsFailed(claimant)) {
+      return Verdict::kInconsistent;  // we know that auctioneer failed
     }
     // C5: an auction for a task this agent executes or was awarded.
     if (executing_or_awarded) {
@@ -138,7 +159,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
       }
       CB_INFO(ctx_.log.consistency, "'{}' also auctions '{}' and wins: this agent yields",
               claimant.value, id.value);
-      auctions_.cancel(id);
+      auctions_.abandon(id, /*free_task=*/false);  // applied next: -> OthersAuctioned
       return Verdict::kConsistent;
     }
     // C6: an auction for a task a live agent is known to execute.
@@ -150,10 +171,12 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
     return Verdict::kConsistent;
   }
 
-  // C7: a cancellation counts only from the agent our model names, or for an Uncertain task.
+  // C7: a cancellation counts only from the agent our model names (and not when it is older
+  // than that agent's latest claim), or for an Uncertain task.
   if (m.type == MessageType::kCancelExec) {
-    const bool from_holder = t->executor == m.sender && (t->state == TaskState::kOthersInexec ||
-                                                         t->state == TaskState::kOthersAuctioned);
+    const bool from_holder =
+        t->executor == m.sender && m.sent_at >= t->claim_at &&
+        (t->state == TaskState::kOthersInexec || t->state == TaskState::kOthersAuctioned);
     return from_holder || t->state == TaskState::kUncertain ? Verdict::kConsistent
                                                             : Verdict::kInconsistent;
   }

@@ -58,7 +58,6 @@ void ModelUpdateMgr::receive(const Message& m) {
       break;
     case MessageType::kExecution:
       onExecution(m, t, m.sender);
-      t.estimated_achievement = m.estimated_achievement;
       break;
     case MessageType::kAchievedTask:
       onAchieved(t);
@@ -75,7 +74,8 @@ void ModelUpdateMgr::receive(const Message& m) {
           onExecution(m, t, m.subject);
           break;
         case WarningKind::kAuctionedBy:
-          if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.subject)) {
+          if (models_.apply(t.task.id, TaskEvent::kAuctionReceived,
+                            Claim{m.subject, 0.0, m.claim_at})) {
             bidIfCapable(t);
           }
           break;
@@ -95,12 +95,12 @@ void ModelUpdateMgr::bidIfCapable(const TaskModel& t) {
   }
   Message bid = ctx_.makeMessage(MessageType::kBid, &t.task);
   bid.recipient = t.executor;
-  bid.cost = ctx_.ownCost(t.task, models_.currentTask(), &models_.agentViews());
+  bid.cost = models_.commitmentCost(t.task);
   ctx_.send(std::move(bid));
 }
 
 void ModelUpdateMgr::onAuction(const Message& m, TaskModel& t) {
-  if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.sender, m.cost)) {
+  if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, Claim{m.sender, m.cost, m.sent_at})) {
     bidIfCapable(t);
   }
 }
@@ -109,17 +109,21 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
   if (m.recipient != ctx_.self) {
     // Someone else won: the auction is still settling; keep the task off the free list.
     if (isFree(t.state)) {
-      models_.apply(t.task.id, TaskEvent::kAuctionReceived, m.sender, m.cost);
+      models_.apply(t.task.id, TaskEvent::kAuctionReceived, Claim{m.sender, m.cost, m.sent_at});
     }
     return;
   }
   const bool already = t.state == TaskState::kAwarded || t.state == TaskState::kSelfInexec;
   if (!already) {
     if (t.excluded || !ctx_.canExecute(t.task) || !hooks_.can_accept_more() ||
-        !models_.apply(t.task.id, TaskEvent::kAwardedToSelf)) {
+        !transition(t.state, TaskEvent::kAwardedToSelf)) {
       CB_DEBUG(ctx_.log.modelupdate, "award of '{}' declined", t.task.id.value);
       return;
     }
+    // Won in another agent's auction while this agent's own auction for it is open: the own
+    // auction ends (its bystanders free the task; this agent's Execution follows).
+    auctions_.abandon(t.task.id, /*free_task=*/false);
+    models_.apply(t.task.id, TaskEvent::kAwardedToSelf);
   }
   Message confirm = ctx_.makeMessage(MessageType::kConfirm, &t.task);
   confirm.recipient = m.sender;
@@ -128,12 +132,18 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
 }
 
 void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& executor) {
-  // A bystander that hears two executors keeps the cheaper one (the two settle it themselves).
+  // A bystander that hears two executors keeps the cheaper one (the two settle it themselves),
+  // but only while that one's claim is fresh: it was made at most execMsgCycle turns before
+  // this one, so it is still sending Execution messages.
   if (t.state == TaskState::kOthersInexec && t.executor != executor && models_.alive(t.executor) &&
+      (m.type == MessageType::kWarning ? m.claim_at : m.sent_at) - t.claim_at <=
+          ctx_.timing.exec_msg_cycle &&
       beats(t.executor_cost, t.executor, m.cost, executor)) {
     return;
   }
-  models_.apply(t.task.id, TaskEvent::kExecutionReceived, executor, m.cost);
+  const Turn claim_at = m.type == MessageType::kWarning ? m.claim_at : m.sent_at;
+  models_.apply(t.task.id, TaskEvent::kExecutionReceived,
+                Claim{executor, m.cost, claim_at, m.estimated_achievement});
 }
 
 void ModelUpdateMgr::onAchieved(TaskModel& t) {

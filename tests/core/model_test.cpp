@@ -82,7 +82,9 @@ TEST_CASE("the task state machine has exactly the documented transitions") {
       {S::kOthersInexec, E::kAuctionReceived, S::kOthersAuctioned},
       {S::kOthersInexec, E::kAwardedToSelf, S::kAwarded},
       {S::kOthersInexec, E::kExecutorFailed, S::kUncertain},
+      {S::kOthersInexec, E::kExecutionSilent, S::kUncertain},
       {S::kOthersInexec, E::kCancelExecReceived, S::kAvailable},
+      {S::kOthersInexec, E::kExecutorIdle, S::kAvailable},
       {S::kOthersInexec, E::kAchieved, S::kAchieved},
   };
   const std::vector<S> states = {S::kAvailable, S::kSelfAuctioned, S::kOthersAuctioned,
@@ -92,7 +94,7 @@ TEST_CASE("the task state machine has exactly the documented transitions") {
                                  E::kAwardedToOther,     E::kAuctionCanceled,   E::kReadyForExec,
                                  E::kAddedLocal,         E::kExecutionReceived, E::kAchieved,
                                  E::kCancelExecReceived, E::kSelfCanceled,      E::kAuctionTimeout,
-                                 E::kExecutorFailed};
+                                 E::kExecutorFailed,     E::kExecutionSilent,   E::kExecutorIdle};
   int checked = 0;
   for (S from : states) {
     for (E ev : events) {
@@ -110,11 +112,11 @@ TEST_CASE("the task state machine has exactly the documented transitions") {
       ++checked;
     }
   }
-  CHECK(checked == 8 * 13);
+  CHECK(checked == 8 * 15);
 }
 
 TEST_CASE("an achieved task ignores every event") {
-  for (int e = 0; e <= static_cast<int>(TaskEvent::kExecutorFailed); ++e) {
+  for (int e = 0; e <= static_cast<int>(TaskEvent::kExecutorIdle); ++e) {
     CHECK_FALSE(transition(TaskState::kAchieved, static_cast<TaskEvent>(e)).has_value());
   }
 }
@@ -187,6 +189,7 @@ TEST_CASE("a silent executor leaves its tasks uncertain") {
   h.models.learn(makeTask("u", 1, 1), false);
   h.models.heard(message(MessageType::kExecution, "r2", makeTask("t", 1, 1)));
   h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, AgentId{"r2"}, 1.0);
+  h.runTo(5);
   h.models.apply(TaskId{"u"}, TaskEvent::kExecutionReceived, AgentId{"r3"}, 1.0);
   h.runTo(10);
   CHECK(h.models.find(TaskId{"t"})->state == TaskState::kUncertain);
@@ -214,4 +217,57 @@ TEST_CASE("this agent broadcasts Execution for its task while executing and MyLo
   REQUIRE(e != nullptr);
   CHECK(e->cost == doctest::Approx(2.0));
   CHECK(e->estimated_achievement == e->sent_at + 100);
+}
+
+TEST_CASE("an execution message ends another agent's auction timeout") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.apply(TaskId{"t"}, TaskEvent::kAuctionReceived, AgentId{"r2"});
+  h.runTo(12);
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, AgentId{"r3"}, 1.0);
+  CHECK_FALSE(h.events.isScheduled(EventType::kAuctionTimeout, "t"));
+  CHECK(h.events.dueAt(EventType::kExecutionTimeout, "t") == 22);
+  h.runTo(21);
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kOthersInexec);
+  CHECK(h.models.find(TaskId{"t"})->executor == AgentId{"r3"});
+}
+
+TEST_CASE("a task leaving OthersInexec drops its execution timeout") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, AgentId{"r2"}, 1.0);
+  REQUIRE(h.events.isScheduled(EventType::kExecutionTimeout, "t"));
+  h.models.apply(TaskId{"t"}, TaskEvent::kAuctionReceived, AgentId{"r3"});
+  CHECK_FALSE(h.events.isScheduled(EventType::kExecutionTimeout, "t"));
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kOthersAuctioned);
+  h.runTo(24);
+  CHECK(h.models.find(TaskId{"t"})->state == TaskState::kOthersAuctioned);
+}
+
+TEST_CASE("a failed auctioneer leaves its auction uncertain and its other tasks untouched") {
+  ModelHarness h;
+  h.models.learn(makeTask("a", 1, 1), false);
+  h.models.learn(makeTask("b", 1, 1), false);
+  h.models.heard(message(MessageType::kAuction, "r2", makeTask("a", 1, 1)));
+  h.models.apply(TaskId{"a"}, TaskEvent::kAuctionReceived, AgentId{"r2"});
+  h.models.apply(TaskId{"b"}, TaskEvent::kAuctionReceived, AgentId{"r3"});
+  h.runTo(10);  // r2's comms timeout; r3 was never heard, so only its auction timeout runs
+  CHECK(h.models.find(TaskId{"a"})->state == TaskState::kUncertain);
+  CHECK(h.models.find(TaskId{"b"})->state == TaskState::kOthersAuctioned);
+  CHECK(h.models.find(TaskId{"a"})->executor.empty());
+}
+
+TEST_CASE("a claim records when it was made and a newer claim by the same agent refreshes it") {
+  ModelHarness h;
+  h.models.learn(makeTask("t", 1, 1), false);
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, Claim{AgentId{"r2"}, 1.0, 3, 50});
+  CHECK(h.models.find(TaskId{"t"})->claim_at == 3);
+  CHECK(h.models.find(TaskId{"t"})->estimated_achievement == 50);
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, Claim{AgentId{"r2"}, 0.5, 8, 0});
+  CHECK(h.models.find(TaskId{"t"})->claim_at == 8);
+  CHECK(h.models.find(TaskId{"t"})->executor_cost == 0.5);
+  CHECK(h.models.find(TaskId{"t"})->estimated_achievement == 50);  // no new estimate: kept
+  // A new executor starts without the old one's estimate.
+  h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, Claim{AgentId{"r3"}, 0.4, 9, 0});
+  CHECK(h.models.find(TaskId{"t"})->estimated_achievement == 0);
 }

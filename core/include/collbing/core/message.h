@@ -45,13 +45,17 @@ struct Message {
   double cost = 0.0;
   /// Bid, Confirm: the auctioneer. AwardCoalLeader: the winner. Empty for broadcasts.
   AgentId recipient;
-  /// Execution: the turn at which the executor expects to achieve the task.
+  /// Execution and Warning kExecutedBy: the turn at which the executor expects to achieve the
+  /// task (0: unknown).
   Turn estimated_achievement = 0;
   /// Auction and Warning kAuctionedBy: how many agent models the auctioneer holds.
   int known_agents = 0;
   WarningKind warning = WarningKind::kNone;
   /// Warning: the agent the warning is about (the executor or auctioneer).
   AgentId subject;
+  /// Warning kExecutedBy/kAuctionedBy: when `subject` made the claim the warning relays (its
+  /// own message's sent_at), so that a relayed claim expires when the original would.
+  Turn claim_at = 0;
   /// AchievedTask and Warning(achieved): the tasks that achieving `task` created (for goal
   /// models: the goals its events triggered). A receiver learns them before it applies the
   /// achievement, so no agent can hear that a task is achieved without hearing what it created.
