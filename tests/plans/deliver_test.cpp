@@ -13,16 +13,6 @@ using namespace collbing::plans::testing;
 
 namespace {
 
-constexpr int kLongEnough = 4000;  // turns; a delivery across the test arena takes < 1000
-
-std::unique_ptr<Plan> startDeliver(Rig& rig, const std::string& goal, std::uint32_t block,
-                                   Vec2 reported) {
-  auto plan = rig.make(goal);
-  REQUIRE(plan);
-  plan->start(task(goal, blockParams(block, reported)));
-  return plan;
-}
-
 /// Distance from the robot's centre to the row of cells of `kind` (its centre line).
 double distanceFromRow(const Rig& rig, StructureKind kind) {
   const StructureDef& s = rig.geometry(kind);

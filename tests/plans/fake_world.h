@@ -16,6 +16,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -733,5 +734,19 @@ class Teammate {
   core::Rng rng;
   PlanEnv env;
 };
+
+/// Turns a delivery test may take; a delivery across the test arena takes fewer than 1000.
+inline constexpr int kLongEnough = 4000;
+
+/// Starts `goal` (a delivery plan) for `block`, reported at `reported`.
+inline std::unique_ptr<Plan> startDeliver(Rig& rig, const std::string& goal, std::uint32_t block,
+                                          Vec2 reported) {
+  auto plan = rig.make(goal);
+  if (!plan) {
+    throw std::logic_error("no plan for " + goal);
+  }
+  plan->start(task(goal, blockParams(block, reported)));
+  return plan;
+}
 
 }  // namespace collbing::plans::testing

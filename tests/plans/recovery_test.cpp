@@ -15,16 +15,6 @@ using namespace collbing::plans::testing;
 
 namespace {
 
-constexpr int kLongEnough = 4000;  // turns; a delivery across the test arena takes < 1000
-
-std::unique_ptr<Plan> startDeliver(Rig& rig, const std::string& goal, std::uint32_t block,
-                                   Vec2 reported) {
-  auto plan = rig.make(goal);
-  REQUIRE(plan);
-  plan->start(task(goal, blockParams(block, reported)));
-  return plan;
-}
-
 /// Delivers `block` (reported at `reported`) with Push-object-A and checks it lands in `cell`.
 void checkDelivered(Rig& rig, std::uint32_t block, Vec2 reported, int cell) {
   auto plan = startDeliver(rig, "Push-object-A", block, reported);
