@@ -122,7 +122,9 @@ void AuctionManager::cancel(const TaskId& id) {
   }
 }
 
-void AuctionManager::abandon(const TaskId& id, bool free_task) {
+void AuctionManager::abandon(const TaskId& which, bool free_task) {
+  // A copy: `which` may be the key of the auction that close() erases.
+  const TaskId id = which;
   auto it = auctions_.find(id);
   if (it == auctions_.end()) {
     return;

@@ -334,6 +334,20 @@ TEST_CASE("a recovered agent drops every commitment it does not resume, each wit
   CHECK(s.out.count(MessageType::kExecution) == 0);
 }
 
+TEST_CASE("a recovered agent ends each of its own open auctions with one CancelExec") {
+  // Regression: ending every auction read the id of an auction it had just erased (found by
+  // the protocol checker under AddressSanitizer).
+  Single s;
+  s.framework.newTask(makeTask("u", 1, 1));
+  s.step();
+  REQUIRE(s.state("u") == TaskState::kSelfAuctioned);
+  s.framework.agentFailed();
+  s.out.clear();
+  s.framework.agentRecovered();
+  CHECK(s.state("u") == TaskState::kAvailable);
+  CHECK(s.out.count(MessageType::kCancelExec, "u") == 1);
+}
+
 TEST_CASE("a recovered agent asked to resume a task it no longer holds drops everything") {
   Single s;
   s.framework.agentFailed();
