@@ -297,17 +297,27 @@ struct Builder {
     env.search_area = {{0.05 * width, y0}, {0.95 * width, y1}};
     // The stream's name is the bench's, so that its figures stay reproducible.
     core::Rng rng(core::Rng::deriveSeed(o.seed, "mission_bench_blocks"));
-    PointSet set(width, height, 1.0);
+    return placeBlocks(
+        [&] {
+          return Vec2{rng.uniform(0.05 * width + 0.5, 0.95 * width - 0.5),
+                      rng.uniform(y0 + 0.5, y1 - 0.5)};
+        },
+        // In arenas narrower than 20 m the 5% margin is less than the wall clearance.
+        [&](Vec2 p) { return p.x >= c.block_wall && p.x <= width - c.block_wall; });
+  }
+
+  /// Places every block at the first of up to kAttempts points from `draw` that `fits` and
+  /// keeps the block-to-block clearance; refuses at the first block that finds none.
+  template <class Draw, class Fits>
+  bool placeBlocks(Draw draw, Fits fits) {
+    PointSet set(env.arena_width, env.arena_height, 1.0);
     for (int i = 0; i < totalBlocks(); ++i) {
       ph::BlockDef b;
       b.type = typeOf(i);
       bool ok = false;
       for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
-        const Vec2 p{rng.uniform(0.05 * width + 0.5, 0.95 * width - 0.5),
-                     rng.uniform(y0 + 0.5, y1 - 0.5)};
-        // In arenas narrower than 20 m the 5% margin is less than the wall clearance.
-        const bool off_walls = p.x >= c.block_wall && p.x <= width - c.block_wall;
-        if (off_walls && set.clear(p, c.block_block)) {
+        const Vec2 p = draw();
+        if (fits(p) && set.clear(p, c.block_block)) {
           b.position = p;
           set.add(p);
           ok = true;
@@ -344,27 +354,13 @@ struct Builder {
       return tooMany(0);
     }
     core::Rng rng(core::Rng::deriveSeed(o.seed, "scenario_blocks"));
-    PointSet set(width, height, 1.0);
     const double half = 0.5 * env.block_settings.size;
-    for (int i = 0; i < totalBlocks(); ++i) {
-      ph::BlockDef b;
-      b.type = typeOf(i);
-      bool ok = false;
-      for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
-        const Vec2 p{mm(rng.uniform(c.block_wall, width - c.block_wall)),
-                     mm(rng.uniform(lo_y, height - c.block_wall))};
-        if (freeOfStructures(p, half + 0.1) && set.clear(p, c.block_block)) {
-          b.position = p;
-          set.add(p);
-          ok = true;
-        }
-      }
-      if (!ok) {
-        return tooMany(i);
-      }
-      env.blocks.push_back(b);
-    }
-    return true;
+    return placeBlocks(
+        [&] {
+          return Vec2{mm(rng.uniform(c.block_wall, width - c.block_wall)),
+                      mm(rng.uniform(lo_y, height - c.block_wall))};
+        },
+        [&](Vec2 p) { return freeOfStructures(p, half + 0.1); });
   }
 
   /// Robots anywhere on the free floor, clear of blocks, structures and each other.
