@@ -2,7 +2,9 @@
 # interfaces only; nothing here includes Box2D.
 add_library(collbing_plans STATIC
   src/navigator.cpp
+  src/parameters.cpp
   src/plans.cpp
+  src/registry.cpp
 )
 add_library(collbing::plans ALIAS collbing_plans)
 target_include_directories(collbing_plans

@@ -10,7 +10,7 @@
 #include "collbing/organization/model_io.h"
 #include "collbing/organization/render.h"
 #include "collbing/physics/environment.h"
-#include "collbing/plans/plan.h"
+#include "collbing/plans/registry.h"
 
 namespace collbing::app {
 
@@ -42,9 +42,10 @@ std::string rootName(std::string_view text) {
 
 int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& paths, bool list) {
   if (list) {
-    std::cout << "Plans (one per leaf goal):\n";
-    for (const auto& p : plans::builtinPlans()) {
-      std::cout << "  " << p.goal << ": " << p.description << "\n";
+    std::cout << "Plans (one per leaf goal, with the goal parameters they read):\n";
+    for (const auto& p : plans::PlanRegistry::builtin().entries()) {
+      std::cout << "  " << p.goal << "(" << plans::describe(p.params) << "): " << p.description
+                << "\n";
     }
     std::cout << "Cost functions:\n";
     for (const auto& c : CostFunctionRegistry::builtin().entries()) {

@@ -3,7 +3,7 @@
 #include "collbing/app/allocators.h"
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/organization/model_io.h"
-#include "collbing/plans/plan.h"
+#include "collbing/plans/registry.h"
 
 namespace collbing::app {
 
@@ -66,7 +66,7 @@ ScenarioLoad loadScenario(const ScenarioFiles& files, std::optional<std::uint64_
               "goal '" + spec.name + "' is auctioned but " + costs_name +
                   " gives it no cost function");
       }
-      if (!plans::findPlan(spec.name)) {
+      if (!plans::PlanRegistry::builtin().find(spec.name)) {
         d.add(goals_name, spec.where.line, "no plan achieves leaf goal '" + spec.name + "'");
       }
     }

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "builtin_plans.h"
 #include "collbing/plans/plan.h"
 #include "navigator.h"
 #include "params.h"
@@ -28,7 +29,6 @@ namespace {
 
 using detail::formatNumber;
 using detail::Navigator;
-using detail::numberParam;
 using physics::dist;
 using physics::HitKind;
 using physics::normalized;
@@ -43,7 +43,7 @@ char letter(BlockType t) {
 class LoadScenarioPlan final : public Plan {
  public:
   explicit LoadScenarioPlan(const PlanEnv& env) : env_(env) {}
-  void start(const core::Task&) override { done_ = false; }
+  void start(const core::Task&, const PlanArgs&) override { done_ = false; }
   PlanStatus tick() override {
     if (!done_) {
       for (BlockType t : {BlockType::A, BlockType::B, BlockType::C}) {
@@ -77,7 +77,7 @@ class LoadScenarioPlan final : public Plan {
 class FindObjectPlan final : public Plan {
  public:
   FindObjectPlan(const PlanEnv& env, BlockType type) : env_(env), type_(type), nav_(env) {}
-  void start(const core::Task&) override {
+  void start(const core::Task&, const PlanArgs&) override {
     started_ = env_.caps.clock->turns();
     target_.reset();
     nav_.reset();
@@ -199,13 +199,13 @@ class DeliverPlan final : public Plan {
 
   DeliverPlan(const PlanEnv& env, Config config) : env_(env), cfg_(config), nav_(env) {}
 
-  void start(const core::Task& task) override {
+  void start(const core::Task&, const PlanArgs& args) override {
     started_ = env_.caps.clock->turns();
     phase_ = Phase::kSeek;
     nav_.reset();
-    const auto x = numberParam(task, "x");
-    const auto y = numberParam(task, "y");
-    const auto object = numberParam(task, "object");
+    const auto x = args.number("x");
+    const auto y = args.number("y");
+    const auto object = args.integer("object");
     block_id_ = object ? static_cast<std::uint32_t>(*object) : ~0u;
     estimate_ = Vec2{x.value_or(0.0), y.value_or(0.0)};
     known_ = estimate_;
@@ -1088,7 +1088,7 @@ class DeliverPlan final : public Plan {
 class IdlePlan final : public Plan {
  public:
   explicit IdlePlan(const PlanEnv& env) : env_(env), nav_(env) {}
-  void start(const core::Task&) override { nav_.reset(); }
+  void start(const core::Task&, const PlanArgs&) override { nav_.reset(); }
   PlanStatus tick() override {
     const Vec2 pos = env_.caps.location->position();
     for (caps::StructureStatus* st : detail::structures(env_.caps)) {
@@ -1140,68 +1140,34 @@ class IdlePlan final : public Plan {
   Navigator nav_;
 };
 
-template <BlockType T>
-std::unique_ptr<Plan> makeFind(const PlanEnv& env) {
-  return std::make_unique<FindObjectPlan>(env, T);
-}
+}  // namespace
 
-template <BlockType T, caps::StructureStatus* PlanCapabilities::*Dest, bool Gate>
-std::unique_ptr<Plan> makeDeliver(const PlanEnv& env) {
-  const char* event = nullptr;
-  if (Dest == &PlanCapabilities::b_tower) {
-    event = "adjacentB";
-  } else if (Dest == &PlanCapabilities::c_tower) {
-    event = "adjacentC";
-  }
-  return std::make_unique<DeliverPlan>(env, DeliverPlan::Config{T, Dest, event, Gate});
-}
+namespace detail {
 
-std::unique_ptr<Plan> makeLoad(const PlanEnv& env) {
+std::unique_ptr<Plan> makeLoadScenarioPlan(const PlanEnv& env) {
   return std::make_unique<LoadScenarioPlan>(env);
 }
 
-}  // namespace
-
-const std::vector<PlanInfo>& builtinPlans() {
-  using P = PlanCapabilities;
-  static const std::vector<PlanInfo> plans = {
-      {"Load-scenario", "raises loadA/B/C(n) once per object of each type", &makeLoad},
-      {"Find-object-A", "wanders the search area until it identifies an unclaimed A",
-       &makeFind<BlockType::A>},
-      {"Find-object-B", "wanders the search area until it identifies an unclaimed B",
-       &makeFind<BlockType::B>},
-      {"Find-object-C", "wanders the search area until it identifies an unclaimed C",
-       &makeFind<BlockType::C>},
-      {"Push-object-A", "pushes an A to the next free building cell",
-       &makeDeliver<BlockType::A, &P::building, false>},
-      {"Push-object-B", "pushes a B to the B tower; raises adjacentB",
-       &makeDeliver<BlockType::B, &P::b_tower, false>},
-      {"Push-object-C", "pushes a C to the C tower; raises adjacentC",
-       &makeDeliver<BlockType::C, &P::c_tower, false>},
-      {"Add-object-B", "moves a B from its tower onto the building once every A is placed",
-       &makeDeliver<BlockType::B, &P::building, true>},
-      {"Add-object-C", "moves a C from its tower onto the building once every A and B is placed",
-       &makeDeliver<BlockType::C, &P::building, true>},
-  };
-  return plans;
+std::unique_ptr<Plan> makeFindPlan(const PlanEnv& env, BlockType type) {
+  return std::make_unique<FindObjectPlan>(env, type);
 }
+
+std::unique_ptr<Plan> makeDeliverPlan(const PlanEnv& env, BlockType type,
+                                      caps::StructureStatus* PlanCapabilities::*destination,
+                                      bool gate) {
+  const char* event = nullptr;
+  if (destination == &PlanCapabilities::b_tower) {
+    event = "adjacentB";
+  } else if (destination == &PlanCapabilities::c_tower) {
+    event = "adjacentC";
+  }
+  return std::make_unique<DeliverPlan>(env, DeliverPlan::Config{type, destination, event, gate});
+}
+
+}  // namespace detail
 
 std::unique_ptr<Plan> makeIdlePlan(const PlanEnv& env) {
   return std::make_unique<IdlePlan>(env);
-}
-
-const PlanInfo* findPlan(std::string_view goal) {
-  for (const auto& p : builtinPlans()) {
-    if (p.goal == goal) {
-      return &p;
-    }
-  }
-  return nullptr;
-}
-
-std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env) {
-  const PlanInfo* p = findPlan(goal);
-  return p == nullptr ? nullptr : p->make(env);
 }
 
 }  // namespace collbing::plans

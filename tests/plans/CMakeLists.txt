@@ -3,6 +3,7 @@
 collbing_add_test_suite(plans_tests
   fake_world_test.cpp
   load_scenario_test.cpp
+  parameters_test.cpp
   find_object_test.cpp
   deliver_test.cpp
   recovery_test.cpp

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "collbing/plans/registry.h"
 #include "fake_world.h"
 
 using namespace collbing;
@@ -13,12 +14,13 @@ TEST_CASE("the plan registry knows every leaf goal of the object construction ap
        {"Load-scenario", "Find-object-A", "Find-object-B", "Find-object-C", "Push-object-A",
         "Push-object-B", "Push-object-C", "Add-object-B", "Add-object-C"}) {
     CAPTURE(goal);
-    REQUIRE(findPlan(goal) != nullptr);
-    CHECK(findPlan(goal)->goal == goal);
-    CHECK_FALSE(findPlan(goal)->description.empty());
+    const PlanInfo* info = PlanRegistry::builtin().find(goal);
+    REQUIRE(info != nullptr);
+    CHECK(info->goal == goal);
+    CHECK_FALSE(info->description.empty());
   }
-  CHECK(builtinPlans().size() == 9);
-  CHECK(findPlan("Fly-away") == nullptr);
+  CHECK(PlanRegistry::builtin().entries().size() == 9);
+  CHECK(PlanRegistry::builtin().find("Fly-away") == nullptr);
   Rig rig;
   CHECK(rig.make("Fly-away") == nullptr);
   CHECK(rig.make("Push-object-A") != nullptr);

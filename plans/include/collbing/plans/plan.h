@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "collbing/capabilities/blob_finder.h"
 #include "collbing/capabilities/clock.h"
@@ -18,6 +19,7 @@
 #include "collbing/core/random.h"
 #include "collbing/core/task.h"
 #include "collbing/physics/geometry.h"
+#include "collbing/plans/parameters.h"
 
 namespace collbing::plans {
 
@@ -102,8 +104,11 @@ struct PlanEnv {
 class Plan {
  public:
   virtual ~Plan() = default;
-  /// Begins work on `task` (its parameters are the instance goal's).
-  virtual void start(const core::Task& task) = 0;
+  /// Begins work on `task` (its parameters are the instance goal's): converts the parameters
+  /// the plan declared (PlanInfo::params) to their types and calls start(task, args).
+  void start(const core::Task& task) { start(task, PlanArgs(declared_, task.params)); }
+  /// Begins work on `task` with its declared parameters typed.
+  virtual void start(const core::Task& task, const PlanArgs& args) = 0;
   virtual PlanStatus tick() = 0;
   /// Stops at once: motion stops and a held block is dropped where it is.
   virtual void halt() = 0;
@@ -118,23 +123,16 @@ class Plan {
     (void)robot;
     return std::nullopt;
   }
+
+ private:
+  friend class PlanRegistry;
+  std::vector<ParamDecl> declared_;  ///< Set by PlanRegistry::make.
 };
 
-/// A plan factory and a one-line description, registered under the goal's name.
-struct PlanInfo {
-  std::string goal;
-  std::string description;
-  std::unique_ptr<Plan> (*make)(const PlanEnv&);
-};
-
-/// The plans of the object construction application, one per leaf goal:
-/// Load-scenario, Find-object-A/B/C, Push-object-A/B/C, Add-object-B/C.
-const std::vector<PlanInfo>& builtinPlans();
 /// What a robot runs while it has no task: it keeps clear of the structures' delivery lanes.
 std::unique_ptr<Plan> makeIdlePlan(const PlanEnv& env);
-/// The registered plan for `goal`, or null.
-const PlanInfo* findPlan(std::string_view goal);
-/// The plan for `goal`, or null when no plan achieves it.
+/// The built-in plan for `goal` (PlanRegistry::builtin().make), or null when no plan
+/// achieves it.
 std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env);
 
 }  // namespace collbing::plans
