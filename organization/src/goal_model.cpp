@@ -180,42 +180,57 @@ void GoalModelBuilder::setRoot(std::string name, SourceRef where) {
   root_where_ = std::move(where);
 }
 
-std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const {
-  const std::size_t before = diags.size();
-  const SourceRef model_where{goals_.empty() ? root_where_.file : goals_.front().where.file, 0};
+// --- GoalModelBuilder::build and its passes ------------------------------------------------
+//
+// build() runs the passes in order: names (indexGoals), parents (resolveParents), the root
+// (findRoot), the tree in pre-order (orderFromRoot), the names relations refer to
+// (resolveRelations), then, with a root, the model (assemble) and its semantic checks
+// (checkRootUnconstrained, checkCrossTreeTriggers, checkPrecedes, checkReachability). Each pass
+// reports what it finds and the later ones go on with what resolves, so that one load reports
+// every problem.
 
-  // Names.
-  std::map<std::string, std::size_t> index;  // name -> position in goals_
+struct GoalModelBuilder::Resolution {
+  SourceRef model_where;                     ///< The file, for problems of the whole model.
+  std::map<std::string, std::size_t> index;  ///< Goal name -> position in goals_ (first one).
+  std::map<std::string, std::string> parent_of;
+  std::map<std::string, std::vector<std::string>> children_of;
+  std::string root;                ///< Empty when there is no single root.
+  std::vector<std::string> order;  ///< The goals under the root, in pre-order.
+
+  const std::vector<std::string>& children(const std::string& name) const {
+    static const std::vector<std::string> none;
+    auto it = children_of.find(name);
+    return it == children_of.end() ? none : it->second;
+  }
+};
+
+/// Names: every goal has one, and no name is declared twice.
+void GoalModelBuilder::indexGoals(Resolution& r, core::Diagnostics& diags) const {
   for (std::size_t i = 0; i < goals_.size(); ++i) {
     const auto& g = goals_[i];
     if (g.name.empty()) {
       report(diags, g.where, "goal without a name");
       continue;
     }
-    auto [it, fresh] = index.emplace(g.name, i);
+    auto [it, fresh] = r.index.emplace(g.name, i);
     if (!fresh) {
       report(diags, g.where,
              "goal " + quoted(g.name) + " is declared twice (first at line " +
                  std::to_string(goals_[it->second].where.line) + ")");
     }
   }
-  if (goals_.empty()) {
-    report(diags, root_where_.file.empty() ? model_where : root_where_,
-           "the goal model has no goals");
-    return std::nullopt;
-  }
+}
 
-  // Parents.
-  std::map<std::string, std::string> parent_of;
-  std::map<std::string, std::vector<std::string>> children_of;
+/// Parents: both ends of every parent-child edge are declared, and a goal has one parent.
+void GoalModelBuilder::resolveParents(Resolution& r, core::Diagnostics& diags) const {
   for (const auto& e : edges_) {
     bool bad = false;
-    if (!index.count(e.parent)) {
+    if (!r.index.count(e.parent)) {
       report(diags, e.where,
              "unknown goal " + quoted(e.parent) + " (parent of " + quoted(e.child) + ")");
       bad = true;
     }
-    if (!index.count(e.child)) {
+    if (!r.index.count(e.child)) {
       report(diags, e.where,
              "unknown goal " + quoted(e.child) + " (child of " + quoted(e.parent) + ")");
       bad = true;
@@ -223,7 +238,7 @@ std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const
     if (bad) {
       continue;
     }
-    auto [it, fresh] = parent_of.emplace(e.child, e.parent);
+    auto [it, fresh] = r.parent_of.emplace(e.child, e.parent);
     if (!fresh && it->second != e.parent) {
       report(diags, e.where,
              "goal " + quoted(e.child) + " has two parents, " + quoted(it->second) + " and " +
@@ -231,80 +246,82 @@ std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const
       continue;
     }
     if (fresh) {
-      children_of[e.parent].push_back(e.child);
+      r.children_of[e.parent].push_back(e.child);
     }
   }
+}
 
-  // Root.
-  std::string root = root_;
-  if (!root.empty()) {
-    if (!index.count(root)) {
-      report(diags, root_where_, "the root goal " + quoted(root) + " is not declared");
-      root.clear();
-    } else if (parent_of.count(root)) {
+/// The root: the one named (declared, without a parent), or else the only goal without a parent.
+void GoalModelBuilder::findRoot(Resolution& r, core::Diagnostics& diags) const {
+  if (!root_.empty()) {
+    if (!r.index.count(root_)) {
+      report(diags, root_where_, "the root goal " + quoted(root_) + " is not declared");
+    } else if (auto it = r.parent_of.find(root_); it != r.parent_of.end()) {
       report(diags, root_where_,
-             "the root goal " + quoted(root) + " has a parent, " + quoted(parent_of[root]));
-      root.clear();
+             "the root goal " + quoted(root_) + " has a parent, " + quoted(it->second));
+    } else {
+      r.root = root_;
+    }
+    return;
+  }
+  std::vector<std::size_t> tops;
+  for (std::size_t i = 0; i < goals_.size(); ++i) {
+    if (!goals_[i].name.empty() && !r.parent_of.count(goals_[i].name) &&
+        r.index.at(goals_[i].name) == i) {
+      tops.push_back(i);
+    }
+  }
+  if (tops.empty()) {
+    report(diags, r.model_where, "no root goal: every goal has a parent");
+  } else if (tops.size() > 1) {
+    for (std::size_t k = 1; k < tops.size(); ++k) {
+      report(diags, goals_[tops[k]].where,
+             "goal " + quoted(goals_[tops[k]].name) + " has no parent, but " +
+                 quoted(goals_[tops[0]].name) + " is already the root");
     }
   } else {
-    std::vector<std::size_t> tops;
-    for (std::size_t i = 0; i < goals_.size(); ++i) {
-      if (!goals_[i].name.empty() && !parent_of.count(goals_[i].name) &&
-          index[goals_[i].name] == i) {
-        tops.push_back(i);
-      }
+    r.root = goals_[tops[0]].name;
+  }
+}
+
+/// The tree: the goals under the root in pre-order; every other goal is reported.
+void GoalModelBuilder::orderFromRoot(Resolution& r, core::Diagnostics& diags) const {
+  if (r.root.empty()) {
+    return;
+  }
+  std::set<std::string> seen;
+  std::function<void(const std::string&)> visit = [&](const std::string& name) {
+    if (!seen.insert(name).second) {
+      return;
     }
-    if (tops.empty()) {
-      report(diags, model_where, "no root goal: every goal has a parent");
-    } else if (tops.size() > 1) {
-      for (std::size_t k = 1; k < tops.size(); ++k) {
-        report(diags, goals_[tops[k]].where,
-               "goal " + quoted(goals_[tops[k]].name) + " has no parent, but " +
-                   quoted(goals_[tops[0]].name) + " is already the root");
-      }
+    r.order.push_back(name);
+    for (const auto& c : r.children(name)) {
+      visit(c);
+    }
+  };
+  visit(r.root);
+  for (std::size_t i = 0; i < goals_.size(); ++i) {
+    const auto& g = goals_[i];
+    if (g.name.empty() || r.index.at(g.name) != i || seen.count(g.name)) {
+      continue;
+    }
+    if (r.parent_of.count(g.name)) {
+      report(diags, g.where,
+             "goal " + quoted(g.name) + " is not under the root goal " + quoted(r.root) +
+                 " (cycle of parents?)");
     } else {
-      root = goals_[tops[0]].name;
+      report(diags, g.where,
+             "goal " + quoted(g.name) + " has no parent, but " + quoted(r.root) + " is the root");
     }
   }
+}
 
-  // Pre-order from the root; goals left over are outside the tree.
-  std::vector<std::string> order;
-  if (!root.empty()) {
-    std::set<std::string> seen;
-    std::function<void(const std::string&)> visit = [&](const std::string& name) {
-      if (!seen.insert(name).second) {
-        return;
-      }
-      order.push_back(name);
-      for (const auto& c : children_of[name]) {
-        visit(c);
-      }
-    };
-    visit(root);
-    for (std::size_t i = 0; i < goals_.size(); ++i) {
-      const auto& g = goals_[i];
-      if (g.name.empty() || index[g.name] != i || seen.count(g.name)) {
-        continue;
-      }
-      if (parent_of.count(g.name)) {
-        report(diags, g.where,
-               "goal " + quoted(g.name) + " is not under the root goal " + quoted(root) +
-                   " (cycle of parents?)");
-      } else {
-        report(diags, g.where,
-               "goal " + quoted(g.name) + " has no parent, but " + quoted(root) + " is the root");
-      }
-    }
-  }
-
-  // Resolve relations.
-  auto resolve = [&](const std::string& name, const SourceRef& where,
-                     const std::string& what) -> std::optional<std::string> {
-    if (!index.count(name)) {
+/// Relations: every trigger has an event, and triggers and precedes name declared goals.
+void GoalModelBuilder::resolveRelations(const Resolution& r, core::Diagnostics& diags) const {
+  auto resolve = [&](const std::string& name, const SourceRef& where, const std::string& what) {
+    if (!r.index.count(name)) {
       report(diags, where, what + " refers to unknown goal " + quoted(name));
-      return std::nullopt;
     }
-    return name;
   };
   for (const auto& t : triggers_) {
     const std::string what =
@@ -320,21 +337,19 @@ std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const
     resolve(p.from, p.where, "precedes");
     resolve(p.to, p.where, "precedes");
   }
-  if (root.empty()) {
-    return std::nullopt;
-  }
-  // Go on with the goals under the root and the relations that resolve, so that the semantic
-  // problems are reported together with the structural ones.
+}
 
-  // Assemble the model in pre-order.
+/// The model: the goals under the root in pre-order with their ids, the relations between
+/// them, and what is derived from those (triggered, preceded_by, trigDeps).
+GoalModel GoalModelBuilder::assemble(const Resolution& r) const {
   GoalModel model;
   model.name_ = name_;
   std::map<std::string, SpecId> id_of;
-  for (SpecId i = 0; i < order.size(); ++i) {
-    id_of[order[i]] = i;
+  for (SpecId i = 0; i < r.order.size(); ++i) {
+    id_of[r.order[i]] = i;
   }
-  for (const auto& name : order) {
-    const auto& src = goals_[index[name]];
+  for (const auto& name : r.order) {
+    const auto& src = goals_[r.index.at(name)];
     GoalSpec g;
     g.name = src.name;
     g.decomposition = src.decomposition;
@@ -347,10 +362,10 @@ std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const
     g.preference = src.preference;
     g.params = src.params;
     g.where = src.where;
-    if (auto it = parent_of.find(name); it != parent_of.end()) {
+    if (auto it = r.parent_of.find(name); it != r.parent_of.end()) {
       g.parent = id_of.at(it->second);
     }
-    for (const auto& c : children_of[name]) {
+    for (const auto& c : r.children(name)) {
       g.children.push_back(id_of.at(c));
     }
     model.goals_.push_back(std::move(g));
@@ -367,139 +382,174 @@ std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const
     }
   }
   model.computeDerived();
-  const auto& goals = model.goals_;
-  auto nameOf = [&](SpecId s) { return quoted(goals[s].name); };
+  return model;
+}
 
-  // Root neither triggered nor preceded.
-  for (const auto& t : model.triggers_) {
-    if (t.to == model.root()) {
+namespace {
+
+std::string nameOf(const GoalModel& m, SpecId s) {
+  return quoted(m.goal(s).name);
+}
+
+/// The root is neither triggered nor preceded.
+void checkRootUnconstrained(const GoalModel& m, core::Diagnostics& diags) {
+  for (const auto& t : m.triggers()) {
+    if (t.to == m.root()) {
       report(diags, t.where,
-             "the root goal " + nameOf(t.to) + " may not be " +
+             "the root goal " + nameOf(m, t.to) + " may not be " +
                  (t.positive ? "triggered" : "negatively triggered") + " (event " +
-                 quoted(t.event) + " of " + nameOf(t.from) + ")");
+                 quoted(t.event) + " of " + nameOf(m, t.from) + ")");
     }
   }
-  for (const auto& p : model.precedes_) {
-    if (p.to == model.root()) {
+  for (const auto& p : m.precedes()) {
+    if (p.to == m.root()) {
       report(diags, p.where,
-             "the root goal " + nameOf(p.to) + " may not be preceded (by " + nameOf(p.from) + ")");
+             "the root goal " + nameOf(m, p.to) + " may not be preceded (by " + nameOf(m, p.from) +
+                 ")");
     }
   }
+}
 
-  // Cross-tree triggers.
-  for (const auto& t : model.triggers_) {
-    if (!t.positive || t.to == model.root()) {
+/// A trigger is raised inside the subtree of the nearest triggered ancestor of its target.
+void checkCrossTreeTriggers(const GoalModel& m, core::Diagnostics& diags) {
+  for (const auto& t : m.triggers()) {
+    if (!t.positive || t.to == m.root()) {
       continue;
     }
-    SpecId scope = model.root();
-    for (auto a = goals[t.to].parent; a; a = goals[*a].parent) {
-      if (model.triggered_[*a]) {
+    SpecId scope = m.root();
+    for (auto a = m.goal(t.to).parent; a; a = m.goal(*a).parent) {
+      if (m.isTriggered(*a)) {
         scope = *a;
         break;
       }
     }
-    if (!model.isAncestorOrSelf(scope, t.from)) {
+    if (!m.isAncestorOrSelf(scope, t.from)) {
       report(diags, t.where,
-             "cross-tree trigger: " + nameOf(t.from) + " raises " + quoted(t.event) + " creating " +
-                 nameOf(t.to) + ", but lies outside the subtree of " + nameOf(scope) +
-                 ", the nearest triggered ancestor of " + nameOf(t.to));
+             "cross-tree trigger: " + nameOf(m, t.from) + " raises " + quoted(t.event) +
+                 " creating " + nameOf(m, t.to) + ", but lies outside the subtree of " +
+                 nameOf(m, scope) + ", the nearest triggered ancestor of " + nameOf(m, t.to));
     }
   }
+}
 
-  // Precedes: not along one branch, no cycle.
-  for (const auto& p : model.precedes_) {
-    if (p.from != p.to &&
-        (model.isAncestorOrSelf(p.from, p.to) || model.isAncestorOrSelf(p.to, p.from))) {
+/// Precedes: never between a goal and its own ancestor, and no cycle.
+void checkPrecedes(const GoalModel& m, core::Diagnostics& diags) {
+  const auto& precedes = m.precedes();
+  for (const auto& p : precedes) {
+    if (p.from != p.to && (m.isAncestorOrSelf(p.from, p.to) || m.isAncestorOrSelf(p.to, p.from))) {
       report(diags, p.where,
-             nameOf(p.from) + " precedes " + nameOf(p.to) +
+             nameOf(m, p.from) + " precedes " + nameOf(m, p.to) +
                  ", but one is an ancestor of the other, so neither could ever finish");
     }
   }
-  {
-    const std::size_t n = goals.size();
-    std::vector<std::vector<std::size_t>> out(n);  // precedes edge indices by source
-    for (std::size_t e = 0; e < model.precedes_.size(); ++e) {
-      out[model.precedes_[e].from].push_back(e);
-    }
-    std::vector<int> color(n, 0);  // 0 new, 1 on stack, 2 done
-    std::vector<SpecId> stack;
-    std::function<void(SpecId)> dfs = [&](SpecId u) {
-      color[u] = 1;
-      stack.push_back(u);
-      for (std::size_t e : out[u]) {
-        const SpecId v = model.precedes_[e].to;
-        if (color[v] == 1) {
-          std::string cycle;
-          auto it = std::find(stack.begin(), stack.end(), v);
-          for (; it != stack.end(); ++it) {
-            cycle += goals[*it].name + " -> ";
-          }
-          cycle += goals[v].name;
-          report(diags, model.precedes_[e].where, "precedes cycle: " + cycle);
-        } else if (color[v] == 0) {
-          dfs(v);
+  const std::size_t n = m.size();
+  std::vector<std::vector<std::size_t>> out(n);  // precedes edge indices by source
+  for (std::size_t e = 0; e < precedes.size(); ++e) {
+    out[precedes[e].from].push_back(e);
+  }
+  std::vector<int> color(n, 0);  // 0 new, 1 on stack, 2 done
+  std::vector<SpecId> stack;
+  std::function<void(SpecId)> dfs = [&](SpecId u) {
+    color[u] = 1;
+    stack.push_back(u);
+    for (std::size_t e : out[u]) {
+      const SpecId v = precedes[e].to;
+      if (color[v] == 1) {
+        std::string cycle;
+        auto it = std::find(stack.begin(), stack.end(), v);
+        for (; it != stack.end(); ++it) {
+          cycle += m.goal(*it).name + " -> ";
         }
+        cycle += m.goal(v).name;
+        report(diags, precedes[e].where, "precedes cycle: " + cycle);
+      } else if (color[v] == 0) {
+        dfs(v);
       }
-      stack.pop_back();
-      color[u] = 2;
-    };
-    for (SpecId u = 0; u < n; ++u) {
-      if (color[u] == 0) {
-        dfs(u);
-      }
+    }
+    stack.pop_back();
+    color[u] = 2;
+  };
+  for (SpecId u = 0; u < n; ++u) {
+    if (color[u] == 0) {
+      dfs(u);
     }
   }
+}
 
-  // Reachability (least fixpoint): a goal can be instantiated when its parent can, and it is
-  // untriggered or has a triggerer that can, and every goal preceding it can.
-  {
-    const std::size_t n = goals.size();
-    std::vector<bool> reach(n, false);
-    reach[model.root()] = true;
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (SpecId s = 1; s < n; ++s) {
-        if (reach[s] || !reach[*goals[s].parent]) {
-          continue;
-        }
-        bool by_trigger = !model.triggered_[s];
-        for (const auto& t : model.triggers_) {
-          if (t.positive && t.to == s && reach[t.from]) {
-            by_trigger = true;
-          }
-        }
-        const auto& preds = model.preceded_by_[s];
-        const bool preds_ok =
-            std::all_of(preds.begin(), preds.end(), [&](SpecId q) { return reach[q]; });
-        if (by_trigger && preds_ok) {
-          reach[s] = true;
-          changed = true;
-        }
+/// Reachability (least fixpoint): a goal can be instantiated when its parent can, and it is
+/// untriggered or has a triggerer that can, and every goal preceding it can. Only the topmost
+/// unreachable goal of a branch is reported.
+void checkReachability(const GoalModel& m, core::Diagnostics& diags) {
+  const std::size_t n = m.size();
+  std::vector<bool> reach(n, false);
+  reach[m.root()] = true;
+  auto byTrigger = [&](SpecId s) {
+    bool by_trigger = !m.isTriggered(s);
+    for (const auto& t : m.triggers()) {
+      if (t.positive && t.to == s && reach[t.from]) {
+        by_trigger = true;
       }
     }
+    return by_trigger;
+  };
+  bool changed = true;
+  while (changed) {
+    changed = false;
     for (SpecId s = 1; s < n; ++s) {
-      if (reach[s] || !reach[*goals[s].parent]) {
-        continue;  // only the topmost unreachable goal of a branch is reported
+      if (reach[s] || !reach[*m.goal(s).parent]) {
+        continue;
       }
-      bool by_trigger = !model.triggered_[s];
-      for (const auto& t : model.triggers_) {
-        if (t.positive && t.to == s && reach[t.from]) {
-          by_trigger = true;
-        }
+      const auto& preds = m.predecessors(s);
+      const bool preds_ok =
+          std::all_of(preds.begin(), preds.end(), [&](SpecId q) { return reach[q]; });
+      if (byTrigger(s) && preds_ok) {
+        reach[s] = true;
+        changed = true;
       }
-      std::string why = by_trigger ? "it is preceded by a goal that is never instantiated"
-                                   : "every goal that triggers it is unreachable";
-      for (SpecId q : model.preceded_by_[s]) {
-        if (!reach[q]) {
-          why = "it is preceded by unreachable goal " + nameOf(q);
-          break;
-        }
-      }
-      report(diags, goals[s].where, "goal " + nameOf(s) + " is unreachable: " + why);
     }
   }
+  for (SpecId s = 1; s < n; ++s) {
+    if (reach[s] || !reach[*m.goal(s).parent]) {
+      continue;
+    }
+    std::string why = byTrigger(s) ? "it is preceded by a goal that is never instantiated"
+                                   : "every goal that triggers it is unreachable";
+    for (SpecId q : m.predecessors(s)) {
+      if (!reach[q]) {
+        why = "it is preceded by unreachable goal " + nameOf(m, q);
+        break;
+      }
+    }
+    report(diags, m.goal(s).where, "goal " + nameOf(m, s) + " is unreachable: " + why);
+  }
+}
 
+}  // namespace
+
+std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const {
+  const std::size_t before = diags.size();
+  Resolution r;
+  r.model_where = {goals_.empty() ? root_where_.file : goals_.front().where.file, 0};
+  indexGoals(r, diags);
+  if (goals_.empty()) {
+    report(diags, root_where_.file.empty() ? r.model_where : root_where_,
+           "the goal model has no goals");
+    return std::nullopt;
+  }
+  resolveParents(r, diags);
+  findRoot(r, diags);
+  orderFromRoot(r, diags);
+  resolveRelations(r, diags);
+  if (r.root.empty()) {
+    return std::nullopt;
+  }
+  // Go on with the goals under the root and the relations that resolve, so that the semantic
+  // problems are reported together with the structural ones.
+  GoalModel model = assemble(r);
+  checkRootUnconstrained(model, diags);
+  checkCrossTreeTriggers(model, diags);
+  checkPrecedes(model, diags);
+  checkReachability(model, diags);
   if (diags.size() != before) {
     return std::nullopt;
   }

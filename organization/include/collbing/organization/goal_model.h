@@ -159,6 +159,15 @@ class GoalModelBuilder {
     std::string from, to;
     SourceRef where;
   };
+  /// What the passes of build() hand on to one another (goal_model.cpp).
+  struct Resolution;
+  // The passes of build(), in order; each reports its problems to `diags`.
+  void indexGoals(Resolution& r, core::Diagnostics& diags) const;
+  void resolveParents(Resolution& r, core::Diagnostics& diags) const;
+  void findRoot(Resolution& r, core::Diagnostics& diags) const;
+  void orderFromRoot(Resolution& r, core::Diagnostics& diags) const;
+  void resolveRelations(const Resolution& r, core::Diagnostics& diags) const;
+  GoalModel assemble(const Resolution& r) const;
   std::string name_;
   std::vector<Goal> goals_;
   std::vector<Edge> edges_;
