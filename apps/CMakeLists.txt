@@ -21,6 +21,7 @@ add_library(collbing_app STATIC
   src/option_values.cpp
   src/generator.cpp
   src/oracle.cpp
+  src/plan_binding.cpp
   src/robot.cpp
   src/run_limits.cpp
   src/scenario.cpp

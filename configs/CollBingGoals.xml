@@ -3,13 +3,14 @@
      Format: docs/organization.md. Load-scenario is executed by every robot (not auctioned);
      its plan raises loadA(n) / loadB(n) / loadC(n) once per object of each type, creating one
      Find-object-X goal per object. Finders raise foundX(object, x, y); a B or C pushed next to
-     the building raises adjacentX(object, x, y, cell). -->
+     the building raises adjacentX(object, x, y, cell). Parameter types are those the plans read
+     (collbing validate --list); the loader checks them. -->
 <goalModel name="Object construction" root="Construct-objects">
   <goal name="Construct-objects" type="and">
     <goal name="Load-scenario" auctioned="false">
-      <trigger event="loadA" target="Find-object-A"><parameter name="n"/></trigger>
-      <trigger event="loadB" target="Find-object-B"><parameter name="n"/></trigger>
-      <trigger event="loadC" target="Find-object-C"><parameter name="n"/></trigger>
+      <trigger event="loadA" target="Find-object-A"><parameter name="n" type="integer"/></trigger>
+      <trigger event="loadB" target="Find-object-B"><parameter name="n" type="integer"/></trigger>
+      <trigger event="loadC" target="Find-object-C"><parameter name="n" type="integer"/></trigger>
       <precedes target="Construct-A-objects"/>
       <precedes target="Construct-B-objects"/>
       <precedes target="Construct-C-objects"/>
@@ -18,54 +19,64 @@
     <goal name="Construct-A-objects" type="and">
       <precedes target="Add-object-B"/>
       <goal name="Find-object-A">
-        <parameter name="n"/>
+        <parameter name="n" type="integer"/>
         <trigger event="foundA" target="Push-object-A">
-          <parameter name="object"/><parameter name="x"/><parameter name="y"/>
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
         </trigger>
       </goal>
       <goal name="Push-object-A">
-        <parameter name="object"/><parameter name="x"/><parameter name="y"/>
+        <parameter name="object" type="integer"/>
+        <parameter name="x" type="number"/><parameter name="y" type="number"/>
       </goal>
     </goal>
 
     <goal name="Construct-B-objects" type="and">
       <precedes target="Add-object-C"/>
       <goal name="Find-object-B">
-        <parameter name="n"/>
+        <parameter name="n" type="integer"/>
         <trigger event="foundB" target="Push-object-B">
-          <parameter name="object"/><parameter name="x"/><parameter name="y"/>
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
         </trigger>
       </goal>
       <goal name="Push-object-B">
-        <parameter name="object"/><parameter name="x"/><parameter name="y"/>
+        <parameter name="object" type="integer"/>
+        <parameter name="x" type="number"/><parameter name="y" type="number"/>
         <trigger event="adjacentB" target="Add-object-B">
-          <parameter name="object"/><parameter name="x"/><parameter name="y"/>
-          <parameter name="cell"/>
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+          <parameter name="cell" type="integer"/>
         </trigger>
       </goal>
       <goal name="Add-object-B">
-        <parameter name="object"/><parameter name="x"/><parameter name="y"/>
-        <parameter name="cell"/>
+        <parameter name="object" type="integer"/>
+        <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        <parameter name="cell" type="integer"/>
       </goal>
     </goal>
 
     <goal name="Construct-C-objects" type="and">
       <goal name="Find-object-C">
-        <parameter name="n"/>
+        <parameter name="n" type="integer"/>
         <trigger event="foundC" target="Push-object-C">
-          <parameter name="object"/><parameter name="x"/><parameter name="y"/>
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
         </trigger>
       </goal>
       <goal name="Push-object-C">
-        <parameter name="object"/><parameter name="x"/><parameter name="y"/>
+        <parameter name="object" type="integer"/>
+        <parameter name="x" type="number"/><parameter name="y" type="number"/>
         <trigger event="adjacentC" target="Add-object-C">
-          <parameter name="object"/><parameter name="x"/><parameter name="y"/>
-          <parameter name="cell"/>
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+          <parameter name="cell" type="integer"/>
         </trigger>
       </goal>
       <goal name="Add-object-C">
-        <parameter name="object"/><parameter name="x"/><parameter name="y"/>
-        <parameter name="cell"/>
+        <parameter name="object" type="integer"/>
+        <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        <parameter name="cell" type="integer"/>
       </goal>
     </goal>
   </goal>

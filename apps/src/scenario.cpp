@@ -1,6 +1,7 @@
 #include "collbing/app/scenario.h"
 
 #include "collbing/app/allocators.h"
+#include "collbing/app/plan_binding.h"
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/organization/model_io.h"
 #include "collbing/plans/registry.h"
@@ -66,10 +67,10 @@ ScenarioLoad loadScenario(const ScenarioFiles& files, std::optional<std::uint64_
               "goal '" + spec.name + "' is auctioned but " + costs_name +
                   " gives it no cost function");
       }
-      if (!plans::PlanRegistry::builtin().find(spec.name)) {
-        d.add(goals_name, spec.where.line, "no plan achieves leaf goal '" + spec.name + "'");
-      }
     }
+  }
+  if (goals) {
+    checkPlanBindings(*goals, plans::PlanRegistry::builtin(), d);
   }
   if (d.ok()) {
     out.scenario = Scenario{std::move(*env.environment), std::move(*agents.agents),

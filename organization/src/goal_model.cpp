@@ -21,6 +21,15 @@ std::string quoted(const std::string& s) {
 
 // --- GoalModel -------------------------------------------------------------------------------
 
+const ParamSpec* GoalSpec::param(const std::string& name) const {
+  for (const auto& p : param_specs) {
+    if (p.name == name) {
+      return &p;
+    }
+  }
+  return nullptr;
+}
+
 std::optional<SpecId> GoalModel::find(const std::string& name) const {
   for (SpecId i = 0; i < goals_.size(); ++i) {
     if (goals_[i].name == name) {
@@ -151,6 +160,11 @@ void GoalModelBuilder::addGoal(std::string name, std::string parent, Decompositi
       {std::move(name), decomposition, std::move(params), std::move(where), auctioned, preference});
 }
 
+void GoalModelBuilder::setParameterType(const std::string& goal, const std::string& param,
+                                        std::string type, SourceRef where) {
+  param_types_.push_back({goal, param, std::move(type), std::move(where)});
+}
+
 void GoalModelBuilder::addChild(std::string parent, std::string child, SourceRef where) {
   edges_.push_back({std::move(parent), std::move(child), std::move(where)});
 }
@@ -184,7 +198,8 @@ void GoalModelBuilder::setRoot(std::string name, SourceRef where) {
 //
 // build() runs the passes in order: names (indexGoals), parents (resolveParents), the root
 // (findRoot), the tree in pre-order (orderFromRoot), the names relations refer to
-// (resolveRelations), then, with a root, the model (assemble) and its semantic checks
+// (resolveRelations), then, with a root, the model (assemble), its parameters' types
+// (typeParameters) and its semantic checks
 // (checkRootUnconstrained, checkCrossTreeTriggers, checkPrecedes, checkReachability). Each pass
 // reports what it finds and the later ones go on with what resolves, so that one load reports
 // every problem.
@@ -385,6 +400,35 @@ GoalModel GoalModelBuilder::assemble(const Resolution& r) const {
   return model;
 }
 
+/// Parameters: each goal's parameters with the types and lines given for them (the goal's line
+/// when none is); a type given for a parameter the goal does not declare is reported.
+void GoalModelBuilder::typeParameters(GoalModel& model, core::Diagnostics& diags) const {
+  for (auto& g : model.goals_) {
+    for (const auto& p : g.params) {
+      g.param_specs.push_back({p, "", g.where});
+    }
+  }
+  for (const auto& t : param_types_) {
+    const auto id = model.find(t.goal);
+    if (!id) {
+      continue;  // a goal outside the tree, reported already
+    }
+    GoalSpec& g = model.goals_[*id];
+    auto it = std::find_if(g.param_specs.begin(), g.param_specs.end(),
+                           [&](const ParamSpec& p) { return p.name == t.param; });
+    if (it == g.param_specs.end()) {
+      report(diags, t.where,
+             "type given for parameter " + quoted(t.param) + ", which goal " + quoted(t.goal) +
+                 " does not declare");
+      continue;
+    }
+    it->type = t.type;
+    if (!t.where.file.empty() || t.where.line != 0) {
+      it->where = t.where;
+    }
+  }
+}
+
 namespace {
 
 std::string nameOf(const GoalModel& m, SpecId s) {
@@ -546,6 +590,7 @@ std::optional<GoalModel> GoalModelBuilder::build(core::Diagnostics& diags) const
   // Go on with the goals under the root and the relations that resolve, so that the semantic
   // problems are reported together with the structural ones.
   GoalModel model = assemble(r);
+  typeParameters(model, diags);
   checkRootUnconstrained(model, diags);
   checkCrossTreeTriggers(model, diags);
   checkPrecedes(model, diags);

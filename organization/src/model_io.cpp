@@ -194,6 +194,7 @@ void parseOurGoal(Ctx& ctx, const pugi::xml_node& n, const std::string& parent, 
   const bool auctioned = ctx.boolean(n, "auctioned", true);
   const double preference = ctx.preference(n);
   std::vector<std::string> params;
+  std::vector<pugi::xml_node> declared;  // the <parameter> of each entry of params
   for (const auto& c : n.children()) {
     if (c.type() != pugi::node_element) {
       continue;
@@ -204,11 +205,16 @@ void parseOurGoal(Ctx& ctx, const pugi::xml_node& n, const std::string& parent, 
       std::string p = ctx.required(c, "name");
       if (!p.empty()) {
         params.push_back(p);
+        declared.push_back(c);
       }
     }
   }
   if (!name.empty()) {
     b.addGoal(name, parent, d, params, ctx.at(n), auctioned, preference);
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      b.setParameterType(name, params[i], trim(declared[i].attribute("type").value()),
+                         ctx.at(declared[i]));
+    }
   }
   for (const auto& c : n.children()) {
     if (c.type() != pugi::node_element) {
@@ -337,12 +343,14 @@ std::optional<GoalModel> parseAgentToolGoals(Ctx& ctx, const pugi::xml_node& roo
       continue;
     }
     std::vector<std::string> params;
+    std::vector<pugi::xml_node> declared;  // the <parameter> of each entry of params
     for (const auto& p : g.children("parameter")) {
       std::string pn = trim(p.attribute("name").value());
       if (pn.empty()) {
         ctx.error(p, "<parameter> of goal " + quoted(name) + " has no name");
       } else {
         params.push_back(pn);
+        declared.push_back(p);
       }
     }
     const bool has_and = static_cast<bool>(g.child("and"));
@@ -352,6 +360,10 @@ std::optional<GoalModel> parseAgentToolGoals(Ctx& ctx, const pugi::xml_node& roo
     }
     b.addGoal(name, "", has_or ? Decomposition::kOr : Decomposition::kAnd, params, ctx.at(g), true,
               ctx.preference(g));
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      b.setParameterType(name, params[i], trim(declared[i].attribute("type").value()),
+                         ctx.at(declared[i]));
+    }
     for (const auto& rel : g.children()) {
       if (rel.type() != pugi::node_element) {
         continue;

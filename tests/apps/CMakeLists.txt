@@ -29,6 +29,7 @@ collbing_add_test_suite(app_tests
   generator_test.cpp
   option_values_test.cpp
   oracle_test.cpp
+  plan_binding_test.cpp
   recovery_test.cpp
   run_limits_test.cpp
   scenario_test.cpp
@@ -103,6 +104,16 @@ collbing_cli_test("a failure turn beyond 12 digits exits 2" 2
                   "--fail 'ac1@1234567890123': the turn must be a whole number"
                   run --fail ac1@1234567890123)
 collbing_cli_test("validate accepts the shipped configuration" 0 "scenario OK" validate)
+# Goals that cannot feed their plans: refused at load with file:line.
+collbing_cli_test("validate refuses a goal lacking a parameter its plan reads" 2
+                  "tests/apps/data/goals-push-without-y.xml:23: goal 'Push-object-A' has no parameter 'y'"
+                  validate --goals tests/apps/data/goals-push-without-y.xml)
+collbing_cli_test("run refuses a goal parameter whose type cannot feed its plan" 2
+                  "tests/apps/data/goals-text-coordinate.xml:40: parameter 'x' of goal 'Push-object-B' has type 'text', but its plan reads a number"
+                  run --goals tests/apps/data/goals-text-coordinate.xml)
+collbing_cli_test("run refuses a leaf goal no plan achieves" 2
+                  "tests/apps/data/goals-leaf-without-plan.xml:55: no plan achieves leaf goal 'Spot-object-C'"
+                  run --goals tests/apps/data/goals-leaf-without-plan.xml)
 collbing_cli_test("validate summarizes goal and role model files" 0 "goal model"
                   validate configs/CollBingGoals.xml configs/CollBingRoles.xml)
 collbing_cli_test("a frame directory that cannot be created exits 2" 2 "cannot create the directory"

@@ -154,3 +154,30 @@ TEST_CASE("a model built in code reports several top-level goals") {
   CHECK_FALSE(b.build(diags).has_value());
   CHECK(diags.mentions("code:2: goal 'R2' has no parent, but 'R1' is already the root"));
 }
+
+TEST_CASE("goal parameters keep the type and the line they are declared with") {
+  GoalModel m = modelFrom(R"(<goalModel>
+    <goal name="Root">
+      <goal name="A">
+        <parameter name="x" type="number"/>
+        <parameter name="tag"/>
+      </goal>
+    </goal></goalModel>)");
+  const GoalSpec& a = m.goal(*m.find("A"));
+  REQUIRE(a.param_specs.size() == 2);
+  CHECK(a.param("x")->type == "number");
+  CHECK(a.param("x")->where.line == 4);
+  CHECK(a.param("tag")->type.empty());
+  CHECK(a.param("tag")->where.line == 5);
+  CHECK(a.param("y") == nullptr);
+}
+
+TEST_CASE("a type given for a parameter the goal does not declare is reported") {
+  GoalModelBuilder b("m");
+  b.addGoal("Root", "", Decomposition::kAnd, {"p"}, {"m.xml", 1});
+  b.setParameterType("Root", "q", "number", {"m.xml", 2});
+  core::Diagnostics diags;
+  CHECK_FALSE(b.build(diags).has_value());
+  CHECK(diags.str() ==
+        "m.xml:2: type given for parameter 'q', which goal 'Root' does not declare\n");
+}

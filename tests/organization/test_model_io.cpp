@@ -106,6 +106,9 @@ TEST_CASE("an agentTool goal diagram loads with its root, forward references and
   CHECK(m->goal(leg).params == std::vector<std::string>{"leg"});
   CHECK(m->triggers().front().params == std::vector<std::string>{"leg"});
   CHECK(m->triggers().front().where.line == 5);
+  REQUIRE(m->goal(leg).param("leg") != nullptr);
+  CHECK(m->goal(leg).param("leg")->type == "Leg");
+  CHECK(m->goal(leg).param("leg")->where.line == 16);
 }
 
 TEST_CASE("an agentTool role diagram links roles to goals by name with file-scoped ids") {

@@ -37,7 +37,8 @@ struct ScenarioLoad {
 };
 
 /// Loads and cross-checks a scenario: the agents fit the arena; goal and role models agree;
-/// every auctioned leaf goal has a cost function and a plan; every mapped goal exists.
+/// every auctioned leaf goal has a cost function; every leaf goal has a plan and declares the
+/// parameters it reads (checkPlanBindings); every mapped goal exists.
 /// `seed` overrides the environment's seed (it places random blocks).
 ScenarioLoad loadScenario(const ScenarioFiles& files, std::optional<std::uint64_t> seed = {});
 

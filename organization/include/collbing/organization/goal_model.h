@@ -46,6 +46,15 @@ struct PrecedesSpec {
   SourceRef where;
 };
 
+/// A goal parameter as declared: its name, the type its declaration gives (`<parameter
+/// type="...">`; empty when none; the organization does not interpret it, the application's
+/// plans do) and where it is declared (the goal's line when the format gives none).
+struct ParamSpec {
+  std::string name;
+  std::string type;
+  SourceRef where;
+};
+
 struct GoalSpec {
   std::string name;
   Decomposition decomposition = Decomposition::kAnd;
@@ -53,10 +62,13 @@ struct GoalSpec {
   bool auctioned = true;
   double preference = 1.0;
   std::vector<std::string> params;
+  std::vector<ParamSpec> param_specs;  ///< `params` with their types and lines, in order.
   std::optional<SpecId> parent;
   std::vector<SpecId> children;
   SourceRef where;
   bool isLeaf() const { return children.empty(); }
+  /// The declaration of parameter `name`, or null.
+  const ParamSpec* param(const std::string& name) const;
 };
 
 /// An immutable, validated GMoDS specification tree.
@@ -121,6 +133,9 @@ class GoalModelBuilder {
   /// agentTool's `<and>`); an explicit parent given to addGoal takes part in the same checks.
   void addChild(std::string parent, std::string child, SourceRef where = {});
   void setDecomposition(const std::string& goal, Decomposition decomposition);
+  /// Gives parameter `param` of `goal` (declared with addGoal) a type and a source line.
+  void setParameterType(const std::string& goal, const std::string& param, std::string type,
+                        SourceRef where = {});
   void addTrigger(std::string from, std::string event, std::string to,
                   std::vector<std::string> params = {}, SourceRef where = {});
   void addNegativeTrigger(std::string from, std::string event, std::string to,
@@ -159,6 +174,10 @@ class GoalModelBuilder {
     std::string from, to;
     SourceRef where;
   };
+  struct ParamType {
+    std::string goal, param, type;
+    SourceRef where;
+  };
   /// What the passes of build() hand on to one another (goal_model.cpp).
   struct Resolution;
   // The passes of build(), in order; each reports its problems to `diags`.
@@ -168,12 +187,14 @@ class GoalModelBuilder {
   void orderFromRoot(Resolution& r, core::Diagnostics& diags) const;
   void resolveRelations(const Resolution& r, core::Diagnostics& diags) const;
   GoalModel assemble(const Resolution& r) const;
+  void typeParameters(GoalModel& model, core::Diagnostics& diags) const;
   std::string name_;
   std::vector<Goal> goals_;
   std::vector<Edge> edges_;
   std::vector<std::pair<std::string, Decomposition>> decompositions_;
   std::vector<Trig> triggers_;
   std::vector<Prec> precedes_;
+  std::vector<ParamType> param_types_;
   std::string root_;
   SourceRef root_where_;
 };
