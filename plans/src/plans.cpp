@@ -70,10 +70,13 @@ class LoadScenarioPlan final : public Plan {
 /// finder, and raise foundX(object, x, y) for the first block of type X that nobody has
 /// identified yet. Achieved then, or as soon as this robot knows that every object of type X has
 /// been found (by anyone), since no more can be. The sweep covers the search area in squares of
-/// kCoverCell: the robot heads for the centre of an unvisited square near it (nearest, give or
-/// take a random 2 m, so that searchers spread), marks the square it stands in as visited, and
-/// starts over once every square is visited. Random waypoints, as before, visit the middle of
-/// the area far more often than its edges.
+/// kCoverCell: the robot heads for the centre of an unvisited square, marks a square visited
+/// once it passes within kSeenFromCentre of its centre (or gives up reaching it), and starts
+/// over once every square is visited. The next square is the nearest unvisited one, counting
+/// each of its unvisited neighbours as kCoverCell / 2 further (so the sweep runs along the edge
+/// of what is left, a spiral, rather than leaving pockets to come back for), give or take a
+/// random metre and a half (so that searchers spread). One pass over a 28 m square takes about
+/// 2,500 turns.
 class FindObjectPlan final : public Plan {
  public:
   FindObjectPlan(const PlanEnv& env, BlockType type) : env_(env), type_(type), nav_(env) {}
@@ -91,25 +94,39 @@ class FindObjectPlan final : public Plan {
       nav_.stop();
       return PlanStatus::kAchieved;
     }
-    for (const auto& r : env_.caps.sonar->scan()) {
+    const auto scan = env_.caps.sonar->scan();
+    // The ray hits the block's face: its centre lies about half a block further on (exactly so
+    // only for a ray meeting the face square on).
+    const auto centreOf = [&](const caps::SonarReading& r) {
+      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+      return r.point + dir * (env_.settings.block_size * 0.5);
+    };
+    for (const auto& r : scan) {
       if (r.kind != HitKind::Block) {
         continue;
       }
-      // The ray hits the block's face: its centre lies about half a block further on.
-      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
-      const Vec2 centre = r.point + dir * (env_.settings.block_size * 0.5);
+      const Vec2 centre = centreOf(r);
       const auto seen = env_.caps.blob_finder->identify(centre, type_);
       if (seen && seen->newly_identified) {
+        // Reported: the middle one of the rays that hit this block this turn, which meets it
+        // nearest its middle and so most nearly square on.
+        std::vector<Vec2> centres;
+        for (const auto& o : scan) {
+          if (o.kind == HitKind::Block && o.id == r.id) {
+            centres.push_back(centreOf(o));
+          }
+        }
+        const Vec2 at = centres[centres.size() / 2];
         env_.events->raise(std::string("found") + letter(type_),
                            {{"object", std::to_string(seen->block.value)},
-                            {"x", formatNumber(centre.x)},
-                            {"y", formatNumber(centre.y)}});
+                            {"x", formatNumber(at.x)},
+                            {"y", formatNumber(at.y)}});
         nav_.stop();
         return PlanStatus::kAchieved;
       }
     }
     const Vec2 pos = env_.caps.location->position();
-    if (const auto c = squareOf(pos)) {
+    if (const auto c = squareOf(pos); c && dist(pos, squareCentre(*c)) < kSeenFromCentre) {
       visited_[static_cast<std::size_t>(*c)] = true;
     }
     if (!target_ || dist(pos, *target_) < 0.3 || nav_.stalled()) {
@@ -133,9 +150,11 @@ class FindObjectPlan final : public Plan {
   std::string_view phase() const override { return "search"; }
 
  private:
-  /// Side of a square of the sweep, m: a robot through its centre sees a block anywhere in it
-  /// with the sonar (within 1.4 m).
-  static constexpr double kCoverCell = 2.0;
+  /// Side of a square of the sweep, m. A robot driving straight sees, with its rays 22.5
+  /// degrees apart and 3 m long, every block up to 2.7 m either side of its path; driven through
+  /// within kSeenFromCentre of the centre, the whole square is within that.
+  static constexpr double kCoverCell = 4.0;
+  static constexpr double kSeenFromCentre = 0.7;
 
   Vec2 squareCentre(int c) const {
     const auto& a = env_.settings.search_area;
@@ -163,13 +182,31 @@ class FindObjectPlan final : public Plan {
       if (visited_[static_cast<std::size_t>(c)]) {
         continue;
       }
-      const double cost = dist(pos, squareCentre(c)) + env_.rng->uniform(0.0, 2.0);
+      const double cost = dist(pos, squareCentre(c)) + 0.5 * kCoverCell * unvisitedAround(c) +
+                          env_.rng->uniform(0.0, 1.5);
       if (cost < best_cost) {
         best_cost = cost;
         best = c;
       }
     }
     return squareCentre(best);
+  }
+
+  /// How many of square `c`'s four neighbours in the grid are unvisited.
+  int unvisitedAround(int c) const {
+    const int col = c % cols_;
+    const int row = c / cols_;
+    int n = 0;
+    for (const auto [dc, dr] :
+         {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+      const int cc = col + dc;
+      const int rr = row + dr;
+      if (cc >= 0 && cc < cols_ && rr >= 0 && rr < rows_ &&
+          !visited_[static_cast<std::size_t>(rr * cols_ + cc)]) {
+        ++n;
+      }
+    }
+    return n;
   }
 
   const PlanEnv& env_;

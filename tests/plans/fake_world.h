@@ -619,7 +619,10 @@ inline core::TaskParams blockParams(std::uint32_t id, Vec2 p) {
 class Rig {
  public:
   explicit Rig(Vec2 start = {6.0, 2.0}, std::uint64_t seed = 7)
-      : world(Rect{{0.0, 0.0}, {12.0, 12.0}}),
+      : Rig(start, seed, Rect{{0.0, 0.0}, {12.0, 12.0}}, Rect{{1.0, 1.0}, {11.0, 8.0}}) {}
+  /// A rig in a larger `arena` (the rows stay where they are) searching `search_area`.
+  Rig(Vec2 start, std::uint64_t seed, Rect arena, Rect search_area)
+      : world(arena),
         ego(world.addRobot(start)),
         movement(world, ego),
         location(world, ego),
@@ -644,7 +647,7 @@ class Rig {
     env.settings.robot_radius = world.robot_radius;
     env.settings.block_size = world.block_size;
     env.settings.arena = world.arena();
-    env.settings.search_area = Rect{{1.0, 1.0}, {11.0, 8.0}};
+    env.settings.search_area = search_area;
   }
   Rig(const Rig&) = delete;
   Rig& operator=(const Rig&) = delete;

@@ -147,7 +147,10 @@ TEST_CASE("find-object-A wanders the search area until it finds a distant A") {
   CHECK(inside);
   REQUIRE(rig.events.events.size() == 1);
   CHECK(rig.events.events[0].params.at("object") == std::to_string(a));
-  CHECK(dist(reported(rig.events.events[0]), {10.0, 7.0}) < 0.15);
+  // Within the blob finder's tolerance (0.3 m): the sweep sees blocks up to 2.7 m beside its
+  // path, often by one oblique ray (see the may_fail case above); the delivery plan measures the
+  // block again when it gets there.
+  CHECK(dist(reported(rig.events.events[0]), {10.0, 7.0}) < 0.3);
   CHECK(rig.world.block(a).shoved < 0.05);  // found by looking, not by bumping into it
 }
 
@@ -168,6 +171,31 @@ TEST_CASE("find-object-A sweeps the whole search area: an A at its edge is found
       auto plan = rig.make("Find-object-A");
       plan->start(task("Find-object-A", {{"n", "1"}}));
       CHECK(rig.run(*plan, 900) == PlanStatus::kAchieved);
+    }
+  }
+}
+
+TEST_CASE("one searcher finds the last block anywhere in a 12-robot arena within 3000 turns") {
+  // The generated 12-robot arena (28.3 m square, search area 1..27.3 m) with one searcher left
+  // for the last block (run r12 seed 3: a C near the south-east corner was never found; the
+  // searcher's sweep left pockets of unvisited squares and revisited others). One pass of the
+  // sweep must see every point of the area within the run's no-progress window (3000 turns).
+  const Rect arena{{0.0, 0.0}, {28.3, 28.3}};
+  const Rect area{{1.0, 1.0}, {27.3, 27.3}};
+  for (const Vec2 at : {Vec2{25.6, 3.9}, Vec2{1.3, 1.3}, Vec2{27.0, 27.0}, Vec2{1.4, 26.8},
+                        Vec2{14.0, 1.2}, Vec2{27.1, 14.0}, Vec2{12.7, 13.3}}) {
+    for (const Vec2 start : {Vec2{6.0, 8.2}, Vec2{14.0, 26.0}, Vec2{26.0, 2.0}}) {
+      CAPTURE(at.x);
+      CAPTURE(at.y);
+      CAPTURE(start.x);
+      CAPTURE(start.y);
+      Rig rig(start, 17, arena, area);
+      rig.knowledge.totals = {0, 0, 1};
+      const std::uint32_t c = rig.world.addBlock(BlockType::C, at);
+      auto plan = rig.make("Find-object-C");
+      plan->start(task("Find-object-C", {{"n", "1"}}));
+      CHECK(rig.run(*plan, 3000) == PlanStatus::kAchieved);
+      CHECK(rig.world.block(c).identified);
     }
   }
 }
