@@ -10,11 +10,13 @@
 // docs/architecture.md, "Allocators", for adding one.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "collbing/app/scenario.h"
 #include "collbing/core/config.h"
@@ -27,6 +29,40 @@
 namespace collbing::app::detail {
 
 class Robot;
+
+/// Turns after which a robot may take again a task its plan reported unachievable. The world
+/// changes meanwhile (a block is pushed back into reach, a blocker aside, a crowd leaves), and
+/// when every capable robot has refused a task once, nobody else would ever do it. A plan gives
+/// up after 1200 turns without progress (plans::kNoProgressTurns); the retry comes 600 turns
+/// later, within the run's no-progress window (3000 turns), so that the run is not ended first.
+inline constexpr core::Turn kRefusalRetryTurns = 600;
+
+/// The tasks a robot refused, each until kRefusalRetryTurns after the refusal.
+class Refusals {
+ public:
+  void add(const core::TaskId& task, core::Turn now) { until_[task] = now + kRefusalRetryTurns; }
+  /// Whether `task` is refused at `now`.
+  bool refused(const core::TaskId& task, core::Turn now) const {
+    const auto it = until_.find(task);
+    return it != until_.end() && now < it->second;
+  }
+  /// The refusals whose time is up at `now`, forgotten, in id order.
+  std::vector<core::TaskId> expire(core::Turn now) {
+    std::vector<core::TaskId> out;
+    for (auto it = until_.begin(); it != until_.end();) {
+      if (now >= it->second) {
+        out.push_back(it->first);
+        it = until_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    return out;
+  }
+
+ private:
+  std::map<core::TaskId, core::Turn> until_;
+};
 
 /// One radio message, whatever the allocator. Shared, not copied, between receivers.
 class RadioMessage {

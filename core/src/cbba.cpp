@@ -60,6 +60,12 @@ void Cbba::achieved(const TaskId& task) {
   changed_ = true;
 }
 
+void Cbba::retry(const TaskId& task) {
+  if (refused_.erase(task) != 0) {
+    changed_ = true;
+  }
+}
+
 void Cbba::refuse(const TaskId& task) {
   refused_.insert(task);
   dropFrom(task);

@@ -397,6 +397,13 @@ void DEMiRCF::taskUnachievable(const TaskId& id) {
   impl_->dropOwn(id);
 }
 
+void DEMiRCF::taskRetryable(const TaskId& id) {
+  if (TaskModel* t = impl_->models.find(id); t != nullptr && t->excluded) {
+    t->excluded = false;
+    impl_->selection_needed = true;
+  }
+}
+
 void DEMiRCF::taskExecutionCanceled(const TaskId& id) {
   impl_->dropOwn(id);
 }

@@ -65,7 +65,8 @@ struct TaskModel {
   Turn last_update = 0;
   bool local = false;       ///< addTask: every agent executes it, never auctioned or broadcast.
   bool introduced = false;  ///< Found here and given by newTask: announced if not taken soon.
-  bool excluded = false;    ///< This agent found it unachievable: never selects or bids on it.
+  /// This agent found it unachievable: it neither selects nor bids on it (until taskRetryable).
+  bool excluded = false;
   /// Tasks this task's achievement created; carried by every AchievedTask message about it.
   std::vector<Task> created;
 };

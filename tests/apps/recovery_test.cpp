@@ -7,12 +7,16 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
+#include "allocator.h"  // Refusals (apps/src)
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 
 using namespace collbing;
 using namespace collbing::app;
+using collbing::app::detail::kRefusalRetryTurns;
+using collbing::app::detail::Refusals;
 
 namespace {
 
@@ -121,6 +125,46 @@ TEST_CASE("a robot dead on the staging point of cell 0 costs a lane, not the tow
   CHECK(s.completed);
   CHECK(s.blocks_placed == 3);
   CHECK(s.robots_failed == 1);
+}
+
+TEST_CASE("a robot dead on the only lane is pushed aside and the block placed") {
+  // One A: cell 0 is the only cell of its layer, and searcher2 dies on its staging point (1.3 m
+  // in front of it), so the constructor must push it out of the lane (run r06 seed 4: the push
+  // gave up when the robot, having put its block down, ran into it on the way to the blocker).
+  const RunSummary s = runScenario(
+      "dead-only-lane", environment(R"(    <block type="A" x="5.0" y="3.0"/>
+)"),
+      agentsFile(kTwoRobots + R"(  <agent name="searcher2" type="SearcherAgent" x="4.0" y="7.2"/>
+)"),
+      [] {
+        RunOptions o = within(4000);
+        o.failures = {{"searcher2", 1, {}}};
+        return o;
+      }());
+  INFO(s.reason);
+  CHECK(s.completed);
+  CHECK(s.blocks_placed == 1);
+  CHECK(s.robots_failed == 1);
+}
+
+TEST_CASE("a refused task may be taken again kRefusalRetryTurns after the refusal") {
+  // When every capable robot has refused a task once, nobody would do it again (run r06 seed 9:
+  // the one constructor left refused Push-object-C once and the run stalled).
+  CHECK(kRefusalRetryTurns == 600);
+  Refusals r;
+  const core::TaskId t{"Push-object-C(object=6)"};
+  const core::TaskId u{"Push-object-A(object=1)"};
+  r.add(t, 1000);
+  r.add(u, 1300);
+  CHECK(r.refused(t, 1000));
+  CHECK(r.refused(t, 1599));
+  CHECK(r.expire(1599).empty());
+  CHECK_FALSE(r.refused(t, 1600));
+  CHECK(r.expire(1600) == std::vector<core::TaskId>{t});
+  CHECK(r.expire(1700).empty());  // forgotten once expired
+  CHECK(r.refused(u, 1700));
+  CHECK(r.expire(1900) == std::vector<core::TaskId>{u});
+  CHECK_FALSE(r.refused(core::TaskId{"other"}, 0));
 }
 
 TEST_CASE("four constructors at one building place four blocks") {

@@ -155,6 +155,23 @@ TEST_CASE("an unachievable task is given up for good and the others are told") {
   CHECK(s.out.count(MessageType::kBid, "t") == 0);
 }
 
+TEST_CASE("an unachievable task made retryable is bid on again") {
+  Single s;
+  const Task t = makeTask("t", 1, 1);
+  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
+  award.recipient = AgentId{"r1"};
+  s.framework.receive(award);
+  s.step();
+  s.framework.taskUnachievable(t.id);
+  s.step(30);
+  s.framework.receive(message(MessageType::kAuction, "r3", t, 9.0));
+  REQUIRE(s.out.count(MessageType::kBid, "t") == 0);
+  s.framework.taskRetryable(t.id);
+  s.framework.taskRetryable(TaskId{"unknown"});  // ignored
+  s.framework.receive(message(MessageType::kAuction, "r3", t, 9.0));
+  CHECK(s.out.count(MessageType::kBid, "t") == 1);
+}
+
 TEST_CASE("an achieved message teaches the tasks the achievement created before the achievement") {
   Single s("r1", caps({"Other"}));
   Message m = message(MessageType::kAchievedTask, "r2", makeTask("find", 1, 1));

@@ -78,6 +78,9 @@ class CbbaMember final : public Allocator, public core::Cbba::Listener {
   }
 
   void decide(core::Vec2 location, std::span<const RadioMessage* const> inbox) override {
+    for (const core::TaskId& t : refusals_.expire(robot_.now())) {
+      cbba_.retry(t);
+    }
     cbba_.setLocation(location);
     for (const RadioMessage* m : inbox) {
       if (const auto* c = dynamic_cast<const CbbaRadioMessage*>(m)) {
@@ -107,6 +110,7 @@ class CbbaMember final : public Allocator, public core::Cbba::Listener {
   }
   void unachievable(const core::TaskId& task) override {
     cbba_.refuse(task);
+    refusals_.add(task, robot_.now());
     executing_.reset();
   }
   void failed(const std::optional<core::Task>&) override {
@@ -231,6 +235,7 @@ class CbbaMember final : public Allocator, public core::Cbba::Listener {
   }
 
   Robot& robot_;
+  Refusals refusals_;  ///< Tasks found unachievable, retryable after kRefusalRetryTurns.
   const Scenario& scenario_;
   org::GoalTree tree_;
   std::map<core::TaskId, org::InstanceId> by_task_;

@@ -4,7 +4,6 @@
 // the same plans and sensors; only the allocation differs. It sends no messages.
 #include <limits>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -31,7 +30,7 @@ class CentralPlanner final : public TeamAllocator {
   /// A robot achieved `task`.
   void achieved(const core::TaskId& task);
   /// A robot could not do `task` (or stopped: failure): it goes back to the pool; `robot` is
-  /// not given it again when it was unachievable for that robot.
+  /// not given it again for kRefusalRetryTurns when it was unachievable for that robot.
   void released(const std::string& robot, const core::TaskId& task, bool unachievable);
   /// How many instances of `spec` the planner's tree holds (e.g. Push-object-A: blocks found).
   std::size_t instances(org::SpecId spec) const;
@@ -48,7 +47,8 @@ class CentralPlanner final : public TeamAllocator {
   std::vector<Member> robots_;  // in id order
   std::map<core::TaskId, org::InstanceId> by_task_;
   std::map<core::TaskId, std::string> assigned_;
-  std::set<std::pair<std::string, core::TaskId>> refused_;
+  std::map<std::string, Refusals> refused_;  ///< Per robot.
+  core::Turn now_ = 0;
 };
 
 /// A robot's side: it reports to the planner, which decides for it.
@@ -109,6 +109,7 @@ std::unique_ptr<Allocator> CentralPlanner::join(Robot& robot, const core::LogCon
 }
 
 void CentralPlanner::beginDecide(core::Turn now) {
+  now_ = now;
   // The open tasks: active leaves nobody executes.
   std::vector<core::Task> open;
   for (org::InstanceId leaf : tree_.activeLeaves()) {
@@ -136,7 +137,7 @@ void CentralPlanner::beginDecide(core::Turn now) {
       c.now = now;
       for (std::size_t k = 0; k < open.size(); ++k) {
         if (!free[i]->capabilities.containsAll(open[k].required) ||
-            refused_.count({r.name(), open[k].id}) != 0) {
+            refused_[r.name()].refused(open[k].id, now)) {
           continue;
         }
         const double cost = costs_.getCost(open[k], c);
@@ -186,7 +187,7 @@ void CentralPlanner::released(const std::string& robot, const core::TaskId& task
                               bool unachievable) {
   assigned_.erase(task);
   if (unachievable) {
-    refused_.insert({robot, task});
+    refused_[robot].add(task, now_);
   }
 }
 

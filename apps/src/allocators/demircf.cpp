@@ -16,7 +16,8 @@ class DemircfAllocator final : public Allocator {
  public:
   DemircfAllocator(Robot& robot, const Scenario& scenario, const core::LogConfig& log,
                    core::Observer* observer)
-      : control_(core::AgentId{robot.name()}, scenario.goals, scenario.roles, robot.scores(),
+      : robot_(robot),
+        control_(core::AgentId{robot.name()}, scenario.goals, scenario.roles, robot.scores(),
                  robot),
         demircf_(core::AgentId{robot.name()}, control_.capabilities(), scenario.agents.timing,
                  core::DEMiRCF::Dependencies{control_, robot, robot, robot, observer}, log) {
@@ -25,6 +26,9 @@ class DemircfAllocator final : public Allocator {
 
   void start() override { control_.initialize(); }
   void decide(core::Vec2 location, std::span<const RadioMessage* const> inbox) override {
+    for (const core::TaskId& t : refusals_.expire(robot_.now())) {
+      demircf_.taskRetryable(t);
+    }
     messages_.clear();
     for (const RadioMessage* m : inbox) {
       if (const core::Message* c = m->coreMessage()) {
@@ -38,7 +42,10 @@ class DemircfAllocator final : public Allocator {
     control_.raiseEvent(task, event, params);
   }
   void achieved(const core::TaskId& task) override { control_.achieved(task); }
-  void unachievable(const core::TaskId& task) override { control_.unachievable(task); }
+  void unachievable(const core::TaskId& task) override {
+    control_.unachievable(task);
+    refusals_.add(task, robot_.now());
+  }
   void failed(const std::optional<core::Task>& was) override {
     demircf_.agentFailed();
     if (was) {
@@ -53,8 +60,10 @@ class DemircfAllocator final : public Allocator {
   const core::DEMiRCF* framework() const override { return &demircf_; }
 
  private:
+  Robot& robot_;
   org::ControlComponent control_;
   core::DEMiRCF demircf_;
+  Refusals refusals_;  ///< Tasks found unachievable, retryable after kRefusalRetryTurns.
   std::vector<const core::Message*> messages_;  // this turn's, reused
 };
 

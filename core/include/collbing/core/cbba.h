@@ -109,8 +109,11 @@ class Cbba {
   void removeTask(const TaskId& task);
   /// This agent achieved `task`.
   void achieved(const TaskId& task);
-  /// `task` is unachievable for this agent: it leaves the bundle and is never bid on again.
+  /// `task` is unachievable for this agent: it leaves the bundle and is not bid on again
+  /// (until retry).
   void refuse(const TaskId& task);
+  /// This agent may bid on a task it refused again.
+  void retry(const TaskId& task);
   /// This agent has started executing `task` (the bundle's head): its bid is raised to
   /// kCommittedFactor * reward.
   void commit(const TaskId& task);

@@ -122,6 +122,9 @@ class DEMiRCF {
   void taskReadyForExec(const TaskId& id);
   /// The execution side found `id` infeasible for this agent; other agents may take it.
   void taskUnachievable(const TaskId& id);
+  /// The execution side may try `id` again (some time after taskUnachievable): this agent
+  /// selects and bids on it as on any other task. Unknown tasks are ignored.
+  void taskRetryable(const TaskId& id);
   /// The execution side stopped `id` on its own (e.g. for a higher-priority task).
   void taskExecutionCanceled(const TaskId& id);
 
