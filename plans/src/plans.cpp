@@ -251,6 +251,7 @@ class DeliverPlan final : public Plan {
     valid_ = x && y && object;
     grab_attempts_ = 0;
     regrips_ = 0;
+    pushes_ = 0;
     side_ = 0;
     cell_.reset();
     progress_turn_ = started_;
@@ -404,6 +405,10 @@ class DeliverPlan final : public Plan {
   };
   /// A robot that has stood this long (turns) on the only free lanes is pushed aside.
   static constexpr int kPushAsideTurns = 300;
+  /// Stalls on the way to the blocker before the push is given up.
+  static constexpr int kPushTries = 4;
+  /// Pushes of a blocker per plan that do not count as a lack of progress (see pushAside).
+  static constexpr int kMaxPushes = 4;
   /// A lane (the way from a cell's staging point into the cell) is taken while another robot's
   /// centre is within kLaneTaken (m) of its staging point: a robot and a carried block are
   /// 0.7 m wide together. Another lane counts as clear only beyond kLaneClear, so that sensing
@@ -897,7 +902,8 @@ class DeliverPlan final : public Plan {
     const double out = std::max(physics::dot(b - origin, normal()) - 0.15, 0.55);
     const Vec2 line = origin + along * b_along + normal() * out;
     push_from_ = line - push_dir_ * 0.62;
-    push_to_ = line + push_dir_ * 1.3;
+    push_to_ = line + push_dir_ * 2.0;
+    ++pushes_;
     put_down_at_ = destination().cellCentre(*cell_) + normal() * 3.3;
     push_step_ = 0;
     blocked_ = false;
@@ -905,9 +911,16 @@ class DeliverPlan final : public Plan {
   }
 
   /// Pushes a dead robot out of the lanes (see startPushAside), then fetches the block again.
-  /// Steps: 0 put the block down, 1 beside the blocker a metre out, 2 in to the start point, 3
-  /// push, 4 done.
+  /// Steps: 0 put the block down, 5 back away from it, 1 beside the blocker a metre out, 2 in
+  /// to the start point, 3 push, 4 done. The block put down lies between the robot and the
+  /// row, so the robot first backs off it (else it drives into it on the way to the blocker),
+  /// and a stall on the way is met with a fresh start of the navigator, up to kPushTries
+  /// times (run r06 seed 4 gave up at the first).
   PlanStatus pushAside() {
+    // A failed robot hardly yields (its wheels are locked): one push moves it a few decimetres,
+    // and the lanes may take several. The first kMaxPushes pushes of a plan do not count as a
+    // lack of progress; later ones do, so that the plan still gives up in bounded time.
+    waiting_ = pushes_ <= kMaxPushes;
     switch (push_step_) {
       case 0: {
         const double d = nav_.drive(put_down_at_, env_.settings.cruise_speed, true);
@@ -917,6 +930,17 @@ class DeliverPlan final : public Plan {
             estimate_ = *held;
           }
           env_.caps.prod->drop();
+          const Vec2 pos = env_.caps.location->position();
+          back_to_ = pos + normalized(pos - estimate_) * 0.5;
+          push_step_ = 5;
+          push_tries_ = 0;
+          nav_.reset();
+        }
+        return PlanStatus::kRunning;
+      }
+      case 5: {
+        const double d = nav_.drive(back_to_, env_.settings.dock_speed * 2.0, false);
+        if (d < 0.08 || nav_.stalled()) {
           push_step_ = 1;
           nav_.reset();
         }
@@ -929,7 +953,8 @@ class DeliverPlan final : public Plan {
           push_step_ = 2;
           nav_.reset();
         } else if (nav_.stalled()) {
-          push_step_ = 4;
+          push_step_ = ++push_tries_ < kPushTries ? 1 : 4;
+          nav_.reset();
         }
         return PlanStatus::kRunning;
       }
@@ -1111,6 +1136,9 @@ class DeliverPlan final : public Plan {
   Vec2 push_to_;
   Vec2 put_down_at_;
   int push_step_ = 0;
+  int push_tries_ = 0;
+  int pushes_ = 0;  ///< Pushes of a blocker started by this plan.
+  Vec2 back_to_;    ///< Where the robot backs to after putting its block down to push.
   int search_ring_ = 0;
   int search_point_ = 0;
 };
@@ -1131,8 +1159,7 @@ class IdlePlan final : public Plan {
     for (caps::StructureStatus* st : detail::structures(env_.caps)) {
       const Vec2 closest = detail::closestOnRow(*st, pos);
       if (dist(pos, closest) < kClearance) {
-        nav_.drive(closest + st->approachNormal() * (kClearance + 0.2),
-                   env_.settings.cruise_speed * 0.5, true);
+        nav_.drive(freeSpotOutside(*st, closest), env_.settings.cruise_speed * 0.5, true);
         return PlanStatus::kRunning;
       }
     }
@@ -1167,6 +1194,40 @@ class IdlePlan final : public Plan {
   std::string_view phase() const override { return "idle"; }
 
  private:
+  /// Where to wait out of `st`'s clearance: straight out from `closest`, or, when another robot
+  /// stands there (a dead one, or one fetching a block there), kSpacing or twice that along the
+  /// row, on this robot's side first. (Run r06 seed 4: an idle robot kept pressing towards the
+  /// spot where a constructor stood to take a block beside a dead robot, and neither moved.)
+  Vec2 freeSpotOutside(const caps::StructureStatus& st, Vec2 closest) const {
+    const Vec2 out = closest + st.approachNormal() * (kClearance + 0.2);
+    if (env_.caps.sonar == nullptr) {
+      return out;
+    }
+    const Vec2 pos = env_.caps.location->position();
+    const Vec2 along = st.geometry().direction;
+    const double side = physics::dot(pos - closest, along) < 0.0 ? -1.0 : 1.0;
+    const auto scan = env_.caps.sonar->scan();
+    const auto taken = [&](Vec2 p) {
+      for (const auto& r : scan) {
+        if (r.kind == HitKind::Robot) {
+          const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+          if (dist(r.point + dir * env_.settings.robot_radius, p) < kSpacing * 0.5) {
+            return true;
+          }
+        }
+      }
+      return false;
+    };
+    for (const double k : {0.0, side, -side, 2.0 * side, -2.0 * side}) {
+      const Vec2 p = detail::clampInto(out + along * (k * kSpacing), env_.settings.arena,
+                                       env_.settings.robot_radius + 0.3);
+      if (!taken(p)) {
+        return p;
+      }
+    }
+    return out;
+  }
+
   /// Idle robots keep this far (m) from every row of cells: beyond the staging points (1.3 m),
   /// the queue in front of them (2.8 m) and the backing-off robots (2.4 m).
   static constexpr double kClearance = 4.0;

@@ -121,3 +121,16 @@ TEST_CASE("idle robots standing shoulder to shoulder spread out to leave a passa
   CHECK(length(rig.me().vel) == 0.0);
   CHECK(dist(rig.pos(), at) < 1e-9);
 }
+
+TEST_CASE("an idle robot leaving a lane waits beside a robot standing where it would wait") {
+  // A dead robot stands on the spot straight out from B tower cell 1 where the idle robot would
+  // wait (4.2 m out); the idle robot waits 1.6 m along the row instead of pressing against it.
+  Rig rig({9.0, 7.4});
+  const std::uint32_t dead = rig.world.addRobot({9.0, 6.3});
+  auto plan = makeIdlePlan(rig.env);
+  plan->start(task("idle"));
+  CHECK(rig.run(*plan, 600) == PlanStatus::kRunning);
+  CHECK(dist(rig.pos(), rig.world.robot(dead).pos) > 1.45);
+  CHECK(distanceToRow(rig.geometry(StructureKind::BTower), rig.pos()) >= 3.7);
+  CHECK(dist(rig.world.robot(dead).pos, {9.0, 6.3}) < 0.05);
+}

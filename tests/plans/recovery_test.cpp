@@ -154,9 +154,10 @@ TEST_CASE("a lane that stays blocked makes the push give up after give_up_turns,
   });
   CHECK(s == PlanStatus::kUnachievable);
   CHECK(held);
-  // The way to the waiting point takes well under 300 turns; then 300 turns without progress.
+  // The way to the waiting point takes well under 300 turns; then 300 turns without progress,
+  // besides the time spent pushing the blocker, which does not count (a few pushes per plan).
   CHECK(rig.turns_run > 300);
-  CHECK(rig.turns_run < 900);
+  CHECK(rig.turns_run < 1200);
   CHECK_FALSE(rig.prod.held().has_value());
   CHECK(length(rig.me().vel) == 0.0);
   CHECK_FALSE(rig.world.cellOfBlock(StructureKind::Building, a).has_value());
