@@ -70,10 +70,13 @@ class LoadScenarioPlan final : public Plan {
 /// finder, and raise foundX(object, x, y) for the first block of type X that nobody has
 /// identified yet. Achieved then, or as soon as this robot knows that every object of type X has
 /// been found (by anyone), since no more can be. The sweep covers the search area in squares of
-/// kCoverCell: the robot heads for the centre of an unvisited square near it (nearest, give or
-/// take a random 2 m, so that searchers spread), marks the square it stands in as visited, and
-/// starts over once every square is visited. Random waypoints, as before, visit the middle of
-/// the area far more often than its edges.
+/// kCoverCell: the robot heads for the centre of an unvisited square, marks a square visited
+/// once it passes within kSeenFromCentre of its centre (or gives up reaching it), and starts
+/// over once every square is visited. The next square is the nearest unvisited one, counting
+/// each of its unvisited neighbours as kCoverCell / 2 further (so the sweep runs along the edge
+/// of what is left, a spiral, rather than leaving pockets to come back for), give or take a
+/// random metre and a half (so that searchers spread). One pass over a 28 m square takes about
+/// 2,500 turns.
 class FindObjectPlan final : public Plan {
  public:
   FindObjectPlan(const PlanEnv& env, BlockType type) : env_(env), type_(type), nav_(env) {}
@@ -91,25 +94,39 @@ class FindObjectPlan final : public Plan {
       nav_.stop();
       return PlanStatus::kAchieved;
     }
-    for (const auto& r : env_.caps.sonar->scan()) {
+    const auto scan = env_.caps.sonar->scan();
+    // The ray hits the block's face: its centre lies about half a block further on (exactly so
+    // only for a ray meeting the face square on).
+    const auto centreOf = [&](const caps::SonarReading& r) {
+      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+      return r.point + dir * (env_.settings.block_size * 0.5);
+    };
+    for (const auto& r : scan) {
       if (r.kind != HitKind::Block) {
         continue;
       }
-      // The ray hits the block's face: its centre lies about half a block further on.
-      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
-      const Vec2 centre = r.point + dir * (env_.settings.block_size * 0.5);
+      const Vec2 centre = centreOf(r);
       const auto seen = env_.caps.blob_finder->identify(centre, type_);
       if (seen && seen->newly_identified) {
+        // Reported: the middle one of the rays that hit this block this turn, which meets it
+        // nearest its middle and so most nearly square on.
+        std::vector<Vec2> centres;
+        for (const auto& o : scan) {
+          if (o.kind == HitKind::Block && o.id == r.id) {
+            centres.push_back(centreOf(o));
+          }
+        }
+        const Vec2 at = centres[centres.size() / 2];
         env_.events->raise(std::string("found") + letter(type_),
                            {{"object", std::to_string(seen->block.value)},
-                            {"x", formatNumber(centre.x)},
-                            {"y", formatNumber(centre.y)}});
+                            {"x", formatNumber(at.x)},
+                            {"y", formatNumber(at.y)}});
         nav_.stop();
         return PlanStatus::kAchieved;
       }
     }
     const Vec2 pos = env_.caps.location->position();
-    if (const auto c = squareOf(pos)) {
+    if (const auto c = squareOf(pos); c && dist(pos, squareCentre(*c)) < kSeenFromCentre) {
       visited_[static_cast<std::size_t>(*c)] = true;
     }
     if (!target_ || dist(pos, *target_) < 0.3 || nav_.stalled()) {
@@ -133,9 +150,11 @@ class FindObjectPlan final : public Plan {
   std::string_view phase() const override { return "search"; }
 
  private:
-  /// Side of a square of the sweep, m: a robot through its centre sees a block anywhere in it
-  /// with the sonar (within 1.4 m).
-  static constexpr double kCoverCell = 2.0;
+  /// Side of a square of the sweep, m. A robot driving straight sees, with its rays 22.5
+  /// degrees apart and 3 m long, every block up to 2.7 m either side of its path; driven through
+  /// within kSeenFromCentre of the centre, the whole square is within that.
+  static constexpr double kCoverCell = 4.0;
+  static constexpr double kSeenFromCentre = 0.7;
 
   Vec2 squareCentre(int c) const {
     const auto& a = env_.settings.search_area;
@@ -163,13 +182,31 @@ class FindObjectPlan final : public Plan {
       if (visited_[static_cast<std::size_t>(c)]) {
         continue;
       }
-      const double cost = dist(pos, squareCentre(c)) + env_.rng->uniform(0.0, 2.0);
+      const double cost = dist(pos, squareCentre(c)) + 0.5 * kCoverCell * unvisitedAround(c) +
+                          env_.rng->uniform(0.0, 1.5);
       if (cost < best_cost) {
         best_cost = cost;
         best = c;
       }
     }
     return squareCentre(best);
+  }
+
+  /// How many of square `c`'s four neighbours in the grid are unvisited.
+  int unvisitedAround(int c) const {
+    const int col = c % cols_;
+    const int row = c / cols_;
+    int n = 0;
+    for (const auto [dc, dr] :
+         {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+      const int cc = col + dc;
+      const int rr = row + dr;
+      if (cc >= 0 && cc < cols_ && rr >= 0 && rr < rows_ &&
+          !visited_[static_cast<std::size_t>(rr * cols_ + cc)]) {
+        ++n;
+      }
+    }
+    return n;
   }
 
   const PlanEnv& env_;
@@ -214,6 +251,7 @@ class DeliverPlan final : public Plan {
     valid_ = x && y && object;
     grab_attempts_ = 0;
     regrips_ = 0;
+    pushes_ = 0;
     side_ = 0;
     cell_.reset();
     progress_turn_ = started_;
@@ -367,6 +405,10 @@ class DeliverPlan final : public Plan {
   };
   /// A robot that has stood this long (turns) on the only free lanes is pushed aside.
   static constexpr int kPushAsideTurns = 300;
+  /// Stalls on the way to the blocker before the push is given up.
+  static constexpr int kPushTries = 4;
+  /// Pushes of a blocker per plan that do not count as a lack of progress (see pushAside).
+  static constexpr int kMaxPushes = 4;
   /// A lane (the way from a cell's staging point into the cell) is taken while another robot's
   /// centre is within kLaneTaken (m) of its staging point: a robot and a carried block are
   /// 0.7 m wide together. Another lane counts as clear only beyond kLaneClear, so that sensing
@@ -860,7 +902,8 @@ class DeliverPlan final : public Plan {
     const double out = std::max(physics::dot(b - origin, normal()) - 0.15, 0.55);
     const Vec2 line = origin + along * b_along + normal() * out;
     push_from_ = line - push_dir_ * 0.62;
-    push_to_ = line + push_dir_ * 1.3;
+    push_to_ = line + push_dir_ * 2.0;
+    ++pushes_;
     put_down_at_ = destination().cellCentre(*cell_) + normal() * 3.3;
     push_step_ = 0;
     blocked_ = false;
@@ -868,9 +911,16 @@ class DeliverPlan final : public Plan {
   }
 
   /// Pushes a dead robot out of the lanes (see startPushAside), then fetches the block again.
-  /// Steps: 0 put the block down, 1 beside the blocker a metre out, 2 in to the start point, 3
-  /// push, 4 done.
+  /// Steps: 0 put the block down, 5 back away from it, 1 beside the blocker a metre out, 2 in
+  /// to the start point, 3 push, 4 done. The block put down lies between the robot and the
+  /// row, so the robot first backs off it (else it drives into it on the way to the blocker),
+  /// and a stall on the way is met with a fresh start of the navigator, up to kPushTries
+  /// times (run r06 seed 4 gave up at the first).
   PlanStatus pushAside() {
+    // A failed robot hardly yields (its wheels are locked): one push moves it a few decimetres,
+    // and the lanes may take several. The first kMaxPushes pushes of a plan do not count as a
+    // lack of progress; later ones do, so that the plan still gives up in bounded time.
+    waiting_ = pushes_ <= kMaxPushes;
     switch (push_step_) {
       case 0: {
         const double d = nav_.drive(put_down_at_, env_.settings.cruise_speed, true);
@@ -880,6 +930,17 @@ class DeliverPlan final : public Plan {
             estimate_ = *held;
           }
           env_.caps.prod->drop();
+          const Vec2 pos = env_.caps.location->position();
+          back_to_ = pos + normalized(pos - estimate_) * 0.5;
+          push_step_ = 5;
+          push_tries_ = 0;
+          nav_.reset();
+        }
+        return PlanStatus::kRunning;
+      }
+      case 5: {
+        const double d = nav_.drive(back_to_, env_.settings.dock_speed * 2.0, false);
+        if (d < 0.08 || nav_.stalled()) {
           push_step_ = 1;
           nav_.reset();
         }
@@ -892,7 +953,8 @@ class DeliverPlan final : public Plan {
           push_step_ = 2;
           nav_.reset();
         } else if (nav_.stalled()) {
-          push_step_ = 4;
+          push_step_ = ++push_tries_ < kPushTries ? 1 : 4;
+          nav_.reset();
         }
         return PlanStatus::kRunning;
       }
@@ -1074,6 +1136,9 @@ class DeliverPlan final : public Plan {
   Vec2 push_to_;
   Vec2 put_down_at_;
   int push_step_ = 0;
+  int push_tries_ = 0;
+  int pushes_ = 0;  ///< Pushes of a blocker started by this plan.
+  Vec2 back_to_;    ///< Where the robot backs to after putting its block down to push.
   int search_ring_ = 0;
   int search_point_ = 0;
 };
@@ -1094,8 +1159,7 @@ class IdlePlan final : public Plan {
     for (caps::StructureStatus* st : detail::structures(env_.caps)) {
       const Vec2 closest = detail::closestOnRow(*st, pos);
       if (dist(pos, closest) < kClearance) {
-        nav_.drive(closest + st->approachNormal() * (kClearance + 0.2),
-                   env_.settings.cruise_speed * 0.5, true);
+        nav_.drive(freeSpotOutside(*st, closest), env_.settings.cruise_speed * 0.5, true);
         return PlanStatus::kRunning;
       }
     }
@@ -1130,6 +1194,40 @@ class IdlePlan final : public Plan {
   std::string_view phase() const override { return "idle"; }
 
  private:
+  /// Where to wait out of `st`'s clearance: straight out from `closest`, or, when another robot
+  /// stands there (a dead one, or one fetching a block there), kSpacing or twice that along the
+  /// row, on this robot's side first. (Run r06 seed 4: an idle robot kept pressing towards the
+  /// spot where a constructor stood to take a block beside a dead robot, and neither moved.)
+  Vec2 freeSpotOutside(const caps::StructureStatus& st, Vec2 closest) const {
+    const Vec2 out = closest + st.approachNormal() * (kClearance + 0.2);
+    if (env_.caps.sonar == nullptr) {
+      return out;
+    }
+    const Vec2 pos = env_.caps.location->position();
+    const Vec2 along = st.geometry().direction;
+    const double side = physics::dot(pos - closest, along) < 0.0 ? -1.0 : 1.0;
+    const auto scan = env_.caps.sonar->scan();
+    const auto taken = [&](Vec2 p) {
+      for (const auto& r : scan) {
+        if (r.kind == HitKind::Robot) {
+          const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+          if (dist(r.point + dir * env_.settings.robot_radius, p) < kSpacing * 0.5) {
+            return true;
+          }
+        }
+      }
+      return false;
+    };
+    for (const double k : {0.0, side, -side, 2.0 * side, -2.0 * side}) {
+      const Vec2 p = detail::clampInto(out + along * (k * kSpacing), env_.settings.arena,
+                                       env_.settings.robot_radius + 0.3);
+      if (!taken(p)) {
+        return p;
+      }
+    }
+    return out;
+  }
+
   /// Idle robots keep this far (m) from every row of cells: beyond the staging points (1.3 m),
   /// the queue in front of them (2.8 m) and the backing-off robots (2.4 m).
   static constexpr double kClearance = 4.0;
