@@ -112,11 +112,13 @@ int main(int argc, char** argv) {
                   "(4 / robots with ACProd or BProd), rounded up to a thousand, at least 20000; "
                   "the default scenario gets 20000)")
       ->check(checked(app::checkMaxTurnsOption, "[1, 1e8]"));
-  run->add_option("--stall-turns", options.stall_turns,
-                  "end the run (exit 1) when no block came 0.5 m closer to its place, none was "
-                  "found or placed and no task reached a new state for this many turns; 0: never "
-                  "(default: max(3000, the plans' give-up time + 1000) = " +
-                      std::to_string(app::defaultStallTurns()) + ")")
+  run->add_option(
+         "--stall-turns", options.stall_turns,
+         "end the run (exit 1) when no block came 0.5 m closer to its place, none was "
+         "found or placed, no task reached a new state and no search covered new ground for "
+         "this many turns; 0: never "
+         "(default: max(3000, the plans' give-up time + 1000) = " +
+             std::to_string(app::defaultStallTurns()) + ")")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
   run->add_option("--log-dir", options.log_dir, "write per-agent DEMiR-CF logs here");

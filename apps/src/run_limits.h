@@ -6,6 +6,7 @@
 #include <set>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -35,13 +36,29 @@ std::string describeStuck(const physics::World& world, int placed, unsigned type
 /// Watches for progress, once per turn in the record phase. Progress is any of: a block comes
 /// 0.5 m closer to its place than it has ever been (A: the building; B and C: their tower, then
 /// the building), a block is identified, the finished part of the tower grows, a task is
-/// achieved, or a task reaches a state it has never been in (in any robot's view). A run with
-/// no progress for `window` turns cannot progress any more.
+/// achieved, a task reaches a state it has never been in (in any robot's view), or a robot that
+/// searches enters a square of the search area (kSquare a side, the sweep's squares) that it
+/// has not entered since its search began: a sweep that still covers new ground is progress,
+/// one that goes over the same ground again is not. A run with no progress for `window` turns
+/// cannot progress any more.
+///
+/// Cheap at any team size: the (task, state) pairs seen are one bit mask per task, the blocks
+/// are looked at every kBlockPeriod turns (and never again once in place), and a searcher costs
+/// one bit per square of its own sweep.
 class ProgressWatch {
  public:
+  /// Side of a square of the search area, m (the Find plans' sweep squares).
+  static constexpr double kSquare = 2.0;
+  /// The blocks are looked at every this many turns.
+  static constexpr core::Turn kBlockPeriod = 10;
+
   ProgressWatch(const physics::World& world, core::Turn window);
 
   void taskState(const core::TaskId& task, core::TaskState state, core::Turn now);
+  /// Robot `robot` (an index) starts a search: its sweep starts over.
+  void searchStarted(std::size_t robot);
+  /// Robot `robot`, searching, stands at `p` this turn.
+  void searching(std::size_t robot, physics::Vec2 p, core::Turn now);
   /// True once `window` turns passed without progress. REQUIRES: called once per turn.
   bool stalled(const physics::World& world, int placed, int achieved);
   core::Turn window() const { return window_; }
@@ -51,11 +68,15 @@ class ProgressWatch {
 
   core::Turn window_;
   core::Turn last_progress_ = 0;
-  std::vector<double> best_;  ///< Per block, the lowest potential so far.
+  std::vector<double> best_;  ///< Per block, the lowest potential so far (0: in place).
   int placed_ = 0;
   int achieved_ = 0;
   int identified_ = 0;
-  std::set<std::pair<core::TaskId, core::TaskState>> seen_;
+  std::unordered_map<std::string, unsigned> seen_;  ///< Task id -> bit per TaskState seen.
+  physics::Rect area_;
+  int cols_ = 1;
+  int rows_ = 1;
+  std::vector<std::vector<bool>> swept_;  ///< Per robot, the squares of its current sweep.
 };
 
 }  // namespace collbing::app::detail

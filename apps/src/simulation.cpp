@@ -136,9 +136,15 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     view.afterTurn(trace, world, robots, false);
   }
 
+  /// A Find-object-X task: its plan sweeps the search area.
+  static bool isSearch(const core::Task& task) { return task.kind.rfind("Find-", 0) == 0; }
+
   // --- RobotEvents ------------------------------------------------------------------------
   void planStarted(const std::string& robot, const core::Task& task) override {
     trace.write(world.turn(), {{"type", "plan_start"}, {"robot", robot}, {"task", task.id.value}});
+    if (isSearch(task)) {
+      progress.searchStarted(by_name.at(robot)->id().value);
+    }
   }
   void planStopped(const std::string& robot, const core::Task& task,
                    std::string_view why) override {
@@ -402,10 +408,15 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         over = true;
       }
     }
+    for (const auto& r : robots) {
+      if (!r->failed() && r->executing() && isSearch(*r->executing())) {
+        progress.searching(r->id().value, world.robotPosition(r->id()), world.turn());
+      }
+    }
     if (!over && progress.stalled(world, check.placed, static_cast<int>(achieved.size()))) {
       reason = "no progress for " + std::to_string(progress.window()) +
                " turns (no block came closer to its place, none was found or placed, no task "
-               "reached a new state): " +
+               "reached a new state, no search covered new ground): " +
                stuck(0b111);
       over = true;
     }

@@ -64,7 +64,7 @@ collbing_cli_test("failing every BAgent ends early saying B blocks cannot be pus
                   "B blocks cannot be pushed: no living robot has BProd"
                   run --fail b1@100 --fail b2@100)
 collbing_cli_test("a run that cannot progress ends early naming the blocks and robots" 1
-                  "no progress for 500 turns .*robots that can move them: ac1 idle, ac2 Find-object-B, b1 idle"
+                  "no progress for 500 turns .*robots that can move them: ac1 idle, ac2 idle, b1 idle"
                   run --agents tests/apps/data/no-ac-prod-agents.xml --stall-turns 500)
 collbing_cli_test("the summary prints as one JSON object" 0
                   "^\\{\"completed\":true,\"turns\":[0-9]+,\"sim_seconds\"" run --json)

@@ -3,6 +3,8 @@
 #include "collbing/app/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
+#include "collbing/physics/environment.h"
+#include "run_limits.h"
 
 using namespace collbing;
 using namespace collbing::app;
@@ -103,4 +105,57 @@ TEST_CASE("a run that becomes impossible names the blocks left and the failed ro
         "A block 0 at (3.0, 6.0), A block 1 at (10.0, 9.0) not found, A block 2 at (16.5, 13.0) "
         "not found, C block 5 at (8.5, 4.0) not found, C block 6 at (13.0, 10.5) not found; "
         "robots that can move them: ac1 failed, ac2 failed");
+}
+
+namespace {
+/// A 10 x 10 arena, search area (0, 0)..(10, 10), one A block far from the building.
+physics::World quietWorld() {
+  physics::EnvironmentDef env;
+  env.arena_width = 10;
+  env.arena_height = 10;
+  env.search_area = {{0, 0}, {10, 10}};
+  env.building.origin = {3, 8};
+  env.building.cell_count = 3;
+  env.b_tower.origin = {8, 8};
+  env.c_tower.origin = {1, 8};
+  env.blocks = {{physics::BlockType::A, {5, 2}, 0.0}};
+  return physics::World(env);
+}
+/// Steps `world` `turns` times, reporting robot 0 searching at the point `at(turn)` each turn;
+/// returns the first turn at which the watch says stalled, or 0.
+template <class At>
+core::Turn firstStall(physics::World& world, app::detail::ProgressWatch& watch, int turns, At at) {
+  for (int i = 0; i < turns; ++i) {
+    world.step();
+    watch.searching(0, at(world.turn()), world.turn());
+    if (watch.stalled(world, 0, 0)) {
+      return world.turn();
+    }
+  }
+  return 0;
+}
+}  // namespace
+
+TEST_CASE("a search that still sweeps new squares is progress, going over its own ground is not") {
+  physics::World world = quietWorld();
+  app::detail::ProgressWatch watch(world, 100);
+  watch.searchStarted(0);
+  // A new 2 m square every 50 turns, 25 squares in all (turns 1..1250): never stalled.
+  const auto sweep = [](core::Turn t) {
+    const int square = std::min<int>(24, static_cast<int>((t - 1) / 50));
+    return physics::Vec2{1.0 + 2.0 * (square % 5), 1.0 + 2.0 * (square / 5)};
+  };
+  CHECK(firstStall(world, watch, 1250, sweep) == 0);
+  // The sweep is over: the last square was entered at turn 1201, stalled 100 turns later.
+  CHECK(firstStall(world, watch, 200, sweep) == 1301);
+}
+
+TEST_CASE("a search that starts over counts its squares again") {
+  physics::World world = quietWorld();
+  app::detail::ProgressWatch watch(world, 100);
+  const auto corner = [](core::Turn) { return physics::Vec2{1.0, 1.0}; };
+  CHECK(firstStall(world, watch, 150, corner) == 101);
+  watch.searchStarted(0);
+  // The first square of the new search is new (turn 102), then nothing more.
+  CHECK(firstStall(world, watch, 150, corner) == 202);
 }
