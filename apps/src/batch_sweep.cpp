@@ -462,7 +462,8 @@ void readGenerate(XmlReader& r, const pugi::xml_node& scenario, ScenarioSpec& s)
     if (!s.files.environment.empty() || !s.files.agents.empty()) {
       r.error(g, "a generated scenario has no 'environment' or 'agents' file");
     }
-    r.onlyAttributes(g, {"robots", "team", "blocks", "arena", "layout", "placement", "seed"});
+    r.onlyAttributes(
+        g, {"robots", "team", "blocks", "arena", "layout", "placement", "obstacles", "seed"});
     GeneratorOptions o;
     const bool has_robots = static_cast<bool>(g.attribute("robots"));
     if (has_robots) {
@@ -508,6 +509,9 @@ void readGenerate(XmlReader& r, const pugi::xml_node& scenario, ScenarioSpec& s)
         r.error(
             g, "attribute 'placement' = \"" + std::string(a.value()) + "\" must be rows or random");
       }
+    }
+    if (g.attribute("obstacles")) {
+      o.obstacles = static_cast<int>(r.integer(g, "obstacles", 0, 0, 10000));
     }
     if (g.attribute("seed")) {
       o.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, std::int64_t{1} << 62));

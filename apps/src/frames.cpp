@@ -57,6 +57,7 @@ class OsMesaFrames final : public FrameRecorder {
     s.arena_width = env.arena_width;
     s.arena_height = env.arena_height;
     s.wall_thickness = env.wall_thickness;
+    s.obstacles = env.obstacles;
     s.structures = {
         {"building site", env.building}, {"B tower", env.b_tower}, {"C tower", env.c_tower}};
     for (auto b : world.blocks()) {

@@ -282,6 +282,59 @@ struct Builder {
     return true;
   }
 
+  bool freeOfObstacles(Vec2 p, double clearance) const {
+    for (const Rect& r : env.obstacles) {
+      if (distToRect(p, r) < clearance) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// Boxes at random, each obstacle_gap from the walls, the keep-outs, the robots' rows and each
+  /// other: the free floor stays one connected region with passages a carrying robot fits
+  /// through, so every block (kept block_obstacle from every box) stays reachable.
+  bool obstacles() {
+    if (o.obstacles < 0) {
+      return fail("--obstacles must not be negative");
+    }
+    core::Rng rng(core::Rng::deriveSeed(o.seed, "scenario_obstacles"));
+    const double g = c.obstacle_gap;
+    const double floor_y = o.placement == Placement::kRows ? top_robot + env.robots.radius : 0.0;
+    for (int i = 0; i < o.obstacles; ++i) {
+      bool ok = false;
+      for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
+        const double w = mm(rng.uniform(c.obstacle_min, c.obstacle_max));
+        const double h = mm(rng.uniform(c.obstacle_min, c.obstacle_max));
+        const double x0 = g, x1 = env.arena_width - g - w;
+        const double y0 = floor_y + g, y1 = env.arena_height - g - h;
+        if (x1 < x0 || y1 < y0) {
+          continue;
+        }
+        const Vec2 lo{mm(rng.uniform(x0, x1)), mm(rng.uniform(y0, y1))};
+        const Rect box{lo, {lo.x + w, lo.y + h}};
+        ok = box.max.x <= env.arena_width - g && box.max.y <= env.arena_height - g &&
+             box.min.y >= floor_y + g;
+        for (const Rect& r : keep_out) {
+          ok = ok && rectsApart(box, r, g);
+        }
+        for (const Rect& r : env.obstacles) {
+          ok = ok && rectsApart(box, r, g);
+        }
+        if (ok) {
+          env.obstacles.push_back(box);
+        }
+      }
+      if (!ok) {
+        return fail("only " + std::to_string(i) + " of " + std::to_string(o.obstacles) +
+                    " obstacles fit the free floor (" + num(g) +
+                    " m from the walls, the structures, the robots' rows and each other); make "
+                    "the arena larger or ask for fewer");
+      }
+    }
+    return true;
+  }
+
   /// The bench family (row layout, robots in rows): blocks uniform in the band between the
   /// robots and the row, as bench/mission_bench has always drawn them.
   bool benchBlocks() {
@@ -303,7 +356,10 @@ struct Builder {
                       rng.uniform(y0 + 0.5, y1 - 0.5)};
         },
         // In arenas narrower than 20 m the 5% margin is less than the wall clearance.
-        [&](Vec2 p) { return p.x >= c.block_wall && p.x <= width - c.block_wall; });
+        [&](Vec2 p) {
+          return p.x >= c.block_wall && p.x <= width - c.block_wall &&
+                 freeOfObstacles(p, c.block_obstacle);
+        });
   }
 
   /// Places every block at the first of up to kAttempts points from `draw` that `fits` and
@@ -360,7 +416,9 @@ struct Builder {
           return Vec2{mm(rng.uniform(c.block_wall, width - c.block_wall)),
                       mm(rng.uniform(lo_y, height - c.block_wall))};
         },
-        [&](Vec2 p) { return freeOfStructures(p, half + 0.1); });
+        [&](Vec2 p) {
+          return freeOfStructures(p, half + 0.1) && freeOfObstacles(p, c.block_obstacle);
+        });
   }
 
   /// Robots anywhere on the free floor, clear of blocks, structures and each other.
@@ -379,8 +437,8 @@ struct Builder {
         for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
           const Vec2 p{mm(rng.uniform(c.robot_wall, width - c.robot_wall)),
                        mm(rng.uniform(c.robot_wall, height - c.robot_wall))};
-          if (freeOfStructures(p, env.robots.radius) && robots.clear(p, c.robot_robot) &&
-              blocks_set.clear(p, c.robot_block)) {
+          if (freeOfStructures(p, env.robots.radius) && freeOfObstacles(p, c.robot_obstacle) &&
+              robots.clear(p, c.robot_robot) && blocks_set.clear(p, c.robot_block)) {
             a.position = p;
             a.heading = std::round(rng.uniform(-kPi, kPi) * 10000.0) / 10000.0;
             robots.add(p);
@@ -423,12 +481,13 @@ struct Builder {
     env.seed = o.seed;
     core::Rng structure_rng(core::Rng::deriveSeed(o.seed, "scenario_structures"));
     if (o.placement == Placement::kRows) {
-      if (!robotRows() || !structures(structure_rng) || !robotsClearOfStructures()) {
+      if (!robotRows() || !structures(structure_rng) || !robotsClearOfStructures() ||
+          !obstacles()) {
         return false;
       }
       return o.layout == StructureLayout::kRow ? benchBlocks() : randomBlocks();
     }
-    return structures(structure_rng) && randomBlocks() && randomRobots();
+    return structures(structure_rng) && obstacles() && randomBlocks() && randomRobots();
   }
 };
 
@@ -521,6 +580,18 @@ std::string environmentXml(const physics::EnvironmentDef& e, std::string_view co
   structureXml(out, "building", e.building);
   structureXml(out, "bTower", e.b_tower);
   structureXml(out, "cTower", e.c_tower);
+  for (const auto& box : e.obstacles) {
+    // The size in millimetres when that reads back as the same box (as the generator's do).
+    const auto side = [](double lo, double hi) {
+      return lo + mm(hi - lo) == hi ? mm(hi - lo) : hi - lo;
+    };
+    out << "  <obstacle";
+    attr(out, "x", box.min.x);
+    attr(out, "y", box.min.y);
+    attr(out, "width", side(box.min.x, box.max.x));
+    attr(out, "height", side(box.min.y, box.max.y));
+    out << "/>\n";
+  }
   out << "</environment>\n";
   return out.str();
 }
@@ -660,8 +731,11 @@ std::string describeOptions(const GeneratorOptions& o) {
   if (o.arena) {
     out << " --arena " << num((*o.arena)[0]) << 'x' << num((*o.arena)[1]);
   }
-  out << " --layout " << layoutName(o.layout) << " --placement " << placementName(o.placement)
-      << " --seed " << o.seed;
+  out << " --layout " << layoutName(o.layout) << " --placement " << placementName(o.placement);
+  if (o.obstacles != 0) {
+    out << " --obstacles " << o.obstacles;
+  }
+  out << " --seed " << o.seed;
   return out.str();
 }
 

@@ -94,7 +94,10 @@ int runScenario(ScenarioArgs& a, bool robots_given) {
             << " A + " << e.count(physics::BlockType::B) << " B + "
             << e.count(physics::BlockType::C) << " C blocks, arena " << e.arena_width << " x "
             << e.arena_height << " m (" << layoutName(o.layout) << " layout, "
-            << placementName(o.placement) << " placement, seed " << o.seed << ")\n"
+            << placementName(o.placement) << " placement, "
+            << (e.obstacles.empty() ? std::string()
+                                    : std::to_string(e.obstacles.size()) + " obstacles, ")
+            << "seed " << o.seed << ")\n"
             << "run it: collbing run --env " << env_path.string() << " --agents "
             << agents_path.string() << "\n";
   return 0;
@@ -122,6 +125,10 @@ ExtraCommand addScenarioCommand(CLI::App& cli) {
   c->add_option("--placement", args->placement,
                 "rows (robots in rows along the south wall, blocks above them) or random "
                 "(robots and blocks anywhere, with clearances)");
+  c->add_option("--obstacles", args->options.obstacles,
+                "static boxes (sides 1 to 2.5 m) at random on the free floor, 2 m from the "
+                "walls, the structures, the robots' rows and each other (default 0)")
+      ->check(CLI::Range(0, 10000));
   c->add_option("--seed", args->options.seed, "seed of every random position (default 1)");
   c->add_option("--out", args->out, "folder to write environment.xml and agents.xml into")
       ->required();

@@ -127,6 +127,56 @@ void readSearchArea(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& en
   }
 }
 
+void readObstacle(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env) {
+  r.onlyAttributes(node, {"x", "y", "width", "height"});
+  const std::optional<double> x = r.real(node, "x", kCoordinate);
+  const std::optional<double> y = r.real(node, "y", kCoordinate);
+  const std::optional<double> w = r.real(node, "width", Bounds::positiveUpTo(limits::kMaxArena));
+  const std::optional<double> h = r.real(node, "height", Bounds::positiveUpTo(limits::kMaxArena));
+  if (x && y && w && h) {
+    const Rect box{{*x, *y}, {*x + *w, *y + *h}};
+    if (!(env.arena().contains(box.min) && env.arena().contains(box.max))) {
+      r.error(node, "must lie inside the arena");
+    }
+    env.obstacles.push_back(box);
+  }
+}
+
+/// True when the interiors of `s` and the axis-aligned `box` intersect (separating axes: x, y
+/// and the square's two sides).
+bool overlapsBox(const Square& s, const Rect& box) {
+  const double c = std::cos(s.angle), n = std::sin(s.angle);
+  const Vec2 u{c, n}, v{-n, c};
+  const double h = 0.5 * s.size;
+  const Vec2 corners[4] = {s.centre + u * h + v * h, s.centre + u * h - v * h,
+                           s.centre - u * h + v * h, s.centre - u * h - v * h};
+  const Vec2 box_corners[4] = {box.min, {box.max.x, box.min.y}, box.max, {box.min.x, box.max.y}};
+  const auto apart = [&](Vec2 axis) {
+    double s0 = 1e300, s1 = -1e300, b0 = 1e300, b1 = -1e300;
+    for (const Vec2& p : corners) {
+      const double d = p.x * axis.x + p.y * axis.y;
+      s0 = std::min(s0, d);
+      s1 = std::max(s1, d);
+    }
+    for (const Vec2& p : box_corners) {
+      const double d = p.x * axis.x + p.y * axis.y;
+      b0 = std::min(b0, d);
+      b1 = std::max(b1, d);
+    }
+    return s1 <= b0 || b1 <= s0;
+  };
+  return !(apart({1.0, 0.0}) || apart({0.0, 1.0}) || apart(u) || apart(v));
+}
+
+bool overlapsObstacles(const Square& sq, const EnvironmentDef& env) {
+  for (const Rect& box : env.obstacles) {
+    if (overlapsBox(sq, box)) {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Reads one structure; `default_cells` is used when the cells attribute is absent.
 bool readStructure(XmlReader& r, const pugi::xml_node& node, StructureDef& s) {
   r.onlyAttributes(
@@ -260,6 +310,7 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   slots[2].element = "cTower";
   slots[2].def = &env.c_tower;
 
+  std::vector<pugi::xml_node> obstacle_nodes;
   for (const pugi::xml_node child : root.children()) {
     if (child.type() != pugi::node_element) {
       continue;
@@ -274,6 +325,8 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
       readRobots(r, child, env.robots);
     } else if (name == "blocks") {
       readBlocks(r, child, env, fixed, random);
+    } else if (name == "obstacle") {
+      obstacle_nodes.push_back(child);
     } else if (name == "searchArea") {
       readSearchArea(r, child, env);
       have_search_area = true;
@@ -298,6 +351,10 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   }
   if (!have_arena) {
     r.error(root, "missing element <arena>");
+  }
+  // After the loop: an obstacle must lie inside the arena, wherever <arena> stands.
+  for (const pugi::xml_node& node : obstacle_nodes) {
+    readObstacle(r, node, env);
   }
   // Box2D moves no body more than kMaxStepTravel in one step: a faster robot would silently
   // be slowed down.
@@ -350,6 +407,12 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
                               ") is not entirely inside the arena");
       ok = false;
     }
+    if (overlapsObstacles(sq, env)) {
+      out.diagnostics.add(r.file(), b.line,
+                          "<block>: block at (" + detail::formatNumber(b.def.position.x) + ", " +
+                              detail::formatNumber(b.def.position.y) + ") overlaps an obstacle");
+      ok = false;
+    }
     for (const PlacedBlock& other : placed) {
       const Square osq{other.def.position, size, other.def.angle};
       if (mayOverlap(sq, osq) && overlaps(sq, osq)) {
@@ -394,6 +457,10 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
     for (int i = 0; i < slot.def->cell_count; ++i) {
       if (!insideRect(slot.def->cellSquare(i), arena)) {
         r.error(slot.node, "cell " + std::to_string(i) + " lies outside the arena");
+        break;
+      }
+      if (overlapsObstacles(slot.def->cellSquare(i), env)) {
+        r.error(slot.node, "cell " + std::to_string(i) + " overlaps an obstacle");
         break;
       }
     }
@@ -446,7 +513,8 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
           const Vec2 p{rng.uniform(area.min.x + h, area.max.x - h),
                        rng.uniform(area.min.y + h, area.max.y - h)};
           const Square sq{p, size + 2.0 * kRandomClearance, 0.0};
-          if (!overlapsAny(sq, placed, size, 0.0) && !overlapsStructures(sq, env)) {
+          if (!overlapsAny(sq, placed, size, 0.0) && !overlapsStructures(sq, env) &&
+              !overlapsObstacles(sq, env)) {
             placed.push_back({{q.type, p, 0.0}, q.line});
             done = true;
           }

@@ -396,6 +396,10 @@ World::World(const EnvironmentDef& env) : impl_(std::make_unique<Impl>(env)) {
   m.addWall(1, {0.5 * w, h + 0.5 * t}, {0.5 * w + t, 0.5 * t});
   m.addWall(2, {-0.5 * t, 0.5 * h}, {0.5 * t, 0.5 * h});
   m.addWall(3, {w + 0.5 * t, 0.5 * h}, {0.5 * t, 0.5 * h});
+  std::uint32_t wall = 4;
+  for (const Rect& box : env.obstacles) {
+    m.addWall(wall++, (box.min + box.max) * 0.5, (box.max - box.min) * 0.5);
+  }
   for (const BlockDef& b : env.blocks) {
     m.addBlock(b);
   }

@@ -138,6 +138,11 @@ class ScenePainter {
   void paint() {
     canvas_.clear(palette::kFloor);
     arena();
+    for (const physics::Rect& box : scene_.obstacles) {
+      const Vec2 a = px({box.min.x, box.max.y});
+      const Vec2 b = px({box.max.x, box.min.y});
+      pen_.rect(a.x, a.y, b.x, b.y, palette::kWall);
+    }
     for (const SceneStructure& s : scene_.structures) {
       structure(s);
     }

@@ -13,13 +13,15 @@ using namespace collbing::app;
 
 namespace {
 
-RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& allocator, double loss) {
+RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& allocator, double loss,
+                        int obstacles = 0) {
   auto load = loadScenario({});
   REQUIRE(load.scenario.has_value());
   GeneratorOptions o;
   o.robots = robots;
   o.placement = Placement::kRandom;
   o.seed = seed;
+  o.obstacles = obstacles;
   auto g = generateScenario(o);
   REQUIRE(g.scenario.has_value());
   load.scenario->environment = std::move(g.scenario->environment);
@@ -32,8 +34,9 @@ RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& alloc
   return sim.run();
 }
 
-void checkCompletes(int robots, std::uint64_t seed, const std::string& allocator, double loss) {
-  const RunSummary s = runGenerated(robots, seed, allocator, loss);
+void checkCompletes(int robots, std::uint64_t seed, const std::string& allocator, double loss,
+                    int obstacles = 0) {
+  const RunSummary s = runGenerated(robots, seed, allocator, loss, obstacles);
   INFO(robots << " robots, seed " << seed << ", " << allocator << ", loss " << loss << ": "
               << s.turns << " turns; " << s.reason);
   CHECK(s.completed);
@@ -69,4 +72,12 @@ TEST_CASE("a generated 12-robot scenario (seed 8) completes with DEMiR-CF with a
 TEST_CASE("generated 12-robot scenarios complete with the central planner") {
   checkCompletes(12, 5, "central", 0.0);
   checkCompletes(12, 8, "central", 0.0);
+}
+
+TEST_CASE("generated 6-robot scenarios with 4 obstacles complete with every allocator") {
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    for (const char* allocator : {"demircf", "central", "cbba"}) {
+      checkCompletes(6, seed, allocator, 0.0, 4);
+    }
+  }
 }

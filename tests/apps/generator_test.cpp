@@ -199,3 +199,97 @@ TEST_CASE("generated files load as a scenario") {
   CHECK(load.scenario->agents.agents.size() == 12);
   CHECK(load.scenario->environment.blocks.size() == 14);
 }
+
+namespace {
+double distToBox(physics::Vec2 p, const physics::Rect& r) {
+  const double dx = std::max({r.min.x - p.x, 0.0, p.x - r.max.x});
+  const double dy = std::max({r.min.y - p.y, 0.0, p.y - r.max.y});
+  return std::hypot(dx, dy);
+}
+bool boxesApart(const physics::Rect& a, const physics::Rect& b, double gap) {
+  return a.max.x + gap <= b.min.x || b.max.x + gap <= a.min.x || a.max.y + gap <= b.min.y ||
+         b.max.y + gap <= a.min.y;
+}
+}  // namespace
+
+TEST_CASE(
+    "obstacles keep 2 m from the walls, the structures, the robots' rows and each other, and "
+    "blocks and robots keep clear of them") {
+  for (const auto layout :
+       {StructureLayout::kRow, StructureLayout::kMiddle, StructureLayout::kScattered}) {
+    for (const auto placement : {Placement::kRows, Placement::kRandom}) {
+      for (const std::uint64_t seed : {1u, 2u, 3u}) {
+        GeneratorOptions o;
+        o.robots = 12;
+        o.layout = layout;
+        o.placement = placement;
+        o.obstacles = 6;
+        o.seed = seed;
+        const GeneratedScenario g = generate(o);
+        INFO(describeOptions(o));
+        const auto& e = g.environment;
+        REQUIRE(e.obstacles.size() == 6);
+        double top_robot = 0.0;
+        for (const auto& a : g.agents.agents) {
+          top_robot = std::max(top_robot, a.position.y);
+        }
+        for (std::size_t i = 0; i < e.obstacles.size(); ++i) {
+          const physics::Rect& box = e.obstacles[i];
+          CHECK(box.width() >= 1.0);
+          CHECK(box.width() <= 2.5 + 1e-9);
+          CHECK(box.height() >= 1.0);
+          CHECK(box.height() <= 2.5 + 1e-9);
+          CHECK(box.min.x >= 2.0);
+          CHECK(box.min.y >= 2.0);
+          CHECK(box.max.x <= e.arena_width - 2.0 + 1e-9);
+          CHECK(box.max.y <= e.arena_height - 2.0 + 1e-9);
+          if (placement == Placement::kRows) {
+            CHECK(box.min.y >= top_robot + 0.25 + 2.0 - 1e-9);
+          }
+          for (const auto* st : {&e.building, &e.b_tower, &e.c_tower}) {
+            for (int c = 0; c < st->cell_count; ++c) {
+              // Cell half-size, the 0.75 m margin and the 2 m gap.
+              CHECK(distToBox(st->cellCentre(c), box) >= 0.25 + 0.75 + 2.0 - 1e-9);
+            }
+          }
+          for (std::size_t j = 0; j < i; ++j) {
+            CHECK(boxesApart(box, e.obstacles[j], 2.0));
+          }
+          for (const auto& b : e.blocks) {
+            CHECK(distToBox(b.position, box) >= 1.5);
+          }
+          for (const auto& a : g.agents.agents) {
+            CHECK(distToBox(a.position, box) >= 0.75);
+          }
+        }
+        // The file reads back as the same boxes.
+        const auto env = physics::parseEnvironment(environmentXml(e, "test"), "env.xml");
+        REQUIRE(env.diagnostics.str() == "");
+        REQUIRE(env.environment->obstacles.size() == e.obstacles.size());
+        for (std::size_t i = 0; i < e.obstacles.size(); ++i) {
+          CHECK(env.environment->obstacles[i].min == e.obstacles[i].min);
+          CHECK(env.environment->obstacles[i].max == e.obstacles[i].max);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("obstacles that do not fit are refused with how many did") {
+  GeneratorOptions o;
+  o.robots = 6;
+  o.obstacles = 400;
+  const std::string why = refusal(o);
+  CHECK(why.rfind("only ", 0) == 0);
+  CHECK(why.find(" of 400 obstacles fit the free floor (2 m from the walls") != std::string::npos);
+}
+
+TEST_CASE("no obstacles by default: the generated family is unchanged") {
+  GeneratorOptions o;
+  o.robots = 12;
+  o.placement = Placement::kRandom;
+  CHECK(generate(o).environment.obstacles.empty());
+  CHECK(describeOptions(o) == "--robots 12 --layout row --placement random --seed 1");
+  o.obstacles = 3;
+  CHECK(describeOptions(o) == "--robots 12 --layout row --placement random --obstacles 3 --seed 1");
+}

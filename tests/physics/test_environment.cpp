@@ -397,3 +397,53 @@ TEST_CASE("an environment at the edge of every limit loads and steps in Box2D") 
   CHECK(p.x == doctest::Approx(1000.0 - 0.02).epsilon(1e-4));
   CHECK(p.y == doctest::Approx(500.0).epsilon(1e-4));
 }
+
+TEST_CASE("obstacles load as static boxes given by their south-west corner and size") {
+  std::string xml = smallEnvironment();
+  xml.insert(xml.find("</environment>"),
+             "  <obstacle x=\"4\" y=\"5\" width=\"1.5\" height=\"0.5\"/>\n"
+             "  <obstacle x=\"1\" y=\"6\" width=\"1\" height=\"1\"/>\n");
+  const EnvironmentLoad load = parseEnvironment(xml, "env.xml");
+  REQUIRE(load.environment.has_value());
+  REQUIRE(load.environment->obstacles.size() == 2);
+  const Rect& box = load.environment->obstacles[0];
+  CHECK(box.min.x == 4.0);
+  CHECK(box.min.y == 5.0);
+  CHECK(box.max.x == 5.5);
+  CHECK(box.max.y == 5.5);
+}
+
+TEST_CASE("an obstacle outside the arena, on a block or on a structure cell is reported") {
+  std::string xml = smallEnvironment();
+  xml.insert(xml.find("</environment>"),
+             "  <obstacle x=\"9\" y=\"1\" width=\"2\" height=\"1\"/>\n"          // line 10
+             "  <obstacle x=\"1.9\" y=\"2.9\" width=\"1\" height=\"1\"/>\n"      // line 11: block 4
+             "  <obstacle x=\"1.5\" y=\"8.5\" width=\"0.5\" height=\"0.5\"/>\n"  // line 12: cell 0
+             "  <obstacle x=\"1\" y=\"1\" width=\"0\" height=\"1\"/>\n");        // line 13
+  const EnvironmentLoad load = parseEnvironment(xml, "env.xml");
+  CHECK_FALSE(load.environment.has_value());
+  CHECK(load.diagnostics.mentions("env.xml:10: <obstacle>: must lie inside the arena"));
+  CHECK(load.diagnostics.mentions("env.xml:4: <block>: block at (2, 3) overlaps an obstacle"));
+  CHECK(load.diagnostics.mentions("env.xml:7: <building>: cell 0 overlaps an obstacle"));
+  CHECK(load.diagnostics.mentions("env.xml:13:"));
+}
+
+TEST_CASE("random blocks are never placed on an obstacle") {
+  const std::string xml = join({
+      R"(<environment seed="3">)",
+      R"(  <arena width="20" height="10"/>)",
+      R"(  <blocks size="0.4"><random type="A" count="30"/></blocks>)",
+      R"(  <searchArea x="1" y="1" width="6" height="6"/>)",
+      R"(  <obstacle x="1" y="1" width="6" height="3"/>)",
+      R"(  <building x="2" y="9" cells="30"/>)",
+      R"(  <bTower x="1" y="8"/>)",
+      R"(  <cTower x="3" y="8"/>)",
+      R"(</environment>)",
+  });
+  const EnvironmentLoad load = parseEnvironment(xml, "env.xml");
+  REQUIRE(load.environment.has_value());
+  REQUIRE(load.environment->blocks.size() == 30);
+  for (const BlockDef& b : load.environment->blocks) {
+    CHECK(b.position.y >= 4.2);
+  }
+}

@@ -287,3 +287,16 @@ TEST_CASE("a pushed block slides to a stop on the floor once the robot stops") {
   world.step();
   CHECK(world.blockPosition(BlockId{0}).x == doctest::Approx(stopped_at).epsilon(1e-6));
 }
+
+TEST_CASE("an obstacle stops a robot and a ray like a wall") {
+  EnvironmentDef env = testEnvironment();
+  env.obstacles = {{{2.0, 0.0}, {3.0, 2.0}}};
+  World world(env);
+  const RobotId r = world.addRobot({1.0, 1.0});
+  const RayHit hit = world.castRay(world.robotPosition(r), {1.0, 0.0}, 3.0, r);
+  CHECK(hit.kind == HitKind::Wall);
+  CHECK(hit.distance == doctest::Approx(1.0).epsilon(1e-4));
+  driveTo(world, r, {4.0, 1.0}, 60);
+  // The robot's edge rests against the box's west face.
+  CHECK(world.robotPosition(r).x == doctest::Approx(2.0 - env.robots.radius).epsilon(0.01));
+}

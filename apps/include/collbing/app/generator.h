@@ -40,6 +40,10 @@ struct GeneratorOptions {
   std::optional<std::array<double, 2>> arena;
   StructureLayout layout = StructureLayout::kRow;
   Placement placement = Placement::kRows;
+  /// Static boxes placed at random on the free floor (sides 1 to 2.5 m), each apart from the
+  /// walls, the structures, the robots' rows and each other, so that every block stays
+  /// reachable.
+  int obstacles = 0;
   std::uint64_t seed = 1;
 };
 
@@ -52,6 +56,11 @@ struct GeneratorClearances {
   double robot_wall = 0.75;        ///< Robot centre to wall.
   double robot_robot = 0.8;        ///< Robot centre to robot centre.
   double robot_block = 0.9;        ///< Robot centre to block centre.
+  double obstacle_gap = 2.0;       ///< Obstacle to wall, keep-out, robot row or obstacle.
+  double block_obstacle = 1.5;     ///< Block centre to obstacle (a robot fits behind it).
+  double robot_obstacle = 0.75;    ///< Robot centre to obstacle.
+  double obstacle_min = 1.0;       ///< Shortest side of an obstacle, m.
+  double obstacle_max = 2.5;       ///< Longest side of an obstacle, m.
 };
 
 struct GeneratedScenario {

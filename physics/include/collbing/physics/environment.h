@@ -90,6 +90,9 @@ struct EnvironmentDef {
   StructureDef building;
   StructureDef b_tower;
   StructureDef c_tower;
+  /// Static boxes on the floor, axis-aligned (<obstacle x y width height/>, x and y the
+  /// south-west corner): walls to robots, blocks and sensors alike.
+  std::vector<Rect> obstacles;
 
   Rect arena() const { return {{0.0, 0.0}, {arena_width, arena_height}}; }
   const StructureDef& structure(StructureKind kind) const;

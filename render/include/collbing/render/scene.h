@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "collbing/core/types.h"
+#include "collbing/physics/geometry.h"
 #include "collbing/physics/structure.h"
 
 namespace collbing::render {
@@ -87,6 +88,8 @@ struct Scene {
   double arena_height = 20.0;
   /// Walls of this thickness surround the floor on the outside.
   double wall_thickness = 0.5;
+  /// Static boxes on the floor (axis-aligned, m), drawn like the walls.
+  std::vector<physics::Rect> obstacles;
   /// Usually three: the building site, the B tower and the C tower.
   std::vector<SceneStructure> structures;
   std::vector<SceneBlock> blocks;
