@@ -383,3 +383,16 @@ TEST_CASE("command-line lists parse and reject bad values clearly") {
   CHECK(formatReal(0.25) == "0.25");
   CHECK(formatReal(0.1) == "0.1");
 }
+
+TEST_CASE("a generated scenario in an experiment file takes its obstacle count") {
+  const char* xml = R"(<experiment>
+  <scenario label="obs"><generate robots="12" placement="random" obstacles="5"/></scenario>
+</experiment>)";
+  const auto load = parseExperiment(xml, "e.xml", "configs/experiments");
+  INFO(load.diagnostics.str());
+  REQUIRE(load.sweep);
+  REQUIRE(load.sweep->scenarios.size() == 1);
+  REQUIRE(load.sweep->scenarios[0].generate);
+  CHECK(load.sweep->scenarios[0].generate->obstacles == 5);
+  CHECK(load.sweep->scenarios[0].generate->robots == 12);
+}
