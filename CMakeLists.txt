@@ -8,9 +8,12 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(CollbingTarget)
 
 option(COLLBING_BUILD_TESTS "Build the doctest suites" ${PROJECT_IS_TOP_LEVEL})
+# cmake --install: the DEMiR-CF and organization libraries as a package (cmake/CollbingInstall.cmake).
+option(COLLBING_INSTALL "Generate the install rules and the collbing package" ${PROJECT_IS_TOP_LEVEL})
 option(COLLBING_BUILD_ORGANIZATION "Build the GMoDS/OMACS organization layer" ON)
 option(COLLBING_BUILD_SIMULATOR "Build physics, capabilities, plans and apps (needs Box2D)" ON)
 # libFuzzer targets for every loader (fuzz/, docs/fuzzing.md). Clang only; every collbing
@@ -34,6 +37,8 @@ find_package(pugixml 1.11 REQUIRED CONFIG)
 
 add_subdirectory(core)
 if(COLLBING_BUILD_ORGANIZATION)
+  # The config toolkit every loader uses (organization and simulator; not DEMiR-CF itself).
+  add_subdirectory(core/configio)
   add_subdirectory(organization)
 endif()
 if(COLLBING_BUILD_SIMULATOR)
@@ -54,6 +59,10 @@ if(COLLBING_BUILD_SIMULATOR)
   if(COLLBING_BUILD_FUZZERS)
     add_subdirectory(fuzz)
   endif()
+endif()
+
+if(COLLBING_INSTALL)
+  include(CollbingInstall)
 endif()
 
 if(COLLBING_BUILD_TESTS)

@@ -36,7 +36,7 @@ target_include_directories(collbing_app
 target_link_libraries(collbing_app
   PUBLIC collbing::plans collbing::organization collbing::capabilities collbing::physics
          collbing::core nlohmann_json::nlohmann_json
-  PRIVATE pugixml::pugixml)
+  PRIVATE collbing::configio pugixml::pugixml)
 collbing_target_defaults(collbing_app)
 
 # Batch experiments (sweeps, CSV, statistics, plots): linked by collbing and tests/apps.
@@ -44,7 +44,8 @@ find_package(Threads REQUIRED)
 add_library(collbing_batch STATIC
   src/batch_csv.cpp src/batch_run.cpp src/batch_stats.cpp src/batch_sweep.cpp)
 target_include_directories(collbing_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(collbing_batch PUBLIC collbing_app PRIVATE pugixml::pugixml Threads::Threads)
+target_link_libraries(collbing_batch PUBLIC collbing_app
+                      PRIVATE collbing::configio pugixml::pugixml Threads::Threads)
 collbing_target_defaults(collbing_batch)
 
 # The viewer's page (apps/web/) compiled into the program: regenerated when a web file changes.

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "collbing/core/random.h"
+#include "collbing/base/random.h"
 #include "collbing/physics/world.h"
 
 namespace collbing::bench {
@@ -97,7 +97,7 @@ std::vector<Placement> placeRobots(const WanderConfig& c) {
   std::vector<Placement> out;
   out.reserve(static_cast<std::size_t>(c.robots));
   next.reserve(static_cast<std::size_t>(c.robots));
-  core::Rng rng(core::Rng::deriveSeed(c.seed, "wander-placement"));
+  base::Rng rng(base::Rng::deriveSeed(c.seed, "wander-placement"));
   auto cellOf = [&](double v) { return std::clamp(static_cast<int>(v / kCell), 0, cells - 1); };
   while (static_cast<int>(out.size()) < c.robots) {
     const Vec2 p{rng.uniform(margin, side - margin), rng.uniform(margin, side - margin)};

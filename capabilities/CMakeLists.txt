@@ -17,5 +17,6 @@ add_library(collbing_capabilities STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/default_configs.cpp)
 add_library(collbing::capabilities ALIAS collbing_capabilities)
 target_include_directories(collbing_capabilities PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(collbing_capabilities PUBLIC collbing::physics collbing::core)
+target_link_libraries(collbing_capabilities PUBLIC collbing::physics collbing::core
+                      PRIVATE collbing::configio)
 collbing_target_defaults(collbing_capabilities)

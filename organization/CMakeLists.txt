@@ -15,7 +15,7 @@ target_include_directories(collbing_organization PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(collbing_organization
   PUBLIC collbing::core
-  PRIVATE pugixml::pugixml)
+  PRIVATE collbing::configio pugixml::pugixml)
 collbing_target_defaults(collbing_organization)
 
 # collbing-org: validate models and print goal trees (the application's `collbing validate`

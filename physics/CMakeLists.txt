@@ -7,11 +7,11 @@ add_library(collbing_physics STATIC
   src/world.cpp)
 add_library(collbing::physics ALIAS collbing_physics)
 target_include_directories(collbing_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# pugixml is PUBLIC only because collbing/physics/detail/xml_reader.h (shared with the agents
-# loader) exposes it.
+# Its headers need only the vocabulary library (collbing::base), not DEMiR-CF; the environment
+# loader reads its file with the config toolkit (collbing::configio).
 target_link_libraries(collbing_physics
-  PUBLIC collbing::core pugixml::pugixml
-  PRIVATE box2d::box2d)
+  PUBLIC collbing::base
+  PRIVATE collbing::configio box2d::box2d)
 collbing_target_defaults(collbing_physics)
 
 # World replaces Box2D's b2Timer (its per-island profiler) with a no-op; see src/world.cpp.

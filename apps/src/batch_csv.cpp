@@ -5,11 +5,10 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
 
-#include "collbing/physics/detail/xml_reader.h"
+#include "collbing/configio/files.h"
+#include "collbing/configio/numbers.h"
 
 namespace collbing::app {
 
@@ -279,7 +278,7 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
     row.file = file;
     row.line = rec.line;
     RunSummary& s = row.summary;
-    if (auto v = physics::detail::parseReal(get(kLoss)); v && *v >= 0.0 && *v <= 1.0) {
+    if (auto v = configio::parseReal(get(kLoss)); v && *v >= 0.0 && *v <= 1.0) {
       row.key.loss = *v;
     } else {
       bad(kLoss, "a number in [0, 1]");
@@ -316,7 +315,7 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
       }
     };
     const auto real = [&](int c, double& field) {
-      if (auto v = physics::detail::parseReal(get(c)); v && *v >= 0.0) {
+      if (auto v = configio::parseReal(get(c)); v && *v >= 0.0) {
         field = *v;
       } else {
         bad(c, "a number >= 0");
@@ -352,15 +351,13 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
 }
 
 CsvLoad readCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    CsvLoad out;
-    out.diagnostics.add(path, 0, "cannot open the results file");
+  CsvLoad out;
+  const std::optional<std::string> text =
+      configio::readTextFile(path, out.diagnostics, "results file");
+  if (!text) {
     return out;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseCsv(text.str(), path);
+  return parseCsv(*text, path);
 }
 
 void sortRows(std::vector<ResultRow>& rows) {

@@ -5,20 +5,20 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include "collbing/app/allocators.h"
+#include "collbing/configio/files.h"
+#include "collbing/configio/text.h"
+#include "collbing/configio/xml_reader.h"
 #include "collbing/core/random.h"
-#include "collbing/physics/detail/xml_reader.h"
 
 namespace collbing::app {
 
 namespace {
 
-using physics::detail::XmlReader;
+using configio::XmlReader;
 
 bool isCount(std::string_view label) {
   return !label.empty() && label.size() <= 9 &&
@@ -49,25 +49,7 @@ std::weak_ordering compareStrings(const std::string& a, const std::string& b) {
                : (c > 0 ? std::weak_ordering::greater : std::weak_ordering::equivalent);
 }
 
-/// Splits on commas and whitespace, dropping empty pieces.
-std::vector<std::string> splitList(std::string_view text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : text) {
-    if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-      if (!cur.empty()) {
-        out.push_back(cur);
-        cur.clear();
-      }
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) {
-    out.push_back(cur);
-  }
-  return out;
-}
+using configio::splitList;
 
 template <typename Int>
 std::optional<Int> parseInt(std::string_view s) {
@@ -341,7 +323,7 @@ std::optional<std::vector<double>> parseLossList(std::string_view text, std::str
                                                  std::string* error) {
   std::vector<double> out;
   for (const auto& piece : splitList(text)) {
-    const auto v = physics::detail::parseReal(piece);
+    const auto v = configio::parseReal(piece);
     if (!v || *v < 0.0 || *v > 1.0) {
       setError(error, std::string(option) + ": '" + piece + "' is not a number in [0, 1]");
       return std::nullopt;
@@ -543,8 +525,7 @@ SweepLoad parseExperiment(std::string_view xml, std::string_view filename,
     sweep.max_turns = r.integer(root, "maxTurns", kBaseMaxTurns, 1, 100000000);
   }
   if (root.attribute("range")) {
-    sweep.range =
-        r.real(root, "range", 0.0, physics::detail::Bounds::in(0.0, caps::kMaxRadioRange));
+    sweep.range = r.real(root, "range", 0.0, configio::Bounds::in(0.0, caps::kMaxRadioRange));
   }
   bool seen_loss = false, seen_seeds = false, seen_allocators = false, seen_failures = false;
   const auto once = [&](const pugi::xml_node& node, bool& seen) {
@@ -710,16 +691,14 @@ SweepLoad parseExperiment(std::string_view xml, std::string_view filename,
 }
 
 SweepLoad loadExperiment(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    SweepLoad out;
-    out.diagnostics.add(path, 0, "cannot open the experiment file");
+  SweepLoad out;
+  const std::optional<std::string> text =
+      configio::readTextFile(path, out.diagnostics, "experiment file");
+  if (!text) {
     return out;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return parseExperiment(text.str(), path, base);
+  return parseExperiment(*text, path, base);
 }
 
 }  // namespace collbing::app

@@ -1,12 +1,13 @@
 #include "collbing/app/cost_functions.h"
 
 #include <cassert>
-#include <charconv>
 
 #include <pugixml.hpp>
 
+#include "collbing/configio/files.h"
+#include "collbing/configio/numbers.h"
+#include "collbing/configio/xml_reader.h"
 #include "collbing/core/random.h"
-#include "collbing/organization/model_io.h"
 
 namespace collbing::app {
 
@@ -18,11 +19,12 @@ std::optional<core::Vec2> pickup(const core::Task& t) {
   if (x == t.params.end() || y == t.params.end()) {
     return std::nullopt;
   }
-  try {
-    return core::Vec2{std::stod(x->second), std::stod(y->second)};
-  } catch (...) {
+  const std::optional<double> px = configio::parseReal(x->second);
+  const std::optional<double> py = configio::parseReal(y->second);
+  if (!px || !py) {
     return std::nullopt;
   }
+  return core::Vec2{*px, *py};
 }
 
 template <class T>
@@ -56,13 +58,8 @@ core::Task withPickupAt(const core::Task& task, core::Vec2 at) {
   if (x == out.params.end() || y == out.params.end()) {
     return out;
   }
-  const auto text = [](double v) {
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
-  };
-  x->second = text(at.x);
-  y->second = text(at.y);
+  x->second = configio::formatExact(at.x);
+  y->second = configio::formatExact(at.y);
   return out;
 }
 
@@ -99,22 +96,15 @@ const CostFunctionRegistry::Entry* CostFunctionRegistry::find(std::string_view n
 CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename,
                                  const CostFunctionRegistry& registry) {
   CostMappingLoad out;
-  const std::string file(filename);
+  configio::XmlReader reader(xml, filename, out.diagnostics);
   pugi::xml_document doc;
-  const auto parsed = doc.load_buffer(xml.data(), xml.size());
-  if (!parsed) {
-    out.diagnostics.add(file, core::lineOfOffset(xml, parsed.offset),
-                        std::string("malformed XML: ") + parsed.description());
+  if (!reader.load(doc)) {
     return out;
   }
-  const auto line = [&](const pugi::xml_node& n) {
-    return core::lineOfOffset(xml, n.offset_debug());
-  };
   const pugi::xml_node root = doc.document_element();
   if (std::string_view(root.name()) != "cost-functions") {
-    out.diagnostics.add(
-        file, line(root),
-        "expected root element <cost-functions>, found <" + std::string(root.name()) + ">");
+    reader.report(
+        root, "expected root element <cost-functions>, found <" + std::string(root.name()) + ">");
     return out;
   }
   CostMapping m;
@@ -123,14 +113,13 @@ CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename
       continue;
     }
     if (std::string_view(cf.name()) != "cost-function") {
-      out.diagnostics.add(
-          file, line(cf),
-          "unknown element <" + std::string(cf.name()) + "> (expected <cost-function>)");
+      reader.report(cf,
+                    "unknown element <" + std::string(cf.name()) + "> (expected <cost-function>)");
       continue;
     }
     const pugi::xml_attribute type = cf.attribute("type");
     if (!type) {
-      out.diagnostics.add(file, line(cf), "<cost-function> needs a type attribute");
+      reader.report(cf, "<cost-function> needs a type attribute");
       continue;
     }
     if (registry.find(type.value()) == nullptr) {
@@ -138,9 +127,8 @@ CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename
       for (const auto& e : registry.entries()) {
         known += (known.empty() ? "" : ", ") + e.name;
       }
-      out.diagnostics.add(
-          file, line(cf),
-          "unknown cost function '" + std::string(type.value()) + "' (known: " + known + ")");
+      reader.report(
+          cf, "unknown cost function '" + std::string(type.value()) + "' (known: " + known + ")");
       continue;
     }
     for (pugi::xml_node task : cf.children()) {
@@ -148,24 +136,22 @@ CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename
         continue;
       }
       if (std::string_view(task.name()) != "task") {
-        out.diagnostics.add(file, line(task),
-                            "unknown element <" + std::string(task.name()) + "> (expected <task>)");
+        reader.report(task, "unknown element <" + std::string(task.name()) + "> (expected <task>)");
         continue;
       }
       const pugi::xml_attribute goal = task.attribute("name");
       if (!goal || std::string_view(goal.value()).empty()) {
-        out.diagnostics.add(file, line(task), "<task> needs a name attribute (a goal name)");
+        reader.report(task, "<task> needs a name attribute (a goal name)");
         continue;
       }
       if (m.by_goal.count(goal.value()) != 0) {
-        out.diagnostics.add(file, line(task),
-                            "goal '" + std::string(goal.value()) +
+        reader.report(task, "goal '" + std::string(goal.value()) +
                                 "' already has a cost function (line " +
                                 std::to_string(m.line_of_goal[goal.value()]) + ")");
         continue;
       }
       m.by_goal[goal.value()] = type.value();
-      m.line_of_goal[goal.value()] = line(task);
+      m.line_of_goal[goal.value()] = reader.line(task);
     }
   }
   if (out.diagnostics.ok()) {
@@ -176,7 +162,7 @@ CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename
 
 CostMappingLoad loadCostMapping(const std::string& path, const CostFunctionRegistry& registry) {
   CostMappingLoad out;
-  const auto text = org::readTextFile(path, out.diagnostics);
+  const auto text = configio::readTextFile(path, out.diagnostics);
   if (!text) {
     return out;
   }

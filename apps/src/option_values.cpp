@@ -4,7 +4,7 @@
 #include <cmath>
 #include <system_error>
 
-#include "collbing/physics/detail/xml_reader.h"
+#include "collbing/configio/numbers.h"
 
 namespace collbing::app {
 
@@ -40,11 +40,11 @@ std::optional<std::uint64_t> parseSeedValue(std::string_view text, std::string* 
 }
 
 std::optional<double> parseRealIn(std::string_view text, double lo, double hi, std::string* error) {
-  const std::optional<double> v = physics::detail::parseReal(text);
+  const std::optional<double> v = configio::parseReal(text);
   if (!v || *v < lo || *v > hi) {
     if (error != nullptr) {
-      *error = quoted(text) + " is not a number in [" + physics::detail::formatNumber(lo) + ", " +
-               physics::detail::formatNumber(hi) + "]";
+      *error = quoted(text) + " is not a number in [" + configio::formatNumber(lo) + ", " +
+               configio::formatNumber(hi) + "]";
     }
     return std::nullopt;
   }

@@ -2,17 +2,16 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <map>
-#include <sstream>
 
-#include "collbing/physics/detail/xml_reader.h"
+#include "collbing/configio/files.h"
+#include "collbing/configio/xml_reader.h"
 
 namespace collbing::caps {
 namespace {
 
-using physics::detail::Bounds;
-using physics::detail::XmlReader;
+using configio::Bounds;
+using configio::XmlReader;
 
 constexpr std::array<std::string_view, 12> kCapabilities = {
     "Sonar",      "BlobFinder",     "CBMovement",         "CBCommunication",    "AgentStatus",
@@ -227,8 +226,9 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
             a.values[attr.name()] = attr.value();
           }
         }
-        const bool twice = std::any_of(config.allocators.begin(), config.allocators.end(),
-                                       [&](const AllocatorSettings& o) { return o.name == a.name; });
+        const bool twice =
+            std::any_of(config.allocators.begin(), config.allocators.end(),
+                        [&](const AllocatorSettings& o) { return o.name == a.name; });
         if (twice) {
           r.error(child, "allocator '" + a.name + "' has settings twice");
         } else {
@@ -265,15 +265,13 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
 }
 
 AgentsLoad loadAgents(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    AgentsLoad out;
-    out.diagnostics.add(path, 0, "cannot open the agents file");
+  AgentsLoad out;
+  const std::optional<std::string> text =
+      configio::readTextFile(path, out.diagnostics, "agents file");
+  if (!text) {
     return out;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseAgents(text.str(), path);
+  return parseAgents(*text, path);
 }
 
 core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,
@@ -294,8 +292,8 @@ core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,
       if (physics::distanceToSquare(p, sq) < radius) {
         d.add(file, a.line,
               "<agent>: '" + a.name + "' starts on a block " + std::string(blockTypeName(b.type)) +
-                  " at (" + physics::detail::formatNumber(b.position.x) + ", " +
-                  physics::detail::formatNumber(b.position.y) + ")");
+                  " at (" + configio::formatNumber(b.position.x) + ", " +
+                  configio::formatNumber(b.position.y) + ")");
       }
     }
     for (std::size_t j = 0; j < i; ++j) {

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <string>
 
+#include "collbing/base/hash.h"
 #include "collbing/core/config.h"
 #include "collbing/core/message.h"
 #include "collbing/core/states.h"
@@ -9,17 +10,9 @@
 
 namespace collbing::core {
 
-double distance(Vec2 a, Vec2 b) {
-  return std::hypot(a.x - b.x, a.y - b.y);
-}
-
 Capability makeCapability(std::string_view name) {
   Capability c;
-  std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a, 64 bit
-  for (unsigned char ch : name) {
-    h = (h ^ ch) * 0x100000001b3ull;
-  }
-  c.key_ = h;
+  c.key_ = base::fnv1a(name);
   c.name_ = std::string(name);
   return c;
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "collbing/base/hash.h"
+
 namespace collbing::org {
 
 std::string_view toString(GoalState state) {
@@ -23,18 +25,15 @@ std::string_view toString(GoalState state) {
 }
 
 std::uint64_t paramsHash(const Params& params) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
+  base::Fnv1a h;
   const auto add = [&h](const std::string& s) {
-    for (unsigned char c : s) {
-      h = (h ^ c) * 0x100000001b3ull;
-    }
-    h = (h ^ 0xffu) * 0x100000001b3ull;  // a byte no UTF-8 text holds: "ab","c" != "a","bc"
+    h.text(s).byte(0xffu);  // a byte no UTF-8 text holds: "ab","c" != "a","bc"
   };
   for (const auto& [k, v] : params) {
     add(k);
     add(v);
   }
-  return h;
+  return h.value();
 }
 
 GoalTree::GoalTree(GoalModel model, Options options)

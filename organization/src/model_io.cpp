@@ -1,13 +1,14 @@
 #include "collbing/organization/model_io.h"
 
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include <pugixml.hpp>
+
+#include "collbing/configio/files.h"
+#include "collbing/configio/numbers.h"
+#include "collbing/configio/text.h"
+#include "collbing/configio/xml_reader.h"
 
 namespace collbing::org {
 
@@ -25,44 +26,22 @@ std::string quoted(const std::string& s) {
 }
 
 std::string trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string_view::npos) {
-    return {};
-  }
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return std::string(s.substr(b, e - b + 1));
+  return std::string(configio::trimSpace(s));
 }
 
-std::vector<std::string> splitList(std::string_view s) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : s) {
-    if (c == ',' || c == ' ' || c == '\t' || c == '\n' || c == '\r') {
-      if (!cur.empty()) {
-        out.push_back(cur);
-      }
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  if (!cur.empty()) {
-    out.push_back(cur);
-  }
-  return out;
-}
+using configio::rootElement;
+using configio::splitList;
 
 /// Shared parsing context: the text (for line numbers), the file name and the diagnostics.
 struct Ctx {
   std::string_view text;
   std::string file;
   core::Diagnostics& diags;
+  configio::XmlReader reader{text, file, diags};
 
-  int line(const pugi::xml_node& n) const { return core::lineOfOffset(text, n.offset_debug()); }
+  int line(const pugi::xml_node& n) const { return reader.line(n); }
   SourceRef at(const pugi::xml_node& n) const { return {file, line(n)}; }
-  void error(const pugi::xml_node& n, std::string msg) const {
-    diags.add(file, line(n), std::move(msg));
-  }
+  void error(const pugi::xml_node& n, std::string msg) { reader.report(n, std::move(msg)); }
   /// Reports attributes of `n` not in `allowed`.
   void onlyAttributes(const pugi::xml_node& n, std::initializer_list<std::string_view> allowed) {
     for (const auto& a : n.attributes()) {
@@ -107,17 +86,13 @@ struct Ctx {
     if (v.empty()) {
       return fallback;
     }
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (end == v.c_str() || *end != '\0') {
-      error(n, std::string(attr) + "=" + quoted(v) + " is not a number");
+    const std::optional<double> d = configio::parseReal(v);
+    if (!d) {
+      error(n, std::string(attr) + "=" + quoted(v) +
+                   (configio::isNonFiniteReal(v) ? " is not a finite number" : " is not a number"));
       return fallback;
     }
-    if (!std::isfinite(d)) {
-      error(n, std::string(attr) + "=" + quoted(v) + " is not a finite number");
-      return fallback;
-    }
-    return d;
+    return *d;
   }
   /// A goal's preference: a finite number in [0, kMaxPreference].
   double preference(const pugi::xml_node& n) {
@@ -156,22 +131,7 @@ struct Ctx {
 
 bool parseXml(std::string_view text, const std::string& file, core::Diagnostics& diags,
               pugi::xml_document& doc) {
-  const pugi::xml_parse_result r = doc.load_buffer(text.data(), text.size());
-  if (!r) {
-    diags.add(file, core::lineOfOffset(text, r.offset),
-              std::string("malformed XML: ") + r.description());
-    return false;
-  }
-  return true;
-}
-
-pugi::xml_node rootElement(const pugi::xml_document& doc) {
-  for (const auto& n : doc.children()) {
-    if (n.type() == pugi::node_element) {
-      return n;
-    }
-  }
-  return {};
+  return configio::XmlReader(text, file, diags).load(doc);
 }
 
 // --- collbing <goalModel> ---------------------------------------------------------------------
@@ -633,20 +593,7 @@ ModelFormat detectFormat(std::string_view xml_text) {
 
 std::optional<std::string> readTextFile(const std::filesystem::path& path,
                                         core::Diagnostics& diags) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    diags.add(path.string(), 0,
-              std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
-    return std::nullopt;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diags.add(path.string(), 0, "cannot open the file");
-    return std::nullopt;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return configio::readTextFile(path, diags);
 }
 
 std::optional<GoalModel> parseGoalModel(std::string_view text, const std::string& file,

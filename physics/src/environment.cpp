@@ -2,18 +2,17 @@
 
 #include <cmath>
 #include <cstdint>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
-#include "collbing/core/random.h"
-#include "collbing/physics/detail/xml_reader.h"
+#include "collbing/base/random.h"
+#include "collbing/configio/files.h"
+#include "collbing/configio/xml_reader.h"
 
 namespace collbing::physics {
 namespace {
 
-using detail::Bounds;
-using detail::XmlReader;
+using configio::Bounds;
+using configio::XmlReader;
 
 constexpr int kMaxPlacementAttempts = 10000;
 /// Random positions tried for all <random> blocks together: bounds the time a crowded search
@@ -305,10 +304,10 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
       env.robots.max_speed * env.physics.turn_seconds / env.physics.steps_per_turn;
   if (step_travel > limits::kMaxStepTravel) {
     const pugi::xml_node at = root.child("robots") ? root.child("robots") : root.child("physics");
-    r.error(at, "a robot at maxSpeed " + detail::formatNumber(env.robots.max_speed) +
-                    " m/s would move " + detail::formatNumber(step_travel) +
+    r.error(at, "a robot at maxSpeed " + configio::formatNumber(env.robots.max_speed) +
+                    " m/s would move " + configio::formatNumber(step_travel) +
                     " m in one physics step (turnSeconds / stepsPerTurn); at most " +
-                    detail::formatNumber(limits::kMaxStepTravel) +
+                    configio::formatNumber(limits::kMaxStepTravel) +
                     " m: lower maxSpeed or turnSeconds, or raise stepsPerTurn");
   }
   {
@@ -345,8 +344,8 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
     bool ok = true;
     if (!insideRect(sq, arena)) {
       out.diagnostics.add(r.file(), b.line,
-                          "<block>: block at (" + detail::formatNumber(b.def.position.x) + ", " +
-                              detail::formatNumber(b.def.position.y) +
+                          "<block>: block at (" + configio::formatNumber(b.def.position.x) + ", " +
+                              configio::formatNumber(b.def.position.y) +
                               ") is not entirely inside the arena");
       ok = false;
     }
@@ -418,7 +417,7 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
 
   // Random blocks: inside the search area, clear of other blocks and of structure cells.
   if (out.diagnostics.ok()) {
-    core::Rng rng(core::Rng::deriveSeed(env.seed, "environment.blocks"));
+    base::Rng rng(base::Rng::deriveSeed(env.seed, "environment.blocks"));
     const Rect& area = env.search_area;
     const double h = 0.5 * size;
     int budget = kMaxTotalPlacementAttempts;
@@ -434,7 +433,7 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
       if (needed_area > area.width() * area.height()) {
         out.diagnostics.add(r.file(), q.line,
                             "<random>: the random blocks, " +
-                                detail::formatNumber(kRandomClearance) +
+                                configio::formatNumber(kRandomClearance) +
                                 " m apart, cannot fit in the search area");
         break;
       }
@@ -475,15 +474,13 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
 }
 
 EnvironmentLoad loadEnvironment(const std::string& path, std::optional<std::uint64_t> seed) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    EnvironmentLoad out;
-    out.diagnostics.add(path, 0, "cannot open the environment file");
+  EnvironmentLoad out;
+  const std::optional<std::string> text =
+      configio::readTextFile(path, out.diagnostics, "environment file");
+  if (!text) {
     return out;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseEnvironment(text.str(), path, seed);
+  return parseEnvironment(*text, path, seed);
 }
 
 }  // namespace collbing::physics

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include "collbing/base/hash.h"
+
 #if defined(__linux__) && !defined(COLLBING_BOX2D_PROFILE)
 // Box2D 2.4 times every island of every step with b2Timer (gettimeofday, about 20 ns a call
 // here): six calls per island, and every free robot is an island of its own, so with many
@@ -43,25 +45,6 @@ b2Vec2 toB2(Vec2 v) {
 Vec2 fromB2(b2Vec2 v) {
   return {v.x, v.y};
 }
-
-class Fnv1a {
- public:
-  void bytes(const void* data, std::size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < n; ++i) {
-      hash_ = (hash_ ^ p[i]) * 0x100000001b3ull;
-    }
-  }
-  void f32(float v) {
-    const std::uint32_t bits = std::bit_cast<std::uint32_t>(v);
-    bytes(&bits, sizeof bits);
-  }
-  void u64(std::uint64_t v) { bytes(&v, sizeof v); }
-  std::uint64_t value() const { return hash_; }
-
- private:
-  std::uint64_t hash_ = 0xcbf29ce484222325ull;
-};
 
 struct ClosestRay : b2RayCastCallback {
   const b2Body* skip_a = nullptr;
@@ -305,7 +288,7 @@ struct World::Impl {
   std::size_t grid_robots = 0;  // robots when the grid was last sized
   std::vector<Robot> robots;
   std::vector<Block> blocks;
-  core::Turn turn = 0;
+  base::Turn turn = 0;
   std::uint64_t version = 0;  // see World::version()
 
   Robot& robot(RobotId id) {
@@ -462,7 +445,7 @@ std::uint64_t World::version() const {
   return impl_->version;
 }
 
-core::Turn World::turn() const {
+base::Turn World::turn() const {
   return impl_->turn;
 }
 
@@ -796,7 +779,7 @@ std::vector<std::optional<BlockId>> World::occupancy(StructureKind kind) const {
 
 std::uint64_t World::stateHash() const {
   const Impl& m = *impl_;
-  Fnv1a h;
+  base::Fnv1a h;
   for (const b2Body* body : m.bodies) {
     const b2Vec2 p = body->GetPosition();
     const b2Vec2 v = body->GetLinearVelocity();

@@ -23,7 +23,7 @@ FrameRecorder::~FrameRecorder() {
   worker_.join();
 }
 
-bool FrameRecorder::submit(core::Turn turn, Scene scene) {
+bool FrameRecorder::submit(base::Turn turn, Scene scene) {
   std::unique_lock lock(mutex_);
   changed_.wait(lock, [this] { return queue_.size() < max_pending_ || !error_.empty(); });
   if (!error_.empty()) {

@@ -13,7 +13,7 @@
 
 namespace collbing::render {
 
-std::string frameFileName(core::Turn turn) {
+std::string frameFileName(base::Turn turn) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "frame_%06lld.png", static_cast<long long>(turn));
   return buf;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 using collbing::app::Trace;
+using collbing::base::fnv1a;  // checked against the published test vectors in tests/core
 
 namespace {
 std::string readAll(const std::filesystem::path& p) {
@@ -16,13 +17,6 @@ std::string readAll(const std::filesystem::path& p) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) {
-    h = (h ^ c) * 0x100000001b3ull;
-  }
-  return h;
 }
 std::filesystem::path scratch(const char* name) {
   return std::filesystem::temp_directory_path() / name;

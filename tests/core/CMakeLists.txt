@@ -1,5 +1,6 @@
 collbing_add_test_suite(core_tests
   allocation_test.cpp
+  base_test.cpp
   cbba_test.cpp
   config_test.cpp
   consistency_test.cpp
@@ -22,3 +23,9 @@ target_link_libraries(core_protocol_check PRIVATE collbing_test_main collbing::c
 collbing_target_defaults(core_protocol_check)
 doctest_discover_tests(core_protocol_check TEST_PREFIX "core_protocol_check: "
                        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# The config toolkit (built with the organization layer).
+if(TARGET collbing_configio)
+  collbing_add_test_suite(configio_tests configio_test.cpp)
+  target_link_libraries(configio_tests PRIVATE collbing::configio)
+endif()

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "collbing/core/random.h"
+#include "collbing/base/random.h"
 #include "collbing/physics/world.h"
 
 using namespace collbing::physics;
@@ -15,7 +15,7 @@ namespace {
 
 /// 12 m x 12 m, 40 blocks and 60 robots (radius 0.25) at random places, some overlapping.
 World crowdedWorld(std::uint64_t seed) {
-  collbing::core::Rng rng(seed);
+  collbing::base::Rng rng(seed);
   EnvironmentDef env;
   env.arena_width = 12.0;
   env.arena_height = 12.0;
@@ -71,7 +71,7 @@ TEST_CASE("castRays matches castRay before the first step and after robots move"
   // Short rays from the robot's edge (a proximity ring), and long rays from the centre (sonar).
   CHECK(compareAll(world, 24, 0.25, 0.1) > 0);
   CHECK(compareAll(world, 16, 0.0, 3.0) > 0);
-  collbing::core::Rng rng(3);
+  collbing::base::Rng rng(3);
   for (const RobotId id : world.robots()) {
     world.commandVelocity(id, unitAt(rng.uniform(-3.0, 3.0)));
   }

@@ -42,7 +42,7 @@ TEST_CASE("the recorder writes one file per submitted turn, as inline drawing wo
   Scene scene = testing::smallScene();
   {
     FrameRecorder recorder(renderer(), dir.string(), 2);
-    for (collbing::core::Turn turn : {0, 10, 20, 30, 40}) {
+    for (collbing::base::Turn turn : {0, 10, 20, 30, 40}) {
       scene.caption.turn = turn;
       scene.robots[0].position.x = 1.0 + turn * 0.05;
       CHECK(recorder.submit(turn, scene));
@@ -52,7 +52,7 @@ TEST_CASE("the recorder writes one file per submitted turn, as inline drawing wo
     CHECK(error.empty());
     CHECK(recorder.stats().frames_written == 5);
   }
-  for (collbing::core::Turn turn : {0, 10, 20, 30, 40}) {
+  for (collbing::base::Turn turn : {0, 10, 20, 30, 40}) {
     CHECK(fs::exists(dir / frameFileName(turn)));
   }
   // The last frame, drawn inline, has the same bytes.

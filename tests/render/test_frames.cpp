@@ -36,7 +36,7 @@ TEST_CASE("frame file names are zero padded to six digits") {
 }
 
 TEST_CASE("frame file names sort in time order") {
-  const std::vector<collbing::core::Turn> turns = {0, 5, 10, 90, 100, 1000, 20000, 999999};
+  const std::vector<collbing::base::Turn> turns = {0, 5, 10, 90, 100, 1000, 20000, 999999};
   std::vector<std::string> names;
   for (auto t : turns) {
     names.push_back(frameFileName(t));

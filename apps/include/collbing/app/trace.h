@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "collbing/base/hash.h"
+
 namespace collbing::app {
 
 class Trace {
@@ -61,7 +63,7 @@ class Trace {
   void writeJson(std::int64_t turn, const nlohmann::json& record);
   /// Every later record is also passed to `listener` (empty: none). Does not change the hash.
   void setListener(Listener listener) { listener_ = std::move(listener); }
-  std::uint64_t hash() const { return hash_; }
+  std::uint64_t hash() const { return hash_.value(); }
   std::uint64_t records() const { return records_; }
 
  private:
@@ -70,7 +72,7 @@ class Trace {
   std::ofstream out_;
   std::string line_;  ///< The record being built; its capacity is reused.
   Listener listener_;
-  std::uint64_t hash_ = 0xcbf29ce484222325ull;
+  base::Fnv1a hash_;  ///< Over every record's bytes and its '\n'.
   std::uint64_t records_ = 0;
 };
 

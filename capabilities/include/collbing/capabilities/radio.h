@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "collbing/core/random.h"
+#include "collbing/core/types.h"
 #include "collbing/physics/world.h"
 
 namespace collbing::caps {

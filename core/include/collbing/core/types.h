@@ -8,10 +8,16 @@
 #include <string_view>
 #include <vector>
 
+#include "collbing/base/turn.h"
+#include "collbing/base/vec2.h"
+
 namespace collbing::core {
 
-/// Simulation time in turns. One turn is one control step of every robot.
-using Turn = std::int64_t;
+// Time and points come from the vocabulary library (collbing/base), shared with physics and
+// render.
+using base::distance;
+using base::Turn;
+using base::Vec2;
 
 /// A robot's name. Names are unique within a team and every message carries its sender's.
 struct AgentId {
@@ -28,15 +34,6 @@ struct TaskId {
   auto operator<=>(const TaskId&) const = default;
   bool empty() const { return value.empty(); }
 };
-
-/// A point in the plane, in metres.
-struct Vec2 {
-  double x = 0.0;
-  double y = 0.0;
-  auto operator<=>(const Vec2&) const = default;
-};
-
-double distance(Vec2 a, Vec2 b);
 
 /// A named capability. Create one with DEMiRCF::createCapability (or makeCapability): the name
 /// is hashed once, so agents and tasks compare capabilities by a 64-bit key. Two capabilities

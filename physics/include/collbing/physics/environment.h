@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "collbing/core/diagnostics.h"
+#include "collbing/base/diagnostics.h"
 #include "collbing/physics/geometry.h"
 #include "collbing/physics/ids.h"
 #include "collbing/physics/structure.h"
@@ -100,7 +100,7 @@ struct EnvironmentDef {
 struct EnvironmentLoad {
   /// Set only when `diagnostics` is empty.
   std::optional<EnvironmentDef> environment;
-  core::Diagnostics diagnostics;
+  base::Diagnostics diagnostics;
 };
 
 /// Parses an environment file. `filename` is used in diagnostics only. `seed`, when given,

@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include "collbing/core/types.h"
+#include "collbing/base/vec2.h"
 
 namespace collbing::physics {
 
-using core::Vec2;
+using base::Vec2;
 
 constexpr Vec2 operator+(Vec2 a, Vec2 b) {
   return {a.x + b.x, a.y + b.y};

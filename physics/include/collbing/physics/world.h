@@ -11,7 +11,8 @@
 #include <span>
 #include <vector>
 
-#include "collbing/core/types.h"
+#include "collbing/base/turn.h"
+#include "collbing/base/vec2.h"
 #include "collbing/physics/environment.h"
 #include "collbing/physics/geometry.h"
 #include "collbing/physics/ids.h"
@@ -51,7 +52,7 @@ class World {
   /// linear velocity is set to its commanded velocity (zero when failed).
   void step();
   /// Turns completed by step() so far.
-  core::Turn turn() const;
+  base::Turn turn() const;
   /// Changes whenever something ray casts could see may have changed (a step, a robot added,
   /// a grab or release, a failure): equal versions, equal castRay/castRays results.
   std::uint64_t version() const;

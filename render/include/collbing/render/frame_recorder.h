@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "collbing/core/types.h"
+#include "collbing/base/turn.h"
 #include "collbing/render/renderer.h"
 
 namespace collbing::render {
@@ -38,7 +38,7 @@ class FrameRecorder {
   FrameRecorder& operator=(const FrameRecorder&) = delete;
 
   /// Queues the frame of `turn`. Returns false (and queues nothing) once a frame has failed.
-  bool submit(core::Turn turn, Scene scene);
+  bool submit(base::Turn turn, Scene scene);
   /// Waits until every queued frame is written. Returns false and sets `*error` (when not null)
   /// to the first failure. The recorder stays usable when everything succeeded.
   bool finish(std::string* error);
@@ -54,7 +54,7 @@ class FrameRecorder {
   std::size_t max_pending_;
   mutable std::mutex mutex_;
   std::condition_variable changed_;
-  std::deque<std::pair<core::Turn, Scene>> queue_;
+  std::deque<std::pair<base::Turn, Scene>> queue_;
   bool busy_ = false;
   bool stopping_ = false;
   std::string error_;

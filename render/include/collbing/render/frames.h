@@ -3,13 +3,13 @@
 
 #include <string>
 
-#include "collbing/core/types.h"
+#include "collbing/base/turn.h"
 
 namespace collbing::render {
 
 /// The file name of the frame of `turn`: "frame_000120.png" (at least 6 digits, zero padded,
 /// so names sort in time order). REQUIRES: turn >= 0.
-std::string frameFileName(core::Turn turn);
+std::string frameFileName(base::Turn turn);
 
 /// What assembleVideo did.
 struct VideoResult {

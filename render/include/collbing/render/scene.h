@@ -6,12 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "collbing/core/types.h"
+#include "collbing/base/turn.h"
+#include "collbing/base/vec2.h"
 #include "collbing/physics/structure.h"
 
 namespace collbing::render {
 
-using core::Vec2;
+using base::Vec2;
 
 /// A building site or tower: a row of square cells (geometry in physics::StructureDef).
 struct SceneStructure {
@@ -73,7 +74,7 @@ struct SceneMessage {
 
 /// Numbers shown in the caption above the arena.
 struct SceneCaption {
-  core::Turn turn = 0;
+  base::Turn turn = 0;
   double sim_seconds = 0.0;
   int tasks_achieved = 0;
   int blocks_placed = 0;

@@ -1,0 +1,46 @@
+// The vocabulary library (collbing/base): the one FNV-1a hash every stored hash is built on.
+#include <doctest/doctest.h>
+
+#include <cstdint>
+#include <type_traits>
+
+#include "collbing/base/hash.h"
+#include "collbing/base/random.h"
+#include "collbing/base/vec2.h"
+#include "collbing/core/types.h"
+
+using collbing::base::Fnv1a;
+using collbing::base::fnv1a;
+
+TEST_CASE("fnv1a gives the published 64-bit FNV-1a test vectors") {
+  CHECK(fnv1a("") == 0xcbf29ce484222325ull);
+  CHECK(fnv1a("a") == 0xaf63dc4c8601ec8cull);
+  CHECK(fnv1a("foobar") == 0x85944171f73967e8ull);
+  static_assert(fnv1a("a") == 0xaf63dc4c8601ec8cull, "usable at compile time");
+}
+
+TEST_CASE("an Fnv1a fed piece by piece equals fnv1a of the whole text") {
+  Fnv1a h;
+  h.text("foo").byte('b').bytes("ar", 2);
+  CHECK(h.value() == fnv1a("foobar"));
+}
+
+TEST_CASE("u64 and f32 hash the value's bytes in memory order") {
+  const std::uint64_t v = 0x0102030405060708ull;
+  CHECK(Fnv1a().u64(v).value() == Fnv1a().bytes(&v, sizeof v).value());
+  const float f = 1.5f;
+  CHECK(Fnv1a().f32(f).value() == Fnv1a().bytes(&f, sizeof f).value());
+  CHECK(Fnv1a().f32(0.0f).value() != Fnv1a().f32(-0.0f).value());
+}
+
+TEST_CASE("a capability's key is the FNV-1a hash of its name") {
+  CHECK(collbing::core::makeCapability("Move").key() == fnv1a("Move"));
+}
+
+TEST_CASE("core's Vec2, Turn and Rng are the vocabulary library's") {
+  static_assert(std::is_same_v<collbing::core::Vec2, collbing::base::Vec2>);
+  static_assert(std::is_same_v<collbing::core::Turn, collbing::base::Turn>);
+  CHECK(collbing::core::distance({0, 0}, {3, 4}) == 5.0);
+  // deriveSeed mixes in the label's FNV-1a hash; this value is the one before the hash moved.
+  CHECK(collbing::base::Rng::deriveSeed(1, "radio") == 0x93be248a6a413fd4ull);
+}
