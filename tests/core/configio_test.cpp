@@ -2,9 +2,10 @@
 // the XML reader's "file:line: what is wrong" messages.
 #include <doctest/doctest.h>
 
-#include <clocale>
 #include <filesystem>
 #include <fstream>
+#include <locale>
+#include <sstream>
 
 #include "collbing/configio/files.h"
 #include "collbing/configio/numbers.h"
@@ -33,17 +34,25 @@ TEST_CASE("isNonFiniteReal tells inf, nan and out-of-range numbers from non-numb
   CHECK_FALSE(cio::isNonFiniteReal("ten"));
 }
 
-TEST_CASE("numbers are read and written the same under a locale with a decimal comma") {
-  const char* old = std::setlocale(LC_ALL, nullptr);
-  const std::string saved = old != nullptr ? old : "C";
-  const bool switched = std::setlocale(LC_ALL, "de_DE.UTF-8") != nullptr;
+namespace {
+/// A C++ locale whose numbers use a decimal comma (as de_DE's do), installable without any
+/// system locale.
+struct DecimalComma : std::numpunct<char> {
+  char do_decimal_point() const override { return ','; }
+};
+}  // namespace
+
+TEST_CASE("numbers are read and written with a decimal point under a decimal-comma locale") {
+  const std::locale saved =
+      std::locale::global(std::locale(std::locale::classic(), new DecimalComma));
+  std::ostringstream stream;
+  stream << 0.5;
+  CHECK(stream.str() == "0,5");  // what a stream-based formatter would print here
+  CHECK(cio::formatNumber(0.5) == "0.5");
+  CHECK(cio::formatExact(0.25) == "0.25");
   CHECK(cio::parseReal("0.5") == 0.5);
   CHECK_FALSE(cio::parseReal("0,5").has_value());
-  CHECK(cio::formatNumber(0.5) == "0.5");
-  std::setlocale(LC_ALL, saved.c_str());
-  if (!switched) {
-    MESSAGE("de_DE.UTF-8 is not installed: checked under the C locale only");
-  }
+  std::locale::global(saved);
 }
 
 TEST_CASE("formatNumber prints six significant digits and formatExact round-trips") {
