@@ -10,6 +10,7 @@
 
 #include "collbing/app/allocators.h"
 #include "collbing/configio/files.h"
+#include "collbing/configio/numbers.h"
 #include "collbing/configio/text.h"
 #include "collbing/configio/xml_reader.h"
 #include "collbing/core/random.h"
@@ -314,9 +315,7 @@ std::string formatSchedule(const std::vector<FailureSpec>& schedule) {
 }
 
 std::string formatReal(double value) {
-  char buf[64];
-  const auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
-  return ec == std::errc() ? std::string(buf, ptr) : std::to_string(value);
+  return configio::formatExact(value);
 }
 
 std::optional<std::vector<double>> parseLossList(std::string_view text, std::string_view option,

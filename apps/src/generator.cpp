@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "collbing/capabilities/default_configs.h"
+#include "collbing/configio/numbers.h"
 #include "collbing/core/random.h"
 
 namespace collbing::app {
@@ -23,9 +24,7 @@ constexpr int kAttempts = 20000;  // draws per block, robot or structure before 
 constexpr double kPi = 3.14159265358979323846;
 
 std::string num(double v) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
+  return configio::formatExact(v);
 }
 
 double mm(double v) {
