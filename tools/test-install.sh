@@ -19,7 +19,7 @@ if [[ ! -f $build/CMakeCache.txt ]]; then
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" \
     -DCOLLBING_BUILD_SIMULATOR=OFF -DCOLLBING_BUILD_TESTS=OFF >/dev/null
 fi
-cmake --build "$build" -j2 --target demircf collbing_organization collbing_configio
+cmake --build "$build" -j2
 cmake --install "$build" --prefix "$prefix" >/dev/null
 echo "installed into $prefix:"
 (cd "$prefix" && find . -type f ! -name '*.h' | sort | sed 's/^/  /')
