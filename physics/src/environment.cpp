@@ -408,8 +408,8 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
     }
     if (overlapsObstacles(sq, env)) {
       out.diagnostics.add(r.file(), b.line,
-                          "<block>: block at (" + detail::formatNumber(b.def.position.x) + ", " +
-                              detail::formatNumber(b.def.position.y) + ") overlaps an obstacle");
+                          "<block>: block at (" + configio::formatNumber(b.def.position.x) + ", " +
+                              configio::formatNumber(b.def.position.y) + ") overlaps an obstacle");
       ok = false;
     }
     for (const PlacedBlock& other : placed) {
