@@ -18,14 +18,17 @@ add_library(collbing_app STATIC
   src/allocators/demircf.cpp
   src/allocators/registry.cpp
   src/cost_functions.cpp
+  src/failure_schedule.cpp
   src/option_values.cpp
   src/generator.cpp
   src/oracle.cpp
   src/robot.cpp
   src/run_limits.cpp
+  src/run_metrics.cpp
   src/scenario.cpp
   src/simulation.cpp
   src/trace.cpp
+  src/trace_recorder.cpp
   src/view_record.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/app_default_configs.cpp
 )

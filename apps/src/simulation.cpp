@@ -1,71 +1,30 @@
 #include "collbing/app/simulation.h"
 
-#include <array>
 #include <cassert>
 #include <chrono>
 #include <filesystem>
 #include <map>
-#include <set>
-#include <span>
 
 #include <spdlog/sinks/basic_file_sink.h>
 
 #include "collbing/app/allocators.h"
 #include "collbing/app/oracle.h"
 #include "collbing/app/trace.h"
+#include "failure_schedule.h"
 #include "robot.h"
 #include "run_limits.h"
+#include "run_metrics.h"
+#include "trace_recorder.h"
 #include "view_record.h"
 
 namespace collbing::app {
 
 using detail::Robot;
 
-std::optional<FailureSpec> parseFailure(std::string_view text, std::string* error) {
-  const auto fail = [&](const std::string& why) -> std::optional<FailureSpec> {
-    if (error != nullptr) {
-      *error = "--fail '" + std::string(text) + "': " + why;
-    }
-    return std::nullopt;
-  };
-  const auto at = text.rfind('@');
-  if (at == std::string_view::npos || at == 0) {
-    return fail("expected NAME@TURN or NAME@TURN-RECOVERTURN");
-  }
-  FailureSpec f;
-  f.robot = std::string(text.substr(0, at));
-  const std::string_view rest = text.substr(at + 1);
-  const auto dash = rest.find('-');
-  const auto number = [](std::string_view s, core::Turn& out) {
-    if (s.empty() || s.size() > 12) {
-      return false;
-    }
-    core::Turn v = 0;
-    for (char c : s) {
-      if (c < '0' || c > '9') {
-        return false;
-      }
-      v = v * 10 + (c - '0');
-    }
-    out = v;
-    return true;
-  };
-  if (!number(rest.substr(0, dash), f.turn)) {
-    return fail("the turn must be a whole number");
-  }
-  if (dash != std::string_view::npos) {
-    core::Turn r = 0;
-    if (!number(rest.substr(dash + 1), r)) {
-      return fail("the recovery turn must be a whole number");
-    }
-    if (r <= f.turn) {
-      return fail("the recovery turn must come after the failure turn");
-    }
-    f.recover = r;
-  }
-  return f;
-}
-
+/// Wires the run's parts (world, radio, allocator, robots, trace recorders, metrics, failure
+/// schedule, run limits) and runs the turn. The robots' reports reach it as RobotEvents and the
+/// allocators' task-state changes as a core::Observer; it passes each on to the parts that
+/// need it.
 struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   Impl(const Scenario& s, const RunOptions& o)
       : scenario(s),
@@ -77,7 +36,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         costs(s.costs, CostFunctionRegistry::builtin(),
               CostSettings{s.environment.building.cellCentre(0), seed}),
         trace(o.trace_path),
+        record(trace, world, robots, by_name),
         view(o.pose_period),
+        schedule(o.failures),
         started(std::chrono::steady_clock::now()),
         max_turns(o.max_turns.value_or(defaultMaxTurns(s))),
         progress(world, o.stall_turns.value_or(defaultStallTurns())) {
@@ -88,14 +49,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     }
     radio.setObserver([this](physics::RobotId from, physics::RobotId to,
                              const detail::SharedMessage& shared, bool lost) {
-      const detail::RadioMessage& m = *shared;
       deliveries.push_back({from, to, lost});
       if (lost) {
-        trace.write(world.turn(), {{"type", "lost"},
-                                   {"from", robots[from.value]->name()},
-                                   {"to", robots[to.value]->name()},
-                                   {"message", m.name()},
-                                   {"task", m.task()}});
+        record.lost(from, to, *shared);
       }
     });
     core::LogConfig log;
@@ -115,20 +71,9 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       }
       Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, *allocator};
       robots.push_back(std::make_unique<Robot>(shared, def));
-      problems_seen.resize(robots.size(), 0);
       by_name[def.name] = robots.back().get();
     }
-    for (const auto& f : o.failures) {
-      schedule.emplace(f.turn, std::pair{f.robot, true});
-      if (f.recover) {
-        schedule.emplace(*f.recover, std::pair{f.robot, false});
-      }
-    }
-    trace.write(0, {{"type", "start"},
-                    {"seed", seed},
-                    {"robots", robots.size()},
-                    {"blocks", blocks_total},
-                    {"schema", detail::ViewRecorder::kSchema}});
+    record.start(seed, blocks_total, detail::ViewRecorder::kSchema);
     view.scene(trace, scenario, robots);
     for (auto& r : robots) {
       r->allocator().start();
@@ -138,155 +83,59 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
 
   // --- RobotEvents ------------------------------------------------------------------------
   void planStarted(const std::string& robot, const core::Task& task) override {
-    trace.write(world.turn(), {{"type", "plan_start"}, {"robot", robot}, {"task", task.id.value}});
+    record.planStarted(robot, task);
   }
   void planStopped(const std::string& robot, const core::Task& task,
                    std::string_view why) override {
-    trace.write(world.turn(), {{"type", "plan_stop"},
-                               {"robot", robot},
-                               {"task", task.id.value},
-                               {"why", std::string(why)}});
+    record.planStopped(robot, task, why);
     if (why == "achieved") {
-      achieved.insert(task.id);
+      metrics.taskAchieved(task.id);
     }
   }
   void blockEvent(const std::string& robot, std::string_view what,
                   physics::BlockId block) override {
-    const auto p = world.blockPosition(block);
-    trace.write(world.turn(), {{"type", std::string(what)},
-                               {"robot", robot},
-                               {"block", block.value},
-                               {"x", p.x},
-                               {"y", p.y}});
+    record.blockEvent(robot, what, block);
   }
   void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
                  const core::TaskParams& params) override {
-    trace.write(world.turn(), {{"type", "goal_event"},
-                               {"robot", robot},
-                               {"task", task.id.value},
-                               {"event", std::string(event)},
-                               {"params", params}});
+    record.goalEvent(robot, task, event, params);
   }
-  void sent(const std::string& robot, const core::Message& m) override {
-    std::array<Trace::Field, 6> fields = {
-        Trace::Field{"type", "send"}, {"from", robot}, {"message", core::nameOf(m.type)},
-        {"task", m.task.id.value},    {"", ""},        {"", ""}};
-    std::size_t n = 4;
-    if (!m.recipient.empty()) {
-      fields[n++] = {"to", m.recipient.value};
-    }
-    if (m.type == core::MessageType::kBid || m.type == core::MessageType::kExecution ||
-        m.type == core::MessageType::kAuction) {
-      fields[n++] = {"cost", m.cost};
-    }
-    trace.write(world.turn(), std::span<const Trace::Field>(fields.data(), n));
-  }
+  void sent(const std::string& robot, const core::Message& m) override { record.sent(robot, m); }
   void sent(const std::string& robot, const detail::RadioMessage& m) override {
-    if (const core::Message* c = m.coreMessage()) {
-      sent(robot, *c);
-      return;
-    }
-    trace.write(world.turn(), {{"type", "send"}, {"from", robot}, {"message", m.name()}});
+    record.sent(robot, m);
   }
   // --- core::Observer ---------------------------------------------------------------------
   void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,
                         core::TaskState to, core::Turn now) override {
     progress.taskState(task.id, to, now);
-    if (to == core::TaskState::kOthersAuctioned || to == core::TaskState::kOthersInexec) {
-      // Who the model names as auctioneer or executor (OthersInexec(B)).
-      const auto it = by_name.find(agent.value);
-      const core::DEMiRCF* framework =
-          it == by_name.end() ? nullptr : it->second->allocator().framework();
-      const auto model = framework == nullptr ? std::nullopt : framework->task(task.id);
-      const std::string by = model ? model->executor.value : std::string();
-      trace.write(now, {{"type", "task_state"},
-                        {"robot", agent.value},
-                        {"task", task.id.value},
-                        {"from", core::nameOf(from)},
-                        {"to", core::nameOf(to)},
-                        {"by", by}});
-      return;
-    }
-    trace.write(now, {{"type", "task_state"},
-                      {"robot", agent.value},
-                      {"task", task.id.value},
-                      {"from", core::nameOf(from)},
-                      {"to", core::nameOf(to)}});
-  }
-
-  // --- the turn -----------------------------------------------------------------------------
-  void applySchedule() {
-    for (auto [it, end] = schedule.equal_range(world.turn()); it != end; ++it) {
-      setFailed(*by_name.at(it->second.first), it->second.second);
-    }
+    record.taskState(agent, task, from, to, now);
   }
 
   /// Fails or recovers `r` now; false when it already is so.
   bool setFailed(Robot& r, bool fail) {
-    const core::Turn now = world.turn();
     if (fail && !r.failed()) {
       world.setFailed(r.id(), true);
       r.fail();
-      ++robots_failed;
-      trace.write(now, {{"type", "fail"}, {"robot", r.name()}});
+      metrics.robotFailed();
+      record.failed(r.name());
       return true;
     }
     if (!fail && r.failed()) {
       world.setFailed(r.id(), false);
       r.recover();
-      trace.write(now, {{"type", "recover"}, {"robot", r.name()}});
+      record.recovered(r.name());
       return true;
     }
     return false;
-  }
-
-  void countOverlaps() {
-    std::map<core::TaskId, int> executing;
-    for (const auto& r : robots) {
-      if (!r->failed() && r->executing()) {
-        ++executing[r->executing()->id];
-      }
-    }
-    std::set<core::TaskId> now_overlapping;
-    for (const auto& [id, n] : executing) {
-      if (n > 1) {
-        now_overlapping.insert(id);
-        overlap_turns += n - 1;
-        if (overlapping.count(id) == 0) {
-          ++overlaps;
-          trace.write(world.turn(), {{"type", "overlap"}, {"task", id.value}, {"robots", n}});
-        }
-      }
-    }
-    overlapping = std::move(now_overlapping);
-  }
-
-  /// Organization-layer problems (refused events, inconsistencies) go into the trace.
-  void recordProblems() {
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      const auto problems = robots[i]->allocator().problems();
-      for (std::size_t k = problems_seen[i]; k < problems.size(); ++k) {
-        trace.write(world.turn(),
-                    {{"type", "org_problem"}, {"robot", robots[i]->name()}, {"what", problems[k]}});
-      }
-      problems_seen[i] = problems.size();
-    }
   }
 
   /// Why the mission can no longer be completed, if that is certain.
   std::optional<std::string> impossible() const {
     const auto can = [&](const char* capability) {
       for (const auto& r : robots) {
-        if (!r->def().has(capability)) {
-          continue;
-        }
-        if (!r->failed()) {
+        if (r->def().has(capability) &&
+            (!r->failed() || schedule.recoversAfter(r->name(), world.turn()))) {
           return true;
-        }
-        for (const auto& [turn, what] : schedule) {
-          if (turn > world.turn() && what.first == r->name() && !what.second) {
-            return true;  // it will recover
-          }
         }
       }
       return false;
@@ -340,6 +189,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     lap_start = now;
   }
 
+  /// The turn, as Simulation::step() documents it (docs/architecture.md, "The turn").
   bool step() {
     if (over) {
       return false;
@@ -352,7 +202,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       hook(*owner);
     }
     // 1. Failures and recoveries.
-    applySchedule();
+    schedule.due(world.turn(),
+                 [&](const std::string& robot, bool fail) { setFailed(*by_name.at(robot), fail); });
     lap(phases.failures);
     // 2. Deliver last turn's messages.
     // Each receiver's copies, as pointers to the shared messages (kept alive by `delivered`).
@@ -368,7 +219,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       inbox[to.value].push_back(m.get());
     });
     lap(phases.radio);
-    // 3. Sense and decide (a team-wide allocator, such as the central planner, first).
+    // 3. Sense and decide (a team-wide allocator first, when it acts for the team).
     allocator->beginDecide(world.turn());
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (!robots[i]->failed()) {
@@ -390,19 +241,21 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     for (auto& r : robots) {
       r->recordMotion();
     }
-    countOverlaps();
-    recordProblems();
+    for (const auto& [task, n] : metrics.countOverlaps(robots)) {
+      record.overlap(task, n);
+    }
+    record.problems();
     check = checkMission(world);
     if (check.complete) {
       over = true;
-      trace.write(world.turn(), {{"type", "complete"}});
+      record.complete();
     } else if (world.turn() % 10 == 0) {
       if (auto why = impossible()) {
         reason = *why;
         over = true;
       }
     }
-    if (!over && progress.stalled(world, check.placed, static_cast<int>(achieved.size()))) {
+    if (!over && progress.stalled(world, check.placed, metrics.tasksAchieved())) {
       reason = "no progress for " + std::to_string(progress.window()) +
                " turns (no block came closer to its place, none was found or placed, no task "
                "reached a new state): " +
@@ -415,7 +268,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       over = true;
     }
     if (over && !reason.empty()) {
-      trace.write(world.turn(), {{"type", "incomplete"}, {"reason", reason}});
+      record.incomplete(reason);
     }
     view.afterTurn(trace, world, robots, over);
     if (after_turn) {
@@ -433,20 +286,14 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     s.completed = check.complete;
     s.turns = world.turn();
     s.sim_seconds = static_cast<double>(world.turn()) * scenario.environment.physics.turn_seconds;
-    s.tasks_achieved = static_cast<int>(achieved.size());
     s.messages_sent = radio.sent();
     s.messages_lost = radio.lost();
-    s.robots_failed = robots_failed;
-    s.overlaps = overlaps;
-    s.overlap_turns = overlap_turns;
+    metrics.fill(s, robots);
     s.blocks_placed = check.placed;
     s.blocks_total = blocks_total;
     s.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     s.seed = seed;
-    for (const auto& r : robots) {
-      s.distance_m += r->distance();
-    }
     s.allocator = options.allocator;
     s.trace_hash = trace.hash();
     s.world_hash = world.stateHash();
@@ -462,23 +309,19 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   detail::Radio radio;
   TaskCostFunction costs;
   Trace trace;
-  detail::ViewRecorder view;
   std::unique_ptr<detail::TeamAllocator> allocator;  // outlives the robots (declared first)
+  std::vector<std::unique_ptr<Robot>> robots;
+  std::map<std::string, Robot*> by_name;
+  detail::TraceRecorder record;  // reads `robots` and `by_name`
+  detail::ViewRecorder view;
+  detail::FailureSchedule schedule;
+  detail::RunMetrics metrics;
   PhaseTimes phases;
   std::chrono::steady_clock::time_point lap_start;
   std::chrono::steady_clock::time_point started;
-  std::vector<std::unique_ptr<Robot>> robots;
-  std::map<std::string, Robot*> by_name;
-  std::multimap<core::Turn, std::pair<std::string, bool>> schedule;  // turn -> (robot, fail?)
   std::vector<DeliveryRecord> deliveries;
   std::vector<detail::SharedMessage> delivered;                 // this turn's messages
   std::vector<std::vector<const detail::RadioMessage*>> inbox;  // per robot, into `delivered`
-  std::vector<std::size_t> problems_seen;
-  std::set<core::TaskId> achieved;
-  std::set<core::TaskId> overlapping;
-  int overlaps = 0;
-  int overlap_turns = 0;
-  int robots_failed = 0;
   int blocks_total = 0;
   MissionCheck check;
   bool over = false;
@@ -538,7 +381,7 @@ core::Turn Simulation::turn() const {
   return impl_->world.turn();
 }
 int Simulation::tasksAchieved() const {
-  return static_cast<int>(impl_->achieved.size());
+  return impl_->metrics.tasksAchieved();
 }
 int Simulation::blocksPlaced() const {
   return impl_->check.placed;
