@@ -1,12 +1,12 @@
-// The seam between a robot and the method that allocates tasks to it (DEMiR-CF, the central
-// baseline, CBBA, ...). A robot knows no allocator by name: it tells its Allocator what
+// The seam between a robot and the method that allocates tasks to it (each one in its own
+// file of apps/src/allocators/). A robot knows no allocator by name: it tells its Allocator what
 // happens to it (messages heard, goal events its plan raised, a task achieved or
 // unachievable, failing and recovering) and executes what the allocator decides, which the
 // allocator says through the robot's org::ExecutionComponent (start(task), stop(task)).
 //
 // One TeamAllocator per run (made by the AllocatorRegistry entry named in
 // RunOptions::allocator) gives each robot its Allocator, and may act for the whole team once
-// per turn before the robots decide (the central planner assigns there). See
+// per turn before the robots decide (a team-wide planner assigns there). See
 // docs/architecture.md, "Allocators", for adding one.
 #pragma once
 
@@ -15,10 +15,11 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "collbing/app/scenario.h"
 #include "collbing/core/config.h"
-#include "collbing/core/demircf.h"  // core::LogConfig
+#include "collbing/core/demircf.h"  // core::LogConfig (core keeps it beside the framework)
 #include "collbing/core/interfaces.h"
 #include "collbing/core/message.h"
 #include "collbing/organization/goal_model.h"
@@ -36,7 +37,7 @@ class RadioMessage {
   virtual std::string_view name() const = 0;
   /// The id of the task it is about, for the trace; empty when it is about none or many.
   virtual std::string_view task() const { return {}; }
-  /// The core (DEMiR-CF) message, when this is one.
+  /// The core::Message, when this is one.
   virtual const core::Message* coreMessage() const { return nullptr; }
 };
 
@@ -48,6 +49,27 @@ class CoreRadioMessage final : public RadioMessage {
   std::string_view task() const override { return message.task.id.value; }
   const core::Message* coreMessage() const override { return &message; }
   core::Message message;
+};
+
+/// A snapshot of what a robot believes about its team, in the allocator's own words, for the
+/// viewer (the trace's "agents" record). Allocator-neutral: states are the allocator's names.
+struct Beliefs {
+  /// One other agent, as this robot models it.
+  struct Agent {
+    std::string name;
+    std::string state;          ///< e.g. Idle, Executing, Failed
+    core::Vec2 location;        ///< Where this robot believes it is.
+    std::string task;           ///< The task it believes the agent executes; empty: none.
+    core::Turn last_heard = 0;  ///< The turn this robot last heard from it.
+  };
+  /// The robot's own allocation state (e.g. Idle, Auctioning, Executing, Listening).
+  std::string self;
+  /// The other agents it knows, in name order.
+  std::vector<Agent> agents;
+  void clear() {
+    self.clear();
+    agents.clear();
+  }
 };
 
 /// A robot's allocator. Every call is made by the robot (or the simulation for it) in the turn
@@ -77,12 +99,19 @@ class Allocator {
   /// Problems met so far (refused goal events, inconsistencies), one sentence each, in order.
   virtual std::span<const std::string> problems() const { return {}; }
 
-  // What a viewer may show of the robot's beliefs (the trace's goal, task_state and agents
-  // records, docs/trace.md). Null where the allocator keeps no such model.
-  /// The robot's own goal-tree replica.
+  // What a viewer may show of the robot's beliefs, whatever the allocator (the trace's goal,
+  // task_state and agents records, docs/trace.md). Each allocator answers from its own models.
+  /// The robot's own goal-tree replica; null when the allocator keeps none.
   virtual const org::GoalTree* goalTree() const { return nullptr; }
-  /// The robot's DEMiR-CF instance (its task and agent models).
-  virtual const core::DEMiRCF* framework() const { return nullptr; }
+  /// Fills `out` (cleared first) with the robot's beliefs about itself and the others; false
+  /// (and `out` left empty) when the allocator models no other agent.
+  virtual bool beliefs(Beliefs& out) const {
+    out.clear();
+    return false;
+  }
+  /// The agent this robot believes auctions or executes `task` (its task model's auctioneer,
+  /// executor or winner); empty when it names none or keeps no task models.
+  virtual std::string holderOf(const core::TaskId& /*task*/) const { return {}; }
 };
 
 /// What a TeamAllocator may use: the scenario and the team's cost function (the one that does

@@ -90,7 +90,7 @@ std::string failureTitle(const std::string& label) {
 }
 
 /// The cell of the baseline allocator (the ratios' denominator).
-bool isCentral(const CellStats& c) {
+bool isBaseline(const CellStats& c) {
   static const std::string baseline = AllocatorRegistry::builtin().baseline();
   return !baseline.empty() && c.allocator == baseline;
 }
@@ -203,11 +203,11 @@ std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& input) {
     i = j;
   }
   for (CellStats& c : cells) {
-    if (isCentral(c) || !c.mean_time) {
+    if (isBaseline(c) || !c.mean_time) {
       continue;
     }
     for (const CellStats& b : cells) {
-      if (!isCentral(b) || b.scenario != c.scenario || b.failures != c.failures ||
+      if (!isBaseline(b) || b.scenario != c.scenario || b.failures != c.failures ||
           b.loss != c.loss || !b.mean_time) {
         continue;
       }
@@ -224,10 +224,10 @@ std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& input) {
 
 std::string formatTable(const std::vector<CellStats>& cells, bool markdown) {
   bool several_scenarios = false;
-  bool central = false;
+  bool with_baseline = false;
   for (const auto& c : cells) {
     several_scenarios = several_scenarios || c.scenario != cells.front().scenario;
-    central = central || isCentral(c);
+    with_baseline = with_baseline || isBaseline(c);
   }
   std::vector<std::string> header;
   if (several_scenarios) {
@@ -235,7 +235,7 @@ std::string formatTable(const std::vector<CellStats>& cells, bool markdown) {
   }
   header.insert(header.end(), {"allocator", "failures", "loss", "runs", "completed", "median s",
                                "mean s ± 95% CI", "msgs/task", "overlaps/run", "mean m"});
-  if (central) {
+  if (with_baseline) {
     const std::string baseline = AllocatorRegistry::builtin().baseline();
     header.insert(header.end(), {"time / " + baseline, "distance / " + baseline});
   }
@@ -259,7 +259,7 @@ std::string formatTable(const std::vector<CellStats>& cells, bool markdown) {
     row.push_back(c.messages_per_task ? fixed(*c.messages_per_task, 0) : "-");
     row.push_back(fixed(c.overlaps, 2));
     row.push_back(c.mean_distance ? fixed(*c.mean_distance, 0) : "-");
-    if (central) {
+    if (with_baseline) {
       row.push_back(c.time_ratio ? fixed(*c.time_ratio, 2) : "-");
       row.push_back(c.distance_ratio ? fixed(*c.distance_ratio, 2) : "-");
     }
@@ -322,7 +322,7 @@ namespace {
 struct Series {
   std::string title;
   std::vector<const CellStats*> cells;
-  bool central = false;  ///< Drawn dashed, so the baseline stands apart from DEMiR-CF.
+  bool baseline = false;  ///< Drawn dashed, so the baseline stands apart from the others.
 };
 
 std::vector<Series> seriesOf(const std::vector<CellStats>& cells) {
@@ -346,7 +346,7 @@ std::vector<Series> seriesOf(const std::vector<CellStats>& cells) {
         title = c.scenario + ", " + title;
       }
       it = index.emplace(id, out.size()).first;
-      out.push_back({title, {}, isCentral(c)});
+      out.push_back({title, {}, isBaseline(c)});
     }
     out[it->second].cells.push_back(&c);
   }
@@ -456,7 +456,7 @@ std::string gnuplotScript(const std::vector<CellStats>& cells, const std::string
         continue;
       }
       g << (any ? ", \\\n     " : "") << "'summary.dat' index " << s << " using ($1+" << offset(s)
-        << "):" << columns << " with yerrorlines lw 2 pt 7" << (series[s].central ? " dt 2" : "")
+        << "):" << columns << " with yerrorlines lw 2 pt 7" << (series[s].baseline ? " dt 2" : "")
         << " title " << gnuplotString(series[s].title);
       any = true;
     }
@@ -475,7 +475,7 @@ std::string gnuplotScript(const std::vector<CellStats>& cells, const std::string
   g << "plot ";
   for (std::size_t s = 0; s < series.size(); ++s) {
     g << (s == 0 ? "" : ", \\\n     ") << "'summary.dat' index " << s << " using ($1+" << offset(s)
-      << "):5:6:7 with yerrorlines lw 2 pt 7" << (series[s].central ? " dt 2" : "") << " title "
+      << "):5:6:7 with yerrorlines lw 2 pt 7" << (series[s].baseline ? " dt 2" : "") << " title "
       << gnuplotString(series[s].title);
   }
   g << "\n";

@@ -1,6 +1,7 @@
 // `collbing summarize`: per-cell statistics of batch results (completion rate with a Wilson
 // interval, completion time and distance travelled with Student-t intervals, messages per task,
-// overlaps, ratios of time and distance to the central baseline), the table, and gnuplot plots.
+// overlaps, ratios of time and distance to the
+// allocator registry's baseline), the table, and gnuplot plots.
 #pragma once
 
 #include <optional>
@@ -55,8 +56,8 @@ struct CellStats {
 std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& rows);
 
 /// The table: aligned text, or Markdown when `markdown`. The scenario column appears only when
-/// there are several scenarios, the ratio columns (time and distance) only when a central
-/// baseline is present.
+/// there are several scenarios, the ratio columns (time and distance) only when the registry's
+/// baseline allocator is present.
 std::string formatTable(const std::vector<CellStats>& cells, bool markdown);
 
 /// Writes `dir`/summary.dat and `dir`/plots.gp, and runs gnuplot on the script when

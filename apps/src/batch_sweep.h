@@ -78,7 +78,7 @@ std::weak_ordering compareKeys(const RunKey& a, const RunKey& b);
 inline bool canonicalLess(const RunKey& a, const RunKey& b) {
   return compareKeys(a, b) < 0;
 }
-/// "scenario=default allocator=demircf failures=1 loss=0.25 seed=7", for messages.
+/// "scenario=default allocator=NAME failures=1 loss=0.25 seed=7", for messages.
 std::string describeKey(const RunKey& key);
 
 /// One run of an expanded sweep.

@@ -75,7 +75,8 @@ void printSummary(const app::RunSummary& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"collbing: DEMiR-CF multi-robot object construction on a Box2D simulator"};
+  CLI::App cli{
+      "collbing: multi-robot task allocation and object construction on a Box2D simulator"};
   cli.require_subcommand(1);
   cli.set_version_flag("--version", "collbing 0.1.0");
 
@@ -119,12 +120,12 @@ int main(int argc, char** argv) {
                       std::to_string(app::defaultStallTurns()) + ")")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
-  run->add_option("--log-dir", options.log_dir, "write per-agent DEMiR-CF logs here");
+  run->add_option("--log-dir", options.log_dir, "write per-agent allocator logs here");
   run->add_flag("--json", json, "print the summary as one JSON object");
   std::string allocators_help = "the task allocation method:";
   for (const auto& e : app::AllocatorRegistry::builtin().entries()) {
-    allocators_help += " " + e.name + (e.name == options.allocator ? " (default)" : "") + ": " +
-                       e.description + ";";
+    const bool first = &e == &app::AllocatorRegistry::builtin().entries().front();
+    allocators_help += " " + e.name + (first ? " (default)" : "") + ": " + e.description + ";";
   }
   allocators_help.back() = '.';
   run->add_option("--allocator", options.allocator, allocators_help)

@@ -70,7 +70,7 @@ class Robot final : public org::ExecutionComponent,
   /// The task whose plan runs, if any.
   const std::optional<core::Task>& executing() const { return task_; }
   std::string_view phase() const;
-  /// Where the robot really is (the central planner's omniscient view).
+  /// Where the robot really is (an omniscient allocator's view).
   core::Vec2 truePosition() const { return world_.robotPosition(id_); }
   /// Metres travelled so far.
   double distance() const { return distance_; }

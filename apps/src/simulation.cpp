@@ -58,7 +58,10 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     if (!o.log_dir.empty()) {
       std::filesystem::create_directories(o.log_dir);
     }
-    const AllocatorRegistry::Entry* method = AllocatorRegistry::builtin().find(o.allocator);
+    if (options.allocator.empty()) {
+      options.allocator = AllocatorRegistry::builtin().entries().front().name;
+    }
+    const AllocatorRegistry::Entry* method = AllocatorRegistry::builtin().find(options.allocator);
     assert(method != nullptr && "RunOptions::allocator names a registered allocator");
     allocator = method->make(detail::AllocatorSetup{s, costs, seed});
     for (const auto& def : s.agents.agents) {

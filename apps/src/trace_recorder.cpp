@@ -72,10 +72,8 @@ void TraceRecorder::taskState(const core::AgentId& agent, const core::Task& task
   if (to == core::TaskState::kOthersAuctioned || to == core::TaskState::kOthersInexec) {
     // Who the model names as auctioneer or executor (OthersInexec(B)).
     const auto it = by_name_.find(agent.value);
-    const core::DEMiRCF* framework =
-        it == by_name_.end() ? nullptr : it->second->allocator().framework();
-    const auto model = framework == nullptr ? std::nullopt : framework->task(task.id);
-    const std::string by = model ? model->executor.value : std::string();
+    const std::string by =
+        it == by_name_.end() ? std::string() : it->second->allocator().holderOf(task.id);
     trace_.write(now, {{"type", "task_state"},
                        {"robot", agent.value},
                        {"task", task.id.value},

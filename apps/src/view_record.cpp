@@ -150,19 +150,17 @@ void ViewRecorder::poses(Trace& trace, const physics::World& world,
 void ViewRecorder::agentModels(Trace& trace, core::Turn now,
                                const std::vector<std::unique_ptr<Robot>>& robots) {
   for (const auto& r : robots) {
-    if (r->failed() || r->allocator().framework() == nullptr) {
+    if (r->failed() || !r->allocator().beliefs(beliefs_)) {
       continue;
     }
-    const core::DEMiRCF& d = *r->allocator().framework();
     nlohmann::json models = nlohmann::json::array();
-    for (const auto& a : d.agents()) {
-      models.push_back({a.id.value, std::string(core::nameOf(a.state)), milli(a.location.x),
-                        milli(a.location.y), a.task.value, a.last_heard});
+    for (const auto& a : beliefs_.agents) {
+      models.push_back(
+          {a.name, a.state, milli(a.location.x), milli(a.location.y), a.task, a.last_heard});
     }
-    trace.writeJson(now, {{"type", "agents"},
-                          {"robot", r->name()},
-                          {"self", std::string(core::nameOf(d.selfState()))},
-                          {"models", models}});
+    trace.writeJson(
+        now,
+        {{"type", "agents"}, {"robot", r->name()}, {"self", beliefs_.self}, {"models", models}});
   }
 }
 

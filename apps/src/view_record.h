@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "allocator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/trace.h"
 #include "collbing/organization/goal_tree.h"
@@ -51,6 +52,7 @@ class ViewRecorder {
   Trace::IntList robot_poses_;
   Trace::IntList block_poses_;
   std::string key_;
+  Beliefs beliefs_;  // reused
 };
 
 }  // namespace collbing::app::detail

@@ -562,7 +562,7 @@ function msgLine(r, who) {
 }
 
 function goalTreeHtml(m, other) {
-  if (m.goals.size === 0) return '<div class="none">no goal tree (central allocator, or not started)</div>';
+  if (m.goals.size === 0) return '<div class="none">no goal tree (this allocator keeps none, or not started)</div>';
   const kids = new Map();
   for (const g of m.goals.values()) {
     const p = g.parent;
@@ -570,7 +570,7 @@ function goalTreeHtml(m, other) {
     kids.get(p).push(g);
   }
   // Instance ids and numbers follow each replica's creation order: goals are matched across
-  // robots by goal name and parameters, as DEMiR-CF matches tasks.
+  // robots by goal name and parameters, as task ids match.
   const identity = (g) => g.label.replace(/\[\d+\]$/, '') + paramsText(g.params);
   const others = new Map();
   if (other) for (const g of other.goals.values()) others.set(identity(g), g);
@@ -623,7 +623,7 @@ function renderPanel(slot) {
     `${m.stage ? ' / stage <b data-field="stage">' + esc(m.stage) + '</b>' : ''}; self ${esc(m.self || '?')}</div>`;
   html += `<div class="none">capabilities: ${esc(def.capabilities.join(', '))}</div>`;
   html += `<h3>goal tree (own replica)</h3><div class="goals" data-robot="${esc(name)}">${goalTreeHtml(m, other)}</div>`;
-  html += '<h3>task models (DEMiR-CF)</h3>';
+  html += '<h3>task models</h3>';
   if (m.tasks.size === 0) html += '<div class="none">none yet</div>';
   else {
     html += '<table><tr><th>task</th><th>state</th></tr>';

@@ -50,7 +50,19 @@ class DemircfAllocator final : public Allocator {
   std::size_t instances(org::SpecId spec) const override { return control_.goalTree().count(spec); }
   std::span<const std::string> problems() const override { return control_.problems(); }
   const org::GoalTree* goalTree() const override { return &control_.goalTree(); }
-  const core::DEMiRCF* framework() const override { return &demircf_; }
+  bool beliefs(Beliefs& out) const override {
+    out.clear();
+    out.self = core::nameOf(demircf_.selfState());
+    for (const auto& a : demircf_.agents()) {
+      out.agents.push_back(
+          {a.id.value, std::string(core::nameOf(a.state)), a.location, a.task.value, a.last_heard});
+    }
+    return true;
+  }
+  std::string holderOf(const core::TaskId& task) const override {
+    const auto model = demircf_.task(task);
+    return model ? model->executor.value : std::string();
+  }
 
  private:
   org::ControlComponent control_;

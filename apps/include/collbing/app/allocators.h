@@ -38,7 +38,7 @@ class AllocatorRegistry {
     /// The reference the batch summaries divide by (time / baseline, distance / baseline).
     bool baseline = false;
   };
-  /// The built-in allocators, in registration order (demircf first: the default).
+  /// The built-in allocators, in registration order (the first is the default).
   static const AllocatorRegistry& builtin();
   void add(Entry e) { entries_.push_back(std::move(e)); }
   const Entry* find(std::string_view name) const;

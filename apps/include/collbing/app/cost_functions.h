@@ -1,4 +1,4 @@
-// The object construction application's DEMiR-CF cost functions (seed 3.2.4), a registry of
+// The object construction application's task cost functions (seed 3.2.4), a registry of
 // them by name, and the cost-function file (the seed's CollBing-CostFunctions.xml) that maps
 // each specification goal to one.
 #pragma once
@@ -87,7 +87,7 @@ CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename
                                  const CostFunctionRegistry& registry);
 CostMappingLoad loadCostMapping(const std::string& path, const CostFunctionRegistry& registry);
 
-/// The cost function DEMiR-CF sees: dispatches on Task::kind through a CostMapping. It
+/// The cost function the allocators see: dispatches on Task::kind through a CostMapping. It
 /// remembers its last look-up, so each simulation (thread) needs its own.
 class TaskCostFunction final : public core::CostFunction {
  public:

@@ -51,10 +51,10 @@ struct RunOptions {
   /// defaultStallTurns(). What counts as progress: apps/src/run_limits.h.
   std::optional<core::Turn> stall_turns;
   std::string trace_path;  ///< JSON lines; empty: not written (still hashed).
-  std::string log_dir;     ///< Per-agent DEMiR-CF logs; empty: no logs.
+  std::string log_dir;     ///< Per-agent allocator logs; empty: no logs.
   /// The allocation method: a name of AllocatorRegistry::builtin() (collbing/app/allocators.h);
-  /// the default is the registry's first entry.
-  std::string allocator = "demircf";
+  /// empty: the registry's first entry (RunSummary::allocator names the one used).
+  std::string allocator;
   /// Measure where the wall time of each turn goes (RunSummary::time_*). Costs two clock reads
   /// per phase per turn.
   bool profile = false;
@@ -68,7 +68,7 @@ struct RunOptions {
 struct PhaseTimes {
   double failures = 0.0;
   double radio = 0.0;    ///< Delivering last turn's messages (loss draws, range checks).
-  double decide = 0.0;   ///< Sensing the location, DEMiR-CF and the organization replicas.
+  double decide = 0.0;   ///< Sensing the location, the allocators and organization replicas.
   double act = 0.0;      ///< Plans, with the sensing they do (sonar, blob finder, status).
   double physics = 0.0;  ///< World::step (Box2D).
   double record = 0.0;   ///< Oracle, overlaps, trace, frame hook.
@@ -89,7 +89,7 @@ struct RunSummary {
   double wall_seconds = 0.0;
   /// Metres travelled by all robots together.
   double distance_m = 0.0;
-  std::string allocator;  ///< RunOptions::allocator
+  std::string allocator;  ///< The allocator used (RunOptions::allocator, resolved)
   std::uint64_t seed = 0;
   std::uint64_t trace_hash = 0;
   std::uint64_t world_hash = 0;
@@ -133,9 +133,9 @@ class Simulation {
   /// One turn, in this order:
   ///  1. failures and recoveries scheduled for this turn take effect;
   ///  2. the radio delivers the messages sent last turn (each copy may be lost);
-  ///  3. the team's allocator acts for the team if it does (the central planner assigns), then
+  ///  3. the team's allocator acts for the team if it does (a team-wide planner assigns), then
   ///     every live robot, in id order, senses its location and its allocator decides with the
-  ///     messages it heard (DEMiR-CF: receive and tick, the organization replica updates);
+  ///     messages it heard (and updates its organization replica, if it keeps one);
   ///  4. every live robot acts: its plan ticks (commands motion, grabs, drops, raises goal
   ///     events, reports achievement);
   ///  5. the world steps (physics.steps_per_turn Box2D steps);
