@@ -45,7 +45,7 @@ collbing_target_defaults(collbing_app)
 # Batch experiments (sweeps, CSV, statistics, plots): linked by collbing and tests/apps.
 find_package(Threads REQUIRED)
 add_library(collbing_batch STATIC
-  src/batch_csv.cpp src/batch_run.cpp src/batch_stats.cpp src/batch_sweep.cpp)
+  src/batch_csv.cpp src/batch_run.cpp src/batch_stats.cpp src/batch_sweep.cpp src/summary_columns.cpp)
 target_include_directories(collbing_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing_batch PUBLIC collbing_app PRIVATE pugixml::pugixml Threads::Threads)
 collbing_target_defaults(collbing_batch)

@@ -10,36 +10,14 @@
 #include <sstream>
 
 #include "collbing/physics/detail/xml_reader.h"
+#include "summary_columns.h"
 
 namespace collbing::app {
 
 namespace {
 
-enum Column {
-  kLoss,
-  kFailures,
-  kSeed,
-  kAllocator,
-  kScenario,
-  kSchedule,
-  kCompleted,
-  kTurns,
-  kSimSeconds,
-  kTasksAchieved,
-  kMessagesSent,
-  kMessagesLost,
-  kRobotsFailed,
-  kOverlaps,
-  kOverlapTurns,
-  kDistanceM,
-  kBlocksPlaced,
-  kBlocksTotal,
-  kWallSeconds,
-  kTraceHash,
-  kWorldHash,
-  kReason,
-  kColumnCount
-};
+/// The parameter columns, before the summary columns (summary_columns.h).
+enum Column { kLoss, kFailures, kSeed, kAllocator, kScenario, kSchedule, kParameterCount };
 
 std::string quote(std::string_view field) {
   if (field.find_first_of(",\"\r\n") == std::string_view::npos) {
@@ -54,12 +32,6 @@ std::string quote(std::string_view field) {
   }
   out += '"';
   return out;
-}
-
-std::string hex16(std::uint64_t v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
 }
 
 /// A record of fields and the line it starts on.
@@ -153,23 +125,17 @@ bool readInt(const std::string& s, Int& out) {
   return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
 }
 
-bool readHex(const std::string& s, std::uint64_t& out) {
-  if (s.size() != 16) {
-    return false;
-  }
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), out, 16);
-  return ec == std::errc() && ptr == s.data() + s.size();
-}
-
 }  // namespace
 
 const std::vector<std::string>& csvColumns() {
-  static const std::vector<std::string> columns = {
-      "loss",          "failures",      "seed",          "allocator",    "scenario",
-      "schedule",      "completed",     "turns",         "sim_seconds",  "tasks_achieved",
-      "messages_sent", "messages_lost", "robots_failed", "overlaps",     "overlap_turns",
-      "distance_m",    "blocks_placed", "blocks_total",  "wall_seconds", "trace_hash",
-      "world_hash",    "reason"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> out = {"loss",      "failures", "seed",
+                                    "allocator", "scenario", "schedule"};
+    for (const auto& c : summaryColumns()) {
+      out.emplace_back(c.name);
+    }
+    return out;
+  }();
   return columns;
 }
 
@@ -183,32 +149,18 @@ std::string csvHeader() {
 }
 
 std::string formatCsvRow(const ResultRow& row) {
-  const RunSummary& s = row.summary;
-  std::vector<std::string> f(kColumnCount);
+  std::vector<std::string> f(kParameterCount);
   f[kLoss] = formatReal(row.key.loss);
   f[kFailures] = row.key.failures;
   f[kSeed] = std::to_string(row.key.seed);
   f[kAllocator] = row.key.allocator;
   f[kScenario] = row.key.scenario;
   f[kSchedule] = row.schedule;
-  f[kCompleted] = s.completed ? "1" : "0";
-  f[kTurns] = std::to_string(s.turns);
-  f[kSimSeconds] = formatReal(s.sim_seconds);
-  f[kTasksAchieved] = std::to_string(s.tasks_achieved);
-  f[kMessagesSent] = std::to_string(s.messages_sent);
-  f[kMessagesLost] = std::to_string(s.messages_lost);
-  f[kRobotsFailed] = std::to_string(s.robots_failed);
-  f[kOverlaps] = std::to_string(s.overlaps);
-  f[kOverlapTurns] = std::to_string(s.overlap_turns);
-  f[kDistanceM] = formatReal(s.distance_m);
-  f[kBlocksPlaced] = std::to_string(s.blocks_placed);
-  f[kBlocksTotal] = std::to_string(s.blocks_total);
-  f[kWallSeconds] = formatReal(s.wall_seconds);
-  f[kTraceHash] = hex16(s.trace_hash);
-  f[kWorldHash] = hex16(s.world_hash);
-  f[kReason] = s.reason;
+  for (const auto& c : summaryColumns()) {
+    f.push_back(formatField(c, row.summary));
+  }
   std::string out;
-  for (int i = 0; i < kColumnCount; ++i) {
+  for (std::size_t i = 0; i < f.size(); ++i) {
     if (i > 0) {
       out += ',';
     }
@@ -232,7 +184,7 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
   const auto& columns = csvColumns();
   // Header: map file position -> column.
   const Record& header = records.front();
-  std::vector<int> position(kColumnCount, -1);
+  std::vector<int> position(columns.size(), -1);
   for (std::size_t i = 0; i < header.fields.size(); ++i) {
     const auto it = std::find(columns.begin(), columns.end(), header.fields[i]);
     if (it == columns.end()) {
@@ -246,10 +198,10 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
     }
     position[c] = static_cast<int>(i);
   }
-  for (int c = 0; c < kColumnCount; ++c) {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
     if (position[c] < 0) {
       std::string message = "missing column '" + columns[c] + "' in the header";
-      if (c == kDistanceM) {
+      if (columns[c] == "distance_m") {
         message +=
             " (a results file from before distance_m was recorded: run its sweep again, the "
             "rows cannot be completed)";
@@ -268,9 +220,9 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
                               std::to_string(rec.fields.size()));
       continue;
     }
-    const auto get = [&](int c) -> const std::string& { return rec.fields[position[c]]; };
+    const auto get = [&](std::size_t c) -> const std::string& { return rec.fields[position[c]]; };
     bool ok = true;
-    const auto bad = [&](int c, const std::string& what) {
+    const auto bad = [&](std::size_t c, const std::string& what) {
       out.diagnostics.add(file, rec.line,
                           "column '" + columns[c] + "' = \"" + get(c) + "\" is not " + what);
       ok = false;
@@ -302,45 +254,12 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
       bad(kScenario, "a scenario label");
     }
     row.schedule = get(kSchedule);
-    const std::string& completed = get(kCompleted);
-    if (completed == "1" || completed == "true") {
-      s.completed = true;
-    } else if (completed == "0" || completed == "false") {
-      s.completed = false;
-    } else {
-      bad(kCompleted, "1 or 0");
-    }
-    const auto integer = [&](int c, auto& field) {
-      if (!readInt(get(c), field) || field < 0) {
-        bad(c, "a whole number >= 0");
+    for (std::size_t c = kParameterCount; c < columns.size(); ++c) {
+      const std::string expected = parseField(summaryColumns()[c - kParameterCount], get(c), s);
+      if (!expected.empty()) {
+        bad(c, expected);
       }
-    };
-    const auto real = [&](int c, double& field) {
-      if (auto v = physics::detail::parseReal(get(c)); v && *v >= 0.0) {
-        field = *v;
-      } else {
-        bad(c, "a number >= 0");
-      }
-    };
-    integer(kTurns, s.turns);
-    real(kSimSeconds, s.sim_seconds);
-    integer(kTasksAchieved, s.tasks_achieved);
-    integer(kMessagesSent, s.messages_sent);
-    integer(kMessagesLost, s.messages_lost);
-    integer(kRobotsFailed, s.robots_failed);
-    integer(kOverlaps, s.overlaps);
-    integer(kOverlapTurns, s.overlap_turns);
-    real(kDistanceM, s.distance_m);
-    integer(kBlocksPlaced, s.blocks_placed);
-    integer(kBlocksTotal, s.blocks_total);
-    real(kWallSeconds, s.wall_seconds);
-    if (!readHex(get(kTraceHash), s.trace_hash)) {
-      bad(kTraceHash, "16 hex digits");
     }
-    if (!readHex(get(kWorldHash), s.world_hash)) {
-      bad(kWorldHash, "16 hex digits");
-    }
-    s.reason = get(kReason);
     if (ok) {
       out.rows.push_back(std::move(row));
     }
@@ -370,16 +289,15 @@ void sortRows(std::vector<ResultRow>& rows) {
 }
 
 bool sameOutcome(const ResultRow& a, const ResultRow& b) {
-  const RunSummary& x = a.summary;
-  const RunSummary& y = b.summary;
-  return a.key == b.key && a.schedule == b.schedule && x.completed == y.completed &&
-         x.turns == y.turns && x.sim_seconds == y.sim_seconds &&
-         x.tasks_achieved == y.tasks_achieved && x.messages_sent == y.messages_sent &&
-         x.messages_lost == y.messages_lost && x.robots_failed == y.robots_failed &&
-         x.overlaps == y.overlaps && x.overlap_turns == y.overlap_turns &&
-         x.distance_m == y.distance_m && x.blocks_placed == y.blocks_placed &&
-         x.blocks_total == y.blocks_total && x.seed == y.seed && x.trace_hash == y.trace_hash &&
-         x.world_hash == y.world_hash && x.reason == y.reason;
+  if (!(a.key == b.key && a.schedule == b.schedule)) {
+    return false;
+  }
+  for (const auto& c : summaryColumns()) {
+    if (c.outcome && !sameField(c, a.summary, b.summary)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 MergeResult mergeRows(std::vector<ResultRow> rows) {

@@ -12,6 +12,7 @@
 #include "collbing/organization/model_io.h"
 #include "commands.h"
 #include "option_values.h"
+#include "summary_columns.h"
 #include "watch.h"
 
 namespace {
@@ -21,34 +22,6 @@ using namespace collbing;
 int reportDiagnostics(const core::Diagnostics& d) {
   std::cerr << d.str();
   return 2;
-}
-
-nlohmann::ordered_json toJson(const app::RunSummary& s) {
-  nlohmann::ordered_json j;
-  j["completed"] = s.completed;
-  j["turns"] = s.turns;
-  j["sim_seconds"] = s.sim_seconds;
-  j["tasks_achieved"] = s.tasks_achieved;
-  j["messages_sent"] = s.messages_sent;
-  j["messages_lost"] = s.messages_lost;
-  j["robots_failed"] = s.robots_failed;
-  j["overlaps"] = s.overlaps;
-  j["overlap_turns"] = s.overlap_turns;
-  j["blocks_placed"] = s.blocks_placed;
-  j["blocks_total"] = s.blocks_total;
-  j["wall_seconds"] = s.wall_seconds;
-  j["distance_m"] = s.distance_m;
-  j["allocator"] = s.allocator;
-  j["seed"] = s.seed;
-  char hash[32];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.trace_hash));
-  j["trace_hash"] = hash;
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.world_hash));
-  j["world_hash"] = hash;
-  if (!s.reason.empty()) {
-    j["reason"] = s.reason;
-  }
-  return j;
 }
 
 void printSummary(const app::RunSummary& s) {
@@ -220,7 +193,7 @@ int main(int argc, char** argv) {
     }
   }
   if (json) {
-    std::cout << toJson(summary).dump() << "\n";
+    std::cout << app::summaryJson(summary).dump() << "\n";
   } else {
     printSummary(summary);
   }

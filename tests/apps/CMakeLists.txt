@@ -6,6 +6,7 @@ collbing_add_test_suite(batch_tests
   batch_csv_test.cpp
   batch_stats_test.cpp
   batch_run_test.cpp
+  summary_columns_test.cpp
 )
 target_link_libraries(batch_tests PRIVATE collbing_batch)
 
