@@ -3,6 +3,7 @@
 # runs the seed's experimental design (configs/experiments/seed-design.xml, 1080 runs) and the
 # randomized-placement sweep (random-placement.xml, 360 runs), both with DEMiR-CF, the
 # centralized baseline and CBBA (the files' <allocators>), on every core, then prints the tables
+# (every cell, then the allocators side by side with their ratios to the baseline)
 # and writes the plots that the document shows. Rerunning resumes: runs already in a CSV are not redone (delete it to start
 # again; a CSV from before the distance_m column cannot be resumed and must be deleted).
 #   tools/run-experiments.sh                          # both sweeps of the document

@@ -345,6 +345,12 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
                              << AllocatorRegistry::builtin().baseline()
                              << " cell with the same failures and loss.\n\n";
                    std::cout << formatTable(cells, *markdown);
+                   if (const std::string side = formatComparison(cells, *markdown); !side.empty()) {
+                     std::cout << "\nThe allocators side by side (x / "
+                               << AllocatorRegistry::builtin().baseline()
+                               << ": as above; done: completion rate):\n\n"
+                               << side;
+                   }
                    if (!plots->empty()) {
                      const PlotOutcome p = writePlots(cells, *plots);
                      std::cout << "\n" << p.note << "\n";

@@ -12,6 +12,7 @@
 #include <map>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 
 #include "collbing/app/allocators.h"
 
@@ -222,6 +223,64 @@ std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& input) {
   return cells;
 }
 
+namespace {
+
+/// `header` and `table` as Markdown or aligned text; the first `text_columns` are left-aligned.
+std::string renderTable(const std::vector<std::string>& header,
+                        const std::vector<std::vector<std::string>>& table,
+                        std::size_t text_columns, bool markdown) {
+  std::string out;
+  if (markdown) {
+    const auto line = [&](const std::vector<std::string>& r) {
+      out += "|";
+      for (const auto& f : r) {
+        out += " " + f + " |";
+      }
+      out += "\n";
+    };
+    line(header);
+    out += "|";
+    for (std::size_t k = 0; k < header.size(); ++k) {
+      out += k < text_columns ? "---|" : "---:|";
+    }
+    out += "\n";
+    for (const auto& r : table) {
+      line(r);
+    }
+    return out;
+  }
+  // Width in code points ("±" is two bytes in UTF-8).
+  const auto width = [](const std::string& s) {
+    return static_cast<std::size_t>(
+        std::count_if(s.begin(), s.end(), [](char ch) { return (ch & 0xC0) != 0x80; }));
+  };
+  std::vector<std::size_t> widths(header.size());
+  for (std::size_t k = 0; k < header.size(); ++k) {
+    widths[k] = width(header[k]);
+    for (const auto& r : table) {
+      widths[k] = std::max(widths[k], width(r[k]));
+    }
+  }
+  const auto line = [&](const std::vector<std::string>& r) {
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const std::string pad(widths[k] - width(r[k]), ' ');
+      out += k == 0 ? "" : "  ";
+      out += k < text_columns ? r[k] + pad : pad + r[k];
+    }
+    while (!out.empty() && out.back() == ' ') {
+      out.pop_back();
+    }
+    out += "\n";
+  };
+  line(header);
+  for (const auto& r : table) {
+    line(r);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string formatTable(const std::vector<CellStats>& cells, bool markdown) {
   bool several_scenarios = false;
   bool with_baseline = false;
@@ -265,55 +324,98 @@ std::string formatTable(const std::vector<CellStats>& cells, bool markdown) {
     }
     table.push_back(std::move(row));
   }
-  std::string out;
-  if (markdown) {
-    const auto line = [&](const std::vector<std::string>& r) {
-      out += "|";
-      for (const auto& f : r) {
-        out += " " + f + " |";
+  return renderTable(header, table, several_scenarios ? 3 : 2, markdown);
+}
+
+std::string formatComparison(const std::vector<CellStats>& cells, bool markdown) {
+  const std::string baseline = AllocatorRegistry::builtin().baseline();
+  std::vector<std::string> others;
+  bool several_scenarios = false;
+  bool with_baseline = false;
+  for (const auto& c : cells) {
+    several_scenarios = several_scenarios || c.scenario != cells.front().scenario;
+    with_baseline = with_baseline || isBaseline(c);
+    if (!isBaseline(c) && std::find(others.begin(), others.end(), c.allocator) == others.end()) {
+      others.push_back(c.allocator);
+    }
+  }
+  // In registration order; names the registry does not know last.
+  const auto rank = [](const std::string& name) {
+    const auto& entries = AllocatorRegistry::builtin().entries();
+    std::size_t k = 0;
+    while (k < entries.size() && entries[k].name != name) {
+      ++k;
+    }
+    return k;
+  };
+  std::stable_sort(others.begin(), others.end(),
+                   [&](const std::string& a, const std::string& b) { return rank(a) < rank(b); });
+  if (!with_baseline || others.empty()) {
+    return {};
+  }
+  std::vector<std::string> header;
+  if (several_scenarios) {
+    header.push_back("scenario");
+  }
+  header.insert(header.end(), {"failures", "loss"});
+  for (const auto& a : others) {
+    header.insert(header.end(),
+                  {a + " done", a + " time / " + baseline, a + " distance / " + baseline,
+                   a + " msgs/task", a + " overlaps/run"});
+  }
+  header.insert(header.end(), {baseline + " done", baseline + " mean s", baseline + " mean m"});
+  const auto rate = [](const CellStats* c) {
+    return c == nullptr ? std::string("-") : fixed(100.0 * c->completion_rate, 0) + "%";
+  };
+  const auto opt = [](const std::optional<double>& v, int digits) {
+    return v ? fixed(*v, digits) : std::string("-");
+  };
+  // One row per condition (scenario, failures, loss), in the cells' order.
+  std::vector<std::vector<std::string>> table;
+  std::vector<const CellStats*> conditions;
+  for (const auto& c : cells) {
+    const bool seen = std::any_of(conditions.begin(), conditions.end(), [&](const CellStats* k) {
+      return k->scenario == c.scenario && k->failures == c.failures && k->loss == c.loss;
+    });
+    if (!seen) {
+      conditions.push_back(&c);
+    }
+  }
+  std::sort(conditions.begin(), conditions.end(), [](const CellStats* a, const CellStats* b) {
+    return std::tie(a->scenario, a->failures, a->loss) <
+           std::tie(b->scenario, b->failures, b->loss);
+  });
+  for (const CellStats* k : conditions) {
+    const auto find = [&](const std::string& allocator) -> const CellStats* {
+      for (const auto& c : cells) {
+        if (c.allocator == allocator && c.scenario == k->scenario && c.failures == k->failures &&
+            c.loss == k->loss) {
+          return &c;
+        }
       }
-      out += "\n";
+      return nullptr;
     };
-    line(header);
-    out += "|";
-    for (std::size_t k = 0; k < header.size(); ++k) {
-      out += k < (several_scenarios ? 3u : 2u) ? "---|" : "---:|";
+    std::vector<std::string> row;
+    if (several_scenarios) {
+      row.push_back(k->scenario);
     }
-    out += "\n";
-    for (const auto& r : table) {
-      line(r);
+    row.push_back(k->failures);
+    row.push_back(formatReal(k->loss));
+    for (const auto& a : others) {
+      const CellStats* c = find(a);
+      row.push_back(rate(c));
+      row.push_back(c == nullptr ? "-" : opt(c->time_ratio, 2));
+      row.push_back(c == nullptr ? "-" : opt(c->distance_ratio, 2));
+      row.push_back(c == nullptr ? "-" : opt(c->messages_per_task, 0));
+      row.push_back(c == nullptr ? "-" : fixed(c->overlaps, 2));
     }
-    return out;
+    const CellStats* b = find(baseline);
+    row.push_back(rate(b));
+    row.push_back(b == nullptr ? "-" : opt(b->mean_time, 1));
+    row.push_back(b == nullptr ? "-" : opt(b->mean_distance, 0));
+    table.push_back(std::move(row));
   }
-  // Width in code points ("±" is two bytes in UTF-8).
-  const auto width = [](const std::string& s) {
-    return static_cast<std::size_t>(
-        std::count_if(s.begin(), s.end(), [](char ch) { return (ch & 0xC0) != 0x80; }));
-  };
-  std::vector<std::size_t> widths(header.size());
-  for (std::size_t k = 0; k < header.size(); ++k) {
-    widths[k] = width(header[k]);
-    for (const auto& r : table) {
-      widths[k] = std::max(widths[k], width(r[k]));
-    }
-  }
-  const std::size_t text_columns = several_scenarios ? 3 : 2;
-  const auto line = [&](const std::vector<std::string>& r) {
-    for (std::size_t k = 0; k < r.size(); ++k) {
-      const std::string pad(widths[k] - width(r[k]), ' ');
-      out += k == 0 ? "" : "  ";
-      out += k < text_columns ? r[k] + pad : pad + r[k];
-    }
-    while (!out.empty() && out.back() == ' ') {
-      out.pop_back();
-    }
-    out += "\n";
-  };
-  line(header);
-  for (const auto& r : table) {
-    line(r);
-  }
-  return out;
+  return renderTable(header, table, several_scenarios ? 2 : 1, markdown);
 }
 
 namespace {

@@ -60,6 +60,12 @@ std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& rows);
 /// baseline allocator is present.
 std::string formatTable(const std::vector<CellStats>& cells, bool markdown);
 
+/// The allocators side by side: one row per scenario, failure setting and loss; for each
+/// allocator other than the registry's baseline its completion rate, time and distance over the
+/// baseline's, messages per task and overlaps per run; then the baseline's completion rate,
+/// mean time and distance. Empty when the cells hold no baseline or no other allocator.
+std::string formatComparison(const std::vector<CellStats>& cells, bool markdown);
+
 /// Writes `dir`/summary.dat and `dir`/plots.gp, and runs gnuplot on the script when
 /// it is found: completion-time.png (mean completion time against loss, one line per failure
 /// setting and allocator, 95% interval bars), completion-rate.png (with Wilson intervals) and

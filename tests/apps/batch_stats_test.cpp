@@ -171,6 +171,28 @@ TEST_CASE("the table shows every cell, its interval and the ratio to the baselin
                 "1.52 | 1.32 |") != std::string::npos);
 }
 
+TEST_CASE("the side-by-side table gives each allocator's rate, ratios, messages and overlaps") {
+  const auto cells = fixtureCells();
+  CHECK(formatComparison(cells, true) ==
+        "| failures | loss | demircf done | demircf time / central | demircf distance / central "
+        "| demircf msgs/task | demircf overlaps/run | central done | central mean s | central "
+        "mean m |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+        "| 0 | 0 | 75% | 1.52 | 1.32 | 156 | 2.00 | 100% | 210.0 | 410 |\n"
+        "| 1 | 0.5 | 0% | - | - | - | 0.00 | - | - | - |\n");
+}
+
+TEST_CASE("there is no side-by-side table without the baseline or without another allocator") {
+  const auto cells = fixtureCells();
+  std::vector<CellStats> only_demircf;
+  std::vector<CellStats> only_central;
+  for (const auto& c : cells) {
+    (c.allocator == "central" ? only_central : only_demircf).push_back(c);
+  }
+  CHECK(formatComparison(only_demircf, true).empty());
+  CHECK(formatComparison(only_central, false).empty());
+}
+
 TEST_CASE("the gnuplot script draws one line per failure setting and allocator") {
   const auto cells = fixtureCells();
   const std::string script = gnuplotScript(cells, "pngcairo");
