@@ -21,6 +21,7 @@ add_library(collbing_app STATIC
   src/failure_schedule.cpp
   src/option_values.cpp
   src/generator.cpp
+  src/mission_end.cpp
   src/oracle.cpp
   src/robot.cpp
   src/run_limits.cpp

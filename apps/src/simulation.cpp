@@ -11,6 +11,7 @@
 #include "collbing/app/oracle.h"
 #include "collbing/app/trace.h"
 #include "failure_schedule.h"
+#include "mission_end.h"
 #include "robot.h"
 #include "run_limits.h"
 #include "run_metrics.h"
@@ -22,9 +23,9 @@ namespace collbing::app {
 using detail::Robot;
 
 /// Wires the run's parts (world, radio, allocator, robots, trace recorders, metrics, failure
-/// schedule, run limits) and runs the turn. The robots' reports reach it as RobotEvents and the
-/// allocators' task-state changes as a core::Observer; it passes each on to the parts that
-/// need it.
+/// schedule, run limits, mission end) and runs the turn. The robots' reports reach it as
+/// RobotEvents and the allocators' task-state changes as a core::Observer; it passes each on to the
+/// parts that need it.
 struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   Impl(const Scenario& s, const RunOptions& o)
       : scenario(s),
@@ -132,56 +133,6 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     return false;
   }
 
-  /// Why the mission can no longer be completed, if that is certain.
-  std::optional<std::string> impossible() const {
-    const auto can = [&](const char* capability) {
-      for (const auto& r : robots) {
-        if (r->def().has(capability) &&
-            (!r->failed() || schedule.recoversAfter(r->name(), world.turn()))) {
-          return true;
-        }
-      }
-      return false;
-    };
-    int unplaced[3] = {0, 0, 0};
-    bool unidentified = false;
-    const auto& building = world.structure(physics::StructureKind::Building);
-    for (auto b : world.blocks()) {
-      if (!building.cellOf(world.blockPosition(b))) {
-        ++unplaced[static_cast<int>(world.blockType(b))];
-      }
-      unidentified = unidentified || !world.identified(b);
-    }
-    if ((unplaced[0] + unplaced[2]) > 0 && !can("ACProd")) {
-      return "no living robot can push A or C blocks (none has ACProd). " + stuck(0b101);
-    }
-    if (unplaced[1] > 0 && !can("BProd")) {
-      return "B blocks cannot be pushed: no living robot has BProd. " + stuck(0b010);
-    }
-    for (auto b : world.blocks()) {
-      const auto p = world.blockPosition(b);
-      if (p.x < 0.0 || p.y < 0.0 || p.x > world.environment().arena_width ||
-          p.y > world.environment().arena_height) {
-        return std::string(physics::blockTypeName(world.blockType(b))) + " block " +
-               std::to_string(b.value) + " lies outside the arena. " + stuck(0b111);
-      }
-    }
-    if (unidentified && !(can("BlobFinder") && can("Sonar"))) {
-      return std::string("no living robot can find blocks (BlobFinder and Sonar)");
-    }
-    return std::nullopt;
-  }
-
-  /// The blocks of `types` not in place and the robots that could move them, for a reason.
-  std::string stuck(unsigned types) const {
-    std::vector<detail::RobotView> views;
-    for (const auto& r : robots) {
-      views.push_back({r->name(), r->def().has("ACProd"), r->def().has("BProd"), r->failed(),
-                       r->executing() ? r->executing()->kind : std::string()});
-    }
-    return detail::describeStuck(world, check.placed, types, views);
-  }
-
   /// Adds the wall time since the last call to `slot` (when profiling).
   void lap(double& slot) {
     if (!options.profile) {
@@ -253,7 +204,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       over = true;
       record.complete();
     } else if (world.turn() % 10 == 0) {
-      if (auto why = impossible()) {
+      if (auto why = detail::whyImpossible(world, robots, schedule, check.placed)) {
         reason = *why;
         over = true;
       }
@@ -262,7 +213,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       reason = "no progress for " + std::to_string(progress.window()) +
                " turns (no block came closer to its place, none was found or placed, no task "
                "reached a new state): " +
-               stuck(0b111);
+               detail::describeStuck(world, robots, check.placed, 0b111);
       over = true;
     }
     if (!over && world.turn() >= max_turns) {
