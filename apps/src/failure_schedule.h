@@ -32,9 +32,10 @@ class FailureSchedule {
     }
   }
 
-  /// Whether `robot` has a recovery scheduled after `turn`.
-  bool recoversAfter(const std::string& robot, core::Turn turn) const {
-    for (auto it = by_turn_.upper_bound(turn); it != by_turn_.end(); ++it) {
+  /// Whether `robot` has a recovery scheduled at `turn` or later (the changes of `turn` apply
+  /// at the start of the step that begins at it).
+  bool recoversFrom(const std::string& robot, core::Turn turn) const {
+    for (auto it = by_turn_.lower_bound(turn); it != by_turn_.end(); ++it) {
       if (it->second.robot == robot && !it->second.fail) {
         return true;
       }

@@ -21,7 +21,7 @@ std::optional<std::string> whyImpossible(const physics::World& world,
   const auto can = [&](const char* capability) {
     for (const auto& r : robots) {
       if (r->def().has(capability) &&
-          (!r->failed() || schedule.recoversAfter(r->name(), world.turn()))) {
+          (!r->failed() || schedule.recoversFrom(r->name(), world.turn()))) {
         return true;
       }
     }

@@ -140,3 +140,17 @@ TEST_CASE("a pre-step hook that fails and recovers a robot gives the scheduled f
   CHECK(got.trace_hash == expected.trace_hash);
   CHECK(got.world_hash == expected.world_hash);
 }
+
+TEST_CASE("a run is not judged impossible on the turn a scheduled recovery takes effect") {
+  // Both robots with BProd are down from turn 60; b2 comes back at turn 900, a turn on which
+  // the impossibility check runs (every 10 turns) before the recovery applies.
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  RunOptions o;
+  o.allocator = "central";
+  o.failures = {{"b1", 50, {}}, {"b2", 60, 900}};
+  o.max_turns = 1000;
+  const RunSummary s = Simulation(*load.scenario, o).run();
+  CHECK(s.turns == 1000);
+  CHECK(s.reason.rfind("the mission did not complete within 1000 turns", 0) == 0);
+}
