@@ -116,6 +116,7 @@ class CbbaMember final : public Allocator, public core::Cbba::Listener {
   void recovered() override { cbba_.recovered(); }
   std::size_t instances(org::SpecId spec) const override { return tree_.count(spec); }
   const org::GoalTree* goalTree() const override { return &tree_; }
+  std::string holderOf(const core::TaskId& task) const override { return cbba_.winner(task).value; }
   std::span<const std::string> problems() const override { return problems_; }
 
   // core::Cbba::Listener
