@@ -18,15 +18,19 @@ add_library(collbing_app STATIC
   src/allocators/demircf.cpp
   src/allocators/registry.cpp
   src/cost_functions.cpp
+  src/failure_schedule.cpp
   src/option_values.cpp
   src/generator.cpp
+  src/mission_end.cpp
   src/oracle.cpp
   src/plan_binding.cpp
   src/robot.cpp
   src/run_limits.cpp
+  src/run_metrics.cpp
   src/scenario.cpp
   src/simulation.cpp
   src/trace.cpp
+  src/trace_recorder.cpp
   src/view_record.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/app_default_configs.cpp
 )
@@ -43,7 +47,7 @@ collbing_target_defaults(collbing_app)
 # Batch experiments (sweeps, CSV, statistics, plots): linked by collbing and tests/apps.
 find_package(Threads REQUIRED)
 add_library(collbing_batch STATIC
-  src/batch_csv.cpp src/batch_run.cpp src/batch_stats.cpp src/batch_sweep.cpp)
+  src/batch_csv.cpp src/batch_run.cpp src/batch_stats.cpp src/batch_sweep.cpp src/summary_columns.cpp)
 target_include_directories(collbing_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing_batch PUBLIC collbing_app
                       PRIVATE collbing::configio pugixml::pugixml Threads::Threads)

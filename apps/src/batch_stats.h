@@ -1,6 +1,7 @@
 // `collbing summarize`: per-cell statistics of batch results (completion rate with a Wilson
 // interval, completion time and distance travelled with Student-t intervals, messages per task,
-// overlaps, ratios of time and distance to the central baseline), the table, and gnuplot plots.
+// overlaps, ratios of time and distance to the
+// allocator registry's baseline), the table, and gnuplot plots.
 #pragma once
 
 #include <optional>
@@ -55,9 +56,15 @@ struct CellStats {
 std::vector<CellStats> summarizeRows(const std::vector<ResultRow>& rows);
 
 /// The table: aligned text, or Markdown when `markdown`. The scenario column appears only when
-/// there are several scenarios, the ratio columns (time and distance) only when a central
-/// baseline is present.
+/// there are several scenarios, the ratio columns (time and distance) only when the registry's
+/// baseline allocator is present.
 std::string formatTable(const std::vector<CellStats>& cells, bool markdown);
+
+/// The allocators side by side: one row per scenario, failure setting and loss; for each
+/// allocator other than the registry's baseline its completion rate, time and distance over the
+/// baseline's, messages per task and overlaps per run; then the baseline's completion rate,
+/// mean time and distance. Empty when the cells hold no baseline or no other allocator.
+std::string formatComparison(const std::vector<CellStats>& cells, bool markdown);
 
 /// Writes `dir`/summary.dat and `dir`/plots.gp, and runs gnuplot on the script when
 /// it is found: completion-time.png (mean completion time against loss, one line per failure

@@ -12,6 +12,7 @@
 #include "collbing/organization/model_io.h"
 #include "commands.h"
 #include "option_values.h"
+#include "summary_columns.h"
 #include "watch.h"
 
 namespace {
@@ -21,34 +22,6 @@ using namespace collbing;
 int reportDiagnostics(const core::Diagnostics& d) {
   std::cerr << d.str();
   return 2;
-}
-
-nlohmann::ordered_json toJson(const app::RunSummary& s) {
-  nlohmann::ordered_json j;
-  j["completed"] = s.completed;
-  j["turns"] = s.turns;
-  j["sim_seconds"] = s.sim_seconds;
-  j["tasks_achieved"] = s.tasks_achieved;
-  j["messages_sent"] = s.messages_sent;
-  j["messages_lost"] = s.messages_lost;
-  j["robots_failed"] = s.robots_failed;
-  j["overlaps"] = s.overlaps;
-  j["overlap_turns"] = s.overlap_turns;
-  j["blocks_placed"] = s.blocks_placed;
-  j["blocks_total"] = s.blocks_total;
-  j["wall_seconds"] = s.wall_seconds;
-  j["distance_m"] = s.distance_m;
-  j["allocator"] = s.allocator;
-  j["seed"] = s.seed;
-  char hash[32];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.trace_hash));
-  j["trace_hash"] = hash;
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.world_hash));
-  j["world_hash"] = hash;
-  if (!s.reason.empty()) {
-    j["reason"] = s.reason;
-  }
-  return j;
 }
 
 void printSummary(const app::RunSummary& s) {
@@ -75,7 +48,8 @@ void printSummary(const app::RunSummary& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"collbing: DEMiR-CF multi-robot object construction on a Box2D simulator"};
+  CLI::App cli{
+      "collbing: multi-robot task allocation and object construction on a Box2D simulator"};
   cli.require_subcommand(1);
   cli.set_version_flag("--version", "collbing 0.1.0");
 
@@ -121,12 +95,12 @@ int main(int argc, char** argv) {
              std::to_string(app::defaultStallTurns()) + ")")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
-  run->add_option("--log-dir", options.log_dir, "write per-agent DEMiR-CF logs here");
+  run->add_option("--log-dir", options.log_dir, "write per-agent allocator logs here");
   run->add_flag("--json", json, "print the summary as one JSON object");
   std::string allocators_help = "the task allocation method:";
   for (const auto& e : app::AllocatorRegistry::builtin().entries()) {
-    allocators_help += " " + e.name + (e.name == options.allocator ? " (default)" : "") + ": " +
-                       e.description + ";";
+    const bool first = &e == &app::AllocatorRegistry::builtin().entries().front();
+    allocators_help += " " + e.name + (first ? " (default)" : "") + ": " + e.description + ";";
   }
   allocators_help.back() = '.';
   run->add_option("--allocator", options.allocator, allocators_help)
@@ -221,7 +195,7 @@ int main(int argc, char** argv) {
     }
   }
   if (json) {
-    std::cout << toJson(summary).dump() << "\n";
+    std::cout << app::summaryJson(summary).dump() << "\n";
   } else {
     printSummary(summary);
   }
