@@ -104,11 +104,13 @@ void Trace::writeJson(std::int64_t turn, const nlohmann::json& record) {
 }
 
 void Trace::finish() {
-  for (unsigned char c : line_) {
-    hash_ = (hash_ ^ c) * 0x100000001b3ull;
+  if (!view_) {
+    for (unsigned char c : line_) {
+      hash_ = (hash_ ^ c) * 0x100000001b3ull;
+    }
+    hash_ = (hash_ ^ '\n') * 0x100000001b3ull;
+    ++records_;
   }
-  hash_ = (hash_ ^ '\n') * 0x100000001b3ull;
-  ++records_;
   if (out_) {
     out_ << line_ << '\n';
   }

@@ -26,6 +26,10 @@ nlohmann::json structureJson(const char* name, const physics::StructureDef& s) {
 
 void ViewRecorder::scene(Trace& trace, const Scenario& scenario,
                          const std::vector<std::unique_ptr<Robot>>& robots) {
+  if (!trace.recording()) {
+    return;
+  }
+  const Trace::ViewScope view(trace);
   const auto& env = scenario.environment;
   nlohmann::json j;
   j["type"] = "scene";
@@ -60,6 +64,10 @@ void ViewRecorder::scene(Trace& trace, const Scenario& scenario,
 
 void ViewRecorder::afterTurn(Trace& trace, const physics::World& world,
                              const std::vector<std::unique_ptr<Robot>>& robots, bool last) {
+  if (!trace.recording()) {
+    return;
+  }
+  const Trace::ViewScope view(trace);
   const core::Turn now = world.turn();
   stages(trace, now, robots);
   goals(trace, now, robots);

@@ -1,7 +1,8 @@
 // What the trace records for watching a run (docs/trace.md, schema 2): the scene once, robot
 // and block poses every pose period, plan stages, each robot's goal-tree changes and, for small
 // teams, each robot's agent models. Everything is read from the simulation after a turn; none
-// of it changes the run.
+// of it changes the run. They are view records (Trace::ViewScope): built only when the trace
+// is recording (a file or a listener), never hashed, so they cost nothing without a trace.
 #pragma once
 
 #include <memory>

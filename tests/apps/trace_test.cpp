@@ -137,3 +137,34 @@ TEST_CASE("the listener sees every record as written and leaves the hash alone")
   CHECK(with == without.hash());
   std::filesystem::remove(path);
 }
+
+TEST_CASE("view records reach the file and the listener but not the hash nor the count") {
+  const auto path = scratch("collbing_trace_view.jsonl");
+  Trace plain;
+  std::vector<std::string> heard;
+  {
+    Trace file(path.string());
+    file.setListener([&](std::string_view line) { heard.emplace_back(line); });
+    CHECK(file.recording());
+    CHECK_FALSE(plain.recording());
+    for (Trace* t : {&plain, &file}) {
+      t->write(0, {{"type", "start"}, {"seed", 1}});
+      {
+        const Trace::ViewScope view(*t);
+        t->write(0, {{"type", "poses"}, {"robot", "s1"}});
+      }
+      t->write(1, {{"type", "fail"}, {"robot", "s1"}});
+    }
+    CHECK(file.records() == 2);
+    CHECK(file.hash() == plain.hash());
+  }
+  const std::string text = readAll(path);
+  CHECK(text ==
+        "{\"turn\":0,\"seed\":1,\"type\":\"start\"}\n"
+        "{\"turn\":0,\"robot\":\"s1\",\"type\":\"poses\"}\n"
+        "{\"turn\":1,\"robot\":\"s1\",\"type\":\"fail\"}\n");
+  CHECK(heard.size() == 3);
+  CHECK(plain.hash() == fnv1a("{\"turn\":0,\"seed\":1,\"type\":\"start\"}\n"
+                              "{\"turn\":1,\"robot\":\"s1\",\"type\":\"fail\"}\n"));
+  std::filesystem::remove(path);
+}

@@ -1,5 +1,7 @@
 // The run trace: JSON lines (one object per event, each with its turn), and a hash of every
-// line, kept even when no trace file is written, so that two runs can be compared bit for bit.
+// event line, kept even when no trace file is written, so that two runs can be compared bit for
+// bit. Viewer read-outs (scene, stages, goal trees, poses, agent models) are "view" records:
+// written to the file and the listener only, never hashed (docs/trace.md, "Hash").
 #pragma once
 
 #include <cstdint>
@@ -62,7 +64,26 @@ class Trace {
   /// Every later record is also passed to `listener` (empty: none). Does not change the hash.
   void setListener(Listener listener) { listener_ = std::move(listener); }
   std::uint64_t hash() const { return hash_; }
+  /// Event records so far (view records not counted).
   std::uint64_t records() const { return records_; }
+
+  /// Whether records go anywhere (a file or a listener). View records are worth building only
+  /// then.
+  bool recording() const { return out_.is_open() || static_cast<bool>(listener_); }
+  /// Within its scope, records written are view records: to the file and the listener, not
+  /// into the hash nor the record count. They read the simulation's state, which the world
+  /// hash and the event records already cover.
+  class ViewScope {
+   public:
+    explicit ViewScope(Trace& t) : t_(t), was_(t.view_) { t_.view_ = true; }
+    ~ViewScope() { t_.view_ = was_; }
+    ViewScope(const ViewScope&) = delete;
+    ViewScope& operator=(const ViewScope&) = delete;
+
+   private:
+    Trace& t_;
+    bool was_;
+  };
 
  private:
   void finish();
@@ -72,6 +93,7 @@ class Trace {
   Listener listener_;
   std::uint64_t hash_ = 0xcbf29ce484222325ull;
   std::uint64_t records_ = 0;
+  bool view_ = false;
 };
 
 }  // namespace collbing::app
