@@ -31,8 +31,7 @@ std::string_view nameOf(EventType t) {
 
 void EventManager::schedule(Turn at, EventType type, const std::string& key, Callback fn) {
   const Slot slot{at, next_seq_++};
-  Name name{type, key};
-  auto it = by_id_.find(name);
+  auto it = by_id_.find(NameView{type, key});
   if (it != by_id_.end()) {
     // Rescheduling (e.g. a comms timeout moved on every message heard): the same as cancel
     // and schedule, reusing the queue's node instead of freeing and allocating one.
@@ -43,6 +42,7 @@ void EventManager::schedule(Turn at, EventType type, const std::string& key, Cal
     it->second = slot;
     return;
   }
+  Name name{type, key};
   queue_.emplace(slot, Entry{name, std::move(fn)});
   by_id_.emplace(std::move(name), slot);
 }
@@ -62,7 +62,7 @@ void EventManager::scheduleCyclic(Turn first, Turn period, EventType type, const
 }
 
 bool EventManager::cancel(EventType type, const std::string& key) {
-  auto it = by_id_.find(Name{type, key});
+  auto it = by_id_.find(NameView{type, key});
   if (it == by_id_.end()) {
     return false;
   }
@@ -77,11 +77,11 @@ void EventManager::cancelAll() {
 }
 
 bool EventManager::isScheduled(EventType type, const std::string& key) const {
-  return by_id_.count(Name{type, key}) != 0;
+  return by_id_.count(NameView{type, key}) != 0;
 }
 
 std::optional<Turn> EventManager::dueAt(EventType type, const std::string& key) const {
-  auto it = by_id_.find(Name{type, key});
+  auto it = by_id_.find(NameView{type, key});
   if (it == by_id_.end()) {
     return std::nullopt;
   }

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "collbing/core/types.h"
@@ -49,13 +50,24 @@ class EventManager {
 
  private:
   using Name = std::pair<EventType, std::string>;
+  /// Orders names and looks them up by (type, string_view), so that a look-up does not copy
+  /// its key (task ids are longer than the short-string buffer).
+  struct NameLess {
+    using is_transparent = void;
+    template <class A, class B>
+    bool operator()(const A& a, const B& b) const {
+      return a.first != b.first ? a.first < b.first
+                                : std::string_view(a.second) < std::string_view(b.second);
+    }
+  };
+  using NameView = std::pair<EventType, std::string_view>;
   using Slot = std::pair<Turn, std::uint64_t>;  // (due turn, sequence number)
   struct Entry {
     Name name;
     Callback fn;
   };
   std::map<Slot, Entry> queue_;
-  std::map<Name, Slot> by_id_;
+  std::map<Name, Slot, NameLess> by_id_;
   std::uint64_t next_seq_ = 0;
 };
 

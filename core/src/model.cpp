@@ -277,10 +277,12 @@ void ModelManager::scheduleExecutionTimeout(const TaskModel& t) {
   if (t.estimated_achievement > 0) {
     at = std::min(at, t.estimated_achievement + ctx_.timing.auction_timeout);
   }
-  const TaskId id = t.task.id;
-  events_.schedule(at, EventType::kExecutionTimeout, id.value, [this, id] {
-    CB_INFO(ctx_.log.model, "task '{}': its executor's claim timed out", id.value);
-    apply(id, TaskEvent::kExecutionSilent);
+  // The callback names the task by its model's id, which stays put (task models are never
+  // erased): small enough for std::function to hold without an allocation.
+  const TaskId* id = &t.task.id;
+  events_.schedule(at, EventType::kExecutionTimeout, id->value, [this, id] {
+    CB_INFO(ctx_.log.model, "task '{}': its executor's claim timed out", id->value);
+    apply(TaskId(*id), TaskEvent::kExecutionSilent);
   });
 }
 
