@@ -59,6 +59,19 @@ TEST_CASE("a record from fields is the line nlohmann prints for the same record"
                         {"type", "odd \"quoted\" \\ back\tslash\n"},
                         {"alpha", "caf\xc3\xa9 \x01"},
                         {"n", 3u}});
+    // Each character that needs escaping, or is not ASCII, at every place in a string of 8
+    // bytes and more (strings are checked 8 bytes at a time).
+    for (const char c : {'"', '\\', '\x01', '\x1f', '\x7f', '\xc3', ' ', '~'}) {
+      for (std::size_t at = 0; at < 19; ++at) {
+        std::string text(19, 'a');
+        text[at] = c;
+        if (c == '\xc3') {
+          text.insert(at + 1, 1, '\xa9');  // keeps the UTF-8 valid
+        }
+        fast.write(1, {{"type", "probe"}, {"text", text}});
+        tree.writeJson(1, {{"type", "probe"}, {"text", text}});
+      }
+    }
     const Trace::StringMap params{{"y", "2.5"}, {"object", "7"}, {"x", "-1"}};
     const Trace::StringMap none;
     fast.write(9, {{"type", "goal_event"}, {"params", params}, {"none", none}});
