@@ -66,4 +66,12 @@ if(TARGET collbing::plans AND NOT TARGET mission_bench)
   add_executable(mission_bench ${CMAKE_CURRENT_LIST_DIR}/mission_bench.cpp)
   target_link_libraries(mission_bench PRIVATE collbing::app nlohmann_json::nlohmann_json)
   collbing_target_defaults(mission_bench)
+  # The benchmark as CI runs it (about 0.5 s): two sizes in children of their own, two runs
+  # each, the table and the targets printed; exit 1 when the runs of a size end in different
+  # trace or world hashes. The full table is docs/performance.md's command.
+  if(COLLBING_BUILD_TESTS)
+    enable_testing()
+    add_test(NAME "mission_bench: two runs of a size end in the same hashes"
+             COMMAND mission_bench --robots 6 --robots 12 --range 5 --turns 100 --runs 2)
+  endif()
 endif()

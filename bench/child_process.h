@@ -10,6 +10,7 @@ namespace collbing::bench {
 struct ChildOutput {
   std::string text;  ///< Everything the child wrote to stdout.
   bool ok = false;   ///< The child exited with status 0.
+  int status = 0;    ///< pclose()'s status (a wait status).
 };
 
 /// Runs `command` through the shell and collects its stdout. nullopt when it cannot start.
@@ -24,7 +25,8 @@ inline std::optional<ChildOutput> runChild(const std::string& command) {
   while (std::fgets(buf, sizeof buf, pipe) != nullptr) {
     out.text += buf;
   }
-  out.ok = pclose(pipe) == 0;
+  out.status = pclose(pipe);
+  out.ok = out.status == 0;
   return out;
 }
 

@@ -1,10 +1,12 @@
-// Scale benchmark of the full object construction mission (issue 8): the application on scaled
-// scenarios (6, 60, 600 robots; 6000 with --stretch) for a fixed number of turns, with the
-// per-phase split of a turn, peak RSS, and the same bodies and motions stepped by a bare
-// physics::World in the same process (the overhead ratio: total / physics-only).
+// Scale benchmark of the full object construction mission (issues 8 and 18): the application on
+// scaled scenarios (6, 60, 600 and 6000 robots) for a fixed number of turns, with the per-phase
+// split of a turn, peak RSS, and the same bodies and motions stepped by a bare physics::World in
+// the same process (the overhead ratio: total / physics-only).
 //
-//   mission_bench                         the table: 6 and 60 robots with unlimited and 5 m range,
-//                                         600 robots with 5 m range (see kUnlimitedUpTo)
+//   mission_bench        the table and issue 18's targets: every size at 5 m range; 6 and 60
+//                        robots unlimited, and 600 unlimited once within 150 s. Each size runs
+//                        in a child under a 4 GiB address-space limit (--mem-limit-gib), so a
+//                        size that does not fit is reported with how far it got.
 //   mission_bench --robots 60 --range 5 --json   one size and range, one JSON line
 //
 // Scaling (robots = 6s, s = 1, 10, 100, 1000): 2s searchers, 2s A/C and 2s B constructors; 7s
@@ -14,6 +16,9 @@
 // is longer than the square arena's side the arena becomes a wider rectangle of the same area.
 // 6 robots is the default scenario itself (configs/), unchanged.
 #include <sys/resource.h>
+#include <sys/wait.h>
+
+#include <csignal>
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -49,6 +55,7 @@ struct Options {
   bool stretch = false;
   std::string trace;  // the first run's trace file (JSON lines), with --json
   bool robots_given = false;
+  double mem_limit_gib = 4.0;  // each child's address-space limit (0: none)
 };
 
 // Without a range bound every robot knows every other, and DPTSS's rough schedule costs
@@ -60,7 +67,7 @@ constexpr int kUnlimitedUpTo = 60;
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "mission_bench: %s\nusage: mission_bench [--robots N]... [--range M]... "
-               "[--turns T] [--runs R] [--seed S] [--stretch] [--json [--trace FILE]]\n",
+               "[--turns T] [--runs R] [--seed S] [--mem-limit-gib G] [--json [--trace FILE]]\n",
                why);
   std::exit(2);
 }
@@ -88,7 +95,9 @@ Options parse(int argc, char** argv) {
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--stretch") {
-      o.stretch = true;
+      o.stretch = true;  // kept for old command lines: 6000 robots are in the table now
+    } else if (a == "--mem-limit-gib") {
+      o.mem_limit_gib = std::stod(value());
     } else if (a == "--trace") {
       o.trace = value();
     } else {
@@ -97,10 +106,7 @@ Options parse(int argc, char** argv) {
   }
   o.robots_given = !o.robots.empty();
   if (o.robots.empty()) {
-    o.robots = {6, 60, 600};
-    if (o.stretch) {
-      o.robots.push_back(6000);
-    }
+    o.robots = {6, 60, 600, 6000};
   }
   if (o.ranges.empty()) {
     o.ranges = {0.0, 5.0};
@@ -154,8 +160,27 @@ int defaultRuns(int robots) {
   return robots <= 60 ? 5 : (robots <= 600 ? 3 : 1);
 }
 
+// How far the first run got, for the report when memory runs out (written without allocating).
+Clock::time_point g_started;
+long g_turn = 0;
+
+[[noreturn]] void outOfMemory() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  const double s = std::chrono::duration<double>(Clock::now() - g_started).count();
+  std::printf("{\"error\":\"out of memory\",\"turn\":%ld,\"after_s\":%.1f,\"peak_rss_mib\":%.0f}\n",
+              g_turn, s, static_cast<double>(ru.ru_maxrss) / 1024.0);
+  std::fflush(stdout);
+  std::_Exit(3);
+}
+
 /// One size and range, in this process: `runs` fresh simulations, then the bare-World replay.
 int runHere(const Options& o) {
+  g_started = Clock::now();
+  // stdout's buffer now, so that outOfMemory() can print without allocating.
+  static char out_buffer[1 << 16];
+  std::setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
+  std::set_new_handler(&outOfMemory);
   const int robots = o.robots.front();
   const double range = o.ranges.front();
   const int runs = o.runs > 0 ? o.runs : std::max(2, defaultRuns(robots));
@@ -184,6 +209,7 @@ int runHere(const Options& o) {
       commands.reserve(static_cast<std::size_t>(o.turns) * robots);
       sim.setAfterTurn([&](const collbing::app::Simulation& s) {
         const auto& w = s.world();
+        g_turn = static_cast<long>(w.turn());
         for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(robots); ++i) {
           commands.push_back(w.commandedVelocity(collbing::physics::RobotId{i}));
         }
@@ -274,63 +300,243 @@ int runHere(const Options& o) {
   return same ? 0 : 1;
 }
 
-int runTable(const Options& o, const std::string& self) {
-  std::vector<nlohmann::json> rows;
-  int status = 0;
+// ARGoS's foot-bot wander on one thread, real-time factor by team size (anchors.md section 6,
+// docs/performance.md "Wander"): the reference the mission's targets are set against.
+double argosWanderRtf(int robots) {
+  switch (robots) {
+    case 6:
+      return 1034;
+    case 60:
+      return 113;
+    case 600:
+      return 8.8;
+    case 6000:
+      return 0.51;
+    default:
+      return 0;
+  }
+}
+
+/// One row of the table: a size and range run in a child, within limits.
+struct Row {
+  int robots;
+  double range;
+  int runs;               // 0: by size
+  int time_limit_s;       // 0: none
+  nlohmann::json result;  // the child's JSON line; empty when it did not finish
+  std::string failure;    // why there is no result
+};
+
+std::string rangeText(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", m);
+  return m > 0 ? std::string(buf) : std::string("∞");
+}
+
+/// The default rows: every size at 5 m; unlimited range for 6 and 60 robots, and 600 robots for
+/// one run within the target's 2 minutes (plus start-up). 6000 robots run once.
+std::vector<Row> defaultRows(const Options& o) {
+  std::vector<Row> rows;
   for (const double range : o.ranges) {
     for (const int n : o.robots) {
-      if (range <= 0.0 && n > kUnlimitedUpTo && !o.robots_given) {
-        continue;
+      Row r{n, range, o.runs, 0, {}, {}};
+      if (range <= 0.0 && n > kUnlimitedUpTo) {
+        if (n > 600 || o.robots_given) {
+          if (!o.robots_given) {
+            continue;
+          }
+        } else {
+          r.runs = 1;
+          r.time_limit_s = 150;
+        }
       }
-      std::string cmd = "'" + self + "' --json --robots " + std::to_string(n) + " --range " +
-                        std::to_string(range) + " --turns " + std::to_string(o.turns) + " --seed " +
-                        std::to_string(o.seed);
-      if (o.runs > 0) {
-        cmd += " --runs " + std::to_string(o.runs);
+      if (n >= 6000 && o.runs <= 0) {
+        r.runs = 1;
+        r.time_limit_s = 1800;
       }
-      std::fprintf(stderr, "running %d robots, range %g...\n", n, range);
-      const auto child = collbing::bench::runChild(cmd);
-      if (!child) {
-        return 1;
-      }
-      const std::string& text = child->text;
-      if (!child->ok) {
-        status = 1;
-      }
-      try {
-        rows.push_back(nlohmann::json::parse(text));
-        std::cout << rows.back().dump() << std::endl;
-      } catch (const nlohmann::json::exception&) {
-        std::fprintf(stderr, "mission_bench: no result for %d robots\n", n);
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+void runRow(Row& row, const Options& o, const std::string& self) {
+  std::string cmd;
+  if (o.mem_limit_gib > 0) {
+    cmd += "ulimit -v " + std::to_string(static_cast<long>(o.mem_limit_gib * 1024 * 1024)) + "; ";
+  }
+  if (row.time_limit_s > 0) {
+    cmd += "exec timeout -s KILL " + std::to_string(row.time_limit_s) + " ";
+  }
+  cmd += "'" + self + "' --json --robots " + std::to_string(row.robots) + " --range " +
+         std::to_string(row.range) + " --turns " + std::to_string(o.turns) + " --seed " +
+         std::to_string(o.seed);
+  if (row.runs > 0) {
+    cmd += " --runs " + std::to_string(row.runs);
+  }
+  std::fprintf(stderr, "running %d robots, range %s...\n", row.robots,
+               rangeText(row.range).c_str());
+  const auto child = collbing::bench::runChild(cmd);
+  if (!child) {
+    row.failure = "could not start";
+    return;
+  }
+  // The result is the last line that is a JSON object.
+  std::string last;
+  std::size_t from = 0;
+  while (from < child->text.size()) {
+    const std::size_t nl = child->text.find('\n', from);
+    const std::string line =
+        child->text.substr(from, nl == std::string::npos ? std::string::npos : nl - from);
+    if (!line.empty() && line.front() == '{') {
+      last = line;
+    }
+    from = nl == std::string::npos ? child->text.size() : nl + 1;
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(last);
+  } catch (const nlohmann::json::exception&) {
+  }
+  char buf[200];
+  if (j.is_object() && j.contains("error")) {
+    std::snprintf(buf, sizeof buf,
+                  "out of memory (%g GiB limit) in turn %ld after %.0f s, %.0f MiB",
+                  o.mem_limit_gib, j["turn"].get<long>() + 1, j["after_s"].get<double>(),
+                  j["peak_rss_mib"].get<double>());
+    row.failure = buf;
+  } else if (j.is_object() && j.contains("wall_s")) {
+    row.result = j;
+    std::cout << j.dump() << std::endl;
+    if (!child->ok) {
+      row.failure = "runs ended in different hashes";
+    }
+  } else if (row.time_limit_s > 0 && WIFSIGNALED(child->status) == 0 && WIFEXITED(child->status) &&
+             WEXITSTATUS(child->status) == 128 + SIGKILL) {
+    std::snprintf(buf, sizeof buf, "not done within %d s (stopped)", row.time_limit_s);
+    row.failure = buf;
+  } else {
+    std::snprintf(buf, sizeof buf, "no result (exit status %d)", child->status);
+    row.failure = buf;
+  }
+}
+
+const Row* findRow(const std::vector<Row>& rows, int robots, double range) {
+  for (const Row& r : rows) {
+    if (r.robots == robots && (r.range > 0) == (range > 0) && (range <= 0 || r.range == range)) {
+      return &r;
+    }
+  }
+  return nullptr;
+}
+
+int runTable(const Options& o, const std::string& self) {
+  std::vector<Row> rows = defaultRows(o);
+  int status = 0;
+  for (Row& r : rows) {
+    runRow(r, o, self);
+    if (r.result.is_null() || !r.failure.empty()) {
+      status = r.result.is_null() && r.failure.rfind("out of memory", 0) != 0 &&
+                       r.failure.rfind("not done", 0) != 0
+                   ? 1
+                   : status;
+      if (r.failure == "runs ended in different hashes") {
         status = 1;
       }
     }
   }
   std::printf(
-      "\n| robots | range m | arena m | turns/s | RTF | µs/robot/turn | peak RSS MiB | radio | "
-      "decide | act | physics | record | bare Box2D s | total s | overhead | world hash |\n"
-      "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
-  const auto range_text = [](double m) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", m);
-    return m > 0 ? std::string(buf) : std::string("∞");
-  };
-  for (const auto& r : rows) {
+      "\n| robots | range m | arena m | turns/s | RTF | ARGoS wander RTF | µs/robot/turn | peak "
+      "RSS "
+      "MiB | radio | decide | act | physics | record | bare Box2D s | total s | overhead | world "
+      "hash |\n"
+      "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+  for (const Row& row : rows) {
+    if (row.result.is_null()) {
+      std::printf("| %d | %s | | %s | | %.4g | | | | | | | | | | | |\n", row.robots,
+                  rangeText(row.range).c_str(), row.failure.c_str(), argosWanderRtf(row.robots));
+      continue;
+    }
+    const auto& r = row.result;
     const double wall = r["wall_s"].get<double>();
     const auto& p = r["phases_s"];
     const auto pct = [&](const char* k) { return 100.0 * p[k].get<double>() / wall; };
     std::printf(
-        "| %d | %s | %.0f × %.0f | %.0f | %.4g | %.2f | %.0f | %.0f%% | %.0f%% | %.0f%% | %.0f%% | "
-        "%.0f%% | %.3f | %.3f | %.2fx | `%s` |\n",
-        r["robots"].get<int>(), range_text(r["range_m"].get<double>()).c_str(),
+        "| %d | %s | %.0f × %.0f | %.0f | %.4g | %.4g | %.2f | %.0f | %.0f%% | %.0f%% | %.0f%% | "
+        "%.0f%% | %.0f%% | %.3f | %.3f | %.2fx | `%s` |\n",
+        r["robots"].get<int>(), rangeText(r["range_m"].get<double>()).c_str(),
         r["arena_m"][0].get<double>(), r["arena_m"][1].get<double>(),
         r["turns_per_s"].get<double>(), r["real_time_factor"].get<double>(),
-        r["us_per_robot_turn"].get<double>(), r["peak_rss_mib"].get<double>(), pct("radio"),
-        pct("decide"), pct("act"), pct("physics"), pct("record"), r["bare_physics_s"].get<double>(),
-        wall, r["overhead_ratio"].get<double>(), r["world_hash"].get<std::string>().c_str());
+        argosWanderRtf(row.robots), r["us_per_robot_turn"].get<double>(),
+        r["peak_rss_mib"].get<double>(), pct("radio"), pct("decide"), pct("act"), pct("physics"),
+        pct("record"), r["bare_physics_s"].get<double>(), wall, r["overhead_ratio"].get<double>(),
+        r["world_hash"].get<std::string>().c_str());
     if (!r["deterministic"].get<bool>()) {
       std::printf("  (runs of %d robots ended in different hashes!)\n", r["robots"].get<int>());
     }
+  }
+
+  // The targets of issue 18, each from the rows above.
+  std::printf("\n| target (issue 18) | measured | met |\n|---|---|---|\n");
+  const auto line = [](const char* target, const std::string& measured, bool met) {
+    std::printf("| %s | %s | %s |\n", target, measured.c_str(), met ? "yes" : "**no**");
+  };
+  const auto fmt = [](const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return std::string(buf);
+  };
+  const auto check = [&](const char* target, int robots, double range, const char* key,
+                         const char* f, auto ok) {
+    const Row* r = findRow(rows, robots, range);
+    if (r == nullptr) {
+      return;
+    }
+    if (r->result.is_null()) {
+      line(target, r->failure, false);
+      return;
+    }
+    const double v = r->result[key].get<double>();
+    line(target, fmt(f, v), ok(v, r->result));
+  };
+  check("6 robots (the default scenario), first 600 turns, ≥ 2000x real time", 6, 0.0,
+        "real_time_factor", "%.0fx", [](double v, const nlohmann::json&) { return v >= 2000; });
+  check("60 robots, 5 m, within 3x of bare Box2D", 60, 5.0, "overhead_ratio", "%.1fx",
+        [](double v, const nlohmann::json&) { return v <= 3; });
+  check("60 robots, unlimited range, within 6x of bare Box2D", 60, 0.0, "overhead_ratio", "%.1fx",
+        [](double v, const nlohmann::json&) { return v <= 6; });
+  check("600 robots, 5 m, ≥ 20x real time", 600, 5.0, "real_time_factor", "%.1fx",
+        [](double v, const nlohmann::json&) { return v >= 20; });
+  check("600 robots, unlimited range, 600 turns in < 2 min", 600, 0.0, "wall_s", "%.0f s",
+        [](double v, const nlohmann::json&) { return v < 120; });
+  check("6000 robots, 5 m, ≥ 1x real time in < 4 GiB", 6000, 5.0, "real_time_factor", "%.2fx",
+        [](double v, const nlohmann::json& j) {
+          return v >= 1 && j["peak_rss_mib"].get<double>() < 4096;
+        });
+  double lo = 0, hi = 0;
+  int sizes = 0;
+  std::string missing;
+  for (const int n : {60, 600, 6000}) {
+    const Row* r = findRow(rows, n, 5.0);
+    if (r == nullptr) {
+      continue;
+    }
+    if (r->result.is_null()) {
+      missing += (missing.empty() ? "" : ", ") + std::to_string(n);
+      continue;
+    }
+    const double v = r->result["us_per_robot_turn"].get<double>();
+    lo = sizes == 0 ? v : std::min(lo, v);
+    hi = sizes == 0 ? v : std::max(hi, v);
+    ++sizes;
+  }
+  if (sizes > 0) {
+    std::string m = fmt("%.1f", lo) + "–" + fmt("%.1f µs", hi) + " (" + fmt("%.1fx", hi / lo) + ")";
+    if (!missing.empty()) {
+      m += "; no figure for " + missing + " robots";
+    }
+    line("µs/robot-turn within 1.5x from 60 to 6000 robots, 5 m", m,
+         missing.empty() && hi / lo <= 1.5);
   }
   return status;
 }
