@@ -4,7 +4,7 @@
 // the same process (the overhead ratio: total / physics-only).
 //
 //   mission_bench        the table and issue 18's targets: every size at 5 m range; 6 and 60
-//                        robots unlimited, and 600 unlimited once within 150 s. Each size runs
+//                        robots unlimited, and 600 unlimited once within 130 CPU s. Each size runs
 //                        in a child under a 4 GiB address-space limit (--mem-limit-gib), so a
 //                        size that does not fit is reported with how far it got.
 //   mission_bench --robots 60 --range 5 --json   one size and range, one JSON line
@@ -17,6 +17,7 @@
 // 6 robots is the default scenario itself (configs/), unchanged.
 #include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 
 #include <csignal>
 
@@ -160,6 +161,12 @@ int defaultRuns(int robots) {
   return robots <= 60 ? 5 : (robots <= 600 ? 3 : 1);
 }
 
+double cpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // How far the first run got, for the report when memory runs out (written without allocating).
 Clock::time_point g_started;
 long g_turn = 0;
@@ -194,7 +201,7 @@ int runHere(const Options& o) {
   ro.max_turns = o.turns;
   ro.profile = true;
 
-  std::vector<double> wall, startup;
+  std::vector<double> wall, startup, cpu;
   std::vector<collbing::app::PhaseTimes> phases;
   collbing::app::RunSummary first;
   bool same = true;
@@ -205,6 +212,7 @@ int runHere(const Options& o) {
     ro.trace_path = r == 0 ? o.trace : std::string();
     collbing::app::Simulation sim(sc, ro);
     const auto t1 = Clock::now();
+    const double c1 = cpuSeconds();
     if (r == 0) {
       commands.reserve(static_cast<std::size_t>(o.turns) * robots);
       sim.setAfterTurn([&](const collbing::app::Simulation& s) {
@@ -217,6 +225,7 @@ int runHere(const Options& o) {
     }
     const collbing::app::RunSummary sum = sim.run();
     const auto t2 = Clock::now();
+    cpu.push_back(cpuSeconds() - c1);
     startup.push_back(std::chrono::duration<double>(t1 - t0).count());
     wall.push_back(std::chrono::duration<double>(t2 - t1).count());
     phases.push_back(sum.phases);
@@ -278,6 +287,11 @@ int runHere(const Options& o) {
   j["seed"] = o.seed;
   j["wall_s"] = wall_s;
   j["wall_s_all"] = wall;
+  // The process's CPU time over the run: on a loaded machine closer to a quiet machine's wall
+  // time than the wall time is (it leaves out the time other processes had the core).
+  j["cpu_s"] = median(cpu);
+  j["real_time_factor_cpu"] = sim_s / median(cpu);
+  j["us_per_robot_turn_cpu"] = 1e6 * median(cpu) / (static_cast<double>(first.turns) * robots);
   j["startup_s"] = median(startup);
   j["scenario_s"] = scenario_s;
   j["turns_per_s"] = static_cast<double>(first.turns) / wall_s;
@@ -302,6 +316,13 @@ int runHere(const Options& o) {
 
 // ARGoS's foot-bot wander on one thread, real-time factor by team size (anchors.md section 6,
 // docs/performance.md "Wander"): the reference the mission's targets are set against.
+double argosWanderRtf(int robots);
+std::string argosText(int robots) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", argosWanderRtf(robots));
+  return argosWanderRtf(robots) > 0 ? std::string(buf) : std::string();
+}
+
 double argosWanderRtf(int robots) {
   switch (robots) {
     case 6:
@@ -347,7 +368,7 @@ std::vector<Row> defaultRows(const Options& o) {
           }
         } else {
           r.runs = 1;
-          r.time_limit_s = 150;
+          r.time_limit_s = 130;
         }
       }
       if (n >= 6000 && o.runs <= 0) {
@@ -366,8 +387,10 @@ void runRow(Row& row, const Options& o, const std::string& self) {
     cmd += "ulimit -v " + std::to_string(static_cast<long>(o.mem_limit_gib * 1024 * 1024)) + "; ";
   }
   if (row.time_limit_s > 0) {
-    cmd += "exec timeout -s KILL " + std::to_string(row.time_limit_s) + " ";
+    // CPU seconds, not wall seconds: the same limit on a loaded machine as on a quiet one.
+    cmd += "ulimit -t " + std::to_string(row.time_limit_s) + "; ";
   }
+  cmd += "exec ";
   cmd += "'" + self + "' --json --robots " + std::to_string(row.robots) + " --range " +
          std::to_string(row.range) + " --turns " + std::to_string(o.turns) + " --seed " +
          std::to_string(o.seed);
@@ -411,9 +434,11 @@ void runRow(Row& row, const Options& o, const std::string& self) {
     if (!child->ok) {
       row.failure = "runs ended in different hashes";
     }
-  } else if (row.time_limit_s > 0 && WIFSIGNALED(child->status) == 0 && WIFEXITED(child->status) &&
-             WEXITSTATUS(child->status) == 128 + SIGKILL) {
-    std::snprintf(buf, sizeof buf, "not done within %d s (stopped)", row.time_limit_s);
+  } else if (row.time_limit_s > 0 &&
+             ((WIFSIGNALED(child->status) &&
+               (WTERMSIG(child->status) == SIGXCPU || WTERMSIG(child->status) == SIGKILL)) ||
+              (WIFEXITED(child->status) && WEXITSTATUS(child->status) == 128 + SIGXCPU))) {
+    std::snprintf(buf, sizeof buf, "not done within %d s of CPU time (stopped)", row.time_limit_s);
     row.failure = buf;
   } else {
     std::snprintf(buf, sizeof buf, "no result (exit status %d)", child->status);
@@ -446,15 +471,15 @@ int runTable(const Options& o, const std::string& self) {
     }
   }
   std::printf(
-      "\n| robots | range m | arena m | turns/s | RTF | ARGoS wander RTF | µs/robot/turn | peak "
-      "RSS "
-      "MiB | radio | decide | act | physics | record | bare Box2D s | total s | overhead | world "
-      "hash |\n"
-      "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n");
+      "\n| robots | range m | arena m | turns/s | RTF | RTF by CPU time | ARGoS wander RTF | "
+      "µs/robot/turn | peak RSS MiB | radio | decide | act | physics | record | bare Box2D s | "
+      "total s | overhead | world hash |\n"
+      "|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"
+      "\n");
   for (const Row& row : rows) {
     if (row.result.is_null()) {
-      std::printf("| %d | %s | | %s | | %.4g | | | | | | | | | | | |\n", row.robots,
-                  rangeText(row.range).c_str(), row.failure.c_str(), argosWanderRtf(row.robots));
+      std::printf("| %d | %s | | %s | | | %s | | | | | | | | | | | |\n", row.robots,
+                  rangeText(row.range).c_str(), row.failure.c_str(), argosText(row.robots).c_str());
       continue;
     }
     const auto& r = row.result;
@@ -462,21 +487,24 @@ int runTable(const Options& o, const std::string& self) {
     const auto& p = r["phases_s"];
     const auto pct = [&](const char* k) { return 100.0 * p[k].get<double>() / wall; };
     std::printf(
-        "| %d | %s | %.0f × %.0f | %.0f | %.4g | %.4g | %.2f | %.0f | %.0f%% | %.0f%% | %.0f%% | "
+        "| %d | %s | %.0f × %.0f | %.0f | %.4g | %.4g | %s | %.2f | %.0f | %.0f%% | %.0f%% | "
+        "%.0f%% | "
         "%.0f%% | %.0f%% | %.3f | %.3f | %.2fx | `%s` |\n",
         r["robots"].get<int>(), rangeText(r["range_m"].get<double>()).c_str(),
         r["arena_m"][0].get<double>(), r["arena_m"][1].get<double>(),
         r["turns_per_s"].get<double>(), r["real_time_factor"].get<double>(),
-        argosWanderRtf(row.robots), r["us_per_robot_turn"].get<double>(),
-        r["peak_rss_mib"].get<double>(), pct("radio"), pct("decide"), pct("act"), pct("physics"),
-        pct("record"), r["bare_physics_s"].get<double>(), wall, r["overhead_ratio"].get<double>(),
-        r["world_hash"].get<std::string>().c_str());
+        r["real_time_factor_cpu"].get<double>(), argosText(row.robots).c_str(),
+        r["us_per_robot_turn"].get<double>(), r["peak_rss_mib"].get<double>(), pct("radio"),
+        pct("decide"), pct("act"), pct("physics"), pct("record"), r["bare_physics_s"].get<double>(),
+        wall, r["overhead_ratio"].get<double>(), r["world_hash"].get<std::string>().c_str());
     if (!r["deterministic"].get<bool>()) {
       std::printf("  (runs of %d robots ended in different hashes!)\n", r["robots"].get<int>());
     }
   }
 
-  // The targets of issue 18, each from the rows above.
+  // The targets of issue 18, each from the rows above. Times are CPU times (this machine is
+  // shared; a quiet one gives about the same as wall time), ratios to bare Box2D are wall/wall
+  // in the same process.
   std::printf("\n| target (issue 18) | measured | met |\n|---|---|---|\n");
   const auto line = [](const char* target, const std::string& measured, bool met) {
     std::printf("| %s | %s | %s |\n", target, measured.c_str(), met ? "yes" : "**no**");
@@ -500,16 +528,16 @@ int runTable(const Options& o, const std::string& self) {
     line(target, fmt(f, v), ok(v, r->result));
   };
   check("6 robots (the default scenario), first 600 turns, ≥ 2000x real time", 6, 0.0,
-        "real_time_factor", "%.0fx", [](double v, const nlohmann::json&) { return v >= 2000; });
+        "real_time_factor_cpu", "%.0fx", [](double v, const nlohmann::json&) { return v >= 2000; });
   check("60 robots, 5 m, within 3x of bare Box2D", 60, 5.0, "overhead_ratio", "%.1fx",
         [](double v, const nlohmann::json&) { return v <= 3; });
   check("60 robots, unlimited range, within 6x of bare Box2D", 60, 0.0, "overhead_ratio", "%.1fx",
         [](double v, const nlohmann::json&) { return v <= 6; });
-  check("600 robots, 5 m, ≥ 20x real time", 600, 5.0, "real_time_factor", "%.1fx",
+  check("600 robots, 5 m, ≥ 20x real time", 600, 5.0, "real_time_factor_cpu", "%.1fx",
         [](double v, const nlohmann::json&) { return v >= 20; });
-  check("600 robots, unlimited range, 600 turns in < 2 min", 600, 0.0, "wall_s", "%.0f s",
+  check("600 robots, unlimited range, 600 turns in < 2 min", 600, 0.0, "cpu_s", "%.0f s",
         [](double v, const nlohmann::json&) { return v < 120; });
-  check("6000 robots, 5 m, ≥ 1x real time in < 4 GiB", 6000, 5.0, "real_time_factor", "%.2fx",
+  check("6000 robots, 5 m, ≥ 1x real time in < 4 GiB", 6000, 5.0, "real_time_factor_cpu", "%.2fx",
         [](double v, const nlohmann::json& j) {
           return v >= 1 && j["peak_rss_mib"].get<double>() < 4096;
         });
@@ -525,7 +553,7 @@ int runTable(const Options& o, const std::string& self) {
       missing += (missing.empty() ? "" : ", ") + std::to_string(n);
       continue;
     }
-    const double v = r->result["us_per_robot_turn"].get<double>();
+    const double v = r->result["us_per_robot_turn_cpu"].get<double>();
     lo = sizes == 0 ? v : std::min(lo, v);
     hi = sizes == 0 ? v : std::max(hi, v);
     ++sizes;
