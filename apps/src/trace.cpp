@@ -4,40 +4,16 @@
 #include <array>
 #include <cassert>
 #include <charconv>
-#include <cstring>
 
 namespace collbing::app {
 namespace {
 
 // Appends `s` as a JSON string. Printable ASCII without quote or backslash is copied; anything
 // else goes through nlohmann's serializer, so escapes and UTF-8 checks are exactly its own.
-// Whether `c` must be escaped (or checked) rather than copied.
-bool special(unsigned char c) {
-  return c < 0x20 || c >= 0x7f || c == '"' || c == '\\';
-}
-
-// Whether any of the 8 bytes of `w` is special(): the bit tricks of "Bit Twiddling Hacks"
-// (has a byte less than n, has a zero byte), 8 bytes per test instead of one.
-bool anySpecial(std::uint64_t w) {
-  constexpr std::uint64_t kOnes = 0x0101010101010101ull;
-  constexpr std::uint64_t kHigh = 0x8080808080808080ull;
-  const auto hasZero = [](std::uint64_t x) { return ((x - kOnes) & ~x & kHigh) != 0; };
-  const bool below_space = ((w - kOnes * 0x20) & ~w & kHigh) != 0;
-  const bool high_or_del = ((w + kOnes * 0x01) & kHigh) != 0 || (w & kHigh) != 0;
-  return below_space || high_or_del || hasZero(w ^ (kOnes * '"')) || hasZero(w ^ (kOnes * '\\'));
-}
-
 void appendString(std::string& out, std::string_view s) {
-  std::size_t i = 0;
-  for (; i + 8 <= s.size(); i += 8) {
-    std::uint64_t w;
-    std::memcpy(&w, s.data() + i, 8);
-    if (anySpecial(w)) {
-      break;
-    }
-  }
-  for (; i < s.size(); ++i) {
-    if (special(static_cast<unsigned char>(s[i]))) {
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u >= 0x7f || c == '"' || c == '\\') {
       out += nlohmann::ordered_json(std::string(s)).dump();
       return;
     }
