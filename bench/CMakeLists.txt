@@ -68,10 +68,12 @@ if(TARGET collbing::plans AND NOT TARGET mission_bench)
   collbing_target_defaults(mission_bench)
   # The benchmark as CI runs it (about 0.5 s): two sizes in children of their own, two runs
   # each, the table and the targets printed; exit 1 when the runs of a size end in different
-  # trace or world hashes. The full table is docs/performance.md's command.
+  # trace or world hashes. The full table is docs/performance.md's command. No memory limit
+  # here: sanitizer builds reserve terabytes of address space for their shadow memory.
   if(COLLBING_BUILD_TESTS)
     enable_testing()
     add_test(NAME "mission_bench: two runs of a size end in the same hashes"
-             COMMAND mission_bench --robots 6 --robots 12 --range 5 --turns 100 --runs 2)
+             COMMAND mission_bench --robots 6 --robots 12 --range 5 --turns 100 --runs 2
+                     --mem-limit-gib 0)
   endif()
 endif()
