@@ -104,8 +104,10 @@ void Trace::writeJson(std::int64_t turn, const nlohmann::json& record) {
 }
 
 void Trace::finish() {
-  hash_.text(line_).byte('\n');
-  ++records_;
+  if (!view_) {
+    hash_.text(line_).byte('\n');
+    ++records_;
+  }
   if (out_) {
     out_ << line_ << '\n';
   }

@@ -53,6 +53,19 @@ TEST_CASE("a record from fields is the line nlohmann prints for the same record"
                         {"type", "odd \"quoted\" \\ back\tslash\n"},
                         {"alpha", "caf\xc3\xa9 \x01"},
                         {"n", 3u}});
+    // Each character that needs escaping, or is not ASCII, at every place in a string of 8
+    // bytes and more (strings are checked 8 bytes at a time).
+    for (const char c : {'"', '\\', '\x01', '\x1f', '\x7f', '\xc3', ' ', '~'}) {
+      for (std::size_t at = 0; at < 19; ++at) {
+        std::string text(19, 'a');
+        text[at] = c;
+        if (c == '\xc3') {
+          text.insert(at + 1, 1, '\xa9');  // keeps the UTF-8 valid
+        }
+        fast.write(1, {{"type", "probe"}, {"text", text}});
+        tree.writeJson(1, {{"type", "probe"}, {"text", text}});
+      }
+    }
     const Trace::StringMap params{{"y", "2.5"}, {"object", "7"}, {"x", "-1"}};
     const Trace::StringMap none;
     fast.write(9, {{"type", "goal_event"}, {"params", params}, {"none", none}});
@@ -129,5 +142,36 @@ TEST_CASE("the listener sees every record as written and leaves the hash alone")
   without.write(3, {{"type", "fail"}, {"robot", "b1"}});
   CHECK(seen == readAll(path));
   CHECK(with == without.hash());
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("view records reach the file and the listener but not the hash nor the count") {
+  const auto path = scratch("collbing_trace_view.jsonl");
+  Trace plain;
+  std::vector<std::string> heard;
+  {
+    Trace file(path.string());
+    file.setListener([&](std::string_view line) { heard.emplace_back(line); });
+    CHECK(file.recording());
+    CHECK_FALSE(plain.recording());
+    for (Trace* t : {&plain, &file}) {
+      t->write(0, {{"type", "start"}, {"seed", 1}});
+      {
+        const Trace::ViewScope view(*t);
+        t->write(0, {{"type", "poses"}, {"robot", "s1"}});
+      }
+      t->write(1, {{"type", "fail"}, {"robot", "s1"}});
+    }
+    CHECK(file.records() == 2);
+    CHECK(file.hash() == plain.hash());
+  }
+  const std::string text = readAll(path);
+  CHECK(text ==
+        "{\"turn\":0,\"seed\":1,\"type\":\"start\"}\n"
+        "{\"turn\":0,\"robot\":\"s1\",\"type\":\"poses\"}\n"
+        "{\"turn\":1,\"robot\":\"s1\",\"type\":\"fail\"}\n");
+  CHECK(heard.size() == 3);
+  CHECK(plain.hash() == fnv1a("{\"turn\":0,\"seed\":1,\"type\":\"start\"}\n"
+                              "{\"turn\":1,\"robot\":\"s1\",\"type\":\"fail\"}\n"));
   std::filesystem::remove(path);
 }
