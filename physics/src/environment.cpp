@@ -115,25 +115,29 @@ void readBlocks(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env,
   }
 }
 
-void readSearchArea(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env) {
+/// An axis-aligned rectangle given as x, y (its lower-left corner), width and height; nothing
+/// when an attribute is missing or out of bounds (each problem reported).
+std::optional<Rect> readRect(XmlReader& r, const pugi::xml_node& node) {
   r.onlyAttributes(node, {"x", "y", "width", "height"});
   const std::optional<double> x = r.real(node, "x", kCoordinate);
   const std::optional<double> y = r.real(node, "y", kCoordinate);
   const std::optional<double> w = r.real(node, "width", Bounds::positiveUpTo(limits::kMaxArena));
   const std::optional<double> h = r.real(node, "height", Bounds::positiveUpTo(limits::kMaxArena));
-  if (x && y && w && h) {
-    env.search_area = {{*x, *y}, {*x + *w, *y + *h}};
+  if (!(x && y && w && h)) {
+    return std::nullopt;
+  }
+  return Rect{{*x, *y}, {*x + *w, *y + *h}};
+}
+
+void readSearchArea(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env) {
+  if (const auto area = readRect(r, node)) {
+    env.search_area = *area;
   }
 }
 
 void readObstacle(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env) {
-  r.onlyAttributes(node, {"x", "y", "width", "height"});
-  const std::optional<double> x = r.real(node, "x", kCoordinate);
-  const std::optional<double> y = r.real(node, "y", kCoordinate);
-  const std::optional<double> w = r.real(node, "width", Bounds::positiveUpTo(limits::kMaxArena));
-  const std::optional<double> h = r.real(node, "height", Bounds::positiveUpTo(limits::kMaxArena));
-  if (x && y && w && h) {
-    const Rect box{{*x, *y}, {*x + *w, *y + *h}};
+  if (const auto read = readRect(r, node)) {
+    const Rect box = *read;
     if (!(env.arena().contains(box.min) && env.arena().contains(box.max))) {
       r.error(node, "must lie inside the arena");
     }
