@@ -20,8 +20,8 @@
 
 #include "collbing/app/scenario.h"
 #include "collbing/core/config.h"
-#include "collbing/core/demircf.h"  // core::LogConfig (core keeps it beside the framework)
 #include "collbing/core/interfaces.h"
+#include "collbing/core/log_config.h"
 #include "collbing/core/message.h"
 #include "collbing/organization/goal_model.h"
 #include "collbing/organization/goal_tree.h"

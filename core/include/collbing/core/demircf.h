@@ -22,24 +22,13 @@
 
 #include "collbing/core/config.h"
 #include "collbing/core/interfaces.h"
+#include "collbing/core/log_config.h"
 #include "collbing/core/message.h"
 #include "collbing/core/states.h"
 #include "collbing/core/task.h"
 #include "collbing/core/types.h"
 
-namespace spdlog::sinks {
-class sink;
-}
-
 namespace collbing::core {
-
-/// Logging for one instance. Loggers are named after the seed's packages
-/// ("demircf.allocation", "demircf.dptss", ...) with the agent's name appended.
-struct LogConfig {
-  /// Where log lines go; null means no logging at all (the default; costs one branch per site).
-  std::shared_ptr<spdlog::sinks::sink> sink;
-  spdlog::level::level_enum level = spdlog::level::info;
-};
 
 /// What this instance has sent, by message type, plus warnings and auctions.
 struct Counters {
