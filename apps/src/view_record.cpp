@@ -39,6 +39,13 @@ void ViewRecorder::scene(Trace& trace, const Scenario& scenario,
       {"width", env.arena_width}, {"height", env.arena_height}, {"wall", env.wall_thickness}};
   j["structures"] = {structureJson("building", env.building), structureJson("B tower", env.b_tower),
                      structureJson("C tower", env.c_tower)};
+  if (!env.obstacles.empty()) {  // static boxes, each as [min x, min y, max x, max y]
+    nlohmann::json boxes = nlohmann::json::array();
+    for (const auto& o : env.obstacles) {
+      boxes.push_back({o.min.x, o.min.y, o.max.x, o.max.y});
+    }
+    j["obstacles"] = boxes;
+  }
   j["block_size"] = env.block_settings.size;
   std::string types;
   for (const auto& b : env.blocks) {

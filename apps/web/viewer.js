@@ -310,6 +310,12 @@ function draw() {
   [x0, y0] = toScreen(0, a.height);
   ctx.fillStyle = COLOURS.floor;
   ctx.fillRect(x0, y0, a.width * k, a.height * k);
+  // Static obstacles (optional in the scene record): drawn as walls.
+  ctx.fillStyle = COLOURS.wall;
+  for (const [ox0, oy0, ox1, oy1] of s.obstacles || []) {
+    const [px, py] = toScreen(ox0, oy1);
+    ctx.fillRect(px, py, (ox1 - ox0) * k, (oy1 - oy0) * k);
+  }
   // Structures and their cells: one path for all cells, filled and stroked once.
   ctx.lineWidth = 1;
   ctx.font = '12px system-ui, sans-serif';

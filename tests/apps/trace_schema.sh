@@ -32,5 +32,20 @@ need(all(r["by"] for r in recs if r["type"] == "task_state" and r["to"] in ("Oth
 agents = [r for r in recs if r["type"] == "agents"]
 need(sorted({a["turn"] for a in agents}) == [0, 50, 100, 150, 200, 250, 300], "agent models every 50 turns")
 need(not any(a["robot"] == "b1" and a["turn"] > 120 for a in agents), "no agent models from a failed robot")
+need("obstacles" not in scene, "the default scene has no obstacles key")
 print(f"ok: {len(recs)} records, {len(poses)} poses, {len(goals)} goal changes")
+PY
+# A generated scenario with three obstacles: the scene lists them as four numbers each, inside
+# the arena, as the environment file gives them.
+"$bin" scenario --robots 6 --obstacles 3 --seed 2 --out "$dir/gen" >/dev/null
+"$bin" run --env "$dir/gen/environment.xml" --agents "$dir/gen/agents.xml" --max-turns 5 \
+  --trace "$dir/o.jsonl" >/dev/null || true
+/usr/bin/python3 - "$dir/o.jsonl" "$dir/gen/environment.xml" <<'PY'
+import json, sys, xml.etree.ElementTree as ET
+scene = [json.loads(l) for l in open(sys.argv[1])][1]
+boxes = [[float(o.get(k)) for k in ("x", "y", "width", "height")] for o in ET.parse(sys.argv[2]).iter("obstacle")]
+want = [[x, y, x + w, y + h] for x, y, w, h in boxes]
+if len(want) != 3 or scene.get("obstacles") != want:
+    sys.exit(f"trace schema: the scene's obstacles {scene.get('obstacles')} are not the file's {want}")
+print("ok: 3 obstacles in the scene")
 PY
