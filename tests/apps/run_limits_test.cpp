@@ -11,6 +11,20 @@ using namespace collbing::app;
 
 namespace {
 
+/// The default scenario with both ACAgents' prods at score 0: nobody bids for A or C blocks.
+Scenario withoutACPushers() {
+  auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  for (auto& a : load.scenario->agents.agents) {
+    for (auto& c : a.capabilities) {
+      if (c.name == "ACProd") {
+        c.score = 0.0;
+      }
+    }
+  }
+  return *load.scenario;
+}
+
 Scenario generated(int robots, std::uint64_t seed) {
   auto load = loadScenario({});
   REQUIRE(load.scenario.has_value());
@@ -48,18 +62,10 @@ TEST_CASE(
 TEST_CASE("a run whose blocks nobody can push ends early naming the blocks and the robots") {
   // Both ACAgents keep their prod with score 0: nobody bids for A or C blocks. The B blocks go
   // to their tower, then nothing more can happen.
-  auto load = loadScenario({});
-  REQUIRE(load.scenario.has_value());
-  for (auto& a : load.scenario->agents.agents) {
-    for (auto& c : a.capabilities) {
-      if (c.name == "ACProd") {
-        c.score = 0.0;
-      }
-    }
-  }
+  const Scenario scenario = withoutACPushers();
   RunOptions o;
   o.stall_turns = 1000;
-  Simulation sim(*load.scenario, o);
+  Simulation sim(scenario, o);
   const RunSummary s = sim.run();
   CHECK_FALSE(s.completed);
   CHECK(s.turns < 3000);
@@ -71,19 +77,11 @@ TEST_CASE("a run whose blocks nobody can push ends early naming the blocks and t
 }
 
 TEST_CASE("the no-progress window can be switched off") {
-  auto load = loadScenario({});
-  REQUIRE(load.scenario.has_value());
-  for (auto& a : load.scenario->agents.agents) {
-    for (auto& c : a.capabilities) {
-      if (c.name == "ACProd") {
-        c.score = 0.0;
-      }
-    }
-  }
+  const Scenario scenario = withoutACPushers();
   RunOptions o;
   o.stall_turns = 0;
   o.max_turns = 2500;
-  Simulation sim(*load.scenario, o);
+  Simulation sim(scenario, o);
   const RunSummary s = sim.run();
   CHECK(s.turns == 2500);
   CHECK(s.reason ==
