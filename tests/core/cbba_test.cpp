@@ -410,7 +410,7 @@ TEST_CASE("an agent executing its task keeps it against a higher bidder") {
   CHECK(team.agents[0]->bid(TaskId{"t1"}) == doctest::Approx(200.0));
 }
 
-TEST_CASE("a refused task is never bid on again by that agent") {
+TEST_CASE("a refused task is left to the others until the agent may retry it, then won back") {
   CbbaConfig config = everyRound();
   config.bundle_size = 1;
   Team team({{0.0, 0.0}, {20.0, 0.0}}, config);
@@ -421,18 +421,6 @@ TEST_CASE("a refused task is never bid on again by that agent") {
   CHECK(team.settle(tasks, 5) > 0);
   CHECK(team.agents[0]->winner(TaskId{"t1"}).value == "a2");
   CHECK(team.agents[0]->bundle().empty());
-}
-
-TEST_CASE("a refused task is bid on again by that agent once it may retry it") {
-  CbbaConfig config = everyRound();
-  config.bundle_size = 1;
-  Team team({{0.0, 0.0}, {20.0, 0.0}}, config);
-  const auto tasks = tasksAt({{5.0, 0.0}});
-  team.addToAll(tasks[0]);
-  REQUIRE(team.settle(tasks, 5) > 0);
-  team.agents[0]->refuse(TaskId{"t1"});
-  REQUIRE(team.settle(tasks, 5) > 0);
-  REQUIRE(team.agents[0]->winner(TaskId{"t1"}).value == "a2");
   team.agents[0]->retry(TaskId{"t1"});
   CHECK(team.settle(tasks, 5) > 0);
   CHECK(team.agents[0]->winner(TaskId{"t1"}).value == "a1");  // nearer: it outbids a2 again
