@@ -204,7 +204,7 @@ struct DEMiRCF::Impl {
     for (const TaskModel* t : models.introduced()) {
       const TaskId& id = t->task.id;
       if (t->local || !isFree(t->state) || auctions.isOpen(id) ||
-          events.isScheduled(EventType::kReannounce, id.value)) {
+          events.isScheduled(EventType::kReannounce, id.value) || models.heldByRelay(*t)) {
         continue;
       }
       const bool would_take = free_agent && !t->excluded && ctx.canExecute(t->task);
@@ -266,6 +266,7 @@ struct DEMiRCF::Impl {
       }
     }
     models.restartCommsTimeouts();
+    models.clearRelayHolds();  // their end events were cancelled; what it knew is stale anyway
     startCycles();
     listening = true;
     events.schedule(ctx.now() + ctx.timing.comms_timeout, EventType::kListenEnd, "", [this] {
@@ -357,11 +358,11 @@ void DEMiRCF::recover(const std::optional<TaskId>& resume) {
 }
 
 void DEMiRCF::newTask(const Task& task, TaskOrigin origin) {
-  if (impl_->models.find(task.id) != nullptr) {
-    return;
-  }
-  TaskModel& t = impl_->models.learn(task, false);
-  if (origin == TaskOrigin::kFoundHere) {
+  TaskModel* known = impl_->models.find(task.id);
+  TaskModel& t = known != nullptr ? *known : impl_->models.learn(task, false);
+  if (origin == TaskOrigin::kKnownToAll) {
+    t.known_to_all = true;  // also when a message taught it first: never adopted
+  } else if (known == nullptr) {
     impl_->models.introduce(t);
   }
 }

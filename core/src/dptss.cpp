@@ -21,6 +21,9 @@ std::vector<EligibleTask> Dptss::getEligibleTasks() const {
     if (!isFree(t.state) && t.state != TaskState::kAwarded && !own_auction) {
       continue;
     }
+    if (isFree(t.state) && models_.heldByRelay(t)) {
+      continue;  // a relayed claim on it may still stand (docs/demircf.md, relayed claims)
+    }
     out.push_back({&t, ctx_.ownCost(t.task, nullptr, &views)});
   }
   return out;

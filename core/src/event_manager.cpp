@@ -25,6 +25,8 @@ std::string_view nameOf(EventType t) {
       return "Reannounce";
     case EventType::kExecutionTimeout:
       return "ExecutionTimeout";
+    case EventType::kRelayHoldEnd:
+      return "RelayHoldEnd";
   }
   return "?";
 }

@@ -25,6 +25,7 @@ enum class EventType {
   kListenEnd,          ///< End of the listening period after recovery.
   kReannounce,         ///< After announcing a task: no new announcement for auctionTimeout.
   kExecutionTimeout,   ///< Another agent's claim to execute a task expired (commsTimeout).
+  kRelayHoldEnd,       ///< A task held back after a relayed claim may be selected again.
 };
 
 std::string_view nameOf(EventType t);

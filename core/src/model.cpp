@@ -224,6 +224,17 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) 
       if (claim.estimate > 0) {
         t->estimated_achievement = claim.estimate;
       }
+      if (!claim.relayed) {
+        t->claim_direct = true;
+        t->relay_hold_until = 0;
+      } else if (t->executor != who || from != *to || !t->claim_direct) {
+        // Known only by relay: this agent cannot hear the executor, so the claim's silence
+        // here proves nothing. The claim still ends on time (commsTimeout after it was made),
+        // but the task is held back from this agent's own auctions for longer; a witness (an
+        // agent that hears the executor) re-auctions it if the executor is dead.
+        t->claim_direct = false;
+        holdForRelay(*t, claim.sent_at < 0 ? ctx_.now() : claim.sent_at);
+      }
       t->executor = who;
       t->executor_cost = cost;
       t->claim_at = claim.sent_at < 0 ? ctx_.now() : claim.sent_at;
@@ -244,7 +255,7 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) 
   } else if (from == TaskState::kOthersAuctioned) {
     events_.cancel(EventType::kAuctionTimeout, id.value);
   }
-  if (*to == TaskState::kUncertain && !t->local && !t->introduced) {
+  if (*to == TaskState::kUncertain && !t->local && !t->introduced && !t->known_to_all) {
     // Its claimant went silent: this agent adopts the task and announces it like one it
     // found (while it stays free and this agent will not take it), so that the knowledge of
     // it does not die with the claimant.
@@ -266,6 +277,31 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) 
     on_change_(*t, from);
   }
   return true;
+}
+
+Turn ModelManager::relayHold() const {
+  return ctx_.timing.auction_timeout + ctx_.timing.comms_timeout;
+}
+
+void ModelManager::holdForRelay(TaskModel& t, Turn claim_at) {
+  const Turn until = claim_at + relayHold();
+  if (until <= t.relay_hold_until || until <= ctx_.now()) {
+    return;
+  }
+  t.relay_hold_until = until;
+  // When the hold ends the task may be selected again: DPTSS must look.
+  TaskModel* model = &t;
+  events_.schedule(until, EventType::kRelayHoldEnd, t.task.id.value, [this, model] {
+    if (on_change_) {
+      on_change_(*model, model->state);
+    }
+  });
+}
+
+void ModelManager::clearRelayHolds() {
+  for (auto& [id, t] : tasks_) {
+    t.relay_hold_until = 0;
+  }
 }
 
 void ModelManager::scheduleExecutionTimeout(const TaskModel& t) {

@@ -51,6 +51,8 @@ struct Claim {
   Turn sent_at = -1;
   /// Execution: the executor's estimated achievement turn; 0: unknown.
   Turn estimate = 0;
+  /// The claim reached this agent only relayed: a Warning from a third agent repeated it.
+  bool relayed = false;
 };
 
 struct TaskModel {
@@ -62,9 +64,17 @@ struct TaskModel {
   /// Others*: when the newest message naming `executor` was sent. A MyLocation or CancelExec
   /// from the executor sent before it is stale.
   Turn claim_at = 0;
+  /// Others*: this agent heard the claimant make its latest claim itself (not only relayed).
+  bool claim_direct = false;
+  /// Until this turn, this agent neither selects nor announces the task: a claim on it reached
+  /// it only relayed, so silence here says nothing of the executor (see relayHold()).
+  Turn relay_hold_until = 0;
   Turn last_update = 0;
   bool local = false;       ///< addTask: every agent executes it, never auctioned or broadcast.
   bool introduced = false;  ///< Found here and given by newTask: announced if not taken soon.
+  /// Given by newTask as known to all (TaskOrigin::kKnownToAll): never adopted, since every
+  /// agent derives it itself.
+  bool known_to_all = false;
   /// This agent found it unachievable: it neither selects nor bids on it (until taskRetryable).
   bool excluded = false;
   /// Tasks this task's achievement created; carried by every AchievedTask message about it.
@@ -135,6 +145,13 @@ class ModelManager {
   double commitmentCost(const Task& task) const;
   /// (Re)starts the execution timeout of an OthersInexec task (see kExecutionSilent).
   void scheduleExecutionTimeout(const TaskModel& t);
+  /// The relayed-claim hold: a claim this agent knows only by relay keeps the task from its own
+  /// selection and announcements until the claim's turn plus this (see docs/demircf.md).
+  Turn relayHold() const;
+  /// Whether `t` is held back from this agent's own auctions now (relay_hold_until).
+  bool heldByRelay(const TaskModel& t) const { return t.relay_hold_until > ctx_.now(); }
+  /// Ends every relayed-claim hold (after this agent recovers).
+  void clearRelayHolds();
   /// Tasks this agent executes or has been awarded (non-local), in id order.
   std::vector<const TaskModel*> commitments() const;
   /// The task of `current`, when there is one.
@@ -144,6 +161,8 @@ class ModelManager {
 
  private:
   void scheduleCommsTimeout(AgentModel& a);
+  /// Holds `t` back from own auctions until claim_at + relayHold() (never shortens a hold).
+  void holdForRelay(TaskModel& t, Turn claim_at);
   /// `id` said at `idle_since` that it holds no commitment: every OthersInexec task whose
   /// claim by `id` is older becomes Available.
   void releaseClaimsOf(const AgentId& id, Turn idle_since);

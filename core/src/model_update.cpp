@@ -143,7 +143,8 @@ void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& 
   }
   const Turn claim_at = m.type == MessageType::kWarning ? m.claim_at : m.sent_at;
   models_.apply(t.task.id, TaskEvent::kExecutionReceived,
-                Claim{executor, m.cost, claim_at, m.estimated_achievement});
+                Claim{executor, m.cost, claim_at, m.estimated_achievement,
+                      /*relayed=*/executor != m.sender});
 }
 
 void ModelUpdateMgr::onAchieved(TaskModel& t) {

@@ -9,6 +9,7 @@ collbing_add_test_suite(core_tests
   model_test.cpp
   model_update_test.cpp
   multi_agent_test.cpp
+  relayed_claim_test.cpp
 )
 target_link_libraries(core_tests PRIVATE collbing::core)
 # Module tests reach the private headers of core on purpose.
