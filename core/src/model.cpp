@@ -226,7 +226,9 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) 
       }
       if (!claim.relayed) {
         t->claim_direct = true;
-        t->relay_hold_until = 0;
+        if (*to == TaskState::kOthersInexec) {
+          t->relay_hold_until = 0;  // an executor heard directly: its own claim rules now
+        }
       } else if (t->executor != who || from != *to || !t->claim_direct) {
         // Known only by relay: this agent cannot hear the executor, so the claim's silence
         // here proves nothing. The claim still ends on time (commsTimeout after it was made),
