@@ -80,7 +80,7 @@ class LoadScenarioPlan final : public Plan {
 class FindObjectPlan final : public Plan {
  public:
   FindObjectPlan(const PlanEnv& env, BlockType type) : env_(env), type_(type), nav_(env) {}
-  void start(const core::Task&, const PlanArgs&) override {
+  void start(const core::Task&, const PlanArgs& args) override {
     started_ = env_.caps.clock->turns();
     target_.reset();
     nav_.reset();
@@ -88,6 +88,9 @@ class FindObjectPlan final : public Plan {
     cols_ = std::max(1, static_cast<int>(std::ceil((a.max.x - a.min.x) / kCoverCell)));
     rows_ = std::max(1, static_cast<int>(std::ceil((a.max.y - a.min.y) / kCoverCell)));
     visited_.assign(static_cast<std::size_t>(cols_ * rows_), false);
+    const auto n = args.integer("n");
+    sector_ = n ? sectorOf(static_cast<int>(*n), env_.knowledge->total(type_)) : std::nullopt;
+    found_any_ = false;
   }
   PlanStatus tick() override {
     if (env_.knowledge->found(type_) >= env_.knowledge->total(type_)) {
@@ -106,6 +109,9 @@ class FindObjectPlan final : public Plan {
         continue;
       }
       const Vec2 centre = centreOf(r);
+      if (sector_ && !inside(*sector_, centre, kSectorMargin)) {
+        continue;  // another searcher's sector: left to it while this one sweeps its own
+      }
       const auto seen = env_.caps.blob_finder->identify(centre, type_);
       if (seen && seen->newly_identified) {
         // Reported: the middle one of the rays that hit this block this turn, which meets it
@@ -121,9 +127,12 @@ class FindObjectPlan final : public Plan {
                            {{"object", std::to_string(seen->block.value)},
                             {"x", formatNumber(at.x)},
                             {"y", formatNumber(at.y)}});
-        nav_.stop();
-        return PlanStatus::kAchieved;
+        found_any_ = true;
       }
+    }
+    if (found_any_ && (!sector_ || env_.knowledge->found(type_) >= env_.knowledge->total(type_))) {
+      nav_.stop();
+      return PlanStatus::kAchieved;
     }
     const Vec2 pos = env_.caps.location->position();
     if (const auto c = squareOf(pos); c && dist(pos, squareCentre(*c)) < kSeenFromCentre) {
@@ -137,6 +146,10 @@ class FindObjectPlan final : public Plan {
       }
       target_ = detail::clampInto(nextSquare(pos), env_.settings.arena, 1.0);
       nav_.reset();
+      if (found_any_ && !sector_) {
+        nav_.stop();
+        return PlanStatus::kAchieved;  // its sector swept, and something found there
+      }
     }
     nav_.drive(*target_, env_.settings.cruise_speed, true);
     return PlanStatus::kRunning;
@@ -155,6 +168,47 @@ class FindObjectPlan final : public Plan {
   /// within kSeenFromCentre of the centre, the whole square is within that.
   static constexpr double kCoverCell = 4.0;
   static constexpr double kSeenFromCentre = 0.7;
+  /// A block this close outside the sector (its centre as the sonar estimates it, which can be
+  /// 0.29 m off) still counts as inside, so that a block on a border is claimed by either side.
+  static constexpr double kSectorMargin = 0.5;
+
+  /// Sector `n` (1-based) of `count`: the search area cut into `count` pieces of about equal
+  /// area, as square as the area allows (rows of near-equal numbers of columns). Empty when
+  /// there is only one piece or `n` is out of range.
+  std::optional<physics::Rect> sectorOf(int n, int count) const {
+    if (count <= 1 || n < 1 || n > count) {
+      return std::nullopt;
+    }
+    const auto& a = env_.settings.search_area;
+    const double w = a.max.x - a.min.x;
+    const double h = a.max.y - a.min.y;
+    const int rows = std::clamp(static_cast<int>(std::lround(std::sqrt(count * h / w))), 1, count);
+    // Row r holds the pieces [first(r), first(r + 1)).
+    const auto first = [&](int r) { return r * count / rows; };
+    int row = 0;
+    while (first(row + 1) < n) {
+      ++row;
+    }
+    const int in_row = first(row + 1) - first(row);
+    const int col = n - 1 - first(row);
+    const double y0 = a.min.y + h * row / rows;
+    const double x0 = a.min.x + w * col / in_row;
+    return physics::Rect{{x0, y0}, {x0 + w / in_row, y0 + h / rows}};
+  }
+  static bool inside(const physics::Rect& r, Vec2 p, double margin) {
+    return p.x >= r.min.x - margin && p.x <= r.max.x + margin && p.y >= r.min.y - margin &&
+           p.y <= r.max.y + margin;
+  }
+  /// Whether square `c` belongs to the sector: its centre lies in it, or, for a sector too
+  /// small to hold a square's centre, it is the square holding the sector's centre.
+  bool inSector(int c) const {
+    if (inside(*sector_, squareCentre(c), 0.0)) {
+      return true;
+    }
+    const Vec2 mid = (sector_->min + sector_->max) * 0.5;
+    const auto own = squareOf(mid);
+    return own && *own == c && !inside(*sector_, squareCentre(*own), 0.0);
+  }
 
   Vec2 squareCentre(int c) const {
     const auto& a = env_.settings.search_area;
@@ -173,13 +227,25 @@ class FindObjectPlan final : public Plan {
   /// The centre of the unvisited square nearest `pos` (plus a random 0..2 m each); when every
   /// square is visited, the sweep starts over.
   Vec2 nextSquare(Vec2 pos) {
+    if (sector_) {
+      bool left = false;
+      for (int c = 0; c < cols_ * rows_ && !left; ++c) {
+        left = !visited_[static_cast<std::size_t>(c)] && inSector(c);
+      }
+      if (!left) {
+        sector_.reset();  // its own sector swept: from now on the whole area, any block
+      }
+    }
+    if (found_any_ && !sector_) {
+      return pos;  // done: tick() reports achievement
+    }
     if (std::find(visited_.begin(), visited_.end(), false) == visited_.end()) {
       std::fill(visited_.begin(), visited_.end(), false);
     }
     int best = 0;
     double best_cost = 1e18;
     for (int c = 0; c < cols_ * rows_; ++c) {
-      if (visited_[static_cast<std::size_t>(c)]) {
+      if (visited_[static_cast<std::size_t>(c)] || (sector_ && !inSector(c))) {
         continue;
       }
       const double cost = dist(pos, squareCentre(c)) + 0.5 * kCoverCell * unvisitedAround(c) +
@@ -217,6 +283,9 @@ class FindObjectPlan final : public Plan {
   int cols_ = 1;
   int rows_ = 1;
   std::vector<bool> visited_;
+  /// While set: the part of the search area this task sweeps first, and where it claims blocks.
+  std::optional<physics::Rect> sector_;
+  bool found_any_ = false;  ///< This task has reported a block.
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -27,6 +27,11 @@ std::vector<ParamDecl> blockAt() {
           {"y", ParamType::kNumber, true, "where the block was seen, m"}};
 }
 
+/// Find reads which of the objects of its type it stands for (its sector of the search area).
+std::vector<ParamDecl> findParams() {
+  return {{"n", ParamType::kInteger, false, "which object of its type, 1.., picks the sector"}};
+}
+
 }  // namespace
 
 const PlanRegistry& PlanRegistry::builtin() {
@@ -36,18 +41,18 @@ const PlanRegistry& PlanRegistry::builtin() {
              "raises loadA/B/C(n) once per object of each type",
              {},
              &detail::makeLoadScenarioPlan});
-    reg.add({"Find-object-A",
-             "wanders the search area until it identifies an unclaimed A",
-             {},
-             &findObject<BlockType::A>});
-    reg.add({"Find-object-B",
-             "wanders the search area until it identifies an unclaimed B",
-             {},
-             &findObject<BlockType::B>});
-    reg.add({"Find-object-C",
-             "wanders the search area until it identifies an unclaimed C",
-             {},
-             &findObject<BlockType::C>});
+    reg.add(
+        {"Find-object-A",
+         "sweeps its sector of the search area, then the rest, until it identifies an unclaimed A",
+         findParams(), &findObject<BlockType::A>});
+    reg.add(
+        {"Find-object-B",
+         "sweeps its sector of the search area, then the rest, until it identifies an unclaimed B",
+         findParams(), &findObject<BlockType::B>});
+    reg.add(
+        {"Find-object-C",
+         "sweeps its sector of the search area, then the rest, until it identifies an unclaimed C",
+         findParams(), &findObject<BlockType::C>});
     reg.add({"Push-object-A", "pushes an A to the next free building cell", blockAt(),
              &deliver<BlockType::A, &P::building, false>});
     reg.add({"Push-object-B", "pushes a B to the B tower; raises adjacentB", blockAt(),

@@ -1,6 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "fake_world.h"
 
@@ -213,4 +215,54 @@ TEST_CASE("halting find-object-A stops the robot") {
     rig.world.advance();
   }
   CHECK(dist(rig.pos(), at) < 1e-9);
+}
+
+TEST_CASE(
+    "find-object-A(n) reports every A in its own sector, leaves the other sector's A, and "
+    "is achieved once its sector is swept") {
+  // Two A's to find: the search area (x 1..11, y 1..8) is cut into two sectors side by side,
+  // x 1..6 for n = 1 and x 6..11 for n = 2.
+  Rig rig({3.0, 4.0}, 5);
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t near = rig.world.addBlock(BlockType::A, {2.0, 2.0});
+  const std::uint32_t far = rig.world.addBlock(BlockType::A, {5.0, 7.2});
+  const std::uint32_t other = rig.world.addBlock(BlockType::A, {9.0, 4.0});
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "1"}}));
+  CHECK(rig.run(*plan, 1500) == PlanStatus::kAchieved);
+  REQUIRE(rig.events.events.size() == 2);
+  std::vector<std::string> objects;
+  for (const auto& e : rig.events.events) {
+    CHECK(e.name == "foundA");
+    objects.push_back(e.params.at("object"));
+  }
+  std::sort(objects.begin(), objects.end());
+  CHECK(objects == std::vector<std::string>{std::to_string(near), std::to_string(far)});
+  CHECK_FALSE(rig.world.block(other).identified);
+  CHECK(rig.pos().x < 6.5);  // it never left its sector
+}
+
+TEST_CASE("find-object-A(n) whose sector holds no A sweeps on and claims an A in another sector") {
+  Rig rig({8.0, 4.0}, 5);
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {2.0, 2.0});
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "2"}}));
+  CHECK(rig.run(*plan, 1500) == PlanStatus::kAchieved);
+  REQUIRE(rig.events.events.size() == 1);
+  CHECK(rig.events.events[0].params.at("object") == std::to_string(a));
+  CHECK(rig.world.block(a).identified);
+}
+
+TEST_CASE("find-object-A(n) passing an A of another sector on its way leaves it unclaimed") {
+  // n = 2's sector is x 6..11; the robot starts at x 2, beside an A of sector 1.
+  Rig rig({2.0, 4.0}, 5);
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t passed = rig.world.addBlock(BlockType::A, {2.0, 5.5});
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "2"}}));
+  CHECK(rig.run(*plan, 100, [&] { return rig.pos().x > 6.0; }) == PlanStatus::kRunning);
+  CHECK(rig.pos().x > 6.0);
+  CHECK(rig.events.events.empty());
+  CHECK_FALSE(rig.world.block(passed).identified);
 }
