@@ -66,10 +66,13 @@ class LoadScenarioPlan final : public Plan {
 };
 
 // ---------------------------------------------------------------------------------------------
-/// Find-object-X: sweep the search area, look at every block the sonar sees with the blob
-/// finder, and raise foundX(object, x, y) for the first block of type X that nobody has
-/// identified yet. Achieved then, or as soon as this robot knows that every object of type X has
-/// been found (by anyone), since no more can be. The sweep covers the search area in squares of
+/// Find-object-X(n): sweep the search area, look at every block the sonar sees with the blob
+/// finder, and raise foundX(object, x, y) for blocks of type X that nobody has identified yet.
+/// Task n of the N objects of type X owns sector n of N of the search area (sectorOf): it sweeps
+/// its sector first, claiming only blocks there and reporting every one it sees, and is achieved
+/// once the sector is swept if it reported any; otherwise it sweeps on over the whole area and is
+/// achieved at its first report. Also achieved as soon as this robot knows that every object of
+/// type X has been found (by anyone), since no more can be. The sweep covers the area in squares of
 /// kCoverCell: the robot heads for the centre of an unvisited square, marks a square visited
 /// once it passes within kSeenFromCentre of its centre (or gives up reaching it), and starts
 /// over once every square is visited. The next square is the nearest unvisited one, counting
