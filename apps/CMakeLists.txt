@@ -1,4 +1,5 @@
-# apps: the object construction application (library collbing_app) and the collbing program.
+# apps: the simulation, its applications (library collbing_app; the object construction
+# application in src/construction/) and the collbing program.
 
 # The built-in scenario is compiled in from configs/ at configure time: one source of truth.
 set(collbing_costs_xml ${PROJECT_SOURCE_DIR}/configs/CollBing-CostFunctions.xml)
@@ -9,20 +10,22 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 file(READ ${collbing_costs_xml} COLLBING_DEFAULT_COSTS_XML)
 file(READ ${collbing_goals_xml} COLLBING_DEFAULT_GOALS_XML)
 file(READ ${collbing_roles_xml} COLLBING_DEFAULT_ROLES_XML)
-configure_file(src/app_default_configs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/app_default_configs.cpp
-               @ONLY)
+configure_file(src/construction/default_configs.cpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/construction_default_configs.cpp @ONLY)
 
 add_library(collbing_app STATIC
   src/allocators/cbba.cpp
   src/allocators/central.cpp
   src/allocators/demircf.cpp
   src/allocators/registry.cpp
+  src/applications.cpp
+  src/construction/construction.cpp
+  src/construction/mission_end.cpp
+  src/construction/oracle.cpp
   src/cost_functions.cpp
   src/failure_schedule.cpp
   src/option_values.cpp
   src/generator.cpp
-  src/mission_end.cpp
-  src/oracle.cpp
   src/plan_binding.cpp
   src/robot.cpp
   src/run_limits.cpp
@@ -32,7 +35,7 @@ add_library(collbing_app STATIC
   src/trace.cpp
   src/trace_recorder.cpp
   src/view_record.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/app_default_configs.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/construction_default_configs.cpp
 )
 add_library(collbing::app ALIAS collbing_app)
 target_include_directories(collbing_app

@@ -14,6 +14,7 @@
 #include "batch_stats.h"
 #include "batch_sweep.h"
 #include "collbing/app/allocators.h"
+#include "collbing/app/applications.h"
 #include "commands.h"
 #include "option_values.h"
 
@@ -61,6 +62,9 @@ std::optional<Sweep> buildSweep(const BatchArgs& a, int* code) {
       return std::nullopt;
     }
     sweep = std::move(*load.sweep);
+    for (auto& s : sweep.scenarios) {
+      s.files.application = a.files.application;
+    }
   } else {
     ScenarioSpec s;
     s.files = a.files;
@@ -272,6 +276,11 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
   batch->add_option("--costs", args->files.costs, "cost-function file (default: built in)");
   batch->add_option("--goals", args->files.goals, "GMoDS goal model (default: built in)");
   batch->add_option("--roles", args->files.roles, "OMACS role model (default: built in)");
+  batch
+      ->add_option("--app", args->files.application,
+                   "the application of every scenario (default: construction): " +
+                       ApplicationRegistry::builtin().namesText(", "))
+      ->check(CLI::IsMember(ApplicationRegistry::builtin().names()));
   batch->add_option("--label", args->label, "scenario label in the CSV (default: default)");
   batch->add_flag("--shuffle-robots", args->shuffle_robots,
                   "per seed, permute the robots' start poses");

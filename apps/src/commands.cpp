@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "collbing/app/allocators.h"
+#include "collbing/app/applications.h"
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/organization/model_io.h"
 #include "collbing/organization/render.h"
@@ -42,6 +43,11 @@ std::string rootName(std::string_view text) {
 
 int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& paths, bool list) {
   if (list) {
+    std::cout << "Applications (--app):\n";
+    for (const auto& a : ApplicationRegistry::builtin().entries()) {
+      const bool first = &a == &ApplicationRegistry::builtin().entries().front();
+      std::cout << "  " << a.name << (first ? " (default)" : "") << ": " << a.description << "\n";
+    }
     std::cout << "Plans (one per leaf goal, with the goal parameters they read):\n";
     for (const auto& p : plans::PlanRegistry::builtin().entries()) {
       std::cout << "  " << p.goal << "(" << plans::describe(p.params) << "): " << p.description

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "collbing/app/allocators.h"
+#include "collbing/app/applications.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/organization/model_io.h"
@@ -54,15 +55,26 @@ int main(int argc, char** argv) {
   cli.set_version_flag("--version", "collbing 0.1.0");
 
   app::ScenarioFiles files;
+  std::string applications_help =
+      "the application (mission) whose built-in files fill the ones "
+      "not given:";
+  for (const auto& e : app::ApplicationRegistry::builtin().entries()) {
+    const bool first = &e == &app::ApplicationRegistry::builtin().entries().front();
+    applications_help += " " + e.name + (first ? " (default)" : "") + ": " + e.description + ";";
+  }
+  applications_help.back() = '.';
   const auto addFiles = [&](CLI::App* c) {
     c->add_option("--env", files.environment, "environment file (default: built in)");
     c->add_option("--agents", files.agents, "agents file (default: built in)");
     c->add_option("--costs", files.costs, "cost-function file (default: built in)");
     c->add_option("--goals", files.goals, "GMoDS goal model (default: built in)");
     c->add_option("--roles", files.roles, "OMACS role model (default: built in)");
+    c->add_option("--app", files.application, applications_help)
+        ->check(CLI::IsMember(app::ApplicationRegistry::builtin().names()));
   };
 
-  CLI::App* run = cli.add_subcommand("run", "run the object construction mission headless");
+  CLI::App* run =
+      cli.add_subcommand("run", "run a mission headless (default: object construction)");
   addFiles(run);
   app::RunOptions options;
   std::optional<std::uint64_t> seed;
@@ -116,7 +128,9 @@ int main(int argc, char** argv) {
                        "with none, the built-in scenario (or the --env/... files) is checked");
   addFiles(validate);
   bool list = false;
-  validate->add_flag("--list", list, "list the plans and cost functions the program knows");
+  validate->add_flag("--list", list,
+                     "list the applications, plans, cost functions and allocators the program "
+                     "knows");
 
   CLI::App* tree = cli.add_subcommand("tree", "print a goal model's specification tree");
   std::string tree_file;

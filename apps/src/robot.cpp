@@ -2,6 +2,8 @@
 
 #include <spdlog/sinks/basic_file_sink.h>
 
+#include "application.h"
+
 namespace collbing::app::detail {
 
 namespace {
@@ -54,7 +56,10 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
       id_(world_.addRobot(def.position, def.heading)),
       caps_(caps::makeRobotCapabilities(world_, id_, def, shared.scenario.agents.sensors,
                                         shared.seed)),
-      rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)) {
+      rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)),
+      application_(shared.application),
+      knowledge_(application_.knowledge(
+          scenario_, [this](org::SpecId spec) { return allocator_->instances(spec); })) {
   last_position_ = world_.robotPosition(id_);
   if (caps_.prod) {
     traced_prod_ = std::make_unique<TracedProd>(*caps_.prod,
@@ -66,7 +71,7 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
   env_.caps = {caps_.movement.get(),    caps_.location.get(), caps_.sonar.get(),
                caps_.blob_finder.get(), traced_prod_.get(),   caps_.building.get(),
                caps_.b_tower.get(),     caps_.c_tower.get(),  caps_.clock.get()};
-  env_.knowledge = this;
+  env_.knowledge = knowledge_.get();
   env_.events = this;
   env_.rng = &rng_;
   env_.settings.turn_seconds = env.physics.turn_seconds;
@@ -75,14 +80,6 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
   env_.settings.cruise_speed = std::min(0.8, env.robots.max_speed);
   env_.settings.search_area = env.search_area;
   env_.settings.arena = env.arena();
-  for (const char* g : {"Push-object-A", "Push-object-B", "Push-object-C"}) {
-    push_specs_.push_back(scenario_.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
-  }
-  for (physics::BlockType t :
-       {physics::BlockType::A, physics::BlockType::B, physics::BlockType::C}) {
-    totals_[static_cast<std::size_t>(t)] = scenario_.environment.count(t);
-  }
-
   allocator_ = shared.allocator.join(*this, shared.log, shared.observer);
 }
 
@@ -160,7 +157,7 @@ void Robot::start(const core::Task& task, const org::Params& params) {
   for (const auto& [k, v] : params) {
     t.params[k] = v;
   }
-  plan_ = plans::makePlan(t.kind, env_);
+  plan_ = application_.plans().make(t.kind, env_);
   if (!plan_) {
     return;  // the scenario loader checks that every leaf goal has a plan
   }
@@ -211,14 +208,6 @@ void Robot::raise(std::string_view event, const core::TaskParams& params) {
   }
   events_.goalEvent(def_.name, *task_, event, params);
   allocator_->raised(task_->id, std::string(event), params);
-}
-
-int Robot::total(physics::BlockType type) const {
-  return totals_[static_cast<std::size_t>(type)];
-}
-
-int Robot::found(physics::BlockType type) const {
-  return static_cast<int>(allocator_->instances(push_specs_[static_cast<std::size_t>(type)]));
 }
 
 void Robot::broadcast(core::Message m) {

@@ -21,6 +21,8 @@
 
 namespace collbing::app::detail {
 
+class Application;
+
 /// What a robot reports to the simulation (for the trace and the metrics).
 class RobotEvents {
  public:
@@ -43,7 +45,6 @@ using Radio = caps::Radio<SharedMessage>;
 
 class Robot final : public org::ExecutionComponent,
                     public plans::GoalEvents,
-                    public plans::MissionKnowledge,
                     public core::MessageOutput,
                     public core::Clock,
                     public core::CostFunction {
@@ -59,6 +60,8 @@ class Robot final : public org::ExecutionComponent,
     core::Observer* observer = nullptr;
     /// Gives the robot its allocator at the end of its construction; outlives the robot.
     TeamAllocator& allocator;
+    /// The mission (what the plans know of it, which plan achieves a goal); outlives the robot.
+    const Application& application;
   };
   Robot(const Shared& shared, const caps::AgentDef& def);
   ~Robot() override;
@@ -94,9 +97,6 @@ class Robot final : public org::ExecutionComponent,
   core::Turn estimate(const core::Task& task) override;
   // plans::GoalEvents
   void raise(std::string_view event, const core::TaskParams& params) override;
-  // plans::MissionKnowledge
-  int total(physics::BlockType type) const override;
-  int found(physics::BlockType type) const override;
   // core::MessageOutput
   void broadcast(core::Message m) override;
   /// Sends an allocator's own message (one that is no core::Message).
@@ -129,8 +129,8 @@ class Robot final : public org::ExecutionComponent,
   bool failed_ = false;
   core::Vec2 last_position_;
   double distance_ = 0.0;
-  std::vector<org::SpecId> push_specs_;   // Push-object-A/B/C spec ids (for found())
-  std::array<int, 3> totals_{};           // blocks of each type in the scenario (for total())
+  const Application& application_;
+  std::unique_ptr<plans::MissionKnowledge> knowledge_;  // the application's, for the plans
   std::unique_ptr<Allocator> allocator_;  // last: made from this robot, destroyed first
 };
 

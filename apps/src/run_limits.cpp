@@ -4,23 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "application.h"
 #include "collbing/app/simulation.h"
 #include "collbing/plans/plan.h"
 
 namespace collbing::app {
 
 core::Turn defaultMaxTurns(const Scenario& scenario) {
-  const auto& env = scenario.environment;
-  int constructors = 0;
-  for (const auto& a : scenario.agents.agents) {
-    constructors += (a.has("ACProd") || a.has("BProd")) ? 1 : 0;
-  }
-  const double blocks = static_cast<double>(env.blocks.size());
-  const double side = std::sqrt(env.arena_width * env.arena_height);
-  const double scaled = kBaseMaxTurns * (blocks / 7.0) * (side / 20.0) *
-                        (4.0 / static_cast<double>(std::max(1, constructors)));
-  const double rounded = std::ceil(scaled / 1000.0 - 1e-9) * 1000.0;
-  return std::max<core::Turn>(kBaseMaxTurns, static_cast<core::Turn>(std::min(rounded, 1e9)));
+  return detail::makeApplication(scenario.application)->defaultMaxTurns(scenario);
 }
 
 core::Turn defaultStallTurns() {
@@ -45,63 +36,7 @@ double toRow(physics::Vec2 p, const physics::StructureDef& s) {
   return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
 }
 
-std::string fixed1(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
-
-constexpr std::size_t kListed = 6;
-
 }  // namespace
-
-std::string describeStuck(const physics::World& world, int placed, unsigned types,
-                          std::span<const RobotView> robots) {
-  const auto& building = world.structure(StructureKind::Building);
-  std::vector<std::string> blocks;
-  bool need_ac = false, need_b = false;
-  int not_placed = 0;
-  for (const physics::BlockId b : world.blocks()) {
-    const auto cell = world.holder(b) ? std::nullopt : building.cellOf(world.blockPosition(b));
-    if (cell && *cell < placed) {
-      continue;
-    }
-    ++not_placed;
-    const BlockType t = world.blockType(b);
-    if ((types & (1u << static_cast<unsigned>(t))) == 0) {
-      continue;
-    }
-    need_ac = need_ac || t != BlockType::B;
-    need_b = need_b || t == BlockType::B;
-    const auto p = world.blockPosition(b);
-    blocks.push_back(std::string(physics::blockTypeName(t)) + " block " + std::to_string(b.value) +
-                     " at (" + fixed1(p.x) + ", " + fixed1(p.y) + ")" +
-                     (world.holder(b) ? " held" : "") + (world.identified(b) ? "" : " not found"));
-  }
-  std::vector<std::string> movers;
-  for (const RobotView& r : robots) {
-    if ((need_ac && r.ac_prod) || (need_b && r.b_prod)) {
-      movers.push_back(r.name + " " + (r.failed ? "failed" : r.task.empty() ? "idle" : r.task));
-    }
-  }
-  const auto list = [](const std::vector<std::string>& v) {
-    std::string out;
-    for (std::size_t i = 0; i < v.size() && i < kListed; ++i) {
-      out += (i == 0 ? "" : ", ") + v[i];
-    }
-    if (v.size() > kListed) {
-      out += " and " + std::to_string(v.size() - kListed) + " more";
-    }
-    return out;
-  };
-  std::string out = std::to_string(not_placed) + " of " + std::to_string(world.blockCount()) +
-                    " blocks not in place";
-  if (!blocks.empty()) {
-    out += ": " + list(blocks);
-  }
-  out += "; robots that can move them: " + (movers.empty() ? std::string("none") : list(movers));
-  return out;
-}
 
 ProgressWatch::ProgressWatch(const physics::World& world, core::Turn window)
     : window_(window), last_progress_(world.turn()), area_(world.environment().search_area) {

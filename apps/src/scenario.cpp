@@ -1,49 +1,47 @@
 #include "collbing/app/scenario.h"
 
+#include "application.h"
 #include "collbing/app/allocators.h"
 #include "collbing/app/plan_binding.h"
-#include "collbing/capabilities/default_configs.h"
 #include "collbing/organization/model_io.h"
 #include "collbing/plans/registry.h"
 
 namespace collbing::app {
 
-namespace {
-
-std::string builtinName(std::string_view file) {
-  return "<built-in " + std::string(file) + ">";
-}
-
-}  // namespace
-
 ScenarioLoad loadScenario(const ScenarioFiles& files, std::optional<std::uint64_t> seed) {
   ScenarioLoad out;
   core::Diagnostics& d = out.diagnostics;
+  const ApplicationRegistry::Entry* entry = ApplicationRegistry::builtin().find(files.application);
+  if (entry == nullptr) {
+    d.add("--app", 0,
+          "unknown application '" + files.application +
+              "' (known: " + ApplicationRegistry::builtin().namesText(", ") + ")");
+    return out;
+  }
+  const auto application = entry->make();
+  using File = detail::Application::ConfigFile;
+  const auto builtin = [&](File f) { return application->builtinConfig(f); };
 
   auto env = files.environment.empty()
-                 ? physics::parseEnvironment(caps::defaultEnvironmentXml(),
-                                             builtinName("CollBingEnvironment.xml"), seed)
+                 ? physics::parseEnvironment(builtin(File::kEnvironment).text,
+                                             builtin(File::kEnvironment).name, seed)
                  : physics::loadEnvironment(files.environment, seed);
   d.append(env.diagnostics);
-  const std::string agents_name =
-      files.agents.empty() ? builtinName("CollBing-Agents.xml") : files.agents;
-  auto agents = files.agents.empty() ? caps::parseAgents(caps::defaultAgentsXml(), agents_name)
+  const std::string agents_name = files.agents.empty() ? builtin(File::kAgents).name : files.agents;
+  auto agents = files.agents.empty() ? caps::parseAgents(builtin(File::kAgents).text, agents_name)
                                      : caps::loadAgents(files.agents);
   d.append(agents.diagnostics);
-  const std::string costs_name =
-      files.costs.empty() ? builtinName("CollBing-CostFunctions.xml") : files.costs;
-  auto costs = files.costs.empty() ? parseCostMapping(builtinConfig("CollBing-CostFunctions.xml"),
-                                                      costs_name, CostFunctionRegistry::builtin())
-                                   : loadCostMapping(files.costs, CostFunctionRegistry::builtin());
+  const std::string costs_name = files.costs.empty() ? builtin(File::kCosts).name : files.costs;
+  auto costs = files.costs.empty() ? parseCostMapping(builtin(File::kCosts).text, costs_name,
+                                                      application->costFunctions())
+                                   : loadCostMapping(files.costs, application->costFunctions());
   d.append(costs.diagnostics);
-  const std::string goals_name =
-      files.goals.empty() ? builtinName("CollBingGoals.xml") : files.goals;
-  auto goals = files.goals.empty()
-                   ? org::parseGoalModel(builtinConfig("CollBingGoals.xml"), goals_name, d)
-                   : org::loadGoalModel(files.goals, d);
-  auto roles = files.roles.empty() ? org::parseRoleModel(builtinConfig("CollBingRoles.xml"),
-                                                         builtinName("CollBingRoles.xml"), d)
-                                   : org::loadRoleModel(files.roles, d);
+  const std::string goals_name = files.goals.empty() ? builtin(File::kGoals).name : files.goals;
+  auto goals = files.goals.empty() ? org::parseGoalModel(builtin(File::kGoals).text, goals_name, d)
+                                   : org::loadGoalModel(files.goals, d);
+  auto roles = files.roles.empty()
+                   ? org::parseRoleModel(builtin(File::kRoles).text, builtin(File::kRoles).name, d)
+                   : org::loadRoleModel(files.roles, d);
 
   if (env.environment && agents.agents) {
     d.append(caps::checkAgainstEnvironment(*agents.agents, *env.environment, agents_name));
@@ -70,11 +68,12 @@ ScenarioLoad loadScenario(const ScenarioFiles& files, std::optional<std::uint64_
     }
   }
   if (goals) {
-    checkPlanBindings(*goals, plans::PlanRegistry::builtin(), d);
+    checkPlanBindings(*goals, application->plans(), d);
   }
   if (d.ok()) {
-    out.scenario = Scenario{std::move(*env.environment), std::move(*agents.agents),
-                            std::move(*costs.mapping), std::move(*goals), std::move(*roles)};
+    out.scenario =
+        Scenario{std::move(*env.environment), std::move(*agents.agents), std::move(*costs.mapping),
+                 std::move(*goals),           std::move(*roles),         entry->name};
   }
   return out;
 }

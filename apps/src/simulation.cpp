@@ -7,11 +7,10 @@
 
 #include <spdlog/sinks/basic_file_sink.h>
 
+#include "application.h"
 #include "collbing/app/allocators.h"
-#include "collbing/app/oracle.h"
 #include "collbing/app/trace.h"
 #include "failure_schedule.h"
-#include "mission_end.h"
 #include "robot.h"
 #include "run_limits.h"
 #include "run_metrics.h"
@@ -31,11 +30,11 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       : scenario(s),
         options(o),
         seed(o.seed.value_or(s.environment.seed)),
+        application(detail::makeApplication(s.application)),
         world(s.environment),
         radio(world, {o.range.value_or(s.agents.radio.range), o.loss.value_or(s.agents.radio.loss)},
               core::Rng::deriveSeed(seed, "radio")),
-        costs(s.costs, CostFunctionRegistry::builtin(),
-              CostSettings{s.environment.building.cellCentre(0), seed}),
+        costs(s.costs, application->costFunctions(), application->costSettings(s, seed)),
         trace(o.trace_path),
         record(trace, world, robots, by_name),
         view(o.pose_period),
@@ -73,7 +72,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         log.sink->set_pattern("[%n] [%l] %v");
         log.level = spdlog::level::debug;
       }
-      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, *allocator};
+      Robot::Shared shared{world, radio, scenario, costs,      *this,
+                           seed,  log,   this,     *allocator, *application};
       robots.push_back(std::make_unique<Robot>(shared, def));
       by_name[def.name] = robots.back().get();
     }
@@ -85,13 +85,10 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     view.afterTurn(trace, world, robots, false);
   }
 
-  /// A Find-object-X task: its plan sweeps the search area.
-  static bool isSearch(const core::Task& task) { return task.kind.rfind("Find-", 0) == 0; }
-
   // --- RobotEvents ------------------------------------------------------------------------
   void planStarted(const std::string& robot, const core::Task& task) override {
     record.planStarted(robot, task);
-    if (isSearch(task)) {
+    if (application->isSearch(task)) {
       progress.searchStarted(by_name.at(robot)->id().value);
     }
   }
@@ -205,26 +202,23 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
       record.overlap(task, n);
     }
     record.problems();
-    check = checkMission(world);
+    check = application->check(world);
     if (check.complete) {
       over = true;
       record.complete();
     } else if (world.turn() % 10 == 0) {
-      if (auto why = detail::whyImpossible(world, robots, schedule, check.placed)) {
+      if (auto why = application->whyImpossible(world, robots, schedule, check.placed)) {
         reason = *why;
         over = true;
       }
     }
     for (const auto& r : robots) {
-      if (!r->failed() && r->executing() && isSearch(*r->executing())) {
+      if (!r->failed() && r->executing() && application->isSearch(*r->executing())) {
         progress.searching(r->id().value, world.robotPosition(r->id()), world.turn());
       }
     }
     if (!over && progress.stalled(world, check.placed, metrics.tasksAchieved())) {
-      reason = "no progress for " + std::to_string(progress.window()) +
-               " turns (no block came closer to its place, none was found or placed, no task "
-               "reached a new state, no search covered new ground): " +
-               detail::describeStuck(world, robots, check.placed, 0b111);
+      reason = application->whyStalled(world, robots, check.placed, progress.window());
       over = true;
     }
     if (!over && world.turn() >= max_turns) {
@@ -270,6 +264,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   const Scenario& scenario;
   RunOptions options;
   std::uint64_t seed;
+  std::unique_ptr<detail::Application> application;  // the mission: oracle, reasons, searches
   physics::World world;
   detail::Radio radio;
   TaskCostFunction costs;
@@ -288,7 +283,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   std::vector<detail::SharedMessage> delivered;                 // this turn's messages
   std::vector<std::vector<const detail::RadioMessage*>> inbox;  // per robot, into `delivered`
   int blocks_total = 0;
-  MissionCheck check;
+  detail::MissionState check;
   bool over = false;
   std::string reason;
   std::function<void(const Simulation&)> after_turn;

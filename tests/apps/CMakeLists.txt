@@ -25,6 +25,7 @@ endforeach()
 # whole runs through the library.
 collbing_add_test_suite(app_tests
   allocators_test.cpp
+  applications_test.cpp
   cost_functions_test.cpp
   generated_runs_test.cpp
   generator_test.cpp
@@ -38,7 +39,8 @@ collbing_add_test_suite(app_tests
   trace_test.cpp
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
-target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)  # option_values.h
+# option_values.h, application.h
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
 
 # The viewer's server (issue 15): the live feed's controls and pacing, the page and trace
 # served, paths outside them refused.
@@ -167,6 +169,15 @@ collbing_cli_test("validate --list shows the central allocator as the baseline" 
                   "^  central: .*\\(the baseline\\)$" validate --list)
 collbing_cli_test("an unknown allocator exits with the registered names" 2
                   "--allocator: greedy not in \\{demircf,central" run --allocator greedy)
+# The applications come from their registry: validate --list shows them, --app checks them.
+collbing_cli_test("validate --list shows the construction application as the default" 0
+                  "^  construction \\(default\\): object construction" validate --list)
+collbing_cli_test("an unknown application exits with the registered names" 2
+                  "--app: foraging not in \\{construction\\}" run --app foraging)
+collbing_cli_test("batch refuses an unknown application with the registered names" 2
+                  "--app: foraging not in \\{construction\\}" batch --app foraging --dry-run)
+collbing_cli_test("validate checks the scenario of the named application" 0
+                  "^scenario OK: 6 agents, 7 blocks" validate --app construction)
 collbing_cli_test("CBBA completes the default scenario" 0 "Tower complete" run --allocator cbba)
 collbing_cli_test("CBBA completes with half the messages lost and a robot failing" 0
                   "Tower complete" run --allocator cbba --loss 0.5 --fail ac1@300)

@@ -1,4 +1,4 @@
-#include "collbing/app/oracle.h"
+#include "collbing/app/construction/oracle.h"
 
 #include <doctest/doctest.h>
 

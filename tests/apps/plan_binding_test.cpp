@@ -95,7 +95,7 @@ TEST_CASE("a goal parameter of a type plans do not know is refused, naming the k
 }
 
 TEST_CASE("the scenario loader refuses a goal model that cannot feed the built-in plans") {
-  const auto load = loadScenario({"", "", "", "tests/apps/data/goals-push-without-y.xml", ""});
+  const auto load = loadScenario({"", "", "", "tests/apps/data/goals-push-without-y.xml", "", ""});
   CHECK_FALSE(load.scenario.has_value());
   CHECK(load.diagnostics.str() ==
         "tests/apps/data/goals-push-without-y.xml:23: goal 'Push-object-A' has no parameter 'y', "

@@ -18,9 +18,9 @@ std::string writeTemp(const std::string& name, const std::string& text) {
 TEST_CASE("the built-in scenario loads and matches the files in configs") {
   const auto builtin = loadScenario({});
   REQUIRE_MESSAGE(builtin.scenario.has_value(), builtin.diagnostics.str());
-  ScenarioFiles files{"configs/CollBingEnvironment.xml", "configs/CollBing-Agents.xml",
+  ScenarioFiles files{"configs/CollBingEnvironment.xml",    "configs/CollBing-Agents.xml",
                       "configs/CollBing-CostFunctions.xml", "configs/CollBingGoals.xml",
-                      "configs/CollBingRoles.xml"};
+                      "configs/CollBingRoles.xml",          ""};
   const auto from_files = loadScenario(files);
   REQUIRE_MESSAGE(from_files.scenario.has_value(), from_files.diagnostics.str());
   CHECK(builtin.scenario->agents.agents.size() == 6);
@@ -40,7 +40,7 @@ TEST_CASE("a cost-function file naming a goal the goal model lacks is an error")
     <task name="Add-object-B"/><task name="Add-object-C"/>
   </cost-function>
 </cost-functions>)");
-  const auto load = loadScenario({"", "", costs, "", ""});
+  const auto load = loadScenario({"", "", costs, "", "", ""});
   CHECK_FALSE(load.scenario.has_value());
   CHECK(load.diagnostics.mentions(costs + ":4: goal 'Find-object-Z' is not in the goal model"));
 }
@@ -49,7 +49,7 @@ TEST_CASE("an auctioned goal without a cost function is reported at the goal's l
   const auto costs = writeTemp("costs2.xml", R"(<cost-functions>
   <cost-function type="RandomCost"><task name="Find-object-A"/></cost-function>
 </cost-functions>)");
-  const auto load = loadScenario({"", "", costs, "", ""});
+  const auto load = loadScenario({"", "", costs, "", "", ""});
   CHECK_FALSE(load.scenario.has_value());
   CHECK(load.diagnostics.mentions("goal 'Push-object-A' is auctioned but " + costs +
                                   " gives it no cost function"));
@@ -58,7 +58,7 @@ TEST_CASE("an auctioned goal without a cost function is reported at the goal's l
 TEST_CASE("problems in several files are all reported") {
   const auto env = writeTemp("env.xml", "<environment>\n  <arena width=\"-3\"");
   const auto agents = writeTemp("agents.xml", "<agents><agent name=\"x\" type=\"Robot\"/>");
-  const auto load = loadScenario({env, agents, "", "", ""});
+  const auto load = loadScenario({env, agents, "", "", "", ""});
   CHECK_FALSE(load.scenario.has_value());
   CHECK(load.diagnostics.mentions(env + ":"));
   CHECK(load.diagnostics.mentions(agents + ":"));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "allocator.h"
+#include "application.h"
 #include "collbing/app/allocators.h"
 #include "collbing/organization/goal_tree.h"
 #include "collbing/organization/task_identity.h"
@@ -83,20 +84,18 @@ CentralPlanner::CentralPlanner(const Scenario& scenario, const core::CostFunctio
   loadScenario();
 }
 
-/// The planner knows the scenario: it raises Load-scenario's events itself (the seed's
-/// LoadScenarioPlan reads the environment the same way) instead of every robot running it.
+/// The planner knows the scenario: it raises the events of the non-auctioned leaves itself (the
+/// application's setupEvents; construction: Load-scenario's, as the seed's LoadScenarioPlan
+/// reads them from the environment) instead of every robot running their plans.
 void CentralPlanner::loadScenario() {
+  const auto events = makeApplication(scenario_.application)->setupEvents(scenario_);
   for (org::InstanceId leaf : tree_.activeLeaves()) {
     const auto& spec = tree_.model().goal(tree_.instance(leaf).spec);
     if (spec.auctioned) {
       continue;
     }
-    for (physics::BlockType t :
-         {physics::BlockType::A, physics::BlockType::B, physics::BlockType::C}) {
-      const std::string event = std::string("load") + static_cast<char>('A' + static_cast<int>(t));
-      for (int n = 1; n <= scenario_.environment.count(t); ++n) {
-        tree_.raise(leaf, event, {{"n", std::to_string(n)}});
-      }
+    for (const auto& [event, params] : events) {
+      tree_.raise(leaf, event, params);
     }
     tree_.achieve(leaf);
   }

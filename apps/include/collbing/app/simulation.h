@@ -1,6 +1,6 @@
-// One run of the object construction application: the Box2D world, the robots (each with its
-// capabilities, plans and allocator), the run's allocation method, the radio, the failure
-// schedule, the mission oracle and the trace. The turn order is written once, in
+// One run of an application (the scenario's; default: object construction): the Box2D world,
+// the robots (each with its capabilities, plans and allocator), the run's allocation method, the
+// radio, the failure schedule, the application's oracle and the trace. The turn order is written once, in
 // Simulation::step().
 #pragma once
 
@@ -31,7 +31,8 @@ std::optional<FailureSpec> parseFailure(std::string_view text, std::string* erro
 /// The turn limit of the default scenario (7 blocks, 20 x 20 m, 4 constructors).
 inline constexpr core::Turn kBaseMaxTurns = 20000;
 
-/// The default turn limit of a scenario: kBaseMaxTurns x (blocks / 7) x (sqrt(arena area) / 20 m)
+/// The default turn limit of a scenario: its application's (apps/src/application.h). The
+/// construction application's: kBaseMaxTurns x (blocks / 7) x (sqrt(arena area) / 20 m)
 /// x (4 / constructors), rounded up to a whole thousand and never below kBaseMaxTurns.
 /// Constructors are the agents with ACProd or BProd. The default scenario gets 20000.
 core::Turn defaultMaxTurns(const Scenario& scenario);
@@ -139,7 +140,8 @@ class Simulation {
   ///  4. every live robot acts: its plan ticks (commands motion, grabs, drops, raises goal
   ///     events, reports achievement);
   ///  5. the world steps (physics.steps_per_turn Box2D steps);
-  ///  6. record: the oracle checks the tower, overlaps are counted, the turn is traced.
+  ///  6. record: the application's oracle checks the mission, overlaps are counted, the turn
+  ///     is traced.
   /// Pre-step hooks run before 1, post-step hooks after 6 (after the setAfterTurn hook).
   /// Returns false once the run is over (complete, impossible, or out of turns).
   bool step();

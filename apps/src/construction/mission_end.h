@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,23 @@
 #include "robot.h"
 
 namespace collbing::app::detail {
+
+/// What a reason says about a robot.
+struct RobotView {
+  std::string name;
+  bool ac_prod = false;  ///< Can move A and C blocks.
+  bool b_prod = false;   ///< Can move B blocks.
+  bool failed = false;
+  std::string task;  ///< Goal of the executed task; empty when idle.
+};
+
+/// "C block 12 at (4.1, 33.0) not found, A block 3 at (...) held; robots ac1 idle, ac2 failed,
+/// ac3 Push-object-A": the blocks of
+/// `types` (bit i for BlockType i) that are not in place (in the oracle's finished part of the
+/// building, cells 0..placed-1), and the robots that could move them. Lists are cut after a
+/// few names ("and 5 more").
+std::string describeStuck(const physics::World& world, int placed, unsigned types,
+                          std::span<const RobotView> robots);
 
 /// Why the mission can no longer be completed, if that is certain: blocks are left that no
 /// living robot (nor one the schedule will recover) can push, a block lies outside the arena,

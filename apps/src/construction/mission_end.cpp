@@ -1,8 +1,71 @@
 #include "mission_end.h"
 
-#include "run_limits.h"
+#include <cstdio>
 
 namespace collbing::app::detail {
+
+namespace {
+
+using physics::BlockType;
+using physics::StructureKind;
+
+std::string fixed1(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+constexpr std::size_t kListed = 6;
+
+}  // namespace
+
+std::string describeStuck(const physics::World& world, int placed, unsigned types,
+                          std::span<const RobotView> robots) {
+  const auto& building = world.structure(StructureKind::Building);
+  std::vector<std::string> blocks;
+  bool need_ac = false, need_b = false;
+  int not_placed = 0;
+  for (const physics::BlockId b : world.blocks()) {
+    const auto cell = world.holder(b) ? std::nullopt : building.cellOf(world.blockPosition(b));
+    if (cell && *cell < placed) {
+      continue;
+    }
+    ++not_placed;
+    const BlockType t = world.blockType(b);
+    if ((types & (1u << static_cast<unsigned>(t))) == 0) {
+      continue;
+    }
+    need_ac = need_ac || t != BlockType::B;
+    need_b = need_b || t == BlockType::B;
+    const auto p = world.blockPosition(b);
+    blocks.push_back(std::string(physics::blockTypeName(t)) + " block " + std::to_string(b.value) +
+                     " at (" + fixed1(p.x) + ", " + fixed1(p.y) + ")" +
+                     (world.holder(b) ? " held" : "") + (world.identified(b) ? "" : " not found"));
+  }
+  std::vector<std::string> movers;
+  for (const RobotView& r : robots) {
+    if ((need_ac && r.ac_prod) || (need_b && r.b_prod)) {
+      movers.push_back(r.name + " " + (r.failed ? "failed" : r.task.empty() ? "idle" : r.task));
+    }
+  }
+  const auto list = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (std::size_t i = 0; i < v.size() && i < kListed; ++i) {
+      out += (i == 0 ? "" : ", ") + v[i];
+    }
+    if (v.size() > kListed) {
+      out += " and " + std::to_string(v.size() - kListed) + " more";
+    }
+    return out;
+  };
+  std::string out = std::to_string(not_placed) + " of " + std::to_string(world.blockCount()) +
+                    " blocks not in place";
+  if (!blocks.empty()) {
+    out += ": " + list(blocks);
+  }
+  out += "; robots that can move them: " + (movers.empty() ? std::string("none") : list(movers));
+  return out;
+}
 
 std::string describeStuck(const physics::World& world,
                           const std::vector<std::unique_ptr<Robot>>& robots, int placed,

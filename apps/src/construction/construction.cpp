@@ -1,0 +1,148 @@
+// The object construction application (the seed report's section 3): blocks A, B and C found in
+// the search area and built into one tower on the building site, B and C by way of their own
+// towers. Its goal and role models, cost functions, agents and environment are the files of
+// configs/; its plans are plans/src/plans.cpp; its oracle is oracle.cpp, its impossibility rules
+// and reasons mission_end.cpp (both in this folder).
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "application.h"
+#include "collbing/app/construction/oracle.h"
+#include "collbing/app/simulation.h"
+#include "collbing/capabilities/default_configs.h"
+#include "mission_end.h"
+
+namespace collbing::app::detail {
+
+namespace {
+
+constexpr std::array<physics::BlockType, 3> kTypes = {physics::BlockType::A, physics::BlockType::B,
+                                                      physics::BlockType::C};
+
+/// The blocks of each type in the scenario (the seed's LoadScenarioPlan reads them from the
+/// environment) and how many of a type the team has found: the Push-object-X goals the robot's
+/// allocator knows.
+class ConstructionKnowledge final : public plans::MissionKnowledge {
+ public:
+  ConstructionKnowledge(const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances)
+      : instances_(std::move(instances)) {
+    for (const char* g : {"Push-object-A", "Push-object-B", "Push-object-C"}) {
+      push_specs_.push_back(scenario.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
+    }
+    for (physics::BlockType t : kTypes) {
+      totals_[static_cast<std::size_t>(t)] = scenario.environment.count(t);
+    }
+  }
+  int total(physics::BlockType type) const override {
+    return totals_[static_cast<std::size_t>(type)];
+  }
+  int found(physics::BlockType type) const override {
+    return static_cast<int>(instances_(push_specs_[static_cast<std::size_t>(type)]));
+  }
+
+ private:
+  std::function<std::size_t(org::SpecId)> instances_;
+  std::vector<org::SpecId> push_specs_;  // Push-object-A/B/C spec ids (for found())
+  std::array<int, 3> totals_{};          // blocks of each type in the scenario (for total())
+};
+
+class Construction final : public Application {
+ public:
+  BuiltinConfig builtinConfig(ConfigFile file) const override {
+    switch (file) {
+      case ConfigFile::kEnvironment:
+        return {builtinName("CollBingEnvironment.xml"), caps::defaultEnvironmentXml()};
+      case ConfigFile::kAgents:
+        return {builtinName("CollBing-Agents.xml"), caps::defaultAgentsXml()};
+      case ConfigFile::kCosts:
+        return builtin("CollBing-CostFunctions.xml");
+      case ConfigFile::kGoals:
+        return builtin("CollBingGoals.xml");
+      case ConfigFile::kRoles:
+        return builtin("CollBingRoles.xml");
+    }
+    return {};
+  }
+  const plans::PlanRegistry& plans() const override { return plans::PlanRegistry::builtin(); }
+  const CostFunctionRegistry& costFunctions() const override {
+    return CostFunctionRegistry::builtin();
+  }
+  CostSettings costSettings(const Scenario& scenario, std::uint64_t seed) const override {
+    return CostSettings{scenario.environment.building.cellCentre(0), seed};
+  }
+
+  /// kBaseMaxTurns x (blocks / 7) x (sqrt(arena area) / 20 m) x (4 / constructors), rounded up
+  /// to a whole thousand and never below kBaseMaxTurns; constructors have ACProd or BProd.
+  core::Turn defaultMaxTurns(const Scenario& scenario) const override {
+    const auto& env = scenario.environment;
+    int constructors = 0;
+    for (const auto& a : scenario.agents.agents) {
+      constructors += (a.has("ACProd") || a.has("BProd")) ? 1 : 0;
+    }
+    const double blocks = static_cast<double>(env.blocks.size());
+    const double side = std::sqrt(env.arena_width * env.arena_height);
+    const double scaled = kBaseMaxTurns * (blocks / 7.0) * (side / 20.0) *
+                          (4.0 / static_cast<double>(std::max(1, constructors)));
+    const double rounded = std::ceil(scaled / 1000.0 - 1e-9) * 1000.0;
+    return std::max<core::Turn>(kBaseMaxTurns, static_cast<core::Turn>(std::min(rounded, 1e9)));
+  }
+
+  std::unique_ptr<plans::MissionKnowledge> knowledge(
+      const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances) const override {
+    return std::make_unique<ConstructionKnowledge>(scenario, std::move(instances));
+  }
+
+  /// Load-scenario's events: loadA(n) for n = 1..count(A), then loadB(n), then loadC(n).
+  std::vector<std::pair<std::string, core::TaskParams>> setupEvents(
+      const Scenario& scenario) const override {
+    std::vector<std::pair<std::string, core::TaskParams>> out;
+    for (physics::BlockType t : kTypes) {
+      const std::string event = std::string("load") + static_cast<char>('A' + static_cast<int>(t));
+      for (int n = 1; n <= scenario.environment.count(t); ++n) {
+        out.push_back({event, {{"n", std::to_string(n)}}});
+      }
+    }
+    return out;
+  }
+
+  MissionState check(const physics::World& world) const override {
+    const MissionCheck c = checkMission(world);
+    return {c.complete, c.placed, c.missing};
+  }
+  std::optional<std::string> whyImpossible(const physics::World& world,
+                                           const std::vector<std::unique_ptr<Robot>>& robots,
+                                           const FailureSchedule& schedule,
+                                           int placed) const override {
+    return detail::whyImpossible(world, robots, schedule, placed);
+  }
+  std::string whyStalled(const physics::World& world,
+                         const std::vector<std::unique_ptr<Robot>>& robots, int placed,
+                         core::Turn window) const override {
+    return "no progress for " + std::to_string(window) +
+           " turns (no block came closer to its place, none was found or placed, no task "
+           "reached a new state, no search covered new ground): " +
+           describeStuck(world, robots, placed, 0b111);
+  }
+  /// A Find-object-X task: its plan sweeps the search area.
+  bool isSearch(const core::Task& task) const override { return task.kind.rfind("Find-", 0) == 0; }
+
+ private:
+  static std::string builtinName(std::string_view file) {
+    return "<built-in " + std::string(file) + ">";
+  }
+  static BuiltinConfig builtin(std::string_view file) {
+    return {builtinName(file), app::builtinConfig(file)};
+  }
+};
+
+}  // namespace
+
+ApplicationRegistry::Entry constructionApplication() {
+  return {"construction",
+          "object construction (the seed's mission): find blocks A, B and C and build them into "
+          "one tower, A below B below C",
+          [] { return std::unique_ptr<Application>(std::make_unique<Construction>()); }};
+}
+
+}  // namespace collbing::app::detail
