@@ -86,6 +86,16 @@ class Application {
   /// Whether executing `task` is a search (a sweep of the search area whose new ground counts as
   /// progress; ProgressWatch::searching).
   virtual bool isSearch(const core::Task& task) const = 0;
+
+  // --- What is drawn -------------------------------------------------------------------
+  /// A structure the scene shows (the viewer's scene record and the frames).
+  struct Structure {
+    std::string record_name;  ///< Its name in the trace's scene record (docs/trace.md).
+    std::string label;        ///< What a frame writes next to it.
+    physics::StructureDef def;
+  };
+  /// The structures of `environment`, in drawing order.
+  virtual std::vector<Structure> structures(const physics::EnvironmentDef& environment) const = 0;
 };
 
 /// The application a scenario names (Scenario::application; empty: the default). REQUIRES: the

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "application.h"
 #include "collbing/physics/geometry.h"
 #include "commands.h"
 
@@ -58,8 +59,9 @@ class OsMesaFrames final : public FrameRecorder {
     s.arena_height = env.arena_height;
     s.wall_thickness = env.wall_thickness;
     s.obstacles = env.obstacles;
-    s.structures = {
-        {"building site", env.building}, {"B tower", env.b_tower}, {"C tower", env.c_tower}};
+    for (const auto& st : detail::makeApplication(scenario_.application)->structures(env)) {
+      s.structures.push_back({st.label, st.def});
+    }
     for (auto b : world.blocks()) {
       render::SceneBlock sb;
       sb.position = world.blockPosition(b);

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "application.h"
 #include "robot.h"
 
 namespace collbing::app::detail {
@@ -37,8 +38,11 @@ void ViewRecorder::scene(Trace& trace, const Scenario& scenario,
   j["turn_seconds"] = env.physics.turn_seconds;
   j["arena"] = {
       {"width", env.arena_width}, {"height", env.arena_height}, {"wall", env.wall_thickness}};
-  j["structures"] = {structureJson("building", env.building), structureJson("B tower", env.b_tower),
-                     structureJson("C tower", env.c_tower)};
+  nlohmann::json structures = nlohmann::json::array();
+  for (const auto& st : makeApplication(scenario.application)->structures(env)) {
+    structures.push_back(structureJson(st.record_name.c_str(), st.def));
+  }
+  j["structures"] = structures;
   if (!env.obstacles.empty()) {  // static boxes, each as [min x, min y, max x, max y]
     nlohmann::json boxes = nlohmann::json::array();
     for (const auto& o : env.obstacles) {

@@ -127,6 +127,12 @@ class Construction final : public Application {
   /// A Find-object-X task: its plan sweeps the search area.
   bool isSearch(const core::Task& task) const override { return task.kind.rfind("Find-", 0) == 0; }
 
+  std::vector<Structure> structures(const physics::EnvironmentDef& env) const override {
+    return {{"building", "building site", env.building},
+            {"B tower", "B tower", env.b_tower},
+            {"C tower", "C tower", env.c_tower}};
+  }
+
  private:
   static std::string builtinName(std::string_view file) {
     return "<built-in " + std::string(file) + ">";
