@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "application.h"
 #include "collbing/app/allocators.h"
 #include "collbing/app/applications.h"
 #include "collbing/capabilities/agents_config.h"
@@ -135,10 +136,11 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
   return 0;
 }
 
-int treeCommand(const std::string& path, bool dot) {
+int treeCommand(const std::string& path, bool dot, const std::string& application) {
   core::Diagnostics d;
-  auto model = path.empty() ? org::parseGoalModel(builtinConfig("CollBingGoals.xml"),
-                                                  "<built-in CollBingGoals.xml>", d)
+  const auto builtin =
+      detail::makeApplication(application)->builtinConfig(detail::Application::ConfigFile::kGoals);
+  auto model = path.empty() ? org::parseGoalModel(builtin.text, builtin.name, d)
                             : org::loadGoalModel(path, d);
   if (!model) {
     std::cerr << d.str();

@@ -18,8 +18,9 @@ namespace collbing::app {
 /// `collbing validate [FILE...]`: checks files (any kind, chosen by root element) or, with
 /// none, the whole scenario. Prints a summary line per file; errors go to stderr. Exit 0 or 2.
 int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& paths, bool list);
-/// `collbing tree [FILE] [--dot]`: prints a goal model's specification tree.
-int treeCommand(const std::string& path, bool dot);
+/// `collbing tree [FILE] [--dot] [--app NAME]`: prints a goal model's specification tree (no
+/// FILE: the application's built-in goal model; `application` empty: the default).
+int treeCommand(const std::string& path, bool dot, const std::string& application = {});
 
 /// A subcommand defined in its own file: registered on the program's CLI, run when parsed.
 struct ExtraCommand {

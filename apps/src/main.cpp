@@ -137,6 +137,9 @@ int main(int argc, char** argv) {
   bool dot = false;
   tree->add_option("file", tree_file, "goal model (default: built in)");
   tree->add_flag("--dot", dot, "Graphviz DOT instead of text");
+  std::string tree_app;
+  tree->add_option("--app", tree_app, "the application whose built-in goal model is shown")
+      ->check(CLI::IsMember(app::ApplicationRegistry::builtin().names()));
 
   auto extra = app::addBatchCommands(cli);
   extra.push_back(app::addViewCommand(cli));
@@ -153,7 +156,7 @@ int main(int argc, char** argv) {
     return app::validateCommand(files, to_validate, list);
   }
   if (tree->parsed()) {
-    return app::treeCommand(tree_file, dot);
+    return app::treeCommand(tree_file, dot, tree_app);
   }
   for (const auto& e : extra) {
     if (e.command->parsed()) {

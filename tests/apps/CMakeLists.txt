@@ -176,6 +176,8 @@ collbing_cli_test("an unknown application exits with the registered names" 2
                   "--app: foraging not in \\{construction\\}" run --app foraging)
 collbing_cli_test("batch refuses an unknown application with the registered names" 2
                   "--app: foraging not in \\{construction\\}" batch --app foraging --dry-run)
+collbing_cli_test("tree prints the named application's built-in goal model" 0
+                  "Construct-objects" tree --app construction)
 collbing_cli_test("validate checks the scenario of the named application" 0
                   "^scenario OK: 6 agents, 7 blocks" validate --app construction)
 collbing_cli_test("CBBA completes the default scenario" 0 "Tower complete" run --allocator cbba)
