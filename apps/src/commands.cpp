@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <iostream>
 
+#include "application.h"
 #include "collbing/app/allocators.h"
+#include "collbing/app/applications.h"
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/organization/model_io.h"
 #include "collbing/organization/render.h"
@@ -42,6 +44,11 @@ std::string rootName(std::string_view text) {
 
 int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& paths, bool list) {
   if (list) {
+    std::cout << "Applications (--app):\n";
+    for (const auto& a : ApplicationRegistry::builtin().entries()) {
+      const bool first = &a == &ApplicationRegistry::builtin().entries().front();
+      std::cout << "  " << a.name << (first ? " (default)" : "") << ": " << a.description << "\n";
+    }
     std::cout << "Plans (one per leaf goal, with the goal parameters they read):\n";
     for (const auto& p : plans::PlanRegistry::builtin().entries()) {
       std::cout << "  " << p.goal << "(" << plans::describe(p.params) << "): " << p.description
@@ -129,10 +136,11 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
   return 0;
 }
 
-int treeCommand(const std::string& path, bool dot) {
+int treeCommand(const std::string& path, bool dot, const std::string& application) {
   core::Diagnostics d;
-  auto model = path.empty() ? org::parseGoalModel(builtinConfig("CollBingGoals.xml"),
-                                                  "<built-in CollBingGoals.xml>", d)
+  const auto builtin =
+      detail::makeApplication(application)->builtinConfig(detail::Application::ConfigFile::kGoals);
+  auto model = path.empty() ? org::parseGoalModel(builtin.text, builtin.name, d)
                             : org::loadGoalModel(path, d);
   if (!model) {
     std::cerr << d.str();
