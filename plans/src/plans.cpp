@@ -428,6 +428,8 @@ class DeliverPlan final : public Plan {
     }
     phase_ = p;
     nav_.reset();
+    seek_best_ = 1e18;
+    seek_since_ = 0;
     dock_best_ = 1e18;
     dock_since_ = 0;
   }
@@ -473,19 +475,48 @@ class DeliverPlan final : public Plan {
 
   /// The side the robot takes the block from: 0 is the destination's open side (the block then
   /// sits straight in front of the robot for docking); 1..3 are the others, tried when that side
-  /// cannot be reached (a wall, a failed robot, a stall).
+  /// cannot be reached (a wall, a failed robot, a stall); 4 and 5 are diagonals on the open
+  /// side, kDiagonalAngle off the row's direction either way, from which the robot takes the
+  /// block by a corner and pulls it out along the row (see diagonal()).
   Vec2 side() const {
     const Vec2 n = normal();
-    switch (side_ % 4) {
+    const Vec2 along = destination().geometry().direction;
+    switch (side_ % kSides) {
       case 0:
         return n;
       case 1:
         return physics::perpendicular(n);
       case 2:
         return physics::perpendicular(n) * -1.0;
-      default:
+      case 3:
         return n * -1.0;
+      case 4:
+        return along * std::cos(kDiagonalAngle) + n * std::sin(kDiagonalAngle);
+      default:
+        return along * -std::cos(kDiagonalAngle) + n * std::sin(kDiagonalAngle);
     }
+  }
+  /// The diagonal sides are for a block that lies just in front of a row with a robot between
+  /// it and the open side (a robot that died docking it: seeds 4 and 25 of the seed's design).
+  /// Neither the open side (the dead robot) nor the ends (the row) can be stood on; from a
+  /// diagonal the prod reaches the block's corner, and the block is pulled along the row,
+  /// clear of the dead robot, then put down in the open and taken again straight (the regrip).
+  bool diagonal() const { return side_ % kSides >= 4; }
+  static constexpr int kSides = 6;
+  static constexpr double kDiagonalAngle = 0.35;  ///< rad (20 degrees)
+  static constexpr double kDiagonalStand = 0.75;  ///< m from the block's centre
+  static constexpr double kLift = 0.8;            ///< m pulled straight back after the grab
+
+  double standDistance() const { return diagonal() ? kDiagonalStand : standOff(); }
+
+  /// Where the robot pulls the block after the grab: straight back the way it came, or from a
+  /// diagonal along the row.
+  Vec2 liftDirection() const {
+    if (!diagonal()) {
+      return side();
+    }
+    const Vec2 along = destination().geometry().direction;
+    return side_ % kSides == 4 ? along : along * -1.0;
   }
 
   /// Where the robot stands to take the block from side(), `extra` further out than the grab
@@ -493,16 +524,17 @@ class DeliverPlan final : public Plan {
   /// takes the block off-centre, pulls it out backing away, and puts it down in the open to take
   /// it again straight (the regrip).
   Vec2 standPoint(double extra) const {
-    const Vec2 p = estimate_ + side() * (standOff() + extra);
+    const Vec2 p = estimate_ + side() * (standDistance() + extra);
     return detail::clampInto(p, env_.settings.arena, env_.settings.robot_radius + 0.05);
   }
 
   /// Whether a robot can stand at `p` to take the block from side(): on that side at the full
   /// distance and close enough across it for the prod, inside the arena, off the rows of cells
-  /// and not taken by another robot.
+  /// and not taken by another robot. From a diagonal, also: the pull along the row sweeps no
+  /// placed block, with the block or the robot.
   bool standable(Vec2 p) const {
     const Vec2 o = p - estimate_;
-    if (physics::dot(o, side()) < standOff() - 0.05 ||
+    if (physics::dot(o, side()) < standDistance() - 0.05 ||
         std::abs(physics::dot(o, physics::perpendicular(side()))) > 0.15) {
       return false;
     }
@@ -517,12 +549,42 @@ class DeliverPlan final : public Plan {
     if (nav_.structureClearance(p) < env_.settings.robot_radius - 0.1) {
       return false;
     }
+    if (diagonal()) {
+      const Vec2 pull = liftDirection() * kLift;
+      const Vec2 end = p + pull;
+      if (end.x < a.min.x + margin || end.x > a.max.x - margin || end.y < a.min.y + margin ||
+          end.y > a.max.y - margin) {
+        return false;
+      }
+      const double block = env_.settings.block_size;
+      for (caps::StructureStatus* st : detail::structures(env_.caps)) {
+        const auto cells = st->occupancy();
+        for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
+          if (!cells[static_cast<std::size_t>(i)] ||
+              cells[static_cast<std::size_t>(i)]->block.value == block_id_) {
+            continue;
+          }
+          const Vec2 c = st->cellCentre(i);
+          if (distanceToSegment(c, estimate_, estimate_ + pull) < block * 1.15 ||
+              distanceToSegment(c, p, end) < env_.settings.robot_radius + block * 0.75) {
+            return false;
+          }
+        }
+      }
+    }
     return !robotNear(p, env_.settings.robot_radius);
+  }
+
+  static double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
+    const Vec2 ab = b - a;
+    const double len2 = physics::dot(ab, ab);
+    const double t = len2 > 0 ? std::clamp(physics::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return dist(p, a + ab * t);
   }
 
   /// Moves on to the next side whose stand-off point is usable (at most one full turn).
   void nextSide() {
-    for (int i = 0; i < 4; ++i) {
+    for (int i = 0; i < kSides; ++i) {
       ++side_;
       if (standable(standPoint(0.0))) {
         return;
@@ -548,13 +610,32 @@ class DeliverPlan final : public Plan {
       } else {
         to(Phase::kApproach);
       }
-    } else if (nav_.stalled() && d < 2.0) {
+    } else if ((nav_.stalled() && d < 2.0) || seekStuck(d)) {
       nextSide();  // something is in the way on this side
       nav_.reset();
+      seek_best_ = 1e18;
+      seek_since_ = 0;
     }
 
     return PlanStatus::kRunning;
   }
+
+  /// Whether the way to this side's stand-off point made no headway near the block: not
+  /// kSeekHeadway (m) closer within kSeekStuckTurns while within kSeekNear. The navigator's
+  /// own stall flag flickers when the robot rocks to and fro in front of an obstacle (run r06
+  /// seed 4: a dead robot, the block and an idle robot around the stand-off point), so the
+  /// seek keeps its own count.
+  bool seekStuck(double d) {
+    if (d < seek_best_ - kSeekHeadway) {
+      seek_best_ = d;
+      seek_since_ = 0;
+      return false;
+    }
+    return ++seek_since_ > kSeekStuckTurns && d < kSeekNear;
+  }
+  static constexpr double kSeekHeadway = 0.1;
+  static constexpr int kSeekStuckTurns = 150;
+  static constexpr double kSeekNear = 3.0;
 
   void startSearch() {
     to(Phase::kSearch);
@@ -672,7 +753,7 @@ class DeliverPlan final : public Plan {
     const auto got = env_.caps.prod->grabAt(estimate_);
     if (got && got->value == block_id_) {
       lift_from_ = env_.caps.location->position();
-      lift_dir_ = side();
+      lift_dir_ = liftDirection();
       choose();
       to(Phase::kLift);
       return PlanStatus::kRunning;
@@ -692,7 +773,7 @@ class DeliverPlan final : public Plan {
   /// Backs straight out along the destination's normal before travelling, so that a block taken
   /// from a tower does not sweep along the row of cells it came from.
   PlanStatus lift() {
-    const Vec2 out = lift_from_ + lift_dir_ * 0.8;  // straight back the way it came
+    const Vec2 out = lift_from_ + lift_dir_ * kLift;  // straight back the way it came
     const double d = nav_.drive(out, env_.settings.dock_speed * 2.0, false);
     if (d < 0.1 || nav_.stalled()) {
       nav_.stop();
@@ -803,7 +884,7 @@ class DeliverPlan final : public Plan {
     const auto [first, end] = layer();
     for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
       if (i != cell_ && !cells[static_cast<std::size_t>(i)] &&
-          !robotNear(stagingOf(i), kLaneClear)) {
+          !robotNear(stagingOf(i), kLaneClear) && !blockInLane(i)) {
         return i;
       }
     }
@@ -837,6 +918,19 @@ class DeliverPlan final : public Plan {
       return PlanStatus::kRunning;
     }
     // Once found taken, the lane counts as taken until clear by the wider margin.
+    if (blockInLane(*cell_)) {
+      // A loose block lies in the lane (one a robot dropped when it died docking it, seed 14
+      // of the seed's design): it would be pushed into the cell's neighbours. Another free
+      // cell of the layer will do; with none, wait out of the lanes (the block's own task
+      // moves it, or this plan gives up in bounded time: it is no progress).
+      if (const auto other = clearCell()) {
+        cell_ = *other;
+        nav_.reset();
+        return PlanStatus::kRunning;
+      }
+      nav_.drive(staging() + normal() * 1.5, env_.settings.cruise_speed, true);
+      return PlanStatus::kRunning;
+    }
     if (robotNear(staging(), blocked_ ? kLaneClear : kLaneTaken)) {
       // Lanes: another free cell of the layer whose staging point is clear will do as well.
       if (const auto other = clearCell()) {
@@ -853,10 +947,9 @@ class DeliverPlan final : public Plan {
         blocked_from_ = now;
       } else if (now - blocked_from_ >= kPushAsideTurns) {
         // Not one that touches the row: pushed along it, it would sweep the placed blocks.
-        const Vec2 b = *robotCentreNear(staging(), kLaneClear);
-        const double out = physics::dot(b - destination().cellCentre(0), normal());
-        if (out >= 0.6) {
-          startPushAside(b);
+        const auto b = robotCentreNear(staging(), kLaneClear);
+        if (b && physics::dot(*b - destination().cellCentre(0), normal()) >= 0.6) {
+          startPushAside(*b);
           return PlanStatus::kRunning;
         }
       }
@@ -904,7 +997,12 @@ class DeliverPlan final : public Plan {
     push_from_ = line - push_dir_ * 0.62;
     push_to_ = line + push_dir_ * 2.0;
     ++pushes_;
-    put_down_at_ = destination().cellCentre(*cell_) + normal() * 3.3;
+    // Behind the push's start (against the push direction) and 2.2 m further out than the
+    // push line: clear of the way to the start point and of the push itself. (Put down in
+    // front of the cell, the block lay on the point beside the blocker the robot had to reach,
+    // and the push never started: seed 10 of the seed's design, CBBA, ac2@841.)
+    put_down_at_ = detail::clampInto(push_from_ - push_dir_ * 1.0 + normal() * 2.2,
+                                     env_.settings.arena, env_.settings.robot_radius + 0.6);
     push_step_ = 0;
     blocked_ = false;
     to(Phase::kPushAside);
@@ -1000,6 +1098,29 @@ class DeliverPlan final : public Plan {
     }
     return best;
   }
+
+  /// Whether the sonar sees a loose block other than this plan's in the lane of `cell`: its
+  /// centre between kLaneBlockOut.. out from the cell and the staging point plus a block, and
+  /// less than a block and a margin across. (A block in its cell lies 0 out.)
+  bool blockInLane(int cell) const {
+    const Vec2 c = destination().cellCentre(cell);
+    const Vec2 along = destination().geometry().direction;
+    const double half = env_.settings.block_size * 0.5;
+    for (const auto& r : readings()) {
+      if (r.kind != HitKind::Block || r.id == block_id_) {
+        continue;
+      }
+      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+      const Vec2 centre = r.point + dir * half;
+      const double out = physics::dot(centre - c, normal());
+      if (out > kLaneBlockOut && out < 1.3 + 2.0 * half &&
+          std::abs(physics::dot(centre - c, along)) < 2.0 * half + 0.05) {
+        return true;
+      }
+    }
+    return false;
+  }
+  static constexpr double kLaneBlockOut = 0.3;
 
   /// Whether the sonar sees another robot whose centre is within `radius` of `point`.
   bool robotNear(Vec2 point, double radius) const {
@@ -1141,6 +1262,8 @@ class DeliverPlan final : public Plan {
   Vec2 back_to_;    ///< Where the robot backs to after putting its block down to push.
   int search_ring_ = 0;
   int search_point_ = 0;
+  double seek_best_ = 1e18;  ///< Best distance to the stand-off point on this side (seekStuck).
+  int seek_since_ = 0;
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -1178,12 +1301,26 @@ class IdlePlan final : public Plan {
       }
     }
     if (physics::length(away) > 0.05) {
-      const Vec2 to = detail::clampInto(pos + normalized(away) * 0.5, env_.settings.arena,
-                                        env_.settings.robot_radius + 0.3);
-      // Never back into a structure's clearance while giving way.
-      if (nav_.structureClearance(to) >= kClearance - 0.3) {
-        nav_.drive(to, env_.settings.cruise_speed * 0.5, true);
-        return PlanStatus::kRunning;
+      // Never back into a structure's clearance while giving way: when straight away leads
+      // into it, slide along its edge instead (run r06 seed 4: an idle robot pressed against
+      // the clearance by a constructor trying to pass stood still in its way for 3000 turns).
+      const Vec2 dir = normalized(away);
+      const Vec2 pos_dir =
+          detail::clampInto(pos + dir * 0.5, env_.settings.arena, env_.settings.robot_radius + 0.3);
+      std::vector<Vec2> tries{pos_dir};
+      for (caps::StructureStatus* st : detail::structures(env_.caps)) {
+        const Vec2 n = st->approachNormal();
+        const Vec2 slide = dir - n * physics::dot(dir, n);
+        if (physics::dot(dir, n) < 0.0 && physics::length(slide) > 0.2) {
+          tries.push_back(detail::clampInto(pos + normalized(slide) * 0.5, env_.settings.arena,
+                                            env_.settings.robot_radius + 0.3));
+        }
+      }
+      for (const Vec2& to : tries) {
+        if (nav_.structureClearance(to) >= kClearance - 0.3) {
+          nav_.drive(to, env_.settings.cruise_speed * 0.5, true);
+          return PlanStatus::kRunning;
+        }
       }
     }
     nav_.stop();

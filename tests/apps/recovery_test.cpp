@@ -186,3 +186,48 @@ TEST_CASE("four constructors at one building place four blocks") {
   CHECK(s.blocks_placed == 4);
   CHECK(s.overlaps == 0);
 }
+
+namespace {
+
+/// The default scenario with `allocator`, `seed`, `loss` and the failures `fails`.
+RunSummary runDefault(const std::string& allocator, std::uint64_t seed, double loss,
+                      std::vector<FailureSpec> fails) {
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  RunOptions o;
+  o.allocator = allocator;
+  o.seed = seed;
+  o.loss = loss;
+  o.failures = std::move(fails);
+  Simulation sim(*load.scenario, o);
+  return sim.run();
+}
+
+}  // namespace
+
+TEST_CASE("runs of the seed's design that stalled near dead robots complete") {
+  struct Row {
+    const char* allocator;
+    std::uint64_t seed;
+    double loss;
+    std::vector<FailureSpec> fails;
+  };
+  const std::vector<Row> rows{
+      // A dead constructor in the building's lanes; the block put down to push it lay on the
+      // point beside it the pusher had to reach.
+      {"cbba", 10, 0.0, {{"ac2", 841, {}}}},
+      // A robot died docking the last A block: the block 0.3-0.4 m out of its cell, the dead
+      // robot right behind it (taken by its corner from a diagonal).
+      {"central", 25, 0.0, {{"ac2", 1017, {}}}},
+      {"cbba", 4, 0.75, {{"ac1", 1358, {}}}},
+      // A B block dropped in a lane by a robot that died docking it.
+      {"demircf", 14, 0.75, {{"b2", 1340, {}}}},
+  };
+  for (const Row& r : rows) {
+    const RunSummary s = runDefault(r.allocator, r.seed, r.loss, r.fails);
+    INFO(r.allocator << " seed " << r.seed << " loss " << r.loss << ": " << s.turns << " turns; "
+                     << s.reason);
+    CHECK(s.completed);
+    CHECK(s.blocks_placed == 7);
+  }
+}

@@ -222,3 +222,34 @@ TEST_CASE("four robots delivering to the building at once place all four blocks"
   }
   CHECK(cells == std::set<int>{0, 1, 2, 3});
 }
+
+TEST_CASE("a block half docked with a dead robot behind it is taken by its corner, pulled out") {
+  // A robot that died docking leaves its block 0.4 m out of its cell and stands right behind
+  // it (seeds 4 and 25 of the seed's design): the open side is taken, the ends lie on the row.
+  Rig rig({6.0, 3.0});
+  rig.knowledge.totals = {4, 0, 0};
+  const std::uint32_t placed = rig.world.addBlock(BlockType::A, {4.0, 10.5});  // cell 0
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {4.5, 10.1});       // cell 1, 0.4 out
+  const std::uint32_t dead = rig.world.addRobot({4.5, 9.56});
+  auto plan = startDeliver(rig, "Push-object-A", a, {4.5, 10.1});
+  bool regripped = false;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    regripped = regripped || plan->phase() == "regrip";
+    return false;
+  });
+  CHECK(s == PlanStatus::kAchieved);
+  CHECK(regripped);
+  // Cells 1 and 2 have their staging points within 0.7 m of the dead robot: cell 3 it is.
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 3);
+  CHECK(rig.world.block(placed).shoved < 0.02);
+  CHECK(dist(rig.world.robot(dead).pos, {4.5, 9.56}) < 1e-9);
+}
+
+TEST_CASE("a dead robot on the block's open side: the block is taken from another side") {
+  // Run r06 seed 4: the A/C robot died holding the block, on the side facing the building.
+  Rig rig({6.0, 3.0});
+  rig.knowledge.totals = {1, 0, 0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {6.0, 6.0});
+  rig.world.addRobot({6.0, 5.47});
+  checkDelivered(rig, a, {6.0, 6.0}, 0);
+}
