@@ -14,7 +14,7 @@ using namespace collbing::app;
 namespace {
 
 RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& allocator, double loss,
-                        int obstacles = 0) {
+                        int obstacles = 0, std::vector<FailureSpec> failures = {}) {
   auto load = loadScenario({});
   REQUIRE(load.scenario.has_value());
   GeneratorOptions o;
@@ -30,6 +30,7 @@ RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& alloc
   ro.seed = seed;
   ro.loss = loss;
   ro.allocator = allocator;
+  ro.failures = std::move(failures);
   Simulation sim(*load.scenario, ro);
   return sim.run();
 }
@@ -79,5 +80,18 @@ TEST_CASE("generated 6-robot scenarios with 4 obstacles complete with every allo
     for (const char* allocator : {"demircf", "central", "cbba"}) {
       checkCompletes(6, seed, allocator, 0.0, 4);
     }
+  }
+}
+
+TEST_CASE("generated 6-robot seed 4 with ac1 dead beside the last A block completes") {
+  // ac1 dies at turn 1358 holding an A block, on its side facing the building; b2 dies at
+  // 1473. The other constructor must take the block from another side past an idle robot
+  // (DEMiR-CF at loss 0.75 and CBBA at loss 0 stalled there).
+  for (const auto& [allocator, loss] : {std::pair{"demircf", 0.75}, std::pair{"cbba", 0.0}}) {
+    const RunSummary s =
+        runGenerated(6, 4, allocator, loss, 0, {{"ac1", 1358, {}}, {"b2", 1473, {}}});
+    INFO(allocator << ", loss " << loss << ": " << s.turns << " turns; " << s.reason);
+    CHECK(s.completed);
+    CHECK(s.blocks_placed == 7);
   }
 }
