@@ -260,6 +260,8 @@ class DeliverPlan final : public Plan {
     waiting_ = false;
     estimate_moved_ = false;
     give_up_ = false;
+    front_searched_ = false;
+    front_.clear();
   }
 
   PlanStatus tick() override {
@@ -643,7 +645,28 @@ class DeliverPlan final : public Plan {
     lost_at_ = estimate_;
     search_ring_ = 0;
     search_point_ = 0;
+    front_.clear();
+    if (!front_searched_) {
+      // Once per plan, first along the front of the destination's layer, kFrontOut out: a
+      // block that is not where it was found was most often carried towards its cell by a
+      // robot that died on the way or docking it (run r12 seed 6: C block 11 lay 0.3 m out of
+      // the C tower, 20 m from where it was found, and the rings never got there).
+      front_searched_ = true;
+      const auto [first, end] = layer();
+      const Vec2 a = destination().cellCentre(first) + normal() * kFrontOut;
+      const Vec2 b = destination().cellCentre(std::max(first, end - 1)) + normal() * kFrontOut;
+      if (distanceToSegment(lost_at_, a, b) > 3.0) {
+        const int steps = std::max(1, static_cast<int>(std::ceil(dist(a, b) / kRingStep)));
+        const bool from_a =
+            dist(env_.caps.location->position(), a) < dist(env_.caps.location->position(), b);
+        for (int i = 0; i <= steps; ++i) {
+          const double t = static_cast<double>(from_a ? i : steps - i) / steps;
+          front_.push_back(detail::clampInto(a + (b - a) * t, env_.settings.arena, 0.6));
+        }
+      }
+    }
   }
+  static constexpr double kFrontOut = 1.8;
 
   /// The search walks rings of growing radius around where the block was last seen, kRingStep
   /// apart (the sonar sees a block reliably within about half of that), each ring in points
@@ -687,6 +710,16 @@ class DeliverPlan final : public Plan {
       return PlanStatus::kRunning;
     }
     const Vec2 pos = env_.caps.location->position();
+    if (!front_.empty()) {
+      if (dist(pos, front_.front()) < 0.5 || nav_.stalled()) {
+        front_.erase(front_.begin());
+        nav_.reset();
+      }
+      if (!front_.empty()) {
+        nav_.drive(front_.front(), env_.settings.cruise_speed, true);
+        return PlanStatus::kRunning;
+      }
+    }
     Vec2 target = detail::clampInto(searchPoint(), env_.settings.arena, 0.6);
     if (dist(pos, target) < 0.5 || nav_.stalled()) {
       nextSearchPoint();
@@ -921,15 +954,14 @@ class DeliverPlan final : public Plan {
     if (blockInLane(*cell_)) {
       // A loose block lies in the lane (one a robot dropped when it died docking it, seed 14
       // of the seed's design): it would be pushed into the cell's neighbours. Another free
-      // cell of the layer will do; with none, wait out of the lanes (the block's own task
-      // moves it, or this plan gives up in bounded time: it is no progress).
+      // cell of the layer whose lane is clear will do; with none, the carrier goes on as
+      // before (waiting, two loose blocks in each other's lanes held two carriers for good:
+      // run r12 seed 4).
       if (const auto other = clearCell()) {
         cell_ = *other;
         nav_.reset();
         return PlanStatus::kRunning;
       }
-      nav_.drive(staging() + normal() * 1.5, env_.settings.cruise_speed, true);
-      return PlanStatus::kRunning;
     }
     if (robotNear(staging(), blocked_ ? kLaneClear : kLaneTaken)) {
       // Lanes: another free cell of the layer whose staging point is clear will do as well.
@@ -1100,8 +1132,10 @@ class DeliverPlan final : public Plan {
   }
 
   /// Whether the sonar sees a loose block other than this plan's in the lane of `cell`: its
-  /// centre between kLaneBlockOut.. out from the cell and the staging point plus a block, and
-  /// less than a block and a margin across. (A block in its cell lies 0 out.)
+  /// centre between kLaneBlockOut.. out from the cell and the staging point plus a block, less
+  /// than a block and a margin across, and no robot within kHolderNear of it (one held by a
+  /// carrier, or one a robot lies dead behind, is left to the robot rules). (A block in its
+  /// cell lies 0 out.)
   bool blockInLane(int cell) const {
     const Vec2 c = destination().cellCentre(cell);
     const Vec2 along = destination().geometry().direction;
@@ -1113,14 +1147,17 @@ class DeliverPlan final : public Plan {
       const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
       const Vec2 centre = r.point + dir * half;
       const double out = physics::dot(centre - c, normal());
+      // Loose: no robot beside it (a carrier holds its block half a metre in front of it).
       if (out > kLaneBlockOut && out < 1.3 + 2.0 * half &&
-          std::abs(physics::dot(centre - c, along)) < 2.0 * half + 0.05) {
+          std::abs(physics::dot(centre - c, along)) < 2.0 * half + 0.05 &&
+          !robotNear(centre, kHolderNear)) {
         return true;
       }
     }
     return false;
   }
   static constexpr double kLaneBlockOut = 0.3;
+  static constexpr double kHolderNear = 0.75;
 
   /// Whether the sonar sees another robot whose centre is within `radius` of `point`.
   bool robotNear(Vec2 point, double radius) const {
@@ -1262,7 +1299,9 @@ class DeliverPlan final : public Plan {
   Vec2 back_to_;    ///< Where the robot backs to after putting its block down to push.
   int search_ring_ = 0;
   int search_point_ = 0;
-  double seek_best_ = 1e18;  ///< Best distance to the stand-off point on this side (seekStuck).
+  std::vector<Vec2> front_;      ///< Points along the destination's front still to search.
+  bool front_searched_ = false;  ///< The front was searched once in this plan.
+  double seek_best_ = 1e18;      ///< Best distance to the stand-off point on this side (seekStuck).
   int seek_since_ = 0;
 };
 

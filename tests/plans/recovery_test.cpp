@@ -253,3 +253,24 @@ TEST_CASE("a dead robot on the block's open side: the block is taken from anothe
   rig.world.addRobot({6.0, 5.47});
   checkDelivered(rig, a, {6.0, 6.0}, 0);
 }
+
+TEST_CASE("a block lost near its destination is found by searching the destination's front first") {
+  // Run r12 seed 6: a robot died docking the block, 0.3 m out of its cell and far from where
+  // the block had been found; the rings around that spot would take most of the search time.
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {4.5, 10.2});
+  auto plan = startDeliver(rig, "Push-object-A", a, {9.0, 2.5});
+  int found_after = -1;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    if (found_after < 0 && plan->phase() == "approach") {
+      found_after = rig.turns_run;
+    }
+    return false;
+  });
+  CHECK(s == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 0);
+  CAPTURE(found_after);
+  CHECK(found_after > 0);
+  CHECK(found_after < 400);
+}
