@@ -95,3 +95,19 @@ TEST_CASE("generated 6-robot seed 4 with ac1 dead beside the last A block comple
     CHECK(s.blocks_placed == 7);
   }
 }
+
+TEST_CASE("generated 12-robot runs with a block lost at a tower or loose in its lanes complete") {
+  // DEMiR-CF, loss 0.75, two failures each. Seed 6: ac4 dies docking a C block 0.3 m out of
+  // the C tower, far from where the block was found (found by searching the tower's front).
+  // Seed 4: two loose C blocks lie in each other's lanes (their carriers must not wait).
+  const RunSummary six =
+      runGenerated(12, 6, "demircf", 0.75, 0, {{"searcher3", 886, {}}, {"ac4", 1355, {}}});
+  INFO("seed 6: " << six.turns << " turns; " << six.reason);
+  CHECK(six.completed);
+  CHECK(six.blocks_placed == 14);
+  const RunSummary four =
+      runGenerated(12, 4, "demircf", 0.75, 0, {{"ac2", 1358, {}}, {"b2", 1473, {}}});
+  INFO("seed 4: " << four.turns << " turns; " << four.reason);
+  CHECK(four.completed);
+  CHECK(four.blocks_placed == 14);
+}
