@@ -225,8 +225,8 @@ TEST_CASE("runs of the seed's design that stalled near dead robots complete") {
   };
   for (const Row& r : rows) {
     const RunSummary s = runDefault(r.allocator, r.seed, r.loss, r.fails);
-    INFO(r.allocator << " seed " << r.seed << " loss " << r.loss << ": " << s.turns << " turns; "
-                     << s.reason);
+    INFO(std::string(r.allocator) << " seed " << r.seed << " loss " << r.loss << ": " << s.turns
+                                  << " turns; " << s.reason);
     CHECK(s.completed);
     CHECK(s.blocks_placed == 7);
   }
