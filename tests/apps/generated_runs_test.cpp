@@ -14,7 +14,7 @@ using namespace collbing::app;
 namespace {
 
 RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& allocator, double loss,
-                        int obstacles = 0) {
+                        int obstacles = 0, std::vector<FailureSpec> failures = {}) {
   auto load = loadScenario({});
   REQUIRE(load.scenario.has_value());
   GeneratorOptions o;
@@ -30,6 +30,7 @@ RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& alloc
   ro.seed = seed;
   ro.loss = loss;
   ro.allocator = allocator;
+  ro.failures = std::move(failures);
   Simulation sim(*load.scenario, ro);
   return sim.run();
 }
@@ -80,4 +81,33 @@ TEST_CASE("generated 6-robot scenarios with 4 obstacles complete with every allo
       checkCompletes(6, seed, allocator, 0.0, 4);
     }
   }
+}
+
+TEST_CASE("generated 6-robot seed 4 with ac1 dead beside the last A block completes") {
+  // ac1 dies at turn 1358 holding an A block, on its side facing the building; b2 dies at
+  // 1473. The other constructor must take the block from another side past an idle robot
+  // (DEMiR-CF at loss 0.75 and CBBA at loss 0 stalled there).
+  for (const auto& [allocator, loss] : {std::pair{"demircf", 0.75}, std::pair{"cbba", 0.0}}) {
+    const RunSummary s =
+        runGenerated(6, 4, allocator, loss, 0, {{"ac1", 1358, {}}, {"b2", 1473, {}}});
+    INFO(allocator << ", loss " << loss << ": " << s.turns << " turns; " << s.reason);
+    CHECK(s.completed);
+    CHECK(s.blocks_placed == 7);
+  }
+}
+
+TEST_CASE("generated 12-robot runs with a block lost at a tower or loose in its lanes complete") {
+  // DEMiR-CF, loss 0.75, two failures each. Seed 6: ac4 dies docking a C block 0.3 m out of
+  // the C tower, far from where the block was found (found by searching the tower's front).
+  // Seed 4: two loose C blocks lie in each other's lanes (their carriers must not wait).
+  const RunSummary six =
+      runGenerated(12, 6, "demircf", 0.75, 0, {{"searcher3", 886, {}}, {"ac4", 1355, {}}});
+  INFO("seed 6: " << six.turns << " turns; " << six.reason);
+  CHECK(six.completed);
+  CHECK(six.blocks_placed == 14);
+  const RunSummary four =
+      runGenerated(12, 4, "demircf", 0.75, 0, {{"ac2", 1358, {}}, {"b2", 1473, {}}});
+  INFO("seed 4: " << four.turns << " turns; " << four.reason);
+  CHECK(four.completed);
+  CHECK(four.blocks_placed == 14);
 }
