@@ -23,20 +23,35 @@ CapabilitySet::CapabilitySet(std::initializer_list<Capability> caps) {
   }
 }
 
+const std::vector<Capability>& CapabilitySet::emptyItems() {
+  static const std::vector<Capability> kEmpty;
+  return kEmpty;
+}
+
 void CapabilitySet::insert(const Capability& c) {
-  auto it = std::lower_bound(items_.begin(), items_.end(), c);
-  if (it == items_.end() || !(*it == c)) {
-    items_.insert(it, c);
+  const auto& items = this->items();
+  auto it = std::lower_bound(items.begin(), items.end(), c);
+  if (it != items.end() && *it == c) {
+    return;
   }
+  auto changed = std::make_shared<std::vector<Capability>>();
+  changed->reserve(items.size() + 1);
+  changed->insert(changed->end(), items.begin(), it);
+  changed->push_back(c);
+  changed->insert(changed->end(), it, items.end());
+  items_ = std::move(changed);
 }
 
 bool CapabilitySet::contains(const Capability& c) const {
-  return std::binary_search(items_.begin(), items_.end(), c);
+  return std::binary_search(items().begin(), items().end(), c);
 }
 
 bool CapabilitySet::containsAll(const CapabilitySet& required) const {
-  return std::includes(items_.begin(), items_.end(), required.items_.begin(),
-                       required.items_.end());
+  if (items_ == required.items_) {
+    return true;
+  }
+  return std::includes(items().begin(), items().end(), required.items().begin(),
+                       required.items().end());
 }
 
 std::vector<std::string> validate(const TimingConfig& c) {

@@ -37,6 +37,40 @@ TEST_CASE("a capability's key is the FNV-1a hash of its name") {
   CHECK(collbing::core::makeCapability("Move").key() == fnv1a("Move"));
 }
 
+TEST_CASE("a copied capability set keeps its members when the original gains one") {
+  using collbing::core::CapabilitySet;
+  using collbing::core::makeCapability;
+  CapabilitySet original{makeCapability("Move"), makeCapability("Sonar")};
+  const CapabilitySet copy = original;
+  CHECK(&copy.items() == &original.items());  // copies share one list
+  original.insert(makeCapability("Gripper"));
+  REQUIRE(copy.size() == 2);
+  CHECK(copy.contains(makeCapability("Move")));
+  CHECK(copy.contains(makeCapability("Sonar")));
+  CHECK_FALSE(copy.contains(makeCapability("Gripper")));
+  REQUIRE(original.size() == 3);
+  CHECK(original.containsAll(copy));
+  CHECK_FALSE(copy.containsAll(original));
+  CHECK_FALSE(copy == original);
+}
+
+TEST_CASE("capability sets with the same members are equal whether or not they share a list") {
+  using collbing::core::CapabilitySet;
+  using collbing::core::makeCapability;
+  const CapabilitySet a{makeCapability("Sonar"), makeCapability("Move")};
+  CapabilitySet b;
+  b.insert(makeCapability("Move"));
+  b.insert(makeCapability("Sonar"));
+  b.insert(makeCapability("Move"));  // already there: no change
+  CHECK(&a.items() != &b.items());
+  CHECK(a == b);
+  CHECK(b.size() == 2);
+  CHECK(b.items().front().key() < b.items().back().key());  // kept sorted by key
+  CHECK(CapabilitySet{} == CapabilitySet{});
+  CHECK(CapabilitySet{}.empty());
+  CHECK(a.containsAll(CapabilitySet{}));
+}
+
 TEST_CASE("core's Vec2, Turn and Rng are the vocabulary library's") {
   static_assert(std::is_same_v<collbing::core::Vec2, collbing::base::Vec2>);
   static_assert(std::is_same_v<collbing::core::Turn, collbing::base::Turn>);

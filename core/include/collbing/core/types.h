@@ -4,6 +4,7 @@
 
 #include <compare>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -55,7 +56,10 @@ class Capability {
 /// Creates the capability called `name` (FNV-1a of the name is its key).
 Capability makeCapability(std::string_view name);
 
-/// A set of capabilities, kept sorted by key and free of duplicates.
+/// A set of capabilities, kept sorted by key and free of duplicates. Copies share one
+/// immutable list (insert() gives the changed set a list of its own), so the many copies of a
+/// task's or an agent's set (every task model, agent model and message of every robot) cost
+/// a pointer, not a list of names: sharing is invisible, the set is still a plain value.
 class CapabilitySet {
  public:
   CapabilitySet() = default;
@@ -64,13 +68,16 @@ class CapabilitySet {
   bool contains(const Capability& c) const;
   /// True when every capability of `required` is in this set.
   bool containsAll(const CapabilitySet& required) const;
-  const std::vector<Capability>& items() const { return items_; }
-  std::size_t size() const { return items_.size(); }
-  bool empty() const { return items_.empty(); }
-  bool operator==(const CapabilitySet&) const = default;
+  const std::vector<Capability>& items() const { return items_ ? *items_ : emptyItems(); }
+  std::size_t size() const { return items_ ? items_->size() : 0; }
+  bool empty() const { return size() == 0; }
+  bool operator==(const CapabilitySet& o) const {
+    return items_ == o.items_ || items() == o.items();
+  }
 
  private:
-  std::vector<Capability> items_;
+  static const std::vector<Capability>& emptyItems();
+  std::shared_ptr<const std::vector<Capability>> items_;  ///< Null: empty.
 };
 
 }  // namespace collbing::core
