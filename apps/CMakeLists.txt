@@ -25,6 +25,7 @@ add_library(collbing_app STATIC
   src/oracle.cpp
   src/plan_binding.cpp
   src/robot.cpp
+  src/robot_stepper.cpp
   src/run_limits.cpp
   src/run_metrics.cpp
   src/scenario.cpp
@@ -35,17 +36,17 @@ add_library(collbing_app STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/app_default_configs.cpp
 )
 add_library(collbing::app ALIAS collbing_app)
+find_package(Threads REQUIRED)
 target_include_directories(collbing_app
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing_app
   PUBLIC collbing::plans collbing::organization collbing::capabilities collbing::physics
          collbing::core nlohmann_json::nlohmann_json
-  PRIVATE collbing::configio pugixml::pugixml)
+  PRIVATE collbing::configio pugixml::pugixml Threads::Threads)
 collbing_target_defaults(collbing_app)
 
 # Batch experiments (sweeps, CSV, statistics, plots): linked by collbing and tests/apps.
-find_package(Threads REQUIRED)
 add_library(collbing_batch STATIC
   src/batch_csv.cpp src/batch_run.cpp src/batch_stats.cpp src/batch_sweep.cpp src/summary_columns.cpp)
 target_include_directories(collbing_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

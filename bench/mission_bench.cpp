@@ -57,6 +57,7 @@ struct Options {
   std::string trace;  // the first run's trace file (JSON lines), with --json
   bool robots_given = false;
   double mem_limit_gib = 4.0;  // each child's address-space limit (0: none)
+  int threads = 1;             // RunOptions::threads: the robots' decide and act phases
 };
 
 // Without a range bound every robot knows every other, and DPTSS's rough schedule costs
@@ -68,7 +69,8 @@ constexpr int kUnlimitedUpTo = 60;
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "mission_bench: %s\nusage: mission_bench [--robots N]... [--range M]... "
-               "[--turns T] [--runs R] [--seed S] [--mem-limit-gib G] [--json [--trace FILE]]\n",
+               "[--turns T] [--runs R] [--seed S] [--threads N] [--mem-limit-gib G] "
+               "[--json [--trace FILE]]\n",
                why);
   std::exit(2);
 }
@@ -93,6 +95,11 @@ Options parse(int argc, char** argv) {
       o.runs = std::stoi(value());
     } else if (a == "--seed") {
       o.seed = std::stoull(value());
+    } else if (a == "--threads") {
+      o.threads = std::stoi(value());
+      if (o.threads < 1) {
+        usage("--threads takes a count of at least 1");
+      }
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--stretch") {
@@ -200,6 +207,7 @@ int runHere(const Options& o) {
   ro.range = range;
   ro.max_turns = o.turns;
   ro.profile = true;
+  ro.threads = o.threads;
 
   std::vector<double> wall, startup, cpu;
   std::vector<collbing::app::PhaseTimes> phases;
@@ -285,6 +293,7 @@ int runHere(const Options& o) {
   j["turns"] = first.turns;
   j["runs"] = runs;
   j["seed"] = o.seed;
+  j["threads"] = o.threads;
   j["wall_s"] = wall_s;
   j["wall_s_all"] = wall;
   // The process's CPU time over the run: on a loaded machine closer to a quiet machine's wall
@@ -393,7 +402,7 @@ void runRow(Row& row, const Options& o, const std::string& self) {
   cmd += "exec ";
   cmd += "'" + self + "' --json --robots " + std::to_string(row.robots) + " --range " +
          std::to_string(row.range) + " --turns " + std::to_string(o.turns) + " --seed " +
-         std::to_string(o.seed);
+         std::to_string(o.seed) + " --threads " + std::to_string(o.threads);
   if (row.runs > 0) {
     cmd += " --runs " + std::to_string(row.runs);
   }

@@ -169,6 +169,9 @@ class TeamAllocator {
                                           core::Observer* observer) = 0;
   /// Every turn, in the decide phase, before any robot decides.
   virtual void beginDecide(core::Turn /*now*/) {}
+  /// Whether the members' calls touch only their own robot's state, so that robots may decide
+  /// and act on several threads (robot_stepper.h); false when they share the team's.
+  virtual bool independentMembers() const { return true; }
 };
 
 }  // namespace collbing::app::detail

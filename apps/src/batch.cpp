@@ -275,8 +275,15 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
   batch->add_option("--label", args->label, "scenario label in the CSV (default: default)");
   batch->add_flag("--shuffle-robots", args->shuffle_robots,
                   "per seed, permute the robots' start poses");
-  batch->add_option("--jobs,-j", args->options.jobs, "parallel runs (default: all cores)")
+  batch
+      ->add_option("--jobs,-j", args->options.jobs,
+                   "parallel runs (default: the cores / --threads, at least 1)")
       ->check(CLI::NonNegativeNumber);
+  batch
+      ->add_option("--threads", args->options.threads,
+                   "threads each run steps its robots on; the results do not depend on it "
+                   "(default: 1)")
+      ->check(CLI::PositiveNumber);
   batch->add_flag("--resume", args->options.resume, "keep the rows in --out, run the missing ones");
   batch->add_flag("--overwrite", args->options.overwrite, "replace an existing --out");
   batch->add_option("--shard", args->shard, "run slice I of N (1-based) of the sweep, e.g. 3/16");

@@ -124,8 +124,10 @@ RunPlan planRun(const Sweep& sweep, const RunSpec& run, const ScenarioCache& cac
   return plan;
 }
 
-ResultRow executeRun(const Sweep& sweep, const RunSpec& run, const ScenarioCache& cache) {
-  const RunPlan plan = planRun(sweep, run, cache);
+ResultRow executeRun(const Sweep& sweep, const RunSpec& run, const ScenarioCache& cache,
+                     int threads) {
+  RunPlan plan = planRun(sweep, run, cache);
+  plan.options.threads = threads;
   Simulation sim(plan.scenario, plan.options);
   ResultRow row;
   row.key = run.key;
@@ -316,8 +318,9 @@ BatchResult runBatch(const Sweep& sweep, const BatchOptions& options, std::FILE*
     std::fflush(out);
   }
 
-  int jobs =
-      options.jobs > 0 ? options.jobs : static_cast<int>(std::thread::hardware_concurrency());
+  const int run_threads = std::max(1, options.threads);
+  int jobs = options.jobs > 0 ? options.jobs
+                              : static_cast<int>(std::thread::hardware_concurrency()) / run_threads;
   jobs = std::clamp(jobs, 1, std::max(1, static_cast<int>(todo.size())));
   if (options.shard.count > 1 || result.skipped > 0) {
     say(log, "shard " + std::to_string(options.shard.index) + "/" +
@@ -340,7 +343,7 @@ BatchResult runBatch(const Sweep& sweep, const BatchOptions& options, std::FILE*
         return;
       }
       try {
-        ResultRow row = executeRun(sweep, todo[i], cache);
+        ResultRow row = executeRun(sweep, todo[i], cache, run_threads);
         const std::string line = formatCsvRow(row);
         std::lock_guard lock(mutex);
         std::fwrite(line.data(), 1, line.size(), out);

@@ -34,8 +34,10 @@ core::Diagnostics prepareRuns(const Sweep& sweep, const std::vector<RunSpec>& ru
 /// The plan of one run. REQUIRES: prepareRuns succeeded for it.
 RunPlan planRun(const Sweep& sweep, const RunSpec& run, const ScenarioCache& cache);
 
-/// Plans and runs one simulation; the row has no file or line.
-ResultRow executeRun(const Sweep& sweep, const RunSpec& run, const ScenarioCache& cache);
+/// Plans and runs one simulation (its robots on `threads` threads: RunOptions::threads); the
+/// row has no file or line.
+ResultRow executeRun(const Sweep& sweep, const RunSpec& run, const ScenarioCache& cache,
+                     int threads = 1);
 
 enum class ProgressStyle {
   kAuto,   ///< A bar when the log is a terminal, else lines.
@@ -46,7 +48,8 @@ enum class ProgressStyle {
 
 struct BatchOptions {
   std::string out;      ///< The results CSV.
-  int jobs = 0;         ///< Worker threads; 0: one per hardware thread.
+  int jobs = 0;         ///< Runs at once; 0: hardware threads / `threads` (at least 1).
+  int threads = 1;      ///< Threads of each run (RunOptions::threads); jobs x threads in all.
   bool resume = false;  ///< Keep the file's rows and run only the missing ones.
   bool overwrite = false;
   Shard shard;

@@ -1,5 +1,6 @@
 #include "collbing/app/cost_functions.h"
 
+#include <atomic>
 #include <cassert>
 
 #include <pugixml.hpp>
@@ -171,6 +172,8 @@ CostMappingLoad loadCostMapping(const std::string& path, const CostFunctionRegis
 
 TaskCostFunction::TaskCostFunction(const CostMapping& mapping, const CostFunctionRegistry& registry,
                                    const CostSettings& settings) {
+  static std::atomic<std::uint64_t> instances{0};
+  serial_ = ++instances;
   std::map<std::string, const core::CostFunction*> by_name;
   by_goal_.reserve(mapping.by_goal.size());
   for (const auto& [goal, name] : mapping.by_goal) {
@@ -186,14 +189,22 @@ TaskCostFunction::TaskCostFunction(const CostMapping& mapping, const CostFunctio
 }
 
 double TaskCostFunction::getCost(const core::Task& task, const core::CostContext& c) const {
-  // DPTSS asks for one task's cost for agent after agent: remember the last goal's function.
-  if (last_fn_ == nullptr || task.kind != last_kind_) {
+  // DPTSS asks for one task's cost for agent after agent: remember the last goal's function,
+  // per thread (robots may decide on several).
+  struct Last {
+    std::uint64_t owner = 0;
+    std::string kind;
+    const core::CostFunction* fn = nullptr;
+  };
+  thread_local Last last;
+  if (last.owner != serial_ || task.kind != last.kind) {
     auto it = by_goal_.find(task.kind);
     assert(it != by_goal_.end() && "no cost function for this goal");
-    last_kind_ = task.kind;
-    last_fn_ = it->second;
+    last.owner = serial_;
+    last.kind = task.kind;
+    last.fn = it->second;
   }
-  return last_fn_->getCost(task, c);
+  return last.fn->getCost(task, c);
 }
 
 }  // namespace collbing::app

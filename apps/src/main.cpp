@@ -96,6 +96,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   run->add_option("--trace", options.trace_path, "write a JSON-lines trace of the run");
   run->add_option("--log-dir", options.log_dir, "write per-agent allocator logs here");
+  run->add_option("--threads", options.threads,
+                  "threads the robots decide and act on; the results (trace, hashes, summary) "
+                  "do not depend on it; the central allocator always uses 1 (default: 1)")
+      ->check(CLI::PositiveNumber);
   run->add_flag("--json", json, "print the summary as one JSON object");
   std::string allocators_help = "the task allocation method:";
   for (const auto& e : app::AllocatorRegistry::builtin().entries()) {

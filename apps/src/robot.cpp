@@ -6,17 +6,26 @@ namespace collbing::app::detail {
 
 namespace {
 
-/// A prod that reports every grab and drop.
+/// A prod that reports every grab and drop. Grabs and drops change (and read) which robot holds
+/// which block, which other robots' phases may too: each waits for the robot's turn first.
 class TracedProd final : public caps::Prod {
  public:
-  TracedProd(caps::Prod& inner, std::function<void(std::string_view, physics::BlockId)> report)
-      : inner_(inner), report_(std::move(report)) {}
+  TracedProd(caps::Prod& inner, RobotEvents& events,
+             std::function<void(std::string_view, physics::BlockId)> report)
+      : inner_(inner), events_(events), report_(std::move(report)) {}
   bool allows(physics::BlockType t) const override { return inner_.allows(t); }
-  std::optional<physics::BlockId> grab() override { return note("grab", inner_.grab()); }
+  std::optional<physics::BlockId> grab() override {
+    events_.awaitWorld();
+    return note("grab", inner_.grab());
+  }
   std::optional<physics::BlockId> grabAt(core::Vec2 p) override {
+    events_.awaitWorld();
     return note("grab", inner_.grabAt(p));
   }
-  std::optional<physics::BlockId> drop() override { return note("drop", inner_.drop()); }
+  std::optional<physics::BlockId> drop() override {
+    events_.awaitWorld();
+    return note("drop", inner_.drop());
+  }
   std::optional<physics::BlockId> held() const override { return inner_.held(); }
   std::optional<core::Vec2> heldBlockPosition() const override {
     return inner_.heldBlockPosition();
@@ -31,7 +40,43 @@ class TracedProd final : public caps::Prod {
     return b;
   }
   caps::Prod& inner_;
+  RobotEvents& events_;
   std::function<void(std::string_view, physics::BlockId)> report_;
+};
+
+/// A blob finder that waits for the robot's turn: identifying marks the block for everyone.
+class OrderedBlobFinder final : public caps::BlobFinder {
+ public:
+  OrderedBlobFinder(caps::BlobFinder& inner, RobotEvents& events)
+      : inner_(inner), events_(events) {}
+  std::optional<caps::Identification> identify(core::Vec2 position,
+                                               physics::BlockType desired) override {
+    events_.awaitWorld();
+    return inner_.identify(position, desired);
+  }
+  double range() const override { return inner_.range(); }
+  double tolerance() const override { return inner_.tolerance(); }
+
+ private:
+  caps::BlobFinder& inner_;
+  RobotEvents& events_;
+};
+
+/// A structure status that waits for the robot's turn: occupancy depends on who holds what.
+class OrderedStructureStatus final : public caps::StructureStatus {
+ public:
+  OrderedStructureStatus(caps::StructureStatus& inner, RobotEvents& events)
+      : inner_(inner), events_(events) {}
+  std::string_view name() const override { return inner_.name(); }
+  const physics::StructureDef& geometry() const override { return inner_.geometry(); }
+  std::vector<std::optional<caps::Occupant>> occupancy() const override {
+    events_.awaitWorld();
+    return inner_.occupancy();
+  }
+
+ private:
+  caps::StructureStatus& inner_;
+  RobotEvents& events_;
 };
 
 org::Possesses scoresOf(const caps::AgentDef& def) {
@@ -46,7 +91,6 @@ org::Possesses scoresOf(const caps::AgentDef& def) {
 
 Robot::Robot(const Shared& shared, const caps::AgentDef& def)
     : world_(shared.world),
-      radio_(shared.radio),
       scenario_(shared.scenario),
       events_(shared.events),
       costs_(shared.costs),
@@ -57,15 +101,25 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
       rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)) {
   last_position_ = world_.robotPosition(id_);
   if (caps_.prod) {
-    traced_prod_ = std::make_unique<TracedProd>(*caps_.prod,
+    traced_prod_ = std::make_unique<TracedProd>(*caps_.prod, events_,
                                                 [this](std::string_view what, physics::BlockId b) {
                                                   events_.blockEvent(def_.name, what, b);
                                                 });
   }
+  if (caps_.blob_finder) {
+    blob_finder_ = std::make_unique<OrderedBlobFinder>(*caps_.blob_finder, events_);
+  }
+  const std::array<caps::StructureStatus*, 3> structures = {
+      caps_.building.get(), caps_.b_tower.get(), caps_.c_tower.get()};
+  for (std::size_t i = 0; i < structures.size(); ++i) {
+    if (structures[i] != nullptr) {
+      structures_[i] = std::make_unique<OrderedStructureStatus>(*structures[i], events_);
+    }
+  }
   const auto& env = scenario_.environment;
-  env_.caps = {caps_.movement.get(),    caps_.location.get(), caps_.sonar.get(),
-               caps_.blob_finder.get(), traced_prod_.get(),   caps_.building.get(),
-               caps_.b_tower.get(),     caps_.c_tower.get(),  caps_.clock.get()};
+  env_.caps = {caps_.movement.get(), caps_.location.get(), caps_.sonar.get(),
+               blob_finder_.get(),   traced_prod_.get(),   structures_[0].get(),
+               structures_[1].get(), structures_[2].get(), caps_.clock.get()};
   env_.knowledge = this;
   env_.events = this;
   env_.rng = &rng_;
@@ -222,13 +276,11 @@ int Robot::found(physics::BlockType type) const {
 }
 
 void Robot::broadcast(core::Message m) {
-  events_.sent(def_.name, m);
-  radio_.broadcast(id_, std::make_shared<const CoreRadioMessage>(std::move(m)));
+  events_.send(def_.name, id_, std::make_shared<const CoreRadioMessage>(std::move(m)));
 }
 
 void Robot::send(SharedMessage m) {
-  events_.sent(def_.name, *m);
-  radio_.broadcast(id_, std::move(m));
+  events_.send(def_.name, id_, std::move(m));
 }
 
 }  // namespace collbing::app::detail

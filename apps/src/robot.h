@@ -21,7 +21,12 @@
 
 namespace collbing::app::detail {
 
-/// What a robot reports to the simulation (for the trace and the metrics).
+/// Messages are shared, not copied per receiver: every copy of a broadcast is the same object.
+using SharedMessage = std::shared_ptr<const RadioMessage>;
+using Radio = caps::Radio<SharedMessage>;
+
+/// What a robot reports to the simulation (for the trace and the metrics), and the messages it
+/// puts on the radio.
 class RobotEvents {
  public:
   virtual ~RobotEvents() = default;
@@ -32,14 +37,13 @@ class RobotEvents {
                           physics::BlockId block) = 0;
   virtual void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
                          const core::TaskParams& params) = 0;
-  virtual void sent(const std::string& robot, const core::Message& m) = 0;
-  /// A message of an allocator that does not speak core::Message.
-  virtual void sent(const std::string& robot, const RadioMessage& m) = 0;
+  /// `robot` (world id `from`) broadcasts `m` (a core::Message or an allocator's own).
+  virtual void send(const std::string& robot, physics::RobotId from, SharedMessage m) = 0;
+  /// Called before the robot's capabilities read or change world state that another robot's
+  /// phase may change (block holders, grabs and drops, identification, structure occupancy);
+  /// returns when the robot may (robot_stepper.h).
+  virtual void awaitWorld() {}
 };
-
-/// Messages are shared, not copied per receiver: every copy of a broadcast is the same object.
-using SharedMessage = std::shared_ptr<const RadioMessage>;
-using Radio = caps::Radio<SharedMessage>;
 
 class Robot final : public org::ExecutionComponent,
                     public plans::GoalEvents,
@@ -50,7 +54,6 @@ class Robot final : public org::ExecutionComponent,
  public:
   struct Shared {
     physics::World& world;
-    Radio& radio;
     const Scenario& scenario;
     const core::CostFunction& costs;
     RobotEvents& events;
@@ -113,7 +116,6 @@ class Robot final : public org::ExecutionComponent,
   void endPlan(std::string_view why);
 
   physics::World& world_;
-  Radio& radio_;
   const Scenario& scenario_;
   RobotEvents& events_;
   const core::CostFunction& costs_;
@@ -121,6 +123,8 @@ class Robot final : public org::ExecutionComponent,
   physics::RobotId id_;
   caps::RobotCapabilities caps_;
   std::unique_ptr<caps::Prod> traced_prod_;
+  std::unique_ptr<caps::BlobFinder> blob_finder_;                     // ordered (robot_stepper.h)
+  std::array<std::unique_ptr<caps::StructureStatus>, 3> structures_;  // building, B, C tower
   core::Rng rng_;
   plans::PlanEnv env_;
   std::unique_ptr<plans::Plan> plan_;

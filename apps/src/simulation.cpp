@@ -13,6 +13,7 @@
 #include "failure_schedule.h"
 #include "mission_end.h"
 #include "robot.h"
+#include "robot_stepper.h"
 #include "run_limits.h"
 #include "run_metrics.h"
 #include "trace_recorder.h"
@@ -24,9 +25,9 @@ using detail::Robot;
 
 /// Wires the run's parts (world, radio, allocator, robots, trace recorders, metrics, failure
 /// schedule, run limits, mission end) and runs the turn. The robots' reports reach it as
-/// RobotEvents and the allocators' task-state changes as a core::Observer; it passes each on to the
-/// parts that need it.
-struct Simulation::Impl final : detail::RobotEvents, core::Observer {
+/// RobotEvents and the allocators' task-state changes as a core::Observer, both through each
+/// robot's channel (robot_stepper.h); it passes each on to the parts that need it.
+struct Simulation::Impl final : detail::ReportSink {
   Impl(const Scenario& s, const RunOptions& o)
       : scenario(s),
         options(o),
@@ -37,6 +38,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         costs(s.costs, CostFunctionRegistry::builtin(),
               CostSettings{s.environment.building.cellCentre(0), seed}),
         trace(o.trace_path),
+        stepper(std::max(1, o.threads)),
         record(trace, world, robots, by_name),
         view(o.pose_period),
         schedule(o.failures),
@@ -73,7 +75,8 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
         log.sink->set_pattern("[%n] [%l] %v");
         log.level = spdlog::level::debug;
       }
-      Robot::Shared shared{world, radio, scenario, costs, *this, seed, log, this, *allocator};
+      detail::RobotChannel& channel = stepper.join(*this);
+      Robot::Shared shared{world, scenario, costs, channel, seed, log, &channel, *allocator};
       robots.push_back(std::make_unique<Robot>(shared, def));
       by_name[def.name] = robots.back().get();
     }
@@ -110,15 +113,19 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
                  const core::TaskParams& params) override {
     record.goalEvent(robot, task, event, params);
   }
-  void sent(const std::string& robot, const core::Message& m) override { record.sent(robot, m); }
-  void sent(const std::string& robot, const detail::RadioMessage& m) override {
-    record.sent(robot, m);
+  void send(const std::string& robot, physics::RobotId from, detail::SharedMessage m) override {
+    record.sent(robot, *m);
+    radio.broadcast(from, std::move(m));
   }
-  // --- core::Observer ---------------------------------------------------------------------
-  void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,
-                        core::TaskState to, core::Turn now) override {
+  // --- task-state changes (core::Observer, through the channels) ---------------------------
+  void taskState(const core::AgentId& agent, const core::Task& task, core::TaskState from,
+                 core::TaskState to, core::Turn now, std::string_view by) override {
     progress.taskState(task.id, to, now);
-    record.taskState(agent, task, from, to, now);
+    record.taskState(agent, task, from, to, now, by);
+  }
+  std::string holderOf(const core::AgentId& agent, const core::Task& task,
+                       core::TaskState to) const override {
+    return record.holderOf(agent, task, to);
   }
 
   /// Fails or recovers `r` now; false when it already is so.
@@ -181,18 +188,22 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
     lap(phases.radio);
     // 3. Sense and decide (a team-wide allocator first, when it acts for the team).
     allocator->beginDecide(world.turn());
-    for (std::size_t i = 0; i < robots.size(); ++i) {
-      if (!robots[i]->failed()) {
-        robots[i]->decide(inbox[i]);
-      }
-    }
+    stepper.run(
+        [&](std::size_t i) {
+          if (!robots[i]->failed()) {
+            robots[i]->decide(inbox[i]);
+          }
+        },
+        allocator->independentMembers());
     lap(phases.decide);
     // 4. Act.
-    for (auto& r : robots) {
-      if (!r->failed()) {
-        r->act();
-      }
-    }
+    stepper.run(
+        [&](std::size_t i) {
+          if (!robots[i]->failed()) {
+            robots[i]->act();
+          }
+        },
+        allocator->independentMembers());
     lap(phases.act);
     // 5. Physics.
     world.step();
@@ -274,6 +285,7 @@ struct Simulation::Impl final : detail::RobotEvents, core::Observer {
   detail::Radio radio;
   TaskCostFunction costs;
   Trace trace;
+  detail::RobotStepper stepper;                      // the robots' channels: outlives the robots
   std::unique_ptr<detail::TeamAllocator> allocator;  // outlives the robots (declared first)
   std::vector<std::unique_ptr<Robot>> robots;
   std::map<std::string, Robot*> by_name;

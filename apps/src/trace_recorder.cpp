@@ -67,13 +67,25 @@ void TraceRecorder::sent(const std::string& robot, const RadioMessage& m) {
   trace_.write(world_.turn(), {{"type", "send"}, {"from", robot}, {"message", m.name()}});
 }
 
+std::string TraceRecorder::holderOf(const core::AgentId& agent, const core::Task& task,
+                                    core::TaskState to) const {
+  if (to != core::TaskState::kOthersAuctioned && to != core::TaskState::kOthersInexec) {
+    return {};
+  }
+  const auto it = by_name_.find(agent.value);
+  return it == by_name_.end() ? std::string() : it->second->allocator().holderOf(task.id);
+}
+
 void TraceRecorder::taskState(const core::AgentId& agent, const core::Task& task,
                               core::TaskState from, core::TaskState to, core::Turn now) {
+  taskState(agent, task, from, to, now, holderOf(agent, task, to));
+}
+
+void TraceRecorder::taskState(const core::AgentId& agent, const core::Task& task,
+                              core::TaskState from, core::TaskState to, core::Turn now,
+                              std::string_view by) {
   if (to == core::TaskState::kOthersAuctioned || to == core::TaskState::kOthersInexec) {
     // Who the model names as auctioneer or executor (OthersInexec(B)).
-    const auto it = by_name_.find(agent.value);
-    const std::string by =
-        it == by_name_.end() ? std::string() : it->second->allocator().holderOf(task.id);
     trace_.write(now, {{"type", "task_state"},
                        {"robot", agent.value},
                        {"task", task.id.value},

@@ -42,6 +42,13 @@ class TraceRecorder {
   /// A task model of `agent`'s allocator changed state (core::Observer), recorded at `now`.
   void taskState(const core::AgentId& agent, const core::Task& task, core::TaskState from,
                  core::TaskState to, core::Turn now);
+  /// The same with the holder the record names (`holderOf`, read when the state changed).
+  void taskState(const core::AgentId& agent, const core::Task& task, core::TaskState from,
+                 core::TaskState to, core::Turn now, std::string_view by);
+  /// Who a change of `agent`'s model of `task` to `to` names as auctioneer or executor (its
+  /// allocator's holderOf, now); empty for states that name nobody.
+  std::string holderOf(const core::AgentId& agent, const core::Task& task,
+                       core::TaskState to) const;
   /// The radio dropped the copy of `m` from `from` to `to`.
   void lost(physics::RobotId from, physics::RobotId to, const RadioMessage& m);
   void failed(const std::string& robot);

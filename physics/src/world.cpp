@@ -3,6 +3,7 @@
 #include <box2d/box2d.h>
 
 #include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cassert>
 #include <cmath>
@@ -289,7 +290,9 @@ struct World::Impl {
   std::vector<Robot> robots;
   std::vector<Block> blocks;
   base::Turn turn = 0;
-  std::uint64_t version = 0;  // see World::version()
+  // See World::version(). Atomic: robots stepped on several threads read it (the sonar's cache)
+  // while one of them grabs or releases.
+  std::atomic<std::uint64_t> version{0};
 
   Robot& robot(RobotId id) {
     assert(id.value < robots.size());

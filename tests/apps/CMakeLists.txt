@@ -35,6 +35,7 @@ collbing_add_test_suite(app_tests
   run_limits_test.cpp
   scenario_test.cpp
   simulation_test.cpp
+  threads_test.cpp
   trace_test.cpp
 )
 target_link_libraries(app_tests PRIVATE collbing::app)

@@ -25,6 +25,8 @@ class CentralPlanner final : public TeamAllocator {
                                   core::Observer* observer) override;
   /// Assigns tasks to the free robots.
   void beginDecide(core::Turn now) override;
+  /// Every member's plan events change the planner's one tree: the robots step on one thread.
+  bool independentMembers() const override { return false; }
   /// A robot's plan raised a goal event while executing `task`.
   void raise(const core::TaskId& task, const std::string& event, const core::TaskParams& params);
   /// A robot achieved `task`.

@@ -99,9 +99,9 @@ class TaskCostFunction final : public core::CostFunction {
 
  private:
   std::unordered_map<std::string, const core::CostFunction*> by_goal_;
-  // The last look-up (not thread-safe: each simulation owns its TaskCostFunction).
-  mutable std::string last_kind_;
-  mutable const core::CostFunction* last_fn_ = nullptr;
+  /// Tells this instance's entry of the per-thread look-up cache from any other's (robots of
+  /// one simulation may ask on several threads: RunOptions::threads).
+  std::uint64_t serial_;
   std::vector<std::unique_ptr<core::CostFunction>> owned_;
 };
 

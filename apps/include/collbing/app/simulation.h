@@ -58,6 +58,10 @@ struct RunOptions {
   /// Measure where the wall time of each turn goes (RunSummary::time_*). Costs two clock reads
   /// per phase per turn.
   bool profile = false;
+  /// Threads the robots' decide and act phases run on (apps/src/robot_stepper.h); the results
+  /// are the same for every count. 1: the caller's thread only. Ignored (1) by an allocator
+  /// whose members share state (central).
+  int threads = 1;
   /// Turns between two "poses" records of the trace (docs/trace.md).
   core::Turn pose_period = 5;
   /// Sees every trace line as it is recorded (e.g. `collbing run --serve`); only reads it.

@@ -1,0 +1,210 @@
+#include "robot_stepper.h"
+
+#include <cassert>
+
+namespace collbing::app::detail {
+
+// --- RobotChannel -------------------------------------------------------------------------
+
+bool RobotChannel::buffering() const {
+  return stepper_.parallel();
+}
+
+void RobotChannel::planStarted(const std::string& robot, const core::Task& task) {
+  if (!buffering()) {
+    sink_.planStarted(robot, task);
+    return;
+  }
+  pending_.emplace_back([&robot, task](ReportSink& s) { s.planStarted(robot, task); });
+}
+
+void RobotChannel::planStopped(const std::string& robot, const core::Task& task,
+                               std::string_view why) {
+  if (!buffering()) {
+    sink_.planStopped(robot, task, why);
+    return;
+  }
+  pending_.emplace_back(
+      [&robot, task, why = std::string(why)](ReportSink& s) { s.planStopped(robot, task, why); });
+}
+
+void RobotChannel::blockEvent(const std::string& robot, std::string_view what,
+                              physics::BlockId block) {
+  if (!buffering()) {
+    sink_.blockEvent(robot, what, block);
+    return;
+  }
+  // The block's position is read when this is passed on: nothing moves during a phase.
+  pending_.emplace_back([&robot, what = std::string(what), block](ReportSink& s) {
+    s.blockEvent(robot, what, block);
+  });
+}
+
+void RobotChannel::goalEvent(const std::string& robot, const core::Task& task,
+                             std::string_view event, const core::TaskParams& params) {
+  if (!buffering()) {
+    sink_.goalEvent(robot, task, event, params);
+    return;
+  }
+  pending_.emplace_back([&robot, task, event = std::string(event), params](ReportSink& s) {
+    s.goalEvent(robot, task, event, params);
+  });
+}
+
+void RobotChannel::send(const std::string& robot, physics::RobotId from, SharedMessage m) {
+  if (!buffering()) {
+    sink_.send(robot, from, std::move(m));
+    return;
+  }
+  // The radio reads the sender's position, failed flag and the turn: none changes in a phase.
+  pending_.emplace_back([&robot, from, m = std::move(m)](ReportSink& s) mutable {
+    s.send(robot, from, std::move(m));
+  });
+}
+
+void RobotChannel::awaitWorld() {
+  if (buffering()) {
+    stepper_.awaitTurn(index_);
+  }
+}
+
+void RobotChannel::taskStateChanged(const core::AgentId& agent, const core::Task& task,
+                                    core::TaskState from, core::TaskState to, core::Turn now) {
+  // The holder is read now: the robot's model may change again before the phase ends.
+  std::string by = sink_.holderOf(agent, task, to);
+  if (!buffering()) {
+    sink_.taskState(agent, task, from, to, now, by);
+    return;
+  }
+  pending_.emplace_back([agent, task, from, to, now, by = std::move(by)](ReportSink& s) {
+    s.taskState(agent, task, from, to, now, by);
+  });
+}
+
+void RobotChannel::replay() {
+  for (auto& p : pending_) {
+    p(sink_);
+  }
+  pending_.clear();
+}
+
+// --- RobotStepper -------------------------------------------------------------------------
+
+RobotStepper::RobotStepper(int threads) : threads_(threads) {
+  assert(threads >= 1);
+  for (int t = 1; t < threads_; ++t) {
+    workers_.emplace_back([this](const std::stop_token& stop) { workerLoop(stop); });
+  }
+}
+
+RobotStepper::~RobotStepper() {
+  for (auto& w : workers_) {
+    w.request_stop();
+  }
+  {
+    const std::lock_guard lock(mutex_);
+    start_.notify_all();
+  }
+  workers_.clear();  // joins
+}
+
+RobotChannel& RobotStepper::join(ReportSink& sink) {
+  channels_.push_back(std::make_unique<RobotChannel>(sink, *this, channels_.size()));
+  return *channels_.back();
+}
+
+void RobotStepper::run(const std::function<void(std::size_t)>& work, bool parallel) {
+  const std::size_t n = channels_.size();
+  if (threads_ == 1 || !parallel || n < 2) {
+    for (std::size_t i = 0; i < n; ++i) {
+      work(i);
+    }
+    return;
+  }
+  {
+    const std::lock_guard lock(mutex_);
+    work_ = &work;
+    count_ = n;
+    next_.store(0, std::memory_order_relaxed);
+    prefix_.store(0, std::memory_order_relaxed);
+    done_.assign(n, 0);
+    parallel_ = true;
+    busy_ = static_cast<int>(workers_.size());
+    ++generation_;
+  }
+  start_.notify_all();
+  this->work();
+  {
+    std::unique_lock lock(mutex_);
+    end_.wait(lock, [&] { return busy_ == 0; });
+    parallel_ = false;
+    work_ = nullptr;
+  }
+  for (auto& c : channels_) {
+    c->replay();
+  }
+}
+
+void RobotStepper::workerLoop(const std::stop_token& stop) {
+  std::uint64_t seen = 0;
+  while (true) {
+    {
+      std::unique_lock lock(mutex_);
+      start_.wait(lock, [&] { return stop.stop_requested() || generation_ != seen; });
+      if (stop.stop_requested()) {
+        return;
+      }
+      seen = generation_;
+    }
+    work();
+    {
+      const std::lock_guard lock(mutex_);
+      --busy_;
+    }
+    end_.notify_one();
+  }
+}
+
+void RobotStepper::work() {
+  const auto& work = *work_;
+  while (true) {
+    const std::size_t i = next_.fetch_add(1, std::memory_order_relaxed);
+    if (i >= count_) {
+      return;
+    }
+    work(i);
+    finished(i);
+  }
+}
+
+void RobotStepper::finished(std::size_t index) {
+  bool wake = false;
+  {
+    const std::lock_guard lock(mutex_);
+    done_[index] = 1;
+    std::size_t p = prefix_.load(std::memory_order_relaxed);
+    if (p != index) {
+      return;  // an earlier robot is still running; it advances the prefix past this one
+    }
+    while (p < count_ && done_[p] != 0) {
+      ++p;
+    }
+    prefix_.store(p, std::memory_order_release);
+    wake = waiting_ > 0;
+  }
+  if (wake) {
+    turn_.notify_all();
+  }
+}
+
+void RobotStepper::awaitTurn(std::size_t index) const {
+  if (prefix_.load(std::memory_order_acquire) >= index) {
+    return;
+  }
+  std::unique_lock lock(mutex_);
+  ++waiting_;
+  turn_.wait(lock, [&] { return prefix_.load(std::memory_order_relaxed) >= index; });
+  --waiting_;
+}
+
+}  // namespace collbing::app::detail

@@ -1,0 +1,121 @@
+// Steps the robots' decide and act phases (docs/architecture.md, "The turn", 3 and 4) on one or
+// more threads with the same results whatever their number (RunOptions::threads).
+//
+// Within a phase a robot reads its own state, last turn's inbox and a world nobody moves, and
+// writes its own state and commands. What else it does goes through its RobotChannel:
+// - what others see of it later (trace records, task-state changes, messages it sends) is
+//   buffered per robot while the phase runs on several threads, and passed on after the phase
+//   in robot order: the same calls, in the same order, as one thread makes;
+// - before a capability reads or changes world state another robot's phase may change (block
+//   holders and grabs, drops, block identification, structure occupancy) it waits until every
+//   robot before it has finished the phase (awaitWorld). Robots are taken in increasing order,
+//   so such accesses happen in robot order, each seeing what one thread would show it, and the
+//   lowest unfinished robot never waits.
+// Random draws come from per-robot streams already. A team allocator whose members share state
+// (the central planner) runs its phases on one thread.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <string_view>
+#include <thread>
+#include <vector>
+
+#include "robot.h"
+
+namespace collbing::app::detail {
+
+/// Where a RobotChannel passes reports on: the simulation.
+class ReportSink : public RobotEvents {
+ public:
+  /// A task model changed state; `by` is the holder the trace names (read when it changed).
+  virtual void taskState(const core::AgentId& agent, const core::Task& task, core::TaskState from,
+                         core::TaskState to, core::Turn now, std::string_view by) = 0;
+  /// The holder a task_state record of `agent` names for a change to `to`, read now.
+  virtual std::string holderOf(const core::AgentId& agent, const core::Task& task,
+                               core::TaskState to) const = 0;
+};
+
+class RobotStepper;
+
+/// One robot's reports: passed on at once, or buffered while its phase runs on several threads.
+class RobotChannel final : public RobotEvents, public core::Observer {
+ public:
+  RobotChannel(ReportSink& sink, const RobotStepper& stepper, std::size_t index)
+      : sink_(sink), stepper_(stepper), index_(index) {}
+
+  // RobotEvents
+  void planStarted(const std::string& robot, const core::Task& task) override;
+  void planStopped(const std::string& robot, const core::Task& task, std::string_view why) override;
+  void blockEvent(const std::string& robot, std::string_view what, physics::BlockId block) override;
+  void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
+                 const core::TaskParams& params) override;
+  void send(const std::string& robot, physics::RobotId from, SharedMessage m) override;
+  void awaitWorld() override;
+  // core::Observer (the simulation wants task-state changes only)
+  void taskStateChanged(const core::AgentId& agent, const core::Task& task, core::TaskState from,
+                        core::TaskState to, core::Turn now) override;
+
+  /// Passes on what was buffered, in report order, and forgets it.
+  void replay();
+
+ private:
+  bool buffering() const;
+  ReportSink& sink_;
+  const RobotStepper& stepper_;
+  std::size_t index_;
+  std::vector<std::function<void(ReportSink&)>> pending_;
+};
+
+/// Runs a phase's per-robot work on `threads` threads (the caller and threads - 1 workers).
+class RobotStepper {
+ public:
+  /// REQUIRES: threads >= 1.
+  explicit RobotStepper(int threads);
+  ~RobotStepper();
+  RobotStepper(const RobotStepper&) = delete;
+  RobotStepper& operator=(const RobotStepper&) = delete;
+
+  int threads() const { return threads_; }
+  /// The channel of the next robot (robots join in id order); lives as long as the stepper.
+  RobotChannel& join(ReportSink& sink);
+
+  /// Calls work(i) once for every robot i, then replays every channel in robot order. On one
+  /// thread (or with `parallel` false) in order on the caller's thread, reports passed on at
+  /// once; otherwise on every thread, robots taken in increasing order.
+  void run(const std::function<void(std::size_t)>& work, bool parallel = true);
+
+  /// True while a phase runs on several threads (channels buffer).
+  bool parallel() const { return parallel_; }
+  /// Returns once every robot before `index` has finished the running phase.
+  void awaitTurn(std::size_t index) const;
+
+ private:
+  void workerLoop(const std::stop_token& stop);
+  void work();
+  void finished(std::size_t index);
+
+  int threads_;
+  std::vector<std::unique_ptr<RobotChannel>> channels_;
+  bool parallel_ = false;
+  const std::function<void(std::size_t)>* work_ = nullptr;
+  std::size_t count_ = 0;
+  std::atomic<std::size_t> next_{0};    // the next robot to take
+  std::atomic<std::size_t> prefix_{0};  // robots [0, prefix_) have finished the phase
+  std::vector<unsigned char> done_;     // per robot, under mutex_
+  mutable std::mutex mutex_;
+  mutable std::condition_variable turn_;  // prefix_ advanced
+  std::condition_variable start_;         // a phase began (generation_) or stop
+  std::condition_variable end_;           // a worker finished its part
+  std::uint64_t generation_ = 0;          // phases begun, under mutex_
+  int busy_ = 0;                          // workers in the running phase, under mutex_
+  mutable int waiting_ = 0;               // robots waiting in awaitTurn, under mutex_
+  std::vector<std::jthread> workers_;     // last: stopped and joined first
+};
+
+}  // namespace collbing::app::detail
