@@ -93,7 +93,7 @@ void RobotChannel::replay() {
 RobotStepper::RobotStepper(int threads) : threads_(threads) {
   assert(threads >= 1);
   for (int t = 1; t < threads_; ++t) {
-    workers_.emplace_back([this](const std::stop_token& stop) { workerLoop(stop); });
+    workers_.emplace_back([this, t](const std::stop_token& stop) { workerLoop(stop, t); });
   }
 }
 
@@ -125,7 +125,6 @@ void RobotStepper::run(const std::function<void(std::size_t)>& work, bool parall
     const std::lock_guard lock(mutex_);
     work_ = &work;
     count_ = n;
-    next_.store(0, std::memory_order_relaxed);
     prefix_.store(0, std::memory_order_relaxed);
     done_.assign(n, 0);
     parallel_ = true;
@@ -133,7 +132,7 @@ void RobotStepper::run(const std::function<void(std::size_t)>& work, bool parall
     ++generation_;
   }
   start_.notify_all();
-  this->work();
+  this->work(0);
   {
     std::unique_lock lock(mutex_);
     end_.wait(lock, [&] { return busy_ == 0; });
@@ -145,7 +144,7 @@ void RobotStepper::run(const std::function<void(std::size_t)>& work, bool parall
   }
 }
 
-void RobotStepper::workerLoop(const std::stop_token& stop) {
+void RobotStepper::workerLoop(const std::stop_token& stop, int thread) {
   std::uint64_t seen = 0;
   while (true) {
     {
@@ -156,7 +155,7 @@ void RobotStepper::workerLoop(const std::stop_token& stop) {
       }
       seen = generation_;
     }
-    work();
+    work(thread);
     {
       const std::lock_guard lock(mutex_);
       --busy_;
@@ -165,13 +164,13 @@ void RobotStepper::workerLoop(const std::stop_token& stop) {
   }
 }
 
-void RobotStepper::work() {
+void RobotStepper::work(int thread) {
+  // Robot i always on thread i mod threads: its state stays in that core's cache and its
+  // allocations in that thread's malloc arena. Each thread takes its robots in increasing
+  // order, so the lowest unfinished robot is always running and never waits (awaitTurn).
   const auto& work = *work_;
-  while (true) {
-    const std::size_t i = next_.fetch_add(1, std::memory_order_relaxed);
-    if (i >= count_) {
-      return;
-    }
+  const auto step = static_cast<std::size_t>(threads_);
+  for (auto i = static_cast<std::size_t>(thread); i < count_; i += step) {
     work(i);
     finished(i);
   }

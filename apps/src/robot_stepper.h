@@ -8,9 +8,9 @@
 //   in robot order: the same calls, in the same order, as one thread makes;
 // - before a capability reads or changes world state another robot's phase may change (block
 //   holders and grabs, drops, block identification, structure occupancy) it waits until every
-//   robot before it has finished the phase (awaitWorld). Robots are taken in increasing order,
-//   so such accesses happen in robot order, each seeing what one thread would show it, and the
-//   lowest unfinished robot never waits.
+//   robot before it has finished the phase (awaitWorld). Each thread takes its robots in
+//   increasing order, so such accesses happen in robot order, each seeing what one thread would
+//   show it, and the lowest unfinished robot never waits.
 // Random draws come from per-robot streams already. A team allocator whose members share state
 // (the central planner) runs its phases on one thread.
 #pragma once
@@ -72,7 +72,8 @@ class RobotChannel final : public RobotEvents, public core::Observer {
   std::vector<std::function<void(ReportSink&)>> pending_;
 };
 
-/// Runs a phase's per-robot work on `threads` threads (the caller and threads - 1 workers).
+/// Runs a phase's per-robot work on `threads` threads (the caller and threads - 1 workers):
+/// robot i on thread i mod threads, each thread's robots in increasing order.
 class RobotStepper {
  public:
   /// REQUIRES: threads >= 1.
@@ -87,7 +88,7 @@ class RobotStepper {
 
   /// Calls work(i) once for every robot i, then replays every channel in robot order. On one
   /// thread (or with `parallel` false) in order on the caller's thread, reports passed on at
-  /// once; otherwise on every thread, robots taken in increasing order.
+  /// once; otherwise on every thread.
   void run(const std::function<void(std::size_t)>& work, bool parallel = true);
 
   /// True while a phase runs on several threads (channels buffer).
@@ -96,8 +97,8 @@ class RobotStepper {
   void awaitTurn(std::size_t index) const;
 
  private:
-  void workerLoop(const std::stop_token& stop);
-  void work();
+  void workerLoop(const std::stop_token& stop, int thread);
+  void work(int thread);
   void finished(std::size_t index);
 
   int threads_;
@@ -105,7 +106,6 @@ class RobotStepper {
   bool parallel_ = false;
   const std::function<void(std::size_t)>* work_ = nullptr;
   std::size_t count_ = 0;
-  std::atomic<std::size_t> next_{0};    // the next robot to take
   std::atomic<std::size_t> prefix_{0};  // robots [0, prefix_) have finished the phase
   std::vector<unsigned char> done_;     // per robot, under mutex_
   mutable std::mutex mutex_;
