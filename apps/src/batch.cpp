@@ -283,7 +283,7 @@ std::vector<ExtraCommand> addBatchCommands(CLI::App& cli) {
       ->add_option("--threads", args->options.threads,
                    "threads each run steps its robots on; the results do not depend on it "
                    "(default: 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 256));
   batch->add_flag("--resume", args->options.resume, "keep the rows in --out, run the missing ones");
   batch->add_flag("--overwrite", args->options.overwrite, "replace an existing --out");
   batch->add_option("--shard", args->shard, "run slice I of N (1-based) of the sweep, e.g. 3/16");

@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   run->add_option("--threads", options.threads,
                   "threads the robots decide and act on; the results (trace, hashes, summary) "
                   "do not depend on it; the central allocator always uses 1 (default: 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 256));
   run->add_flag("--json", json, "print the summary as one JSON object");
   std::string allocators_help = "the task allocation method:";
   for (const auto& e : app::AllocatorRegistry::builtin().entries()) {
