@@ -44,6 +44,8 @@ class ReportSink : public RobotEvents {
 class RobotStepper;
 
 /// One robot's reports: passed on at once, or buffered while its phase runs on several threads.
+/// A buffered report keeps a reference to the robot name it was given (the Robot's own), copies
+/// of everything else.
 class RobotChannel final : public RobotEvents, public core::Observer {
  public:
   RobotChannel(ReportSink& sink, const RobotStepper& stepper, std::size_t index)

@@ -32,6 +32,7 @@ collbing_add_test_suite(app_tests
   oracle_test.cpp
   plan_binding_test.cpp
   recovery_test.cpp
+  robot_stepper_test.cpp
   run_limits_test.cpp
   scenario_test.cpp
   simulation_test.cpp
