@@ -8,6 +8,7 @@
 //                        in a child under a 4 GiB address-space limit (--mem-limit-gib), so a
 //                        size that does not fit is reported with how far it got.
 //   mission_bench --robots 60 --range 5 --json   one size and range, one JSON line
+//   --threads N                  the robots' decide and act phases on N threads (same hashes)
 //
 // Scaling (robots = 6s, s = 1, 10, 100, 1000): 2s searchers, 2s A/C and 2s B constructors; 7s
 // blocks (3s A, 2s B, 2s C) placed uniformly in the search area; arena area 400s m^2 (the default's
