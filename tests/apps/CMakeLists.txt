@@ -33,9 +33,11 @@ collbing_add_test_suite(app_tests
   oracle_test.cpp
   plan_binding_test.cpp
   recovery_test.cpp
+  robot_stepper_test.cpp
   run_limits_test.cpp
   scenario_test.cpp
   simulation_test.cpp
+  threads_test.cpp
   trace_test.cpp
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
