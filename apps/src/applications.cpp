@@ -34,35 +34,4 @@ const ApplicationRegistry& ApplicationRegistry::builtin() {
   return r;
 }
 
-const ApplicationRegistry::Entry* ApplicationRegistry::find(std::string_view name) const {
-  if (name.empty()) {
-    return entries_.empty() ? nullptr : &entries_.front();
-  }
-  for (const Entry& e : entries_) {
-    if (e.name == name) {
-      return &e;
-    }
-  }
-  return nullptr;
-}
-
-std::vector<std::string> ApplicationRegistry::names() const {
-  std::vector<std::string> out;
-  for (const Entry& e : entries_) {
-    out.push_back(e.name);
-  }
-  return out;
-}
-
-std::string ApplicationRegistry::namesText(std::string_view last) const {
-  std::string out;
-  for (std::size_t i = 0; i < entries_.size(); ++i) {
-    if (i > 0) {
-      out += i + 1 == entries_.size() ? std::string(last) : std::string(", ");
-    }
-    out += entries_[i].name;
-  }
-  return out;
-}
-
 }  // namespace collbing::app

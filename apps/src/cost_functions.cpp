@@ -85,15 +85,6 @@ const CostFunctionRegistry& CostFunctionRegistry::builtin() {
   return r;
 }
 
-const CostFunctionRegistry::Entry* CostFunctionRegistry::find(std::string_view name) const {
-  for (const auto& e : entries_) {
-    if (e.name == name) {
-      return &e;
-    }
-  }
-  return nullptr;
-}
-
 CostMappingLoad parseCostMapping(std::string_view xml, std::string_view filename,
                                  const CostFunctionRegistry& registry) {
   CostMappingLoad out;

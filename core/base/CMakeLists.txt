@@ -1,5 +1,5 @@
 # collbing_base: the vocabulary every collbing library shares (Vec2, Turn, Rng, Diagnostics,
-# the FNV-1a hash). Header-only, standard library only: DEMiR-CF (core), physics and render
+# the FNV-1a hash, the named list registries keep). Header-only, standard library only: DEMiR-CF (core), physics and render
 # depend on it, and physics and render need nothing else of core.
 add_library(collbing_base INTERFACE)
 add_library(collbing::base ALIAS collbing_base)

@@ -33,23 +33,6 @@ const AllocatorRegistry& AllocatorRegistry::builtin() {
   return r;
 }
 
-const AllocatorRegistry::Entry* AllocatorRegistry::find(std::string_view name) const {
-  for (const Entry& e : entries_) {
-    if (e.name == name) {
-      return &e;
-    }
-  }
-  return nullptr;
-}
-
-std::vector<std::string> AllocatorRegistry::names() const {
-  std::vector<std::string> out;
-  for (const Entry& e : entries_) {
-    out.push_back(e.name);
-  }
-  return out;
-}
-
 namespace {
 
 std::optional<double> number(const std::string& text) {
@@ -127,23 +110,12 @@ core::Diagnostics AllocatorRegistry::check(const caps::AgentsConfig& agents,
 }
 
 std::string AllocatorRegistry::baseline() const {
-  for (const Entry& e : entries_) {
+  for (const Entry& e : entries()) {
     if (e.baseline) {
       return e.name;
     }
   }
   return {};
-}
-
-std::string AllocatorRegistry::namesText(std::string_view last) const {
-  std::string out;
-  for (std::size_t i = 0; i < entries_.size(); ++i) {
-    if (i > 0) {
-      out += i + 1 == entries_.size() ? std::string(last) : std::string(", ");
-    }
-    out += entries_[i].name;
-  }
-  return out;
 }
 
 }  // namespace collbing::app

@@ -10,33 +10,34 @@
 #include <string_view>
 #include <vector>
 
+#include "collbing/base/named_list.h"
+
 namespace collbing::app {
 
 namespace detail {
 class Application;
 }  // namespace detail
 
-class ApplicationRegistry {
+/// One application: its name (`--app`), what it is, and how to make it.
+struct ApplicationEntry {
+  std::string name;
+  std::string description;
+  std::unique_ptr<detail::Application> (*make)() = nullptr;
+};
+
+class ApplicationRegistry : public base::NamedList<ApplicationEntry> {
  public:
-  using Factory = std::unique_ptr<detail::Application> (*)();
-  struct Entry {
-    std::string name;
-    std::string description;
-    Factory make = nullptr;
-  };
+  using Entry = ApplicationEntry;
+  using Factory = decltype(Entry::make);
   /// The built-in applications, in registration order (the first is the default).
   static const ApplicationRegistry& builtin();
-  void add(Entry e) { entries_.push_back(std::move(e)); }
   /// The entry called `name`; the default (the first) for an empty name; null when unknown.
-  const Entry* find(std::string_view name) const;
-  const std::vector<Entry>& entries() const { return entries_; }
-  /// The names, in order.
-  std::vector<std::string> names() const;
-  /// "a, b or c", for messages.
-  std::string namesText(std::string_view last = " or ") const;
-
- private:
-  std::vector<Entry> entries_;
+  const Entry* find(std::string_view name) const {
+    if (name.empty()) {
+      return entries().empty() ? nullptr : &entries().front();
+    }
+    return NamedList::find(name);
+  }
 };
 
 }  // namespace collbing::app

@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "collbing/base/named_list.h"
 #include "collbing/core/diagnostics.h"
 #include "collbing/core/interfaces.h"
 
@@ -52,23 +53,20 @@ class RandomCost final : public core::CostFunction {
   CostSettings s_;
 };
 
+/// One cost function: the name the cost file uses, what it computes, and how to make it.
+struct CostFunctionEntry {
+  std::string name;
+  std::string description;
+  std::unique_ptr<core::CostFunction> (*make)(const CostSettings&) = nullptr;
+};
+
 /// Named cost-function factories; the cost file refers to them by name.
-class CostFunctionRegistry {
+class CostFunctionRegistry : public base::NamedList<CostFunctionEntry> {
  public:
-  using Factory = std::unique_ptr<core::CostFunction> (*)(const CostSettings&);
-  struct Entry {
-    std::string name;
-    std::string description;
-    Factory make;
-  };
+  using Entry = CostFunctionEntry;
+  using Factory = decltype(Entry::make);
   /// The built-in cost functions: DistanceToObjectCost, RandomCost.
   static const CostFunctionRegistry& builtin();
-  void add(Entry e) { entries_.push_back(std::move(e)); }
-  const Entry* find(std::string_view name) const;
-  const std::vector<Entry>& entries() const { return entries_; }
-
- private:
-  std::vector<Entry> entries_;
 };
 
 /// The parsed cost-function file: specification goal name -> cost function name.
