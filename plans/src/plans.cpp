@@ -583,14 +583,50 @@ class DeliverPlan final : public Plan {
 
   double standDistance() const { return diagonal() ? kDiagonalStand : standOff(); }
 
-  /// Where the robot pulls the block after the grab: straight back the way it came, or from a
-  /// diagonal along the row.
-  Vec2 liftDirection() const {
+  /// Where the robot standing at `p` pulls the block after the grab: straight back the way it
+  /// came, or from a diagonal along the row. When the pull along the row would sweep a placed
+  /// block (the block lies in front of a free cell between two placed ones: seed 10 of the
+  /// seed's design, CBBA, `ac2@841`), a diagonal pulls straight back along itself instead, away
+  /// from the row and from the dead robot behind the block. Empty when neither pull is clear.
+  std::optional<Vec2> liftDirection(Vec2 p) const {
     if (!diagonal()) {
       return side();
     }
     const Vec2 along = destination().geometry().direction;
-    return side_ % kSides == 4 ? along : along * -1.0;
+    for (const Vec2 dir : {side_ % kSides == 4 ? along : along * -1.0, side()}) {
+      if (pullClear(p, dir * kLift)) {
+        return dir;
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// Whether pulling the block by `pull` from `p` keeps the robot inside the arena and sweeps no
+  /// placed block, with the block or the robot.
+  bool pullClear(Vec2 p, Vec2 pull) const {
+    const double margin = env_.settings.robot_radius + 0.05;
+    const auto& a = env_.settings.arena;
+    const Vec2 end = p + pull;
+    if (end.x < a.min.x + margin || end.x > a.max.x - margin || end.y < a.min.y + margin ||
+        end.y > a.max.y - margin) {
+      return false;
+    }
+    const double block = env_.settings.block_size;
+    for (caps::StructureStatus* st : detail::structures(env_.caps)) {
+      const auto cells = st->occupancy();
+      for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
+        if (!cells[static_cast<std::size_t>(i)] ||
+            cells[static_cast<std::size_t>(i)]->block.value == block_id_) {
+          continue;
+        }
+        const Vec2 c = st->cellCentre(i);
+        if (distanceToSegment(c, estimate_, estimate_ + pull) < block * 1.15 ||
+            distanceToSegment(c, p, end) < env_.settings.robot_radius + block * 0.75) {
+          return false;
+        }
+      }
+    }
+    return true;
   }
 
   /// Where the robot stands to take the block from side(), `extra` further out than the grab
@@ -623,28 +659,8 @@ class DeliverPlan final : public Plan {
     if (nav_.structureClearance(p) < env_.settings.robot_radius - 0.1) {
       return false;
     }
-    if (diagonal()) {
-      const Vec2 pull = liftDirection() * kLift;
-      const Vec2 end = p + pull;
-      if (end.x < a.min.x + margin || end.x > a.max.x - margin || end.y < a.min.y + margin ||
-          end.y > a.max.y - margin) {
-        return false;
-      }
-      const double block = env_.settings.block_size;
-      for (caps::StructureStatus* st : detail::structures(env_.caps)) {
-        const auto cells = st->occupancy();
-        for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
-          if (!cells[static_cast<std::size_t>(i)] ||
-              cells[static_cast<std::size_t>(i)]->block.value == block_id_) {
-            continue;
-          }
-          const Vec2 c = st->cellCentre(i);
-          if (distanceToSegment(c, estimate_, estimate_ + pull) < block * 1.15 ||
-              distanceToSegment(c, p, end) < env_.settings.robot_radius + block * 0.75) {
-            return false;
-          }
-        }
-      }
+    if (diagonal() && !liftDirection(p)) {
+      return false;
     }
     return !robotNear(p, env_.settings.robot_radius);
   }
@@ -858,7 +874,7 @@ class DeliverPlan final : public Plan {
     const auto got = env_.caps.prod->grabAt(estimate_);
     if (got && got->value == block_id_) {
       lift_from_ = env_.caps.location->position();
-      lift_dir_ = liftDirection();
+      lift_dir_ = liftDirection(lift_from_).value_or(side());
       choose();
       to(Phase::kLift);
       return PlanStatus::kRunning;
