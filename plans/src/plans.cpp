@@ -741,9 +741,17 @@ class DeliverPlan final : public Plan {
       // the C tower, 20 m from where it was found, and the rings never got there).
       front_searched_ = true;
       const auto [first, end] = layer();
-      const Vec2 a = destination().cellCentre(first) + normal() * kFrontOut;
-      const Vec2 b = destination().cellCentre(std::max(first, end - 1)) + normal() * kFrontOut;
+      Vec2 a = destination().cellCentre(first) + normal() * kFrontOut;
+      Vec2 b = destination().cellCentre(std::max(first, end - 1)) + normal() * kFrontOut;
       if (distanceToSegment(lost_at_, a, b) > 3.0) {
+        // The pass reaches kFrontBeyond past the layer's end cells: a block left half docked
+        // with its dead robot right behind it is hidden from straight in front of the cells
+        // (run demircf seed 20 of the seed's design, b2@1191 ac2@1365: a C tower of two cells
+        // is 0.5 m long, all of it behind the dead robot), and seen from aslant.
+        const Vec2 along =
+            dist(a, b) > 1e-9 ? (b - a) * (1.0 / dist(a, b)) : destination().geometry().direction;
+        a = a - along * kFrontBeyond;
+        b = b + along * kFrontBeyond;
         const int steps = std::max(1, static_cast<int>(std::ceil(dist(a, b) / kRingStep)));
         const bool from_a =
             dist(env_.caps.location->position(), a) < dist(env_.caps.location->position(), b);
@@ -755,6 +763,7 @@ class DeliverPlan final : public Plan {
     }
   }
   static constexpr double kFrontOut = 1.8;
+  static constexpr double kFrontBeyond = 1.8;
 
   /// The search walks rings of growing radius around where the block was last seen, kRingStep
   /// apart (the sonar sees a block reliably within about half of that), each ring in points
