@@ -354,6 +354,14 @@ class DeliverPlan final : public Plan {
         raiseDrop();
         return PlanStatus::kAchieved;
       }
+      if (onBuilding()) {
+        // A tower's block already on the building: its drop event was raised (the Add task
+        // that moved it needed it) by a robot that died before its Push task was achieved
+        // (central seed 28 of the seed's design, searcher1@543 b1@618). Fetching it back to
+        // the tower would undo the Add task for good.
+        nav_.stop();
+        return PlanStatus::kAchieved;
+      }
     }
     if (phase_ != Phase::kCarry && phase_ != Phase::kDock && phase_ != Phase::kBackOff &&
         phase_ != Phase::kRegrip && phase_ != Phase::kLift && phase_ != Phase::kPushAside) {
@@ -983,6 +991,20 @@ class DeliverPlan final : public Plan {
     return std::nullopt;
   }
 
+  /// Whether this plan's block lies in a cell of the building while the destination is a tower.
+  bool onBuilding() const {
+    const caps::StructureStatus* building = env_.caps.building;
+    if (building == nullptr || building == &destination()) {
+      return false;
+    }
+    for (const auto& c : building->occupancy()) {
+      if (c && c->block.value == block_id_) {
+        return true;
+      }
+    }
+    return false;
+  }
+
   /// Raises the drop event (adjacentB/C) for the block in cell_.
   void raiseDrop() {
     if (cfg_.drop_event != nullptr) {
@@ -1195,7 +1217,7 @@ class DeliverPlan final : public Plan {
       }
       case 3: {
         const double d = nav_.drive(push_to_, env_.settings.dock_speed, false);
-        if (d < 0.08 || nav_.stalled()) {
+        if (d < 0.08 || nav_.stalled() || pushIntoRow()) {
           push_step_ = 4;
         }
         return PlanStatus::kRunning;
@@ -1209,6 +1231,25 @@ class DeliverPlan final : public Plan {
     to(Phase::kSeek);  // the block where it was put down
     return PlanStatus::kRunning;
   }
+
+  /// Whether the push is driving the blocker, or the pusher itself, towards the row of cells:
+  /// the robot ahead, or the pusher itself, within kPushRowNear of the row. Pushed on, it would
+  /// sweep the placed blocks along (central seed 28 of the seed's design, searcher1@543 b1@618: two
+  /// carriers pushed the dead b1 from both sides at once, squeezed it into the row, and it shoved
+  /// both B blocks 0.2 m out of their cells).
+  bool pushIntoRow() const {
+    const Vec2 origin = destination().cellCentre(0);
+    const Vec2 pos = env_.caps.location->position();
+    if (physics::dot(pos - origin, normal()) < kPushRowNear) {
+      return true;
+    }
+    const auto b = robotCentreNear(pos + push_dir_ * (env_.settings.robot_radius * 2.0), 0.3);
+    return b && physics::dot(*b - origin, normal()) < kPushRowNear;
+  }
+
+  /// A robot whose centre is this near the row (m) touches its blocks: a robot radius and half
+  /// a block, and a little margin.
+  static constexpr double kPushRowNear = 0.5;
 
   /// The centre of the robot the sonar sees nearest `point`, within `radius`.
   std::optional<Vec2> robotCentreNear(Vec2 point, double radius) const {
