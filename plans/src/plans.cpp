@@ -354,6 +354,14 @@ class DeliverPlan final : public Plan {
         raiseDrop();
         return PlanStatus::kAchieved;
       }
+      if (onBuilding()) {
+        // A tower's block already on the building: its drop event was raised (the Add task
+        // that moved it needed it) by a robot that died before its Push task was achieved
+        // (central seed 28 of the seed's design, searcher1@543 b1@618). Fetching it back to
+        // the tower would undo the Add task for good.
+        nav_.stop();
+        return PlanStatus::kAchieved;
+      }
     }
     if (phase_ != Phase::kCarry && phase_ != Phase::kDock && phase_ != Phase::kBackOff &&
         phase_ != Phase::kRegrip && phase_ != Phase::kLift && phase_ != Phase::kPushAside) {
@@ -583,14 +591,50 @@ class DeliverPlan final : public Plan {
 
   double standDistance() const { return diagonal() ? kDiagonalStand : standOff(); }
 
-  /// Where the robot pulls the block after the grab: straight back the way it came, or from a
-  /// diagonal along the row.
-  Vec2 liftDirection() const {
+  /// Where the robot standing at `p` pulls the block after the grab: straight back the way it
+  /// came, or from a diagonal along the row. When the pull along the row would sweep a placed
+  /// block (the block lies in front of a free cell between two placed ones: seed 10 of the
+  /// seed's design, CBBA, `ac2@841`), a diagonal pulls straight back along itself instead, away
+  /// from the row and from the dead robot behind the block. Empty when neither pull is clear.
+  std::optional<Vec2> liftDirection(Vec2 p) const {
     if (!diagonal()) {
       return side();
     }
     const Vec2 along = destination().geometry().direction;
-    return side_ % kSides == 4 ? along : along * -1.0;
+    for (const Vec2 dir : {side_ % kSides == 4 ? along : along * -1.0, side()}) {
+      if (pullClear(p, dir * kLift)) {
+        return dir;
+      }
+    }
+    return std::nullopt;
+  }
+
+  /// Whether pulling the block by `pull` from `p` keeps the robot inside the arena and sweeps no
+  /// placed block, with the block or the robot.
+  bool pullClear(Vec2 p, Vec2 pull) const {
+    const double margin = env_.settings.robot_radius + 0.05;
+    const auto& a = env_.settings.arena;
+    const Vec2 end = p + pull;
+    if (end.x < a.min.x + margin || end.x > a.max.x - margin || end.y < a.min.y + margin ||
+        end.y > a.max.y - margin) {
+      return false;
+    }
+    const double block = env_.settings.block_size;
+    for (caps::StructureStatus* st : detail::structures(env_.caps)) {
+      const auto cells = st->occupancy();
+      for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
+        if (!cells[static_cast<std::size_t>(i)] ||
+            cells[static_cast<std::size_t>(i)]->block.value == block_id_) {
+          continue;
+        }
+        const Vec2 c = st->cellCentre(i);
+        if (distanceToSegment(c, estimate_, estimate_ + pull) < block * 1.15 ||
+            distanceToSegment(c, p, end) < env_.settings.robot_radius + block * 0.75) {
+          return false;
+        }
+      }
+    }
+    return true;
   }
 
   /// Where the robot stands to take the block from side(), `extra` further out than the grab
@@ -623,28 +667,8 @@ class DeliverPlan final : public Plan {
     if (nav_.structureClearance(p) < env_.settings.robot_radius - 0.1) {
       return false;
     }
-    if (diagonal()) {
-      const Vec2 pull = liftDirection() * kLift;
-      const Vec2 end = p + pull;
-      if (end.x < a.min.x + margin || end.x > a.max.x - margin || end.y < a.min.y + margin ||
-          end.y > a.max.y - margin) {
-        return false;
-      }
-      const double block = env_.settings.block_size;
-      for (caps::StructureStatus* st : detail::structures(env_.caps)) {
-        const auto cells = st->occupancy();
-        for (int i = 0; i < static_cast<int>(cells.size()); ++i) {
-          if (!cells[static_cast<std::size_t>(i)] ||
-              cells[static_cast<std::size_t>(i)]->block.value == block_id_) {
-            continue;
-          }
-          const Vec2 c = st->cellCentre(i);
-          if (distanceToSegment(c, estimate_, estimate_ + pull) < block * 1.15 ||
-              distanceToSegment(c, p, end) < env_.settings.robot_radius + block * 0.75) {
-            return false;
-          }
-        }
-      }
+    if (diagonal() && !liftDirection(p)) {
+      return false;
     }
     return !robotNear(p, env_.settings.robot_radius);
   }
@@ -725,9 +749,17 @@ class DeliverPlan final : public Plan {
       // the C tower, 20 m from where it was found, and the rings never got there).
       front_searched_ = true;
       const auto [first, end] = layer();
-      const Vec2 a = destination().cellCentre(first) + normal() * kFrontOut;
-      const Vec2 b = destination().cellCentre(std::max(first, end - 1)) + normal() * kFrontOut;
+      Vec2 a = destination().cellCentre(first) + normal() * kFrontOut;
+      Vec2 b = destination().cellCentre(std::max(first, end - 1)) + normal() * kFrontOut;
       if (distanceToSegment(lost_at_, a, b) > 3.0) {
+        // The pass reaches kFrontBeyond past the layer's end cells: a block left half docked
+        // with its dead robot right behind it is hidden from straight in front of the cells
+        // (run demircf seed 20 of the seed's design, b2@1191 ac2@1365: a C tower of two cells
+        // is 0.5 m long, all of it behind the dead robot), and seen from aslant.
+        const Vec2 along =
+            dist(a, b) > 1e-9 ? (b - a) * (1.0 / dist(a, b)) : destination().geometry().direction;
+        a = a - along * kFrontBeyond;
+        b = b + along * kFrontBeyond;
         const int steps = std::max(1, static_cast<int>(std::ceil(dist(a, b) / kRingStep)));
         const bool from_a =
             dist(env_.caps.location->position(), a) < dist(env_.caps.location->position(), b);
@@ -739,6 +771,7 @@ class DeliverPlan final : public Plan {
     }
   }
   static constexpr double kFrontOut = 1.8;
+  static constexpr double kFrontBeyond = 1.8;
 
   /// The search walks rings of growing radius around where the block was last seen, kRingStep
   /// apart (the sonar sees a block reliably within about half of that), each ring in points
@@ -858,7 +891,7 @@ class DeliverPlan final : public Plan {
     const auto got = env_.caps.prod->grabAt(estimate_);
     if (got && got->value == block_id_) {
       lift_from_ = env_.caps.location->position();
-      lift_dir_ = liftDirection();
+      lift_dir_ = liftDirection(lift_from_).value_or(side());
       choose();
       to(Phase::kLift);
       return PlanStatus::kRunning;
@@ -956,6 +989,20 @@ class DeliverPlan final : public Plan {
       }
     }
     return std::nullopt;
+  }
+
+  /// Whether this plan's block lies in a cell of the building while the destination is a tower.
+  bool onBuilding() const {
+    const caps::StructureStatus* building = env_.caps.building;
+    if (building == nullptr || building == &destination()) {
+      return false;
+    }
+    for (const auto& c : building->occupancy()) {
+      if (c && c->block.value == block_id_) {
+        return true;
+      }
+    }
+    return false;
   }
 
   /// Raises the drop event (adjacentB/C) for the block in cell_.
@@ -1170,7 +1217,7 @@ class DeliverPlan final : public Plan {
       }
       case 3: {
         const double d = nav_.drive(push_to_, env_.settings.dock_speed, false);
-        if (d < 0.08 || nav_.stalled()) {
+        if (d < 0.08 || nav_.stalled() || pushIntoRow()) {
           push_step_ = 4;
         }
         return PlanStatus::kRunning;
@@ -1184,6 +1231,25 @@ class DeliverPlan final : public Plan {
     to(Phase::kSeek);  // the block where it was put down
     return PlanStatus::kRunning;
   }
+
+  /// Whether the push is driving the blocker, or the pusher itself, towards the row of cells:
+  /// the robot ahead, or the pusher itself, within kPushRowNear of the row. Pushed on, it would
+  /// sweep the placed blocks along (central seed 28 of the seed's design, searcher1@543 b1@618: two
+  /// carriers pushed the dead b1 from both sides at once, squeezed it into the row, and it shoved
+  /// both B blocks 0.2 m out of their cells).
+  bool pushIntoRow() const {
+    const Vec2 origin = destination().cellCentre(0);
+    const Vec2 pos = env_.caps.location->position();
+    if (physics::dot(pos - origin, normal()) < kPushRowNear) {
+      return true;
+    }
+    const auto b = robotCentreNear(pos + push_dir_ * (env_.settings.robot_radius * 2.0), 0.3);
+    return b && physics::dot(*b - origin, normal()) < kPushRowNear;
+  }
+
+  /// A robot whose centre is this near the row (m) touches its blocks: a robot radius and half
+  /// a block, and a little margin.
+  static constexpr double kPushRowNear = 0.5;
 
   /// The centre of the robot the sonar sees nearest `point`, within `radius`.
   std::optional<Vec2> robotCentreNear(Vec2 point, double radius) const {
