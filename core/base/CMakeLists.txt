@@ -1,6 +1,7 @@
 # collbing_base: the vocabulary every collbing library shares (Vec2, Turn, Rng, Diagnostics,
-# the FNV-1a hash, the named list registries keep). Header-only, standard library only: DEMiR-CF (core), physics and render
-# depend on it, and physics and render need nothing else of core.
+# the FNV-1a hash, the named list the registries keep). Header-only, standard library only:
+# DEMiR-CF (core), physics and render depend on it, and physics and render need nothing else
+# of core.
 add_library(collbing_base INTERFACE)
 add_library(collbing::base ALIAS collbing_base)
 set_target_properties(collbing_base PROPERTIES EXPORT_NAME base)
