@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -1152,12 +1153,33 @@ class DeliverPlan final : public Plan {
     // push line: clear of the way to the start point and of the push itself. (Put down in
     // front of the cell, the block lay on the point beside the blocker the robot had to reach,
     // and the push never started: seed 10 of the seed's design, CBBA, ac2@841.)
-    put_down_at_ = detail::clampInto(push_from_ - push_dir_ * 1.0 + normal() * 2.2,
-                                     env_.settings.arena, env_.settings.robot_radius + 0.6);
+    // Where no robot the sonar sees stands within kPutDownClear of it: a block put down beside
+    // a dead robot makes a wall with it, and the robot, stuck behind that wall, never reaches
+    // the push's start (r06 seed 7 of the scale sweep, DEMiR-CF, b2@870 ac1@1294: the point lay
+    // 0.4 m from the dead ac1, and the carrier put the block down and took it up again five
+    // times). Failing that: further out, further back, then beyond the push's end.
+    const std::array<Vec2, 5> candidates{push_from_ - push_dir_ * 1.0 + normal() * 2.2,
+                                         push_from_ - push_dir_ * 1.0 + normal() * 3.4,
+                                         push_from_ - push_dir_ * 2.2 + normal() * 2.2,
+                                         push_to_ + push_dir_ * 1.0 + normal() * 2.2,
+                                         push_to_ + push_dir_ * 1.0 + normal() * 3.4};
+    const double margin = env_.settings.robot_radius + 0.6;
+    put_down_at_ = detail::clampInto(candidates[0], env_.settings.arena, margin);
+    for (const Vec2 c : candidates) {
+      const Vec2 p = detail::clampInto(c, env_.settings.arena, margin);
+      if (!robotNear(p, kPutDownClear)) {
+        put_down_at_ = p;
+        break;
+      }
+    }
     push_step_ = 0;
     blocked_ = false;
     to(Phase::kPushAside);
   }
+
+  /// A block put down for a push-aside lies this far (m) from every robot: room for a robot
+  /// (0.5 m) between the block (half of 0.4 m) and the other robot (a radius), and a margin.
+  static constexpr double kPutDownClear = 1.3;
 
   /// Pushes a dead robot out of the lanes (see startPushAside), then fetches the block again.
   /// Steps: 0 put the block down, 5 back away from it, 1 beside the blocker a metre out, 2 in
