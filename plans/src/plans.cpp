@@ -324,6 +324,7 @@ class DeliverPlan final : public Plan {
     valid_ = x && y && object;
     grab_attempts_ = 0;
     regrips_ = 0;
+    dock_regrips_ = 0;
     pushes_ = 0;
     side_ = 0;
     cell_.reset();
@@ -956,6 +957,22 @@ class DeliverPlan final : public Plan {
     return physics::dot(o, normal()) < -0.4 && std::abs(physics::dot(o, along)) < 0.06;
   }
 
+  /// Whether the held block sits so far to the side of the robot, across the destination's
+  /// normal, that docking it would drive the robot's body into a neighbouring cell: more than
+  /// kAskew along the row from the robot's centre (a robot radius and half a block leave a cell
+  /// of 0.4 m clear of the body up to about that).
+  bool askew() const {
+    const auto held = env_.caps.prod->heldBlockPosition();
+    if (!held) {
+      return false;
+    }
+    const Vec2 o = *held - env_.caps.location->position();
+    return std::abs(physics::dot(o, destination().geometry().direction)) > kAskew;
+  }
+  static constexpr double kAskew = 0.25;
+  /// Regrips at the staging point per plan (see carry()); past them the block is docked as held.
+  static constexpr int kDockRegrips = 2;
+
   /// The number of blocks of lower layers (A below B below C) the building holds first.
   int lowerLayers() const {
     int needed = 0;
@@ -1118,6 +1135,17 @@ class DeliverPlan final : public Plan {
     if (d < 0.1) {
       nav_.stop();
       blocked_ = false;
+      if (askew() && dock_regrips_ < kDockRegrips) {
+        // Held by its side (the regrips after the lift ran out where the block lay beside a
+        // structure's end, against the wall): docked so, the robot's body sweeps the
+        // neighbouring cell and shoves its block out of the row (r12 seed 2 of the scale
+        // sweep, CBBA, b1@1006 searcher3@1254: a B block pushed behind the building). Here,
+        // in the open in front of the cell, the regrip can take it straight.
+        ++dock_regrips_;
+        regrip_spot_ = destination().cellCentre(*cell_) + normal() * 3.3;
+        to(Phase::kRegrip);
+        return PlanStatus::kRunning;
+      }
       to(Phase::kDock);
     }
     return PlanStatus::kRunning;
@@ -1432,6 +1460,7 @@ class DeliverPlan final : public Plan {
   Vec2 regrip_spot_;
   int side_ = 0;
   int regrips_ = 0;
+  int dock_regrips_ = 0;
   double dock_best_ = 1e18;
   int dock_since_ = 0;
   int wait_turns_ = 0;
