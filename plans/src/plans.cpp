@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -323,6 +324,7 @@ class DeliverPlan final : public Plan {
     valid_ = x && y && object;
     grab_attempts_ = 0;
     regrips_ = 0;
+    dock_regrips_ = 0;
     pushes_ = 0;
     side_ = 0;
     cell_.reset();
@@ -955,6 +957,22 @@ class DeliverPlan final : public Plan {
     return physics::dot(o, normal()) < -0.4 && std::abs(physics::dot(o, along)) < 0.06;
   }
 
+  /// Whether the held block sits so far to the side of the robot, across the destination's
+  /// normal, that docking it would drive the robot's body into a neighbouring cell: more than
+  /// kAskew along the row from the robot's centre (a robot radius and half a block leave a cell
+  /// of 0.4 m clear of the body up to about that).
+  bool askew() const {
+    const auto held = env_.caps.prod->heldBlockPosition();
+    if (!held) {
+      return false;
+    }
+    const Vec2 o = *held - env_.caps.location->position();
+    return std::abs(physics::dot(o, destination().geometry().direction)) > kAskew;
+  }
+  static constexpr double kAskew = 0.25;
+  /// Regrips at the staging point per plan (see carry()); past them the block is docked as held.
+  static constexpr int kDockRegrips = 2;
+
   /// The number of blocks of lower layers (A below B below C) the building holds first.
   int lowerLayers() const {
     int needed = 0;
@@ -1117,6 +1135,17 @@ class DeliverPlan final : public Plan {
     if (d < 0.1) {
       nav_.stop();
       blocked_ = false;
+      if (askew() && dock_regrips_ < kDockRegrips) {
+        // Held by its side (the regrips after the lift ran out where the block lay beside a
+        // structure's end, against the wall): docked so, the robot's body sweeps the
+        // neighbouring cell and shoves its block out of the row (r12 seed 2 of the scale
+        // sweep, CBBA, b1@1006 searcher3@1254: a B block pushed behind the building). Here,
+        // in the open in front of the cell, the regrip can take it straight.
+        ++dock_regrips_;
+        regrip_spot_ = destination().cellCentre(*cell_) + normal() * 3.3;
+        to(Phase::kRegrip);
+        return PlanStatus::kRunning;
+      }
       to(Phase::kDock);
     }
     return PlanStatus::kRunning;
@@ -1152,12 +1181,33 @@ class DeliverPlan final : public Plan {
     // push line: clear of the way to the start point and of the push itself. (Put down in
     // front of the cell, the block lay on the point beside the blocker the robot had to reach,
     // and the push never started: seed 10 of the seed's design, CBBA, ac2@841.)
-    put_down_at_ = detail::clampInto(push_from_ - push_dir_ * 1.0 + normal() * 2.2,
-                                     env_.settings.arena, env_.settings.robot_radius + 0.6);
+    // Where no robot the sonar sees stands within kPutDownClear of it: a block put down beside
+    // a dead robot makes a wall with it, and the robot, stuck behind that wall, never reaches
+    // the push's start (r06 seed 7 of the scale sweep, DEMiR-CF, b2@870 ac1@1294: the point lay
+    // 0.4 m from the dead ac1, and the carrier put the block down and took it up again five
+    // times). Failing that: further out, further back, then beyond the push's end.
+    const std::array<Vec2, 5> candidates{push_from_ - push_dir_ * 1.0 + normal() * 2.2,
+                                         push_from_ - push_dir_ * 1.0 + normal() * 3.4,
+                                         push_from_ - push_dir_ * 2.2 + normal() * 2.2,
+                                         push_to_ + push_dir_ * 1.0 + normal() * 2.2,
+                                         push_to_ + push_dir_ * 1.0 + normal() * 3.4};
+    const double margin = env_.settings.robot_radius + 0.6;
+    put_down_at_ = detail::clampInto(candidates[0], env_.settings.arena, margin);
+    for (const Vec2 c : candidates) {
+      const Vec2 p = detail::clampInto(c, env_.settings.arena, margin);
+      if (!robotNear(p, kPutDownClear)) {
+        put_down_at_ = p;
+        break;
+      }
+    }
     push_step_ = 0;
     blocked_ = false;
     to(Phase::kPushAside);
   }
+
+  /// A block put down for a push-aside lies this far (m) from every robot: room for a robot
+  /// (0.5 m) between the block (half of 0.4 m) and the other robot (a radius), and a margin.
+  static constexpr double kPutDownClear = 1.3;
 
   /// Pushes a dead robot out of the lanes (see startPushAside), then fetches the block again.
   /// Steps: 0 put the block down, 5 back away from it, 1 beside the blocker a metre out, 2 in
@@ -1410,6 +1460,7 @@ class DeliverPlan final : public Plan {
   Vec2 regrip_spot_;
   int side_ = 0;
   int regrips_ = 0;
+  int dock_regrips_ = 0;
   double dock_best_ = 1e18;
   int dock_since_ = 0;
   int wait_turns_ = 0;
