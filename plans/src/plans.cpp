@@ -267,7 +267,7 @@ class FindObjectPlan final : public Plan {
     const int col = c % cols_;
     const int row = c / cols_;
     int n = 0;
-    for (const auto [dc, dr] :
+    for (const auto& [dc, dr] :
          {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
       const int cc = col + dc;
       const int rr = row + dr;
