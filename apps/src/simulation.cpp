@@ -42,7 +42,7 @@ struct Simulation::Impl final : detail::ReportSink {
         view(o.pose_period),
         schedule(o.failures),
         started(std::chrono::steady_clock::now()),
-        max_turns(o.max_turns.value_or(defaultMaxTurns(s))),
+        max_turns(o.max_turns ? *o.max_turns : application->defaultMaxTurns(s)),
         progress(world, o.stall_turns.value_or(defaultStallTurns())) {
     trace.setListener(o.trace_listener);
     for (const auto& b : world.blocks()) {

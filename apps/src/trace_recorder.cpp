@@ -77,11 +77,6 @@ std::string TraceRecorder::holderOf(const core::AgentId& agent, const core::Task
 }
 
 void TraceRecorder::taskState(const core::AgentId& agent, const core::Task& task,
-                              core::TaskState from, core::TaskState to, core::Turn now) {
-  taskState(agent, task, from, to, now, holderOf(agent, task, to));
-}
-
-void TraceRecorder::taskState(const core::AgentId& agent, const core::Task& task,
                               core::TaskState from, core::TaskState to, core::Turn now,
                               std::string_view by) {
   if (to == core::TaskState::kOthersAuctioned || to == core::TaskState::kOthersInexec) {

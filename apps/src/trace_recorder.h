@@ -39,10 +39,8 @@ class TraceRecorder {
   void sent(const std::string& robot, const core::Message& m);
   void sent(const std::string& robot, const RadioMessage& m);
 
-  /// A task model of `agent`'s allocator changed state (core::Observer), recorded at `now`.
-  void taskState(const core::AgentId& agent, const core::Task& task, core::TaskState from,
-                 core::TaskState to, core::Turn now);
-  /// The same with the holder the record names (`holderOf`, read when the state changed).
+  /// A task model of `agent`'s allocator changed state (core::Observer), recorded at `now`, with
+  /// the holder the record names (`holderOf`, read when the state changed).
   void taskState(const core::AgentId& agent, const core::Task& task, core::TaskState from,
                  core::TaskState to, core::Turn now, std::string_view by);
   /// Who a change of `agent`'s model of `task` to `to` names as auctioneer or executor (its

@@ -108,7 +108,9 @@ TEST_CASE("CBBA runs the same on one, two and three threads") {
   checkSameOnEveryThreadCount(s, o);
 }
 
-TEST_CASE("the central planner, whose members share its tree, runs the same with --threads 2") {
+TEST_CASE(
+    "the central planner, whose members share its tree, steps on one thread and gives the same run "
+    "at any --threads") {
   const Scenario s = defaultScenario();
   RunOptions o;
   o.allocator = "central";
