@@ -91,7 +91,10 @@ struct ById {
 };
 using TaskIndex = std::set<TaskModel*, ById>;
 
-/// Called on every task state change: DPTSS uses it to know when to select again.
+/// Called whenever a task may have become selectable or stopped being so: on every state change
+/// (`from` is the state left), when a task is learned (`from` = Available) and when a relayed-claim
+/// hold ends (`from` = its current state: the state did not change). DPTSS uses it to know when to
+/// select again; a user that records state changes must compare `from` with the model's state.
 using TaskChangeHook = std::function<void(const TaskModel&, TaskState from)>;
 
 class ModelManager {
