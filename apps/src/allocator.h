@@ -30,6 +30,21 @@ namespace collbing::app::detail {
 
 class Robot;
 
+/// Whether `tree` holds an instance of `spec`, not removed, whose parameter `param` is `value`.
+inline bool hasInstance(const org::GoalTree& tree, org::SpecId spec, std::string_view param,
+                        std::string_view value) {
+  for (const org::InstanceGoal& g : tree.instances()) {
+    if (g.spec != spec || g.state == org::GoalState::kRemoved) {
+      continue;
+    }
+    const auto it = g.params.find(std::string(param));
+    if (it != g.params.end() && it->second == value) {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Turns after which a robot may take again a task its plan reported unachievable. The world
 /// changes meanwhile (a block is pushed back into reach, a blocker aside, a crowd leaves), and
 /// when every capable robot has refused a task once, nobody else would ever do it. A plan gives
@@ -131,6 +146,14 @@ class Allocator {
   /// How many instance goals of `spec` this robot's allocator knows (e.g. Push-object-A:
   /// blocks of type A found so far).
   virtual std::size_t instances(org::SpecId spec) const = 0;
+  /// Whether an instance goal of `spec` this robot's allocator knows (in any state but removed)
+  /// has parameter `param` equal to `value` (e.g. Push-object-B with object 4: the team has a
+  /// task for block 4, as far as this robot heard). By default, from goalTree().
+  virtual bool knowsInstance(org::SpecId spec, std::string_view param,
+                             std::string_view value) const {
+    const org::GoalTree* tree = goalTree();
+    return tree != nullptr && hasInstance(*tree, spec, param, value);
+  }
   /// Problems met so far (refused goal events, inconsistencies), one sentence each, in order.
   virtual std::span<const std::string> problems() const { return {}; }
 

@@ -25,6 +25,7 @@
 
 namespace collbing::app::detail {
 
+class Allocator;
 class FailureSchedule;
 class Robot;
 
@@ -61,11 +62,11 @@ class Application {
   virtual core::Turn defaultMaxTurns(const Scenario& scenario) const = 0;
 
   // --- The robots -------------------------------------------------------------------------
-  /// What a robot's plans know of the mission. `instances(spec)` is how many goals of
-  /// specification `spec` the robot's allocator knows (the team's finds so far); it may be
-  /// called only once the robot is built.
+  /// What a robot's plans know of the mission. `allocator()` is the robot's allocator, whose
+  /// goals are what the robot knows of the team's (instances, knowsInstance); it may be called
+  /// only once the robot is built.
   virtual std::unique_ptr<plans::MissionKnowledge> knowledge(
-      const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances) const = 0;
+      const Scenario& scenario, std::function<const Allocator&()> allocator) const = 0;
   /// The goal events the plan of a non-auctioned leaf goal raises from the scenario alone, in
   /// order (construction: Load-scenario's loadX(n)). A team-wide planner raises them itself.
   virtual std::vector<std::pair<std::string, core::TaskParams>> setupEvents(
@@ -83,6 +84,11 @@ class Application {
   virtual std::string whyStalled(const physics::World& world,
                                  const std::vector<std::unique_ptr<Robot>>& robots, int placed,
                                  core::Turn window) const = 0;
+  /// The run's reason when for `window` turns nothing progressed but the searches (they swept
+  /// new ground, but nothing was found, moved closer, placed or done).
+  virtual std::string whySearchedOnly(const physics::World& world,
+                                      const std::vector<std::unique_ptr<Robot>>& robots, int placed,
+                                      core::Turn window) const = 0;
   /// Whether executing `task` is a search (a sweep of the search area whose new ground counts as
   /// progress; ProgressWatch::searching).
   virtual bool isSearch(const core::Task& task) const = 0;

@@ -102,8 +102,8 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
                                         shared.seed)),
       rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)),
       application_(shared.application),
-      knowledge_(application_.knowledge(
-          scenario_, [this](org::SpecId spec) { return allocator_->instances(spec); })) {
+      knowledge_(
+          application_.knowledge(scenario_, [this]() -> const Allocator& { return *allocator_; })) {
   last_position_ = world_.robotPosition(id_);
   if (caps_.prod) {
     traced_prod_ = std::make_unique<TracedProd>(*caps_.prod, events_,

@@ -39,7 +39,10 @@ double toRow(physics::Vec2 p, const physics::StructureDef& s) {
 }  // namespace
 
 ProgressWatch::ProgressWatch(const physics::World& world, core::Turn window)
-    : window_(window), last_progress_(world.turn()), area_(world.environment().search_area) {
+    : window_(window),
+      last_progress_(world.turn()),
+      last_work_(world.turn()),
+      area_(world.environment().search_area) {
   for (const physics::BlockId b : world.blocks()) {
     best_.push_back(potential(world, b));
     identified_ += world.identified(b) ? 1 : 0;
@@ -66,12 +69,16 @@ double ProgressWatch::potential(const physics::World& world, physics::BlockId bl
   return toRow(p, tower) + toRow(tower.cellCentre(0), building);
 }
 
-void ProgressWatch::taskState(const core::TaskId& task, core::TaskState state, core::Turn now) {
+void ProgressWatch::taskState(const core::TaskId& task, core::TaskState state, core::Turn now,
+                              bool search) {
   unsigned& bits = seen_[task.value];
   const unsigned bit = 1u << static_cast<unsigned>(state);
   if ((bits & bit) == 0) {
     bits |= bit;
     last_progress_ = now;
+    if (!search) {
+      last_work_ = now;
+    }
   }
 }
 
@@ -125,8 +132,13 @@ bool ProgressWatch::stalled(const physics::World& world, int placed, int achieve
   }
   if (progress) {
     last_progress_ = now;
+    last_work_ = now;
   }
-  return window_ > 0 && now - last_progress_ >= window_;
+  if (window_ <= 0) {
+    return false;
+  }
+  only_searching_ = now - last_progress_ < window_ && now - last_work_ >= searchWindow();
+  return now - last_progress_ >= window_ || only_searching_;
 }
 
 }  // namespace detail

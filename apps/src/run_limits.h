@@ -25,6 +25,12 @@ namespace collbing::app::detail {
 /// one that goes over the same ground again is not. A run with no progress for `window` turns
 /// cannot progress any more.
 ///
+/// Searching alone does not keep a run going for ever: a run in which, for kSearchOnlyWindows x
+/// `window` turns, nothing progressed but the searches (their new squares, the states of their
+/// Find tasks) is stalled too (onlySearching()): every search starts its sweep anew, so
+/// searchers whose Find tasks are traded among them, or that start over, sweep new ground for
+/// ever while nothing is left to find (a block whose report died with its finder).
+///
 /// Cheap at any team size: the (task, state) pairs seen are one bit mask per task, the blocks
 /// are looked at every kBlockPeriod turns (and never again once in place), and a searcher costs
 /// one bit per square of its own sweep.
@@ -34,23 +40,34 @@ class ProgressWatch {
   static constexpr double kSquare = 2.0;
   /// The blocks are looked at every this many turns.
   static constexpr core::Turn kBlockPeriod = 10;
+  /// A run in which nothing but searching progressed for this many windows is stalled.
+  static constexpr core::Turn kSearchOnlyWindows = 2;
 
   ProgressWatch(const physics::World& world, core::Turn window);
 
-  void taskState(const core::TaskId& task, core::TaskState state, core::Turn now);
+  /// Task `task` reached `state`; `search`: it is a search (Application::isSearch).
+  void taskState(const core::TaskId& task, core::TaskState state, core::Turn now,
+                 bool search = false);
   /// Robot `robot` (an index) starts a search: its sweep starts over.
   void searchStarted(std::size_t robot);
   /// Robot `robot`, searching, stands at `p` this turn.
   void searching(std::size_t robot, physics::Vec2 p, core::Turn now);
-  /// True once `window` turns passed without progress. REQUIRES: called once per turn.
+  /// True once `window` turns passed without progress, or searchWindow() turns with no
+  /// progress but the searches'. REQUIRES: called once per turn.
   bool stalled(const physics::World& world, int placed, int achieved);
   core::Turn window() const { return window_; }
+  /// kSearchOnlyWindows x window().
+  core::Turn searchWindow() const { return kSearchOnlyWindows * window_; }
+  /// Whether the last stalled() that said true did so because only the searches progressed.
+  bool onlySearching() const { return only_searching_; }
 
  private:
   double potential(const physics::World& world, physics::BlockId block) const;
 
   core::Turn window_;
   core::Turn last_progress_ = 0;
+  core::Turn last_work_ = 0;  ///< The last progress that was not a search's.
+  bool only_searching_ = false;
   std::vector<double> best_;  ///< Per block, the lowest potential so far (0: in place).
   int placed_ = 0;
   int achieved_ = 0;

@@ -117,7 +117,7 @@ struct Simulation::Impl final : detail::ReportSink {
   // --- task-state changes (core::Observer, through the channels) ---------------------------
   void taskState(const core::AgentId& agent, const core::Task& task, core::TaskState from,
                  core::TaskState to, core::Turn now, std::string_view by) override {
-    progress.taskState(task.id, to, now);
+    progress.taskState(task.id, to, now, application->isSearch(task));
     record.taskState(agent, task, from, to, now, by);
   }
   std::string holderOf(const core::AgentId& agent, const core::Task& task,
@@ -229,7 +229,10 @@ struct Simulation::Impl final : detail::ReportSink {
       }
     }
     if (!over && progress.stalled(world, check.placed, metrics.tasksAchieved())) {
-      reason = application->whyStalled(world, robots, check.placed, progress.window());
+      reason =
+          progress.onlySearching()
+              ? application->whySearchedOnly(world, robots, check.placed, progress.searchWindow())
+              : application->whyStalled(world, robots, check.placed, progress.window());
       over = true;
     }
     if (!over && world.turn() >= max_turns) {

@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -80,7 +82,11 @@ class LoadScenarioPlan final : public Plan {
 /// each of its unvisited neighbours as kCoverCell / 2 further (so the sweep runs along the edge
 /// of what is left, a spiral, rather than leaving pockets to come back for), give or take a
 /// random metre and a half (so that searchers spread). One pass over a 28 m square takes about
-/// 2,500 turns.
+/// 2,500 turns. A block of type X that someone identified before (the blob finder says so) but
+/// that no task this robot knows of covers (MissionKnowledge::covered: no Push/Add-object-X of
+/// that object among its goals) was reported by a robot that died at once, or the report was
+/// lost: if it is still uncovered kReportAgainTurns after this task first saw it, the task
+/// reports it again, where it saw it, and that counts as its report.
 class FindObjectPlan final : public Plan {
  public:
   FindObjectPlan(const PlanEnv& env, BlockType type) : env_(env), type_(type), nav_(env) {}
@@ -95,6 +101,8 @@ class FindObjectPlan final : public Plan {
     const auto n = args.integer("n");
     sector_ = n ? sectorOf(static_cast<int>(*n), env_.knowledge->total(type_)) : std::nullopt;
     found_any_ = false;
+    unreported_.clear();
+    covered_.clear();
   }
   PlanStatus tick() override {
     if (env_.knowledge->found(type_) >= env_.knowledge->total(type_)) {
@@ -108,6 +116,18 @@ class FindObjectPlan final : public Plan {
       const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
       return r.point + dir * (env_.settings.block_size * 0.5);
     };
+    // Reported: the middle one of the rays that hit the block this turn, which meets it nearest
+    // its middle and so most nearly square on.
+    const auto reportedCentre = [&](std::uint32_t block) {
+      std::vector<Vec2> centres;
+      for (const auto& o : scan) {
+        if (o.kind == HitKind::Block && o.id == block) {
+          centres.push_back(centreOf(o));
+        }
+      }
+      return centres[centres.size() / 2];
+    };
+    const core::Turn now = env_.caps.clock->turns();
     for (const auto& r : scan) {
       if (r.kind != HitKind::Block) {
         continue;
@@ -117,21 +137,34 @@ class FindObjectPlan final : public Plan {
         continue;  // another searcher's sector: left to it while this one sweeps its own
       }
       const auto seen = env_.caps.blob_finder->identify(centre, type_);
-      if (seen && seen->newly_identified) {
-        // Reported: the middle one of the rays that hit this block this turn, which meets it
-        // nearest its middle and so most nearly square on.
-        std::vector<Vec2> centres;
-        for (const auto& o : scan) {
-          if (o.kind == HitKind::Block && o.id == r.id) {
-            centres.push_back(centreOf(o));
-          }
+      if (!seen || seen->type != type_) {
+        continue;
+      }
+      const std::uint32_t id = seen->block.value;
+      if (seen->newly_identified) {
+        report(seen->block, reportedCentre(r.id));
+      } else if (!covered_.contains(id) && !unreported_.contains(id)) {
+        // Identified by someone before: known to this robot as some task's block, or its
+        // report died with its finder or was lost. Watched for kReportAgainTurns.
+        if (env_.knowledge->covered(type_, seen->block)) {
+          covered_.insert(id);
+        } else {
+          unreported_.emplace(id, Sighting{reportedCentre(r.id), now});
         }
-        const Vec2 at = centres[centres.size() / 2];
-        env_.events->raise(std::string("found") + letter(type_),
-                           {{"object", std::to_string(seen->block.value)},
-                            {"x", formatNumber(at.x)},
-                            {"y", formatNumber(at.y)}});
-        found_any_ = true;
+      }
+    }
+    // A block that stayed uncovered, as far as this robot heard, for kReportAgainTurns since it
+    // saw it: reported again, where it was seen.
+    for (auto it = unreported_.begin(); it != unreported_.end();) {
+      const caps::BlockId block{it->first};
+      if (env_.knowledge->covered(type_, block)) {
+        covered_.insert(it->first);
+        it = unreported_.erase(it);
+      } else if (now - it->second.since >= kReportAgainTurns) {
+        report(block, it->second.at);
+        it = unreported_.erase(it);
+      } else {
+        ++it;
       }
     }
     if (found_any_ && (!sector_ || env_.knowledge->found(type_) >= env_.knowledge->total(type_))) {
@@ -175,6 +208,17 @@ class FindObjectPlan final : public Plan {
   /// A block this close outside the sector (its centre as the sonar estimates it, which can be
   /// 0.29 m off) still counts as inside, so that a block on a border is claimed by either side.
   static constexpr double kSectorMargin = 0.5;
+
+  /// Raises foundX(block, at) and remembers the block as covered (its task is in this robot's
+  /// own goals from now on).
+  void report(caps::BlockId block, Vec2 at) {
+    env_.events->raise(std::string("found") + letter(type_),
+                       {{"object", std::to_string(block.value)},
+                        {"x", formatNumber(at.x)},
+                        {"y", formatNumber(at.y)}});
+    covered_.insert(block.value);
+    found_any_ = true;
+  }
 
   /// Sector `n` (1-based) of `count`: the search area cut into `count` pieces of about equal
   /// area, as square as the area allows (rows of near-equal numbers of columns). Empty when
@@ -290,6 +334,14 @@ class FindObjectPlan final : public Plan {
   /// While set: the part of the search area this task sweeps first, and where it claims blocks.
   std::optional<physics::Rect> sector_;
   bool found_any_ = false;  ///< This task has reported a block.
+  /// Where and when this task first saw a block of its type that someone had identified but
+  /// that no task it knows of covers, by block id.
+  struct Sighting {
+    Vec2 at;
+    core::Turn since = 0;
+  };
+  std::map<std::uint32_t, Sighting> unreported_;
+  std::set<std::uint32_t> covered_;  ///< Blocks known to be covered by a task (or reported).
 };
 
 // ---------------------------------------------------------------------------------------------

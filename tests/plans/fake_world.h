@@ -16,6 +16,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -552,8 +553,12 @@ class FakeKnowledge final : public MissionKnowledge {
  public:
   int total(BlockType t) const override { return totals[static_cast<std::size_t>(t)]; }
   int found(BlockType t) const override { return founds[static_cast<std::size_t>(t)]; }
+  bool covered(BlockType, caps::BlockId block) const override {
+    return covered_blocks.contains(block.value);
+  }
   std::array<int, 3> totals{0, 0, 0};
   std::array<int, 3> founds{0, 0, 0};
+  std::set<std::uint32_t> covered_blocks;  ///< Blocks a task the robot knows of is about.
 };
 
 struct RaisedEvent {

@@ -90,7 +90,8 @@ TEST_CASE("find-object-A ignores B, C and identified A blocks, and keeps searchi
   const std::uint32_t b = rig.world.addBlock(BlockType::B, {8.0, 4.0});
   const std::uint32_t c = rig.world.addBlock(BlockType::C, {6.0, 6.0});
   const std::uint32_t a = rig.world.addBlock(BlockType::A, {4.5, 3.0});
-  rig.world.block(a).identified = true;  // someone else found this one
+  rig.world.block(a).identified = true;    // someone else found this one
+  rig.knowledge.covered_blocks.insert(a);  // and its Push-object-A is known
   auto plan = rig.make("Find-object-A");
   plan->start(task("Find-object-A", {{"n", "2"}}));
 
@@ -106,6 +107,46 @@ TEST_CASE("find-object-A ignores B, C and identified A blocks, and keeps searchi
   CHECK_FALSE(rig.world.block(c).identified);
   CHECK(farthest > 1.0);  // it wanders rather than standing still
   CHECK(plan->estimateRemaining() > 0);
+}
+
+TEST_CASE(
+    "find-object-A reports again, where it saw it, an identified A that no task it knows of "
+    "covers once kReportAgainTurns have passed since it first saw it") {
+  Rig rig({6.0, 4.0});
+  rig.knowledge.totals = {1, 0, 0};
+  rig.world.addBlock(BlockType::B, {1.0, 1.0});  // so that the A's id is not 0
+  const Vec2 at{8.0, 4.0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, at);
+  rig.world.block(a).identified = true;  // its finder died with the report
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "1"}}));
+
+  // In view from the first turn: watched, not yet reported.
+  CHECK(rig.run(*plan, kReportAgainTurns) == PlanStatus::kRunning);
+  CHECK(rig.events.events.empty());
+  CHECK(rig.run(*plan, 1) == PlanStatus::kAchieved);
+  REQUIRE(rig.events.events.size() == 1);
+  const RaisedEvent& e = rig.events.events[0];
+  CHECK(e.name == "foundA");
+  CHECK(e.turn == kReportAgainTurns);
+  CHECK(e.params.at("object") == std::to_string(a));
+  CHECK(dist(reported(e), at) < 0.15);
+}
+
+TEST_CASE(
+    "find-object-A does not report an identified A again once a task it knows of covers it, "
+    "however long it watched it uncovered") {
+  Rig rig({6.0, 4.0});
+  rig.knowledge.totals = {1, 0, 0};
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {8.0, 4.0});
+  rig.world.block(a).identified = true;
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "1"}}));
+
+  CHECK(rig.run(*plan, kReportAgainTurns - 10) == PlanStatus::kRunning);
+  rig.knowledge.covered_blocks.insert(a);  // the report reached this robot late
+  CHECK(rig.run(*plan, 3 * kReportAgainTurns) == PlanStatus::kRunning);
+  CHECK(rig.events.events.empty());
 }
 
 TEST_CASE("find-object-A is achieved at once, raising nothing, when every A is already found") {

@@ -37,6 +37,10 @@ class CentralPlanner final : public TeamAllocator {
   void released(const std::string& robot, const core::TaskId& task, bool unachievable);
   /// How many instances of `spec` the planner's tree holds (e.g. Push-object-A: blocks found).
   std::size_t instances(org::SpecId spec) const;
+  /// Whether the planner's tree has an instance of `spec` whose `param` is `value`.
+  bool knowsInstance(org::SpecId spec, std::string_view param, std::string_view value) const {
+    return hasInstance(tree_, spec, param, value);
+  }
 
  private:
   struct Member {
@@ -74,6 +78,10 @@ class CentralMember final : public Allocator {
   }
   void recovered() override {}
   std::size_t instances(org::SpecId spec) const override { return planner_.instances(spec); }
+  bool knowsInstance(org::SpecId spec, std::string_view param,
+                     std::string_view value) const override {
+    return planner_.knowsInstance(spec, param, value);
+  }
 
  private:
   CentralPlanner& planner_;

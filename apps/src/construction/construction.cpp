@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 
+#include "allocator.h"
 #include "application.h"
 #include "collbing/app/construction/oracle.h"
 #include "collbing/app/simulation.h"
@@ -21,30 +22,43 @@ constexpr std::array<physics::BlockType, 3> kTypes = {physics::BlockType::A, phy
                                                       physics::BlockType::C};
 
 /// The blocks of each type in the scenario (the seed's LoadScenarioPlan reads them from the
-/// environment) and how many of a type the team has found: the Push-object-X goals the robot's
-/// allocator knows.
+/// environment), how many of a type the team has found (the Push-object-X goals the robot's
+/// allocator knows) and which blocks its goals are about (Push-object-X and Add-object-X by
+/// their object parameter).
 class ConstructionKnowledge final : public plans::MissionKnowledge {
  public:
-  ConstructionKnowledge(const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances)
-      : instances_(std::move(instances)) {
-    for (const char* g : {"Push-object-A", "Push-object-B", "Push-object-C"}) {
-      push_specs_.push_back(scenario.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
-    }
+  ConstructionKnowledge(const Scenario& scenario, std::function<const Allocator&()> allocator)
+      : allocator_(std::move(allocator)) {
+    const auto spec = [&](std::string_view kind, char type) {
+      return scenario.goals.find(std::string(kind) + type).value_or(static_cast<org::SpecId>(-1));
+    };
     for (physics::BlockType t : kTypes) {
-      totals_[static_cast<std::size_t>(t)] = scenario.environment.count(t);
+      const auto i = static_cast<std::size_t>(t);
+      const char type = static_cast<char>('A' + static_cast<int>(t));
+      push_specs_[i] = spec("Push-object-", type);
+      add_specs_[i] = spec("Add-object-", type);
+      totals_[i] = scenario.environment.count(t);
     }
   }
   int total(physics::BlockType type) const override {
     return totals_[static_cast<std::size_t>(type)];
   }
   int found(physics::BlockType type) const override {
-    return static_cast<int>(instances_(push_specs_[static_cast<std::size_t>(type)]));
+    return static_cast<int>(allocator_().instances(push_specs_[static_cast<std::size_t>(type)]));
+  }
+  bool covered(physics::BlockType type, physics::BlockId block) const override {
+    const auto i = static_cast<std::size_t>(type);
+    const std::string object = std::to_string(block.value);
+    const Allocator& a = allocator_();
+    return a.knowsInstance(push_specs_[i], "object", object) ||
+           a.knowsInstance(add_specs_[i], "object", object);
   }
 
  private:
-  std::function<std::size_t(org::SpecId)> instances_;
-  std::vector<org::SpecId> push_specs_;  // Push-object-A/B/C spec ids (for found())
-  std::array<int, 3> totals_{};          // blocks of each type in the scenario (for total())
+  std::function<const Allocator&()> allocator_;
+  std::array<org::SpecId, 3> push_specs_{};  // Push-object-A/B/C spec ids (found(), covered())
+  std::array<org::SpecId, 3> add_specs_{};   // Add-object-A/B/C spec ids (covered()); none for A
+  std::array<int, 3> totals_{};              // blocks of each type in the scenario (total())
 };
 
 class Construction final : public Application {
@@ -89,8 +103,8 @@ class Construction final : public Application {
   }
 
   std::unique_ptr<plans::MissionKnowledge> knowledge(
-      const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances) const override {
-    return std::make_unique<ConstructionKnowledge>(scenario, std::move(instances));
+      const Scenario& scenario, std::function<const Allocator&()> allocator) const override {
+    return std::make_unique<ConstructionKnowledge>(scenario, std::move(allocator));
   }
 
   /// Load-scenario's events: loadA(n) for n = 1..count(A), then loadB(n), then loadC(n).
@@ -122,6 +136,14 @@ class Construction final : public Application {
     return "no progress for " + std::to_string(window) +
            " turns (no block came closer to its place, none was found or placed, no task "
            "reached a new state, no search covered new ground): " +
+           describeStuck(world, robots, placed, 0b111);
+  }
+  std::string whySearchedOnly(const physics::World& world,
+                              const std::vector<std::unique_ptr<Robot>>& robots, int placed,
+                              core::Turn window) const override {
+    return "nothing but searching for " + std::to_string(window) +
+           " turns (the searches swept on, but no block was found, came closer to its place or "
+           "was placed, and no other task reached a new state): " +
            describeStuck(world, robots, placed, 0b111);
   }
   /// A Find-object-X task: its plan sweeps the search area.

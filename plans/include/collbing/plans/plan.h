@@ -48,13 +48,19 @@ struct PlanCapabilities {
 };
 
 /// What the robot knows about the mission: the scenario's object counts (the seed's
-/// LoadScenarioPlan reads them from the environment) and, from its own organization replica,
-/// how many distinct objects of a type the team has found so far.
+/// LoadScenarioPlan reads them from the environment) and, from its own organization replica
+/// (its own plans' events and what it heard by radio, never the world), how many distinct
+/// objects of a type the team has found so far and which blocks the team's tasks are about.
 class MissionKnowledge {
  public:
   virtual ~MissionKnowledge() = default;
   virtual int total(BlockType type) const = 0;
   virtual int found(BlockType type) const = 0;
+  /// Whether a task this robot knows of is about `block` of type `type` (construction: a
+  /// Push-object-X or Add-object-X goal whose object is `block`). A block some searcher
+  /// identified that no known task covers was reported by a robot that died, or its report was
+  /// lost (FindObjectPlan reports it again).
+  virtual bool covered(BlockType type, caps::BlockId block) const = 0;
 };
 
 /// Where plans raise goal events (foundA, adjacentB, loadA, ...) for the task they execute.
@@ -73,6 +79,13 @@ inline constexpr int kNoProgressTurns = 1200;
 /// A delivery plan that cannot see its block searches rings around where it last saw it for at
 /// most this many turns (rings out to about 8 m), then reports the block unreachable.
 inline constexpr int kSearchTurns = 2000;
+/// A searcher that sees a block of its type that someone identified before, but that no task
+/// it knows of covers, reports the block again once it has stayed so for this many turns since
+/// it first saw it (the finder died with its report, or the report was lost). Long enough that
+/// a report that did get out reaches it first: a DEMiR-CF task nobody executes is auctioned
+/// again every 25 turns and an executed one announced every 5, so 40 chances at least; all 40
+/// lost at loss 0.75 is 1 in 100,000.
+inline constexpr int kReportAgainTurns = 1000;
 
 /// Numbers plans need about the body and the world. Units: m, m/s, turns.
 struct PlanSettings {
