@@ -47,6 +47,12 @@ ProgressWatch::ProgressWatch(const physics::World& world, core::Turn window)
     best_.push_back(potential(world, b));
     identified_ += world.identified(b) ? 1 : 0;
   }
+  const double pass = area_.width() * area_.height() /
+                      (kSweepWidth * kSweepSpeed * world.environment().physics.turn_seconds);
+  search_window_ = window_ <= 0
+                       ? 0
+                       : std::max(kSearchOnlyWindows * window_,
+                                  static_cast<core::Turn>(std::ceil(kSearchOnlyPasses * pass)));
   cols_ = std::max(1, static_cast<int>(std::ceil(area_.width() / kSquare)));
   rows_ = std::max(1, static_cast<int>(std::ceil(area_.height() / kSquare)));
 }
@@ -137,7 +143,7 @@ bool ProgressWatch::stalled(const physics::World& world, int placed, int achieve
   if (window_ <= 0) {
     return false;
   }
-  only_searching_ = now - last_progress_ < window_ && now - last_work_ >= searchWindow();
+  only_searching_ = now - last_progress_ < window_ && now - last_work_ >= search_window_;
   return now - last_progress_ >= window_ || only_searching_;
 }
 

@@ -25,11 +25,13 @@ namespace collbing::app::detail {
 /// one that goes over the same ground again is not. A run with no progress for `window` turns
 /// cannot progress any more.
 ///
-/// Searching alone does not keep a run going for ever: a run in which, for kSearchOnlyWindows x
-/// `window` turns, nothing progressed but the searches (their new squares, the states of their
-/// Find tasks) is stalled too (onlySearching()): every search starts its sweep anew, so
-/// searchers whose Find tasks are traded among them, or that start over, sweep new ground for
-/// ever while nothing is left to find (a block whose report died with its finder).
+/// Searching alone does not keep a run going for ever: a run in which, for searchWindow() turns,
+/// nothing progressed but the searches (their new squares, the states of their Find tasks) is
+/// stalled too (onlySearching()). Every search starts its sweep anew, so searchers whose Find
+/// tasks are traded among them, or that start over, sweep new ground for ever while nothing is
+/// left to find (a block whose report died with its finder). The bound is the larger of
+/// kSearchOnlyWindows windows and kSearchOnlyPasses passes of one searcher over the search area
+/// (kSweepWidth wide at kSweepSpeed): 6,000 turns for the default scenario (a pass: 703 turns).
 ///
 /// Cheap at any team size: the (task, state) pairs seen are one bit mask per task, the blocks
 /// are looked at every kBlockPeriod turns (and never again once in place), and a searcher costs
@@ -40,8 +42,13 @@ class ProgressWatch {
   static constexpr double kSquare = 2.0;
   /// The blocks are looked at every this many turns.
   static constexpr core::Turn kBlockPeriod = 10;
-  /// A run in which nothing but searching progressed for this many windows is stalled.
+  /// A run in which nothing but searching progressed for this many windows, and for this many
+  /// passes of one searcher over the search area, is stalled.
   static constexpr core::Turn kSearchOnlyWindows = 2;
+  static constexpr int kSearchOnlyPasses = 3;
+  /// The Find plans' sweep: a strip 4 m wide (their squares) at cruise speed, m and m/s.
+  static constexpr double kSweepWidth = 4.0;
+  static constexpr double kSweepSpeed = 0.8;
 
   ProgressWatch(const physics::World& world, core::Turn window);
 
@@ -56,8 +63,9 @@ class ProgressWatch {
   /// progress but the searches'. REQUIRES: called once per turn.
   bool stalled(const physics::World& world, int placed, int achieved);
   core::Turn window() const { return window_; }
-  /// kSearchOnlyWindows x window().
-  core::Turn searchWindow() const { return kSearchOnlyWindows * window_; }
+  /// max(kSearchOnlyWindows x window(), kSearchOnlyPasses x one searcher's pass over the
+  /// search area); 0 when window() is.
+  core::Turn searchWindow() const { return search_window_; }
   /// Whether the last stalled() that said true did so because only the searches progressed.
   bool onlySearching() const { return only_searching_; }
 
@@ -65,6 +73,7 @@ class ProgressWatch {
   double potential(const physics::World& world, physics::BlockId block) const;
 
   core::Turn window_;
+  core::Turn search_window_ = 0;
   core::Turn last_progress_ = 0;
   core::Turn last_work_ = 0;  ///< The last progress that was not a search's.
   bool only_searching_ = false;

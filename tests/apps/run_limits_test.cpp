@@ -138,14 +138,57 @@ TEST_CASE("a search that still sweeps new squares is progress, going over its ow
   physics::World world = quietWorld();
   app::detail::ProgressWatch watch(world, 100);
   watch.searchStarted(0);
-  // A new 2 m square every 50 turns, 25 squares in all (turns 1..1250): never stalled.
+  // A new 2 m square every 30 turns, 25 squares in all (turns 1..750): never stalled.
   const auto sweep = [](core::Turn t) {
-    const int square = std::min<int>(24, static_cast<int>((t - 1) / 50));
+    const int square = std::min<int>(24, static_cast<int>((t - 1) / 30));
     return physics::Vec2{1.0 + 2.0 * (square % 5), 1.0 + 2.0 * (square / 5)};
   };
-  CHECK(firstStall(world, watch, 1250, sweep) == 0);
-  // The sweep is over: the last square was entered at turn 1201, stalled 100 turns later.
-  CHECK(firstStall(world, watch, 200, sweep) == 1301);
+  CHECK(firstStall(world, watch, 750, sweep) == 0);
+  // The sweep is over: the last square was entered at turn 721, stalled 100 turns later.
+  CHECK(firstStall(world, watch, 200, sweep) == 821);
+  CHECK_FALSE(watch.onlySearching());
+}
+
+TEST_CASE(
+    "a run in which nothing but searching progresses ends after three passes of one searcher "
+    "over the search area, or two windows if longer") {
+  // The 10 m x 10 m search area: a pass 4 m wide at 0.8 m/s, 0.1 s turns is 312.5 turns.
+  physics::World world = quietWorld();
+  app::detail::ProgressWatch watch(world, 100);
+  CHECK(watch.searchWindow() == 938);
+  CHECK(app::detail::ProgressWatch(world, 1000).searchWindow() == 2000);
+  CHECK(app::detail::ProgressWatch(world, 0).searchWindow() == 0);
+  // A search that starts over after every 25 squares (30 turns each): always new ground.
+  const auto resweep = [&](core::Turn t) {
+    const int square = static_cast<int>(((t - 1) / 30) % 25);
+    if ((t - 1) % 750 == 0) {
+      watch.searchStarted(0);
+    }
+    return physics::Vec2{1.0 + 2.0 * (square % 5), 1.0 + 2.0 * (square / 5)};
+  };
+  // Its Find task's states are no work either.
+  watch.taskState(core::TaskId{"Find-object-A(n=1)"}, core::TaskState::kSelfInexec, 0, true);
+  CHECK(firstStall(world, watch, 400, resweep) == 0);
+  watch.taskState(core::TaskId{"Find-object-A(n=1)"}, core::TaskState::kSelfAuctioned, 400, true);
+  CHECK(firstStall(world, watch, 2000, resweep) == 938);
+  CHECK(watch.onlySearching());
+}
+
+TEST_CASE("a task other than a search reaching a new state restarts the search-only bound") {
+  physics::World world = quietWorld();
+  app::detail::ProgressWatch watch(world, 100);
+  const auto resweep = [&](core::Turn t) {
+    const int square = static_cast<int>(((t - 1) / 30) % 25);
+    if ((t - 1) % 750 == 0) {
+      watch.searchStarted(0);
+    }
+    return physics::Vec2{1.0 + 2.0 * (square % 5), 1.0 + 2.0 * (square / 5)};
+  };
+  CHECK(firstStall(world, watch, 500, resweep) == 0);
+  watch.taskState(core::TaskId{"Push-object-A(object=0,x=5,y=2)"}, core::TaskState::kSelfAuctioned,
+                  500);
+  CHECK(firstStall(world, watch, 2000, resweep) == 1438);
+  CHECK(watch.onlySearching());
 }
 
 TEST_CASE("a search that starts over counts its squares again") {
