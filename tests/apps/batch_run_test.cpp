@@ -208,3 +208,50 @@ TEST_CASE("a sweep with bad input runs nothing and says why") {
   CHECK(missing.diagnostics.mentions("no/such/environment.xml"));
   CHECK_FALSE(std::filesystem::exists(dir.file("r.csv")));
 }
+
+namespace {
+
+/// Runs the row of `experiment` with these scenario label, allocator (the file's or another,
+/// as `--allocator` gives it), failure setting, loss and seed, as `collbing batch` does (robots
+/// shuffled, failures chosen per seed).
+ResultRow runRow(const std::string& experiment, const RunKey& key) {
+  const auto load = loadExperiment(experiment);
+  REQUIRE(load.sweep);
+  Sweep sweep = *load.sweep;
+  sweep.allocators = {key.allocator};
+  const auto runs = expandSweep(sweep);
+  const auto run = std::find_if(runs.begin(), runs.end(), [&](const RunSpec& r) {
+    return r.key.scenario == key.scenario && r.key.allocator == key.allocator &&
+           r.key.failures == key.failures && r.key.loss == key.loss && r.key.seed == key.seed;
+  });
+  REQUIRE(run != runs.end());
+  ScenarioCache cache;
+  REQUIRE(prepareRuns(sweep, {*run}, cache).ok());
+  return executeRun(sweep, *run, cache);
+}
+
+}  // namespace
+
+TEST_CASE(
+    "sweep rows whose finder died with its report, or whose report was lost, complete: the "
+    "block is reported again") {
+  struct Row {
+    const char* experiment;
+    RunKey key;
+    const char* schedule;
+    int blocks;
+  };
+  const std::vector<Row> rows{
+      {"configs/experiments/random-placement.xml", {"random", "cbba", "1", 0.75, 9}, "ac2@142", 7},
+      // scale.xml's allocators are DEMiR-CF and the baseline; the sweep adds CBBA by --allocator.
+      {"configs/experiments/scale.xml", {"r06", "cbba", "2", 0.75, 9}, "ac2@142;searcher1@464", 7},
+  };
+  for (const Row& r : rows) {
+    const ResultRow row = runRow(r.experiment, r.key);
+    INFO(r.experiment << " " << r.key.scenario << " " << r.key.allocator << " seed " << r.key.seed
+                      << ": " << row.summary.turns << " turns; " << row.summary.reason);
+    CHECK(row.schedule == r.schedule);
+    CHECK(row.summary.completed);
+    CHECK(row.summary.blocks_placed == r.blocks);
+  }
+}

@@ -231,3 +231,15 @@ TEST_CASE("runs of the seed's design that stalled near dead robots complete") {
     CHECK(s.blocks_placed == 7);
   }
 }
+
+TEST_CASE(
+    "a run of the seed's design whose finder died with its report completes: the block is "
+    "reported again") {
+  // ac1 found B block 4 at turn 133 and died at 134, before its report reached anyone: the
+  // searchers skipped the claimed block and swept to the turn limit. Reported again at 1831.
+  const std::vector<FailureSpec> fails{{"ac1", 134, {}}, {"searcher2", 340, {}}};
+  const RunSummary s = runDefault("demircf", 22, 0.5, fails);
+  INFO(s.turns << " turns; " << s.reason);
+  CHECK(s.completed);
+  CHECK(s.blocks_placed == 7);
+}

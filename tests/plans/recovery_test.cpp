@@ -4,6 +4,7 @@
 // time so that DEMiR-CF can auction the task again.
 #include <doctest/doctest.h>
 
+#include <optional>
 #include <set>
 #include <string>
 
@@ -273,4 +274,62 @@ TEST_CASE("a block lost near its destination is found by searching the destinati
   CAPTURE(found_after);
   CHECK(found_after > 0);
   CHECK(found_after < 400);
+}
+
+TEST_CASE(
+    "a push-aside puts its block down where no robot stands within 1.3 m, not beside another "
+    "dead robot") {
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {1, 0, 0};  // one A: cell 0 is the only cell of its layer
+  const std::uint32_t blocker = rig.world.addRobot({4.0, 9.2});  // dead on cell 0's staging point
+  // The blocker is pushed east from (3.38, 9.35); the first put-down point, a metre behind that
+  // and 2.2 m further out, is (2.38, 7.15): this dead robot stands 0.45 m from it.
+  const std::uint32_t beside = rig.world.addRobot({2.4, 7.6});
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {7.0, 5.0});
+  auto plan = startDeliver(rig, "Push-object-A", a, {7.0, 5.0});
+  std::optional<Vec2> robot_at;  // where the carrier stood when it put the block down
+  std::optional<Vec2> block_at;
+  rig.run(*plan, kLongEnough, [&] {
+    if (plan->phase() == "push aside" && rig.prod.drops == 1) {
+      robot_at = rig.pos();
+      block_at = rig.world.block(a).pos;
+    }
+    return robot_at.has_value();
+  });
+  REQUIRE(robot_at.has_value());
+  // The carrier drops the block within 0.2 m of the put-down point.
+  CHECK(dist(*robot_at, rig.world.robot(beside).pos) >= 1.3 - 0.2);
+  CHECK(dist(*robot_at, rig.world.robot(blocker).pos) >= 1.3 - 0.2);
+  // Room for a robot (0.5 m) between the block (half of 0.4 m) and the dead robot (a radius).
+  CHECK(dist(*block_at, rig.world.robot(beside).pos) >= 0.2 + 0.5 + 0.25);
+}
+
+TEST_CASE(
+    "a carrier that reaches the staging point holding its block by its side regrips it in the "
+    "open before docking, and the neighbouring cell's block is not shoved") {
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t placed = rig.world.addBlock(BlockType::A, {4.0, 10.5});  // cell 0
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {7.0, 5.0});
+  auto plan = startDeliver(rig, "Push-object-A", a, {7.0, 5.0});
+  // On its way the block slips to the prod's side: 0.3 m along the row from the robot's centre
+  // (askew: more than 0.25 m).
+  bool slipped = false;
+  bool regripped = false;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    if (!slipped && plan->phase() == "carry") {
+      rig.me().held_offset = {0.3, 0.36};
+      slipped = true;
+    }
+    regripped = regripped || (slipped && plan->phase() == "regrip");
+    return false;
+  });
+  CHECK(s == PlanStatus::kAchieved);
+  CHECK(slipped);
+  CHECK(regripped);
+  CHECK(rig.prod.drops == 2);  // the regrip's and the dock's
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 1);
+  CHECK(dist(rig.world.block(a).pos, rig.geometry(StructureKind::Building).cellCentre(1)) < 0.06);
+  CHECK(rig.world.block(placed).shoved < 0.02);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, placed) == 0);
 }
