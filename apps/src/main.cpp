@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
          "--stall-turns", options.stall_turns,
          "end the run (exit 1) when no block came 0.5 m closer to its place, none was "
          "found or placed, no task reached a new state and no search covered new ground for "
-         "this many turns; 0: never "
+         "this many turns, or when nothing but the searches progressed for twice as long (at "
+         "least three passes of one searcher over the search area); 0: never "
          "(default: max(3000, the plans' give-up time + 1000) = " +
              std::to_string(app::defaultStallTurns()) + ")")
       ->check(CLI::NonNegativeNumber);
