@@ -9,8 +9,11 @@ function(collbing_add_test_suite name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE collbing_test_main)
   collbing_target_defaults(${name})
+  # A test case whose filter matches nothing (a ';' in its name splits it in two) would run
+  # zero cases and pass: such a run fails instead.
   doctest_discover_tests(${name} TEST_PREFIX "${name}: "
-                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+                         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                         PROPERTIES FAIL_REGULAR_EXPRESSION "test cases: 0 ")
 endfunction()
 
 foreach(module core organization physics capabilities plans render apps browser)

@@ -371,7 +371,7 @@ TEST_CASE("an achieved task leaves every table and every later message lists it"
   }
 }
 
-TEST_CASE("a silent agent's tasks are re-bid after `silence` turns; it re-enters on recovery") {
+TEST_CASE("a silent agent's tasks are re-bid after `silence` turns and it re-enters on recovery") {
   CbbaConfig config = everyRound();
   config.silence = 5;
   config.bundle_size = 1;

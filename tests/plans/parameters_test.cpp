@@ -2,6 +2,8 @@
 // type names goal models use, and the declarations of the built-in plans.
 #include "collbing/plans/parameters.h"
 
+#include <string_view>
+
 #include <doctest/doctest.h>
 
 #include "collbing/plans/registry.h"
@@ -55,19 +57,22 @@ TEST_CASE("declarations read as name: type with optional ones marked") {
   CHECK(describe({}).empty());
 }
 
-TEST_CASE("every delivery plan reads object, x and y; load and find plans read nothing") {
+TEST_CASE(
+    "every delivery plan reads object, x and y, a find plan its optional n, and load nothing") {
   const auto& reg = PlanRegistry::builtin();
-  for (const char* goal :
+  for (std::string_view goal :
        {"Push-object-A", "Push-object-B", "Push-object-C", "Add-object-B", "Add-object-C"}) {
     CAPTURE(goal);
     REQUIRE(reg.find(goal) != nullptr);
     CHECK(describe(reg.find(goal)->params) == "object: integer, x: number, y: number");
   }
-  for (const char* goal : {"Load-scenario", "Find-object-A", "Find-object-B", "Find-object-C"}) {
+  for (std::string_view goal : {"Find-object-A", "Find-object-B", "Find-object-C"}) {
     CAPTURE(goal);
     REQUIRE(reg.find(goal) != nullptr);
-    CHECK(reg.find(goal)->params.empty());
+    CHECK(describe(reg.find(goal)->params) == "n?: integer");
   }
+  REQUIRE(reg.find("Load-scenario") != nullptr);
+  CHECK(reg.find("Load-scenario")->params.empty());
 }
 
 TEST_CASE("a registry of one's own takes a plan by name and makes it with its declarations") {
