@@ -106,7 +106,7 @@ class WorldSonar final : public Sonar {
       directions_.push_back(physics::unitAt(angles_.back()));
     }
   }
-  std::vector<SonarReading> scan() const override {
+  const std::vector<SonarReading>& scan() const override {
     // A plan and its navigator both scan in one turn: the world has not changed in between.
     if (scanned_ && world_.version() == scanned_at_) {
       return last_;

@@ -15,8 +15,8 @@ using physics::length;
 using physics::normalized;
 using physics::perpendicular;
 
-std::vector<caps::StructureStatus*> structures(const PlanCapabilities& caps) {
-  std::vector<caps::StructureStatus*> out;
+Structures structures(const PlanCapabilities& caps) {
+  Structures out;
   for (caps::StructureStatus* st : {caps.building, caps.b_tower, caps.c_tower}) {
     if (st != nullptr && st->cellCount() > 0) {
       out.push_back(st);

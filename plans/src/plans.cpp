@@ -101,7 +101,7 @@ class FindObjectPlan final : public Plan {
       nav_.stop();
       return PlanStatus::kAchieved;
     }
-    const auto scan = env_.caps.sonar->scan();
+    const auto& scan = env_.caps.sonar->scan();
     // The ray hits the block's face: its centre lies about half a block further on (exactly so
     // only for a ray meeting the face square on).
     const auto centreOf = [&](const caps::SonarReading& r) {

@@ -395,12 +395,12 @@ class FakeSonar final : public caps::Sonar {
  public:
   FakeSonar(FakeWorld& w, std::uint32_t r, int rays = 16, double range = 3.0)
       : w_(w), r_(r), rays_(rays), range_(range) {}
-  std::vector<caps::SonarReading> scan() const override {
-    std::vector<caps::SonarReading> out;
+  const std::vector<caps::SonarReading>& scan() const override {
+    last_.clear();
     for (int i = 0; i < rays_; ++i) {
-      out.push_back(w_.castRay(r_, 2.0 * std::numbers::pi * i / rays_, range_));
+      last_.push_back(w_.castRay(r_, 2.0 * std::numbers::pi * i / rays_, range_));
     }
-    return out;
+    return last_;
   }
   int rayCount() const override { return rays_; }
   double range() const override { return range_; }
@@ -410,6 +410,7 @@ class FakeSonar final : public caps::Sonar {
   std::uint32_t r_;
   int rays_;
   double range_;
+  mutable std::vector<caps::SonarReading> last_;
 };
 
 class FakeBlobFinder final : public caps::BlobFinder {

@@ -24,8 +24,9 @@ class Sonar {
  public:
   virtual ~Sonar() = default;
   /// One reading per ray, ray 0 first. The robot's own body and the block it holds are not
-  /// seen.
-  virtual std::vector<SonarReading> scan() const = 0;
+  /// seen. The readings are the sonar's own: valid until its next scan() (copy them to keep
+  /// them longer), so that a scan allocates nothing.
+  virtual const std::vector<SonarReading>& scan() const = 0;
   virtual int rayCount() const = 0;
   /// Range of every ray, m.
   virtual double range() const = 0;
