@@ -82,6 +82,45 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   };
   std::vector<Pair> pairs;
   const auto& views = models_.agentViews();
+  // The idle agents and their cost contexts, made once (not once per task): the pairs and
+  // their costs are the same as building a context per pair.
+  const Turn now = ctx_.now();
+  std::vector<const AgentView*> idle;
+  std::vector<CostContext> contexts;
+  for (const auto& v : views) {
+    if (v.state != AgentState::kIdle) {
+      continue;
+    }
+    idle.push_back(&v);
+    CostContext c;
+    c.agent = v.id;
+    c.location = v.location;
+    c.others = &views;
+    c.now = now;
+    contexts.push_back(std::move(c));
+  }
+  // Which idle agents can do a task, per list of required capabilities: tasks of one kind
+  // share one list (CapabilitySet is copy on write), so containsAll runs once per agent and
+  // distinct list, not once per pair.
+  struct Capable {
+    const void* required;
+    std::vector<char> by_agent;
+  };
+  std::vector<Capable> capable;
+  const auto capableOf = [&](const CapabilitySet& required) -> const std::vector<char>& {
+    const void* key = &required.items();
+    for (const Capable& c : capable) {
+      if (c.required == key) {
+        return c.by_agent;
+      }
+    }
+    Capable c{key, std::vector<char>(idle.size())};
+    for (std::size_t a = 0; a < idle.size(); ++a) {
+      c.by_agent[a] = idle[a]->capabilities.containsAll(required) ? 1 : 0;
+    }
+    capable.push_back(std::move(c));
+    return capable.back().by_agent;
+  };
   for (const auto& e : eligible) {
     if (!isFree(e.model->state) || taken.count(&e.model->task.id) != 0) {
       continue;
@@ -89,16 +128,13 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     if (!self_busy) {
       pairs.push_back({e.cost, &e.model->task.id, &ctx_.self, e.model});
     }
-    for (const auto& v : views) {
-      if (v.state != AgentState::kIdle || !v.capabilities.containsAll(e.model->task.required)) {
+    const std::vector<char>& can = capableOf(e.model->task.required);
+    for (std::size_t a = 0; a < idle.size(); ++a) {
+      if (can[a] == 0) {
         continue;
       }
-      CostContext c;
-      c.agent = v.id;
-      c.location = v.location;
-      c.others = &views;
-      c.now = ctx_.now();
-      pairs.push_back({ctx_.costs.getCost(e.model->task, c), &e.model->task.id, &v.id, e.model});
+      pairs.push_back({ctx_.costs.getCost(e.model->task, contexts[a]), &e.model->task.id,
+                       &idle[a]->id, e.model});
     }
   }
   // Cheapest first, lazily: a heap gives the pairs in order and lets the caller that only
