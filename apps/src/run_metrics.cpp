@@ -1,20 +1,31 @@
 #include "run_metrics.h"
 
-#include <map>
+#include <algorithm>
 
 namespace collbing::app::detail {
 
 const std::vector<std::pair<core::TaskId, int>>& RunMetrics::countOverlaps(
     const std::vector<std::unique_ptr<Robot>>& robots) {
   began_.clear();
-  std::map<core::TaskId, int> executing;
+  // The executing robots' task ids, sorted: equal ids are neighbours, in the id order a map
+  // of counts would give, without a node and an id copy per robot and turn.
+  executing_.clear();
   for (const auto& r : robots) {
     if (!r->failed() && r->executing()) {
-      ++executing[r->executing()->id];
+      executing_.push_back(&r->executing()->id);
     }
   }
+  std::sort(executing_.begin(), executing_.end(),
+            [](const core::TaskId* a, const core::TaskId* b) { return *a < *b; });
   std::set<core::TaskId> now_overlapping;
-  for (const auto& [id, n] : executing) {
+  for (std::size_t i = 0; i < executing_.size();) {
+    std::size_t j = i + 1;
+    while (j < executing_.size() && *executing_[j] == *executing_[i]) {
+      ++j;
+    }
+    const int n = static_cast<int>(j - i);
+    const core::TaskId& id = *executing_[i];
+    i = j;
     if (n > 1) {
       now_overlapping.insert(id);
       overlap_turns_ += n - 1;
@@ -24,7 +35,9 @@ const std::vector<std::pair<core::TaskId, int>>& RunMetrics::countOverlaps(
       }
     }
   }
-  overlapping_ = std::move(now_overlapping);
+  if (!now_overlapping.empty() || !overlapping_.empty()) {
+    overlapping_ = std::move(now_overlapping);
+  }
   return began_;
 }
 

@@ -32,6 +32,7 @@ class RunMetrics {
   std::set<core::TaskId> achieved_;
   std::set<core::TaskId> overlapping_;  // tasks in an overlap episode after the last turn
   std::vector<std::pair<core::TaskId, int>> began_;
+  std::vector<const core::TaskId*> executing_;  // scratch of countOverlaps
   int overlaps_ = 0;
   int overlap_turns_ = 0;
   int robots_failed_ = 0;
