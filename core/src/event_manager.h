@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <utility>
 
 #include "collbing/core/types.h"
@@ -51,14 +52,22 @@ class EventManager {
 
  private:
   using Name = std::pair<EventType, std::string>;
-  /// Orders names and looks them up by (type, string_view), so that a look-up does not copy
-  /// its key (task ids are longer than the short-string buffer).
-  struct NameLess {
+  /// Hashes and compares names as (type, string_view), so that a look-up does not copy its key
+  /// (task ids are longer than the short-string buffer). The name index is never iterated:
+  /// events run in queue_'s (turn, sequence) order, so a hash table changes no order.
+  struct NameHash {
+    using is_transparent = void;
+    template <class A>
+    std::size_t operator()(const A& a) const {
+      return std::hash<std::string_view>{}(std::string_view(a.second)) ^
+             (static_cast<std::size_t>(a.first) * 0x9e3779b97f4a7c15ull);
+    }
+  };
+  struct NameEqual {
     using is_transparent = void;
     template <class A, class B>
     bool operator()(const A& a, const B& b) const {
-      return a.first != b.first ? a.first < b.first
-                                : std::string_view(a.second) < std::string_view(b.second);
+      return a.first == b.first && std::string_view(a.second) == std::string_view(b.second);
     }
   };
   using NameView = std::pair<EventType, std::string_view>;
@@ -68,7 +77,7 @@ class EventManager {
     Callback fn;
   };
   std::map<Slot, Entry> queue_;
-  std::map<Name, Slot, NameLess> by_id_;
+  std::unordered_map<Name, Slot, NameHash, NameEqual> by_id_;
   std::uint64_t next_seq_ = 0;
 };
 
