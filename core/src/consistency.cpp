@@ -68,7 +68,8 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
   if (t == nullptr) {
     return Verdict::kConsistent;
   }
-  const TaskId id = t->task.id;
+  // References, not copies: task models are never erased, and `m` outlives the check.
+  const TaskId& id = t->task.id;
   const bool for_me = m.recipient.empty() || m.recipient == ctx_.self;
 
   // C1: a message that treats an achieved task as open gets a Warning(achieved).
@@ -104,7 +105,7 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
   const bool claims_auction =
       m.type == MessageType::kAuction ||
       (m.type == MessageType::kWarning && m.warning == WarningKind::kAuctionedBy);
-  const AgentId claimant = m.type == MessageType::kWarning ? m.subject : m.sender;
+  const AgentId& claimant = m.type == MessageType::kWarning ? m.subject : m.sender;
 
   if (claims_execution) {
     if (claimant == ctx_.self) {
