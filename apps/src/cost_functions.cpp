@@ -65,8 +65,22 @@ core::Task withPickupAt(const core::Task& task, core::Vec2 at) {
 }
 
 double RandomCost::getCost(const core::Task& task, const core::CostContext& c) const {
-  std::uint64_t h = core::Rng::deriveSeed(s_.seed, task.id.value);
-  h = core::Rng::deriveSeed(h, c.agent.value);
+  // DPTSS asks for one task's cost for agent after agent: the task's part of the seed is
+  // remembered per thread (robots may decide on several), keyed by what it depends on.
+  struct Last {
+    std::uint64_t seed = 0;
+    std::string task;
+    std::uint64_t h = 0;
+    bool valid = false;
+  };
+  thread_local Last last;
+  if (!last.valid || last.seed != s_.seed || last.task != task.id.value) {
+    last.seed = s_.seed;
+    last.task = task.id.value;
+    last.h = core::Rng::deriveSeed(s_.seed, task.id.value);
+    last.valid = true;
+  }
+  const std::uint64_t h = core::Rng::deriveSeed(last.h, c.agent.value);
   core::Rng r(h);
   const double busy =
       c.current_task != nullptr && c.current_task->id != task.id ? s_.busy_penalty : 0.0;
