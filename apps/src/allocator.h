@@ -10,6 +10,7 @@
 // docs/architecture.md, "Allocators", for adding one.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@
 #include "collbing/core/interfaces.h"
 #include "collbing/core/log_config.h"
 #include "collbing/core/message.h"
+#include "collbing/organization/control_component.h"
 #include "collbing/organization/goal_model.h"
 #include "collbing/organization/goal_tree.h"
 
@@ -120,6 +122,16 @@ class Allocator {
   /// The robot's plan raised `event(params)` while executing `task`.
   virtual void raised(const core::TaskId& task, const std::string& event,
                       const core::TaskParams& params) = 0;
+  /// The robot's plan raised `events`, in order, in one go. `record(k)` writes the trace record
+  /// of event k; it is called for each event before the allocator acts on that event (by
+  /// default: record(k), then raised() for each k in turn).
+  virtual void raisedAll(const core::TaskId& task, const org::EventList& events,
+                         const std::function<void(std::size_t)>& record) {
+    for (std::size_t k = 0; k < events.size(); ++k) {
+      record(k);
+      raised(task, events[k].first, events[k].second);
+    }
+  }
   /// The robot's plan achieved `task` (its plan has ended).
   virtual void achieved(const core::TaskId& task) = 0;
   /// The robot's plan gave up on `task` (it has ended): it is unachievable for this robot.

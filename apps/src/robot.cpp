@@ -264,6 +264,16 @@ void Robot::raise(std::string_view event, const core::TaskParams& params) {
   allocator_->raised(task_->id, std::string(event), params);
 }
 
+void Robot::raiseAll(const plans::GoalEventList& events) {
+  if (!task_) {
+    return;
+  }
+  // The trace records each event as raise() does, before the allocator acts on it.
+  allocator_->raisedAll(task_->id, events, [&](std::size_t k) {
+    events_.goalEvent(def_.name, *task_, events[k].first, events[k].second);
+  });
+}
+
 void Robot::broadcast(core::Message m) {
   events_.send(def_.name, id_, std::make_shared<const CoreRadioMessage>(std::move(m)));
 }

@@ -100,6 +100,7 @@ class Robot final : public org::ExecutionComponent,
   core::Turn estimate(const core::Task& task) override;
   // plans::GoalEvents
   void raise(std::string_view event, const core::TaskParams& params) override;
+  void raiseAll(const plans::GoalEventList& events) override;
   // core::MessageOutput
   void broadcast(core::Message m) override;
   /// Sends an allocator's own message (one that is no core::Message).

@@ -231,11 +231,12 @@ struct DEMiRCF::Impl {
     const std::optional<TaskId> was_current = models.current;
     models.current.reset();
     std::vector<TaskId> dropped;
-    for (const auto& [id, t] : models.tasks()) {
-      if ((t.state == TaskState::kSelfInexec || t.state == TaskState::kAwarded) && id != resume) {
-        dropped.push_back(id);
+    models.forEachTask([&](const TaskModel& t) {
+      if ((t.state == TaskState::kSelfInexec || t.state == TaskState::kAwarded) &&
+          t.task.id != resume) {
+        dropped.push_back(t.task.id);
       }
-    }
+    });
     for (const auto& id : dropped) {
       TaskModel* t = models.find(id);
       models.apply(id, TaskEvent::kSelfCanceled);
@@ -256,15 +257,15 @@ struct DEMiRCF::Impl {
         models.sendExecution(*t);
       }
     }
-    for (const auto& [id, t] : models.tasks()) {
+    models.forEachTask([&](const TaskModel& t) {
       if (t.state == TaskState::kOthersAuctioned) {
-        const TaskId tid = id;
+        const TaskId tid = t.task.id;
         events.schedule(ctx.now() + ctx.timing.auction_timeout, EventType::kAuctionTimeout,
-                        id.value, [this, tid] { models.apply(tid, TaskEvent::kAuctionTimeout); });
+                        tid.value, [this, tid] { models.apply(tid, TaskEvent::kAuctionTimeout); });
       } else if (t.state == TaskState::kOthersInexec) {
         models.scheduleExecutionTimeout(t);
       }
-    }
+    });
     models.restartCommsTimeouts();
     models.clearRelayHolds();  // their end events were cancelled; what it knew is stale anyway
     startCycles();
@@ -367,6 +368,18 @@ void DEMiRCF::newTask(const Task& task, TaskOrigin origin) {
   }
 }
 
+void DEMiRCF::newCommonTasks(std::shared_ptr<const CommonTasks> tasks) {
+  if (!tasks || tasks->tasks().empty()) {
+    return;
+  }
+  if (impl_->models.shareCommon(tasks)) {
+    return;
+  }
+  for (const Task& task : tasks->tasks()) {
+    newTask(task, TaskOrigin::kKnownToAll);
+  }
+}
+
 void DEMiRCF::taskAchieved(const TaskId& id, std::vector<Task> created) {
   TaskModel& t = impl_->expectTask(id);
   if (t.state == TaskState::kAchieved) {
@@ -459,9 +472,7 @@ std::optional<TaskView> DEMiRCF::task(const TaskId& id) const {
 
 std::vector<TaskView> DEMiRCF::tasks() const {
   std::vector<TaskView> out;
-  for (const auto& [id, t] : impl_->models.tasks()) {
-    out.push_back(viewOf(t));
-  }
+  impl_->models.forEachTask([&](const TaskModel& t) { out.push_back(viewOf(t)); });
   return out;
 }
 

@@ -13,19 +13,19 @@ Dptss::Dptss(const Context& ctx, const ModelManager& models, const AuctionManage
 std::vector<EligibleTask> Dptss::getEligibleTasks() const {
   std::vector<EligibleTask> out;
   const auto& views = models_.agentViews();
-  for (const auto& [id, t] : models_.tasks()) {
+  models_.forEachTask([&](const TaskModel& t) {
     if (t.local || t.excluded || !ctx_.canExecute(t.task)) {
-      continue;
+      return;
     }
-    const bool own_auction = t.state == TaskState::kSelfAuctioned && auctions_.isOpen(id);
+    const bool own_auction = t.state == TaskState::kSelfAuctioned && auctions_.isOpen(t.task.id);
     if (!isFree(t.state) && t.state != TaskState::kAwarded && !own_auction) {
-      continue;
+      return;
     }
     if (isFree(t.state) && models_.heldByRelay(t)) {
-      continue;  // a relayed claim on it may still stand (docs/demircf.md, relayed claims)
+      return;  // a relayed claim on it may still stand (docs/demircf.md, relayed claims)
     }
     out.push_back({&t, ctx_.ownCost(t.task, nullptr, &views)});
-  }
+  });
   return out;
 }
 

@@ -158,12 +158,64 @@ ModelManager::ModelManager(Context& ctx, EventManager& events) : ctx_(ctx), even
 
 TaskModel* ModelManager::find(const TaskId& id) {
   auto it = by_id_.find(id.value);
-  return it == by_id_.end() ? nullptr : it->second;
+  if (it != by_id_.end()) {
+    return it->second;
+  }
+  if (common_) {
+    if (const TaskModel* shared = common_->base().find(id.value)) {
+      return &materialize(*shared);  // a caller that may change it: copy it out first
+    }
+  }
+  return nullptr;
 }
 
 const TaskModel* ModelManager::find(const TaskId& id) const {
   auto it = by_id_.find(id.value);
-  return it == by_id_.end() ? nullptr : it->second;
+  if (it != by_id_.end()) {
+    return it->second;
+  }
+  return common_ ? common_->base().find(id.value) : nullptr;
+}
+
+TaskModel& ModelManager::materialize(const TaskModel& shared) {
+  auto [it, inserted] = tasks_.try_emplace(shared.task.id, shared);
+  assert(inserted);
+  TaskModel& t = it->second;
+  by_id_.emplace(std::string_view(it->first.value), &t);
+  by_state_[static_cast<std::size_t>(t.state)].insert(&t);
+  return t;
+}
+
+std::size_t ModelManager::taskCount() const {
+  std::size_t n = tasks_.size();
+  if (common_) {
+    for (const TaskModel& t : common_->base().models) {
+      n += by_id_.count(t.task.id.value) == 0 ? 1 : 0;
+    }
+  }
+  return n;
+}
+
+bool ModelManager::shareCommon(std::shared_ptr<const CommonTasks> common) {
+  if (common_ || !common) {
+    return false;
+  }
+  for (const auto& [id, t] : tasks_) {
+    if (common->base().find(id.value) != nullptr) {
+      return false;
+    }
+  }
+  common_ = std::move(common);
+  for (const TaskModel& t : common_->base().models) {
+    CB_DEBUG(ctx_.log.model, "learned task '{}' (from the client, shared)", t.task.id.value);
+  }
+  if (on_change_) {
+    // learn() tells the hook of every task, in the order the tasks are given.
+    for (const Task& task : common_->tasks()) {
+      on_change_(*common_->base().find(task.id.value), TaskState::kAvailable);
+    }
+  }
+  return true;
 }
 
 TaskModel& ModelManager::learn(const Task& task, bool discovered) {
@@ -301,7 +353,7 @@ void ModelManager::holdForRelay(TaskModel& t, Turn claim_at) {
 }
 
 void ModelManager::clearRelayHolds() {
-  for (auto& [id, t] : tasks_) {
+  for (auto& [id, t] : tasks_) {  // shared models hold none
     t.relay_hold_until = 0;
   }
 }
@@ -509,6 +561,32 @@ void ModelManager::sendExecution(const TaskModel& t) {
 }
 
 }  // namespace collbing::core::detail
+
+namespace collbing::core {
+
+CommonTasks::CommonTasks(std::vector<Task> tasks) : tasks_(std::move(tasks)) {
+  auto base = std::make_unique<detail::TaskBase>();
+  base->models.reserve(tasks_.size());
+  for (const Task& task : tasks_) {
+    detail::TaskModel t;
+    t.task = task;
+    t.known_to_all = true;  // what newTask(task, kKnownToAll) makes of an unknown task
+    base->models.push_back(std::move(t));
+  }
+  std::sort(
+      base->models.begin(), base->models.end(),
+      [](const detail::TaskModel& a, const detail::TaskModel& b) { return a.task.id < b.task.id; });
+  for (std::size_t k = 0; k < base->models.size(); ++k) {
+    const bool fresh = base->index.emplace(base->models[k].task.id.value, k).second;
+    assert(fresh && "CommonTasks: duplicate task id");
+    (void)fresh;
+  }
+  base_ = std::move(base);
+}
+
+CommonTasks::~CommonTasks() = default;
+
+}  // namespace collbing::core
 
 namespace collbing::core::detail {
 

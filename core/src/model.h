@@ -81,6 +81,16 @@ struct TaskModel {
   std::vector<Task> created;
 };
 
+/// The models of tasks many agents share (CommonTasks): immutable, in id order.
+struct TaskBase {
+  std::vector<TaskModel> models;                            ///< In id order, all Available.
+  std::unordered_map<std::string_view, std::size_t> index;  ///< Id -> position in models.
+  const TaskModel* find(std::string_view id) const {
+    auto it = index.find(id);
+    return it == index.end() ? nullptr : &models[it->second];
+  }
+};
+
 /// What this agent knows of another agent. It is the view cost functions get: the models are
 /// kept in one vector in id order, so agentViews() hands it out without copying.
 using AgentModel = AgentView;
@@ -110,10 +120,21 @@ class ModelManager {
   /// `who` and `cost` record the executor or auctioneer for the Others* states.
   bool apply(const TaskId& id, TaskEvent event, const AgentId& who = {}, double cost = 0.0);
   bool apply(const TaskId& id, TaskEvent event, const Claim& claim);
-  /// Every task model, in id order. Read-only: states change through apply(), which keeps
-  /// the indexes below.
-  const std::map<TaskId, TaskModel>& tasks() const { return tasks_; }
+  /// Calls f(const TaskModel&) for every task model, in id order: the shared ones this agent
+  /// has not changed and its own. Read-only: states change through apply(), which keeps the
+  /// indexes below.
+  template <class F>
+  void forEachTask(F&& f) const;
+  /// How many tasks this agent knows.
+  std::size_t taskCount() const;
+  /// Shares `common`'s models (see CommonTasks): false, with nothing changed, when this agent
+  /// already shares others or knows one of them (then learn them one by one).
+  bool shareCommon(std::shared_ptr<const CommonTasks> common);
+  /// How many task models this agent holds copies of (changed shared ones and its own).
+  std::size_t ownTaskCount() const { return tasks_.size(); }
   /// The tasks in state `s`, in id order (kept as states change: no walk over every task).
+  /// Shared models this agent has not changed are Available and in none of these indexes:
+  /// inState(kAvailable) lists only Available tasks it holds a copy of.
   const TaskIndex& inState(TaskState s) const { return by_state_[static_cast<std::size_t>(s)]; }
   /// Marks `t` as found here and given by newTask (see TaskModel::introduced).
   void introduce(TaskModel& t);
@@ -169,9 +190,12 @@ class ModelManager {
   /// `id` said at `idle_since` that it holds no commitment: every OthersInexec task whose
   /// claim by `id` is older becomes Available.
   void releaseClaimsOf(const AgentId& id, Turn idle_since);
+  /// The model of shared task `shared`, copied into tasks_ (its first change here).
+  TaskModel& materialize(const TaskModel& shared);
   Context& ctx_;
   EventManager& events_;
-  std::map<TaskId, TaskModel> tasks_;
+  std::shared_ptr<const CommonTasks> common_;  ///< Shared models, read until changed here.
+  std::map<TaskId, TaskModel> tasks_;          ///< This agent's own models (shadow common_'s).
   /// Id -> model, for look-ups (the keys view the map's own ids, which never move).
   std::unordered_map<std::string_view, TaskModel*> by_id_;
   std::array<TaskIndex, 8> by_state_;  ///< Indexed by TaskState.
@@ -181,5 +205,30 @@ class ModelManager {
   std::unordered_map<std::string, std::size_t> index_;  ///< Id -> position in agents_.
   TaskChangeHook on_change_;
 };
+
+template <class F>
+void ModelManager::forEachTask(F&& f) const {
+  auto o = tasks_.begin();
+  if (!common_) {
+    for (; o != tasks_.end(); ++o) {
+      f(static_cast<const TaskModel&>(o->second));
+    }
+    return;
+  }
+  const auto& shared = common_->base().models;
+  auto b = shared.begin();
+  while (b != shared.end() || o != tasks_.end()) {
+    if (o == tasks_.end() || (b != shared.end() && b->task.id < o->first)) {
+      f(*b);
+      ++b;
+      continue;
+    }
+    if (b != shared.end() && b->task.id == o->first) {
+      ++b;  // shadowed by this agent's copy
+    }
+    f(static_cast<const TaskModel&>(o->second));
+    ++o;
+  }
+}
 
 }  // namespace collbing::core::detail

@@ -50,6 +50,7 @@ ControlComponent::ControlComponent(core::AgentId self, GoalModel goals, RoleMode
       tree_(std::move(goals), GoalTree::Options{.merge_duplicates = true}),
       org_(std::move(roles), config.rcf),
       execution_(execution),
+      loads_(std::move(config.loads)),
       hold_limit_(config.hold_limit) {
   org_.setAgent(self_.value, std::move(scores));
 }
@@ -63,8 +64,30 @@ core::CapabilitySet ControlComponent::capabilities() const {
 }
 
 std::optional<InstanceId> ControlComponent::instanceOf(const core::TaskId& id) const {
-  auto it = by_task_.find(id);
-  return it == by_task_.end() ? std::nullopt : std::optional(it->second);
+  if (auto it = by_task_.find(id); it != by_task_.end()) {
+    return it->second;
+  }
+  if (load_) {
+    if (auto it = load_->by_task.find(id); it != load_->by_task.end()) {
+      return it->second;
+    }
+  }
+  return std::nullopt;
+}
+
+bool ControlComponent::knownToCore(const core::TaskId& id) const {
+  return known_to_core_.count(id) != 0 || (load_achieved_ && load_->known.count(id) != 0);
+}
+
+bool ControlComponent::markKnown(const core::TaskId& id) {
+  if (load_achieved_ && load_->known.count(id) != 0) {
+    return false;
+  }
+  return known_to_core_.insert(id).second;
+}
+
+bool ControlComponent::isCommon(InstanceId i) const {
+  return common_.count(i) != 0 || (load_ && load_->created.count(i) != 0);
 }
 
 core::Task ControlComponent::taskOf(InstanceId goal) const {
@@ -84,8 +107,8 @@ void ControlComponent::index(const TreeChanges& changes) {
     }
     const auto& inst = tree_.instance(i);
     const core::TaskId id = makeTaskId(tree_.model().goal(inst.spec).name, inst.params);
-    auto it = by_task_.find(id);
-    if (it == by_task_.end() || tree_.instance(it->second).state == GoalState::kRemoved) {
+    const auto known = instanceOf(id);
+    if (!known || tree_.instance(*known).state == GoalState::kRemoved) {
       by_task_[id] = i;
     }
   }
@@ -114,14 +137,14 @@ std::vector<core::TaskId> ControlComponent::handleChanges(const TreeChanges& cha
     if (std::find(changes.created.begin(), changes.created.end(), i) != changes.created.end()) {
       created.push_back(task.id);
     }
-    if (!known_to_core_.insert(task.id).second) {
+    if (!markKnown(task.id)) {
       continue;  // DEMiR-CF already has it (we gave it, or it came in a message)
     }
     if (!tree_.model().goal(tree_.instance(i).spec).auctioned) {
       defer(Op::kAddTask, std::move(task));
     } else {
       // Created alike in every replica (maybe earlier, held back by precedes until now)?
-      const bool everywhere = common_.count(i) != 0;  // common changes fill common_ above
+      const bool everywhere = isCommon(i);  // common changes fill common_ above
       defer(everywhere ? Op::kNewCommonTask : Op::kNewTask, std::move(task));
     }
   }
@@ -144,7 +167,7 @@ std::vector<core::TaskId> ControlComponent::handleChanges(const TreeChanges& cha
       continue;
     }
     const core::Task task = taskOf(i);
-    if (!known_to_core_.count(task.id) || isWithdrawn(task.id)) {
+    if (!knownToCore(task.id) || isWithdrawn(task.id)) {
       continue;
     }
     withdrawn_.push_back(task.id);
@@ -169,7 +192,7 @@ std::optional<InstanceId> ControlComponent::learn(const core::Task& task, bool f
     return std::nullopt;
   }
   if (!from_notice) {
-    known_to_core_.insert(task.id);  // it came from DEMiR-CF: never hand it back
+    markKnown(task.id);  // it came from DEMiR-CF: never hand it back
   }
   const TreeChanges changes = tree_.create(*spec, task.params);
   if (!changes.ok()) {
@@ -305,6 +328,73 @@ void ControlComponent::flush() {
   flushing_ = false;
 }
 
+// --- Shared loads ----------------------------------------------------------------------------
+
+std::shared_ptr<const SharedLoads::Load> SharedLoads::get(const GoalTree& origin, InstanceId from,
+                                                          const EventList& events,
+                                                          const RoleModel& roles) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& l : loads_) {
+    if (l->from == from && l->origin.changes() == origin.changes() &&
+        l->origin.model().size() == origin.model().size() && l->events == events &&
+        GoalTree::sameState(l->origin, origin)) {
+      return l->tasks ? l : nullptr;
+    }
+  }
+  auto l = std::make_shared<Load>(Load{origin, from, events, {}, {}, {}, {}, {}, {}});
+  loads_.push_back(l);  // also when it cannot be shared: not built again
+  GoalTree t = origin;
+  // The events, as ControlComponent::raiseEvent applies them (index() for the leaf index).
+  for (const auto& [event, params] : events) {
+    const TreeChanges ch = t.raise(from, event, params);
+    if (!ch.ok() || !ch.added.empty() || !ch.removed.empty()) {
+      return nullptr;
+    }
+    for (InstanceId i : ch.created) {
+      l->created.insert(i);
+      if (!t.isLeaf(i)) {
+        continue;
+      }
+      const auto& inst = t.instance(i);
+      const core::TaskId id = makeTaskId(t.model().goal(inst.spec).name, inst.params);
+      auto it = l->by_task.find(id);
+      if (it == l->by_task.end() || t.instance(it->second).state == GoalState::kRemoved) {
+        l->by_task[id] = i;
+      }
+    }
+  }
+  l->raised = t.freeze();
+  const TreeChanges ch = t.achieve(from);
+  if (!ch.ok() || !ch.created.empty()) {
+    return nullptr;
+  }
+  for (InstanceId i : ch.removed) {
+    const GoalState s = t.instance(i).state;
+    if (s == GoalState::kObviated || s == GoalState::kRemoved) {
+      return nullptr;  // a withdrawal: left to the replica
+    }
+  }
+  std::vector<core::Task> tasks;
+  for (InstanceId i : ch.added) {
+    if (!t.model().goal(t.instance(i).spec).auctioned || l->created.count(i) == 0) {
+      return nullptr;
+    }
+    core::Task task = makeTask(t, i, roles);
+    if (!l->known.insert(task.id).second) {
+      return nullptr;
+    }
+    tasks.push_back(std::move(task));
+  }
+  l->achieved = t.freeze();
+  l->tasks = std::make_shared<const core::CommonTasks>(std::move(tasks));
+  return l;
+}
+
+std::size_t SharedLoads::built() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return loads_.size();
+}
+
 // --- Client calls ----------------------------------------------------------------------------
 
 TreeChanges ControlComponent::initialize(const Params& root_params) {
@@ -340,10 +430,72 @@ bool ControlComponent::raiseEvent(const core::TaskId& from, const std::string& e
   return true;
 }
 
+bool ControlComponent::raiseEvents(const core::TaskId& from, const EventList& events,
+                                   const std::function<void(std::size_t)>& before) {
+  if (loads_ && !load_ && !events.empty() && pending_.empty() && holds_.empty() &&
+      notices_.empty() && in_callback_ == 0 && !flushing_) {
+    const auto i = instanceOf(from);
+    if (i && !tree_.model().goal(tree_.instance(*i).spec).auctioned) {
+      if (auto load = loads_->get(tree_, *i, events, org_.roleModel())) {
+        const bool clash = std::any_of(by_task_.begin(), by_task_.end(), [&](const auto& kv) {
+          return load->by_task.count(kv.first) != 0;
+        });
+        if (!clash) {
+          // What raising them here would do: the same instances (all held back by precedes,
+          // so nothing for DEMiR-CF yet), indexed and common alike.
+          if (before) {
+            for (std::size_t k = 0; k < events.size(); ++k) {
+              before(k);
+            }
+          }
+          tree_.adopt(load->raised);
+          load_ = std::move(load);
+          return true;
+        }
+      }
+    }
+  }
+  bool ok = true;
+  for (std::size_t k = 0; k < events.size(); ++k) {
+    if (before) {
+      before(k);
+    }
+    ok = raiseEvent(from, events[k].first, events[k].second) && ok;
+  }
+  return ok;
+}
+
+bool ControlComponent::achieveShared(const core::TaskId& id) {
+  if (!load_ || load_achieved_ || !tree_.holds(load_->raised)) {
+    return false;
+  }
+  const auto i = instanceOf(id);
+  if (!i || *i != load_->from || !pending_.empty() || !holds_.empty() || !notices_.empty() ||
+      in_callback_ != 0 || flushing_ || created_by_.count(id) != 0) {
+    return false;
+  }
+  for (const auto& k : known_to_core_) {
+    if (load_->known.count(k) != 0) {
+      return false;
+    }
+  }
+  const core::Task task = taskOf(*i);
+  tree_.adopt(load_->achieved);
+  load_achieved_ = true;
+  // What handle(tree_.achieve(*i)) would do: the leaves it activated go to DEMiR-CF as tasks
+  // every replica creates alike, in id order, before the achievement is reported.
+  demircf_->newCommonTasks(load_->tasks);
+  defer(Op::kAchieved, task);
+  return true;
+}
+
 bool ControlComponent::achieved(const core::TaskId& id) {
   const auto i = instanceOf(id);
   if (executing_ == id) {
     executing_.reset();
+  }
+  if (achieveShared(id)) {
+    return true;
   }
   if (!i) {
     problems_.push_back("achieved unknown task " + id.value);

@@ -1,6 +1,8 @@
 #include "collbing/organization/goal_tree.h"
 
 #include <algorithm>
+#include <cassert>
+#include <stdexcept>
 
 #include "collbing/base/hash.h"
 
@@ -39,31 +41,173 @@ std::uint64_t paramsHash(const Params& params) {
 GoalTree::GoalTree(GoalModel model, Options options)
     : model_(std::move(model)), options_(options), counters_(model_.size(), 0) {}
 
+// --- Storage ---------------------------------------------------------------------------------
+
+std::size_t GoalTree::baseSize() const {
+  return base_ ? base_->instances.size() : 0;
+}
+
+const InstanceGoal& GoalTree::shared(InstanceId i) const {
+  if (!overlay_.empty()) {
+    if (auto it = overlay_.find(i); it != overlay_.end()) {
+      return it->second;
+    }
+  }
+  return base_->instances[i];
+}
+
+InstanceGoal& GoalTree::mut(InstanceId i) {
+  const std::size_t nb = baseSize();
+  if (i >= nb) {
+    return own_[i - nb];
+  }
+  auto [it, inserted] = overlay_.try_emplace(i);
+  if (inserted) {
+    it->second = base_->instances[i];  // first change here: copy it out of the snapshot
+  }
+  return it->second;
+}
+
+const InstanceGoal& GoalTree::instance(InstanceId id) const {
+  if (id >= size()) {
+    throw std::out_of_range("no instance goal #" + std::to_string(id));
+  }
+  return get(id);
+}
+
+std::vector<InstanceGoal> GoalTree::instances() const {
+  std::vector<InstanceGoal> out;
+  out.reserve(size());
+  for (InstanceId i = 0; i < size(); ++i) {
+    out.push_back(get(i));
+  }
+  return out;
+}
+
+template <class F>
+void GoalTree::forSpec(SpecId spec, InstanceId after, F&& f) const {
+  const bool all = after == static_cast<InstanceId>(-1);
+  const auto visit = [&](const std::vector<InstanceId>& ids) {
+    auto it = all ? ids.begin() : std::upper_bound(ids.begin(), ids.end(), after);
+    for (; it != ids.end(); ++it) {
+      if (!f(*it)) {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (base_ && spec < base_->by_spec.size() && !visit(base_->by_spec[spec])) {
+    return;
+  }
+  if (spec < by_spec_.size()) {
+    visit(by_spec_[spec]);
+  }
+}
+
+std::size_t GoalTree::count(SpecId spec) const {
+  std::size_t n = spec < by_spec_.size() ? by_spec_[spec].size() : 0;
+  if (base_ && spec < base_->by_spec.size()) {
+    n += base_->by_spec[spec].size();
+  }
+  return n;
+}
+
+GoalTree::Snapshot GoalTree::freeze() const {
+  auto f = std::make_shared<Frozen>();
+  f->instances = instances();
+  f->by_spec.resize(std::max(by_spec_.size(), base_ ? base_->by_spec.size() : 0));
+  for (SpecId spec = 0; spec < f->by_spec.size(); ++spec) {
+    forSpec(spec, static_cast<InstanceId>(-1), [&](InstanceId i) {
+      f->by_spec[spec].push_back(i);
+      return true;
+    });
+  }
+  f->counters = counters_;
+  f->active_parents = active_parents_;
+  f->changes = changes_;
+  return f;
+}
+
+void GoalTree::adopt(Snapshot snapshot) {
+  assert(snapshot && !applying_);
+  base_ = std::move(snapshot);
+  overlay_.clear();
+  own_.clear();
+  by_spec_.clear();
+  counters_ = base_->counters;
+  active_parents_ = base_->active_parents;
+  changes_ = base_->changes;
+}
+
+bool GoalTree::holds(const Snapshot& snapshot) const {
+  return snapshot && base_ == snapshot && overlay_.empty() && own_.empty() &&
+         changes_ == snapshot->changes;
+}
+
+void GoalTree::materialize() {
+  if (!base_) {
+    return;
+  }
+  const Snapshot keep = freeze();
+  base_.reset();
+  own_ = keep->instances;
+  overlay_.clear();
+  by_spec_ = keep->by_spec;
+}
+
+bool GoalTree::sameState(const GoalTree& a, const GoalTree& b) {
+  if (a.size() != b.size() || a.counters_ != b.counters_ ||
+      a.active_parents_ != b.active_parents_) {
+    return false;
+  }
+  for (InstanceId i = 0; i < a.size(); ++i) {
+    const InstanceGoal& x = a.get(i);
+    const InstanceGoal& y = b.get(i);
+    if (x.id != y.id || x.spec != y.spec || x.number != y.number || x.params != y.params ||
+        x.inherited != y.inherited || x.parent != y.parent || x.children != y.children ||
+        x.state != y.state || x.params_hash != y.params_hash) {
+      return false;
+    }
+  }
+  for (SpecId spec = 0; spec < a.model_.size(); ++spec) {
+    std::vector<InstanceId> ia;
+    std::vector<InstanceId> ib;
+    a.forSpec(spec, static_cast<InstanceId>(-1), [&](InstanceId i) {
+      ia.push_back(i);
+      return true;
+    });
+    b.forSpec(spec, static_cast<InstanceId>(-1), [&](InstanceId i) {
+      ib.push_back(i);
+      return true;
+    });
+    if (ia != ib) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // --- Bookkeeping -----------------------------------------------------------------------------
 
 bool GoalTree::isActiveLeaf(InstanceId i) const {
-  return instances_[i].state == GoalState::kActive && isLeaf(i);
+  return get(i).state == GoalState::kActive && isLeaf(i);
 }
 
 // Every state change goes through here, so that apply() knows which leaves it touched without
 // comparing every instance before and after.
 void GoalTree::setState(InstanceId i, GoalState s) {
   if (applying_) {
-    if (touched_mark_.size() < instances_.size()) {
-      touched_mark_.resize(instances_.size(), 0);
-    }
-    if (touched_mark_[i] != epoch_) {
-      touched_mark_[i] = epoch_;
+    if (touched_set_.insert(i).second) {
       touched_.push_back({i, i < first_new_ && isActiveLeaf(i)});
     }
   }
-  instances_[i].state = s;
+  mut(i).state = s;
   ++changes_;
   track(i);
 }
 
 void GoalTree::track(InstanceId i) {
-  if (instances_[i].state == GoalState::kActive && !isLeaf(i)) {
+  if (get(i).state == GoalState::kActive && !isLeaf(i)) {
     active_parents_.insert(i);
   } else {
     active_parents_.erase(i);
@@ -73,9 +217,13 @@ void GoalTree::track(InstanceId i) {
 template <class Op>
 TreeChanges GoalTree::apply(Op&& op) {
   applying_ = true;
-  ++epoch_;
+  if (touched_set_.size() > 64) {
+    touched_set_ = {};  // do not keep the buckets of a large change
+  } else {
+    touched_set_.clear();
+  }
   touched_.clear();
-  first_new_ = instances_.size();
+  first_new_ = size();
   TreeChanges changes;
   changes.error = op();
   if (changes.ok()) {
@@ -91,7 +239,7 @@ TreeChanges GoalTree::apply(Op&& op) {
   }
   std::sort(changes.added.begin(), changes.added.end());
   std::sort(changes.removed.begin(), changes.removed.end());
-  for (InstanceId i = first_new_; i < instances_.size(); ++i) {
+  for (InstanceId i = first_new_; i < size(); ++i) {
     changes.created.push_back(i);
   }
   applying_ = false;
@@ -101,12 +249,12 @@ TreeChanges GoalTree::apply(Op&& op) {
 InstanceId GoalTree::newInstance(SpecId spec, std::optional<InstanceId> parent,
                                  const Params& trigger) {
   InstanceGoal g;
-  g.id = instances_.size();
+  g.id = size();
   g.spec = spec;
   g.number = ++counters_[spec];
   g.parent = parent;
   if (parent) {
-    const InstanceGoal& q = instances_[*parent];
+    const InstanceGoal& q = get(*parent);
     for (const auto& name : model_.goal(spec).params) {
       if (auto it = q.params.find(name); it != q.params.end()) {
         g.params[name] = it->second;
@@ -123,25 +271,26 @@ InstanceId GoalTree::newInstance(SpecId spec, std::optional<InstanceId> parent,
     by_spec_.resize(spec + 1);
   }
   by_spec_[spec].push_back(g.id);
-  instances_.push_back(std::move(g));
+  const InstanceId id = g.id;
+  own_.push_back(std::move(g));
   ++changes_;
-  track(instances_.size() - 1);
+  track(id);
   if (parent) {
-    instances_[*parent].children.push_back(instances_.size() - 1);
+    mut(*parent).children.push_back(id);
   }
-  return instances_.size() - 1;
+  return id;
 }
 
 // formTree: builds every untriggered child of x. Children of an obviated instance are
 // obviated; children with a precedes edge, or of a Triggered instance, start Triggered.
 void GoalTree::formTree(InstanceId x) {
-  const SpecId spec = instances_[x].spec;
+  const SpecId spec = get(x).spec;
   for (SpecId c : model_.goal(spec).children) {
     if (model_.isTriggered(c)) {
       continue;
     }
     const InstanceId i = newInstance(c, x, {});
-    const GoalState ps = instances_[x].state;
+    const GoalState ps = get(x).state;
     GoalState s = GoalState::kActive;
     if (ps == GoalState::kObviated || isFinal(ps)) {
       s = GoalState::kObviated;
@@ -155,7 +304,7 @@ void GoalTree::formTree(InstanceId x) {
 
 InstanceId GoalTree::place(SpecId s, InstanceId q, const Params& p) {
   const InstanceId i = newInstance(s, q, p);
-  const GoalState qs = instances_[q].state;
+  const GoalState qs = get(q).state;
   if (isFinal(qs)) {
     setState(i, GoalState::kObviated);
   } else if (qs == GoalState::kTriggered) {
@@ -172,8 +321,8 @@ InstanceId GoalTree::place(SpecId s, InstanceId q, const Params& p) {
 
 std::string GoalTree::resolveParent(InstanceId g, SpecId s, InstanceId& parent) const {
   const SpecId parent_spec = *model_.goal(s).parent;
-  for (std::optional<InstanceId> a = g; a; a = instances_[*a].parent) {
-    if (instances_[*a].spec == parent_spec) {
+  for (std::optional<InstanceId> a = g; a; a = get(*a).parent) {
+    if (get(*a).spec == parent_spec) {
       parent = *a;
       return {};
     }
@@ -191,7 +340,7 @@ void GoalTree::triggerNew(SpecId s, InstanceId q, const Params& p) {
   if (options_.merge_duplicates) {
     Params full;
     for (const auto& name : model_.goal(s).params) {
-      if (auto it = instances_[q].params.find(name); it != instances_[q].params.end()) {
+      if (auto it = get(q).params.find(name); it != get(q).params.end()) {
         full[name] = it->second;
       }
     }
@@ -199,8 +348,8 @@ void GoalTree::triggerNew(SpecId s, InstanceId q, const Params& p) {
       full[k] = v;
     }
     const std::uint64_t full_hash = paramsHash(full);
-    for (InstanceId c : instances_[q].children) {
-      const auto& ci = instances_[c];
+    for (InstanceId c : get(q).children) {
+      const auto& ci = get(c);
       if (ci.spec == s && ci.params_hash == full_hash && ci.params == full &&
           ci.state != GoalState::kRemoved) {
         return;
@@ -211,9 +360,11 @@ void GoalTree::triggerNew(SpecId s, InstanceId q, const Params& p) {
 }
 
 void GoalTree::obviateBelow(InstanceId p) {
-  for (InstanceId c : instances_[p].children) {
-    auto& ci = instances_[c];
-    if (ci.state == GoalState::kActive || ci.state == GoalState::kTriggered) {
+  // By index: setState may copy p out of the snapshot, which moves its children list.
+  for (std::size_t k = 0; k < get(p).children.size(); ++k) {
+    const InstanceId c = get(p).children[k];
+    const GoalState cs = get(c).state;
+    if (cs == GoalState::kActive || cs == GoalState::kTriggered) {
       setState(c, GoalState::kObviated);
     }
     obviateBelow(c);
@@ -226,19 +377,19 @@ void GoalTree::finish(InstanceId p, GoalState state) {
 }
 
 void GoalTree::removeTree(InstanceId i) {
-  auto& g = instances_[i];
-  if (g.state == GoalState::kActive || g.state == GoalState::kTriggered) {
+  const GoalState s = get(i).state;
+  if (s == GoalState::kActive || s == GoalState::kTriggered) {
     setState(i, GoalState::kRemoved);
   }
-  for (InstanceId c : g.children) {
-    removeTree(c);
+  for (std::size_t k = 0; k < get(i).children.size(); ++k) {
+    removeTree(get(i).children[k]);
   }
 }
 
 // --- Scope, precedence and completion --------------------------------------------------------
 
 bool GoalTree::isAncestorOrSelf(InstanceId a, InstanceId x) const {
-  for (std::optional<InstanceId> cur = x; cur; cur = instances_[*cur].parent) {
+  for (std::optional<InstanceId> cur = x; cur; cur = get(*cur).parent) {
     if (*cur == a) {
       return true;
     }
@@ -249,31 +400,28 @@ bool GoalTree::isAncestorOrSelf(InstanceId a, InstanceId x) const {
 // In id order. The instances of `spec` are few next to the whole tree (a replica holds an
 // instance goal per object and event), so they are tested instead of walking x's subtree.
 void GoalTree::descendantsOfSpec(InstanceId x, SpecId spec, std::vector<InstanceId>& out) const {
-  if (spec >= by_spec_.size()) {
-    return;
-  }
-  const auto& of_spec = by_spec_[spec];
   // Descendants are created after their ancestors: their ids are larger.
-  for (auto it = std::upper_bound(of_spec.begin(), of_spec.end(), x); it != of_spec.end(); ++it) {
-    if (isAncestorOrSelf(x, *it)) {
-      out.push_back(*it);
+  forSpec(spec, x, [&](InstanceId i) {
+    if (isAncestorOrSelf(x, i)) {
+      out.push_back(i);
     }
-  }
+    return true;
+  });
 }
 
 std::vector<InstanceId> GoalTree::related(InstanceId g, SpecId spec) const {
   std::vector<InstanceId> out;
-  const SpecId gs = instances_[g].spec;
+  const SpecId gs = get(g).spec;
   if (model_.isAncestorOrSelf(gs, spec) && gs != spec) {
     descendantsOfSpec(g, spec, out);
     return out;  // in id order
   }
   const SpecId c = model_.commonAncestor(gs, spec);
   InstanceId a = g;
-  while (instances_[a].spec != c && instances_[a].parent) {
-    a = *instances_[a].parent;
+  while (get(a).spec != c && get(a).parent) {
+    a = *get(a).parent;
   }
-  if (instances_[a].spec == spec) {
+  if (get(a).spec == spec) {
     out.push_back(a);
   } else {
     descendantsOfSpec(a, spec, out);
@@ -286,29 +434,29 @@ std::vector<InstanceId> GoalTree::related(InstanceId g, SpecId spec) const {
 // that triggers into its own subtree), j itself cannot finish first; it counts as settled once
 // everything below it outside x's path and x's subtree is final.
 bool GoalTree::settledFor(InstanceId j, InstanceId x) const {
-  if (isFinal(instances_[j].state)) {
+  if (isFinal(get(j).state)) {
     return true;
   }
   if (!isAncestorOrSelf(j, x)) {
     return false;
   }
-  std::vector<InstanceId> stack(instances_[j].children.begin(), instances_[j].children.end());
+  std::vector<InstanceId> stack(get(j).children.begin(), get(j).children.end());
   while (!stack.empty()) {
     const InstanceId d = stack.back();
     stack.pop_back();
     if (isAncestorOrSelf(x, d)) {
       continue;  // x or below
     }
-    if (!isAncestorOrSelf(d, x) && !isFinal(instances_[d].state)) {
+    if (!isAncestorOrSelf(d, x) && !isFinal(get(d).state)) {
       return false;
     }
-    stack.insert(stack.end(), instances_[d].children.begin(), instances_[d].children.end());
+    stack.insert(stack.end(), get(d).children.begin(), get(d).children.end());
   }
   return true;
 }
 
 bool GoalTree::preceded(InstanceId g) const {
-  for (SpecId q : model_.predecessors(instances_[g].spec)) {
+  for (SpecId q : model_.predecessors(get(g).spec)) {
     std::vector<SpecId> specs{q};
     const auto& deps = model_.trigDeps(q);
     specs.insert(specs.end(), deps.begin(), deps.end());
@@ -324,7 +472,7 @@ bool GoalTree::preceded(InstanceId g) const {
 }
 
 bool GoalTree::closed(InstanceId p) const {
-  for (SpecId c : model_.goal(instances_[p].spec).children) {
+  for (SpecId c : model_.goal(get(p).spec).children) {
     if (!model_.isTriggered(c)) {
       continue;
     }
@@ -340,15 +488,15 @@ bool GoalTree::closed(InstanceId p) const {
 }
 
 bool GoalTree::done(bool achieved, InstanceId p) const {
-  const auto& g = instances_[p];
+  const auto& g = get(p);
   const bool is_and = model_.goal(g.spec).decomposition == Decomposition::kAnd;
   auto all = [&](auto pred) {
     return std::all_of(g.children.begin(), g.children.end(),
-                       [&](InstanceId c) { return pred(instances_[c].state); });
+                       [&](InstanceId c) { return pred(get(c).state); });
   };
   auto any = [&](GoalState s) {
     return std::any_of(g.children.begin(), g.children.end(),
-                       [&](InstanceId c) { return instances_[c].state == s; });
+                       [&](InstanceId c) { return get(c).state == s; });
   };
   if (is_and) {
     if (achieved) {
@@ -365,16 +513,16 @@ bool GoalTree::done(bool achieved, InstanceId p) const {
 }
 
 bool GoalTree::promote(InstanceId x) {
-  auto& g = instances_[x];
   bool changed = false;
-  if (g.state == GoalState::kTriggered && !preceded(x)) {
+  if (get(x).state == GoalState::kTriggered && !preceded(x)) {
     setState(x, GoalState::kActive);
     changed = true;
   }
-  if (instances_[x].state == GoalState::kActive) {
-    // promote() adds no children (and instances_ does not grow), so indices stay valid.
-    for (std::size_t k = 0; k < instances_[x].children.size(); ++k) {
-      changed = promote(instances_[x].children[k]) || changed;
+  if (get(x).state == GoalState::kActive) {
+    // promote() adds no children (and the tree does not grow), so indices stay valid; x is
+    // looked up each time, since a change may copy it out of the snapshot.
+    for (std::size_t k = 0; k < get(x).children.size(); ++k) {
+      changed = promote(get(x).children[k]) || changed;
     }
   }
   return changed;
@@ -384,7 +532,7 @@ bool GoalTree::promote(InstanceId x) {
 // become active, and active non-leaf goals whose AND/OR condition holds are achieved or failed
 // (children before parents, since children have higher ids).
 void GoalTree::settle() {
-  if (instances_.empty()) {
+  if (size() == 0) {
     return;
   }
   bool changed = true;
@@ -395,7 +543,7 @@ void GoalTree::settle() {
     // this list holds every goal the pass must look at.
     parents.assign(active_parents_.rbegin(), active_parents_.rend());
     for (InstanceId i : parents) {
-      if (instances_[i].state != GoalState::kActive) {
+      if (get(i).state != GoalState::kActive) {
         continue;
       }
       if (done(true, i)) {
@@ -413,7 +561,7 @@ void GoalTree::settle() {
 
 TreeChanges GoalTree::initialize(const Params& root_params) {
   return apply([&]() -> std::string {
-    if (!instances_.empty()) {
+    if (size() != 0) {
       return "the goal tree is already initialized";
     }
     const InstanceId r = newInstance(model_.root(), std::nullopt, root_params);
@@ -425,11 +573,11 @@ TreeChanges GoalTree::initialize(const Params& root_params) {
 
 TreeChanges GoalTree::achieve(InstanceId goal) {
   return apply([&]() -> std::string {
-    if (goal >= instances_.size()) {
+    if (goal >= size()) {
       return "no instance goal #" + std::to_string(goal);
     }
-    if (instances_[goal].state != GoalState::kActive) {
-      return label(goal) + " is " + std::string(toString(instances_[goal].state)) + ", not Active";
+    if (get(goal).state != GoalState::kActive) {
+      return label(goal) + " is " + std::string(toString(get(goal).state)) + ", not Active";
     }
     finish(goal, GoalState::kAchieved);
     return {};
@@ -438,11 +586,11 @@ TreeChanges GoalTree::achieve(InstanceId goal) {
 
 TreeChanges GoalTree::fail(InstanceId goal) {
   return apply([&]() -> std::string {
-    if (goal >= instances_.size()) {
+    if (goal >= size()) {
       return "no instance goal #" + std::to_string(goal);
     }
-    if (instances_[goal].state != GoalState::kActive) {
-      return label(goal) + " is " + std::string(toString(instances_[goal].state)) + ", not Active";
+    if (get(goal).state != GoalState::kActive) {
+      return label(goal) + " is " + std::string(toString(get(goal).state)) + ", not Active";
     }
     finish(goal, GoalState::kFailed);
     return {};
@@ -451,10 +599,10 @@ TreeChanges GoalTree::fail(InstanceId goal) {
 
 TreeChanges GoalTree::markAchieved(InstanceId goal) {
   return apply([&]() -> std::string {
-    if (goal >= instances_.size()) {
+    if (goal >= size()) {
       return "no instance goal #" + std::to_string(goal);
     }
-    if (!isFinal(instances_[goal].state)) {
+    if (!isFinal(get(goal).state)) {
       finish(goal, GoalState::kAchieved);
     }
     return {};
@@ -463,12 +611,12 @@ TreeChanges GoalTree::markAchieved(InstanceId goal) {
 
 TreeChanges GoalTree::raise(InstanceId goal, const std::string& event, const Params& params) {
   return apply([&]() -> std::string {
-    if (goal >= instances_.size()) {
+    if (goal >= size()) {
       return "no instance goal #" + std::to_string(goal);
     }
-    const SpecId spec = instances_[goal].spec;
-    if (instances_[goal].state != GoalState::kActive) {
-      return label(goal) + " is " + std::string(toString(instances_[goal].state)) +
+    const SpecId spec = get(goal).spec;
+    if (get(goal).state != GoalState::kActive) {
+      return label(goal) + " is " + std::string(toString(get(goal).state)) +
              ", not Active, so it cannot raise " + event;
     }
     if (!model_.declaresEvent(spec, event)) {
@@ -513,7 +661,7 @@ TreeChanges GoalTree::raise(InstanceId goal, const std::string& event, const Par
     std::vector<InstanceId> victims;
     for (const TriggerSpec* t : negative) {
       for (InstanceId i : related(goal, t->to)) {
-        const auto& ig = instances_[i];
+        const auto& ig = get(i);
         if (ig.params == params &&
             (ig.state == GoalState::kActive || ig.state == GoalState::kTriggered) &&
             std::find(victims.begin(), victims.end(), i) == victims.end()) {
@@ -530,7 +678,7 @@ TreeChanges GoalTree::raise(InstanceId goal, const std::string& event, const Par
 
 TreeChanges GoalTree::create(SpecId spec, const Params& params) {
   return apply([&]() -> std::string {
-    if (instances_.empty()) {
+    if (size() == 0) {
       return "the goal tree is not initialized";
     }
     if (spec >= model_.size() || spec == model_.root()) {
@@ -538,15 +686,16 @@ TreeChanges GoalTree::create(SpecId spec, const Params& params) {
     }
     if (options_.merge_duplicates) {
       if (auto existing = find(spec, params);
-          existing && instances_[*existing].state != GoalState::kRemoved) {
+          existing && get(*existing).state != GoalState::kRemoved) {
         return {};
       }
     }
     const SpecId parent_spec = *model_.goal(spec).parent;
     std::vector<InstanceId> candidates;
-    for (const auto& q : instances_) {
-      if (q.spec != parent_spec || q.state == GoalState::kRemoved) {
-        continue;
+    forSpec(parent_spec, static_cast<InstanceId>(-1), [&](InstanceId i) {  // in id order
+      const InstanceGoal& q = get(i);
+      if (q.state == GoalState::kRemoved) {
+        return true;
       }
       const bool agrees = std::all_of(q.params.begin(), q.params.end(), [&](const auto& kv) {
         auto it = params.find(kv.first);
@@ -555,11 +704,12 @@ TreeChanges GoalTree::create(SpecId spec, const Params& params) {
       if (agrees) {
         candidates.push_back(q.id);
       }
-    }
+      return true;
+    });
     if (candidates.size() > 1) {
       std::vector<InstanceId> live;
       for (InstanceId c : candidates) {
-        if (!isFinal(instances_[c].state)) {
+        if (!isFinal(get(c).state)) {
           live.push_back(c);
         }
       }
@@ -579,12 +729,12 @@ TreeChanges GoalTree::create(SpecId spec, const Params& params) {
 // --- Queries ---------------------------------------------------------------------------------
 
 std::string GoalTree::label(InstanceId id) const {
-  const auto& g = instances_.at(id);
+  const auto& g = instance(id);
   return model_.goal(g.spec).name + "[" + std::to_string(g.number) + "]";
 }
 
 std::optional<InstanceId> GoalTree::findLabel(std::string_view text) const {
-  for (InstanceId i = 0; i < instances_.size(); ++i) {
+  for (InstanceId i = 0; i < size(); ++i) {
     if (label(i) == text) {
       return i;
     }
@@ -595,27 +745,28 @@ std::optional<InstanceId> GoalTree::findLabel(std::string_view text) const {
 std::optional<InstanceId> GoalTree::find(SpecId spec, const Params& params) const {
   std::optional<InstanceId> removed;
   const std::uint64_t hash = paramsHash(params);
-  static const std::vector<InstanceId> kNone;
-  const auto& of_spec = spec < by_spec_.size() ? by_spec_[spec] : kNone;
-  for (InstanceId i : of_spec) {  // in id order, as instances_
-    const InstanceGoal& g = instances_[i];
+  std::optional<InstanceId> live;
+  forSpec(spec, static_cast<InstanceId>(-1), [&](InstanceId i) {  // in id order
+    const InstanceGoal& g = get(i);
     if (g.params_hash == hash && g.params == params) {
       if (g.state != GoalState::kRemoved) {
-        return g.id;
+        live = g.id;
+        return false;
       }
       if (!removed) {
         removed = g.id;
       }
     }
-  }
-  return removed;
+    return true;
+  });
+  return live ? live : removed;
 }
 
 std::vector<InstanceId> GoalTree::inState(GoalState state) const {
   std::vector<InstanceId> out;
-  for (const auto& g : instances_) {
-    if (g.state == state) {
-      out.push_back(g.id);
+  for (InstanceId i = 0; i < size(); ++i) {
+    if (get(i).state == state) {
+      out.push_back(i);
     }
   }
   return out;
@@ -631,16 +782,16 @@ std::vector<std::string> GoalTree::labels(GoalState state) const {
 
 std::vector<InstanceId> GoalTree::activeLeaves() const {
   std::vector<InstanceId> out;
-  for (const auto& g : instances_) {
-    if (g.state == GoalState::kActive && isLeaf(g.id)) {
-      out.push_back(g.id);
+  for (InstanceId i = 0; i < size(); ++i) {
+    if (get(i).state == GoalState::kActive && isLeaf(i)) {
+      out.push_back(i);
     }
   }
   return out;
 }
 
 bool GoalTree::finished() const {
-  return !instances_.empty() && isFinal(instances_[0].state);
+  return size() != 0 && isFinal(get(0).state);
 }
 
 }  // namespace collbing::org

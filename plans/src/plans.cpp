@@ -47,12 +47,14 @@ class LoadScenarioPlan final : public Plan {
   void start(const core::Task&, const PlanArgs&) override { done_ = false; }
   PlanStatus tick() override {
     if (!done_) {
+      GoalEventList events;
       for (BlockType t : {BlockType::A, BlockType::B, BlockType::C}) {
         const std::string event = std::string("load") + letter(t);
         for (int n = 1; n <= env_.knowledge->total(t); ++n) {
-          env_.events->raise(event, {{"n", std::to_string(n)}});
+          events.push_back({event, {{"n", std::to_string(n)}}});
         }
       }
+      env_.events->raiseAll(events);  // in one go: every replica raises the same list
       done_ = true;
     }
     return PlanStatus::kAchieved;

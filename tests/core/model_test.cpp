@@ -271,3 +271,77 @@ TEST_CASE("a claim records when it was made and a newer claim by the same agent 
   h.models.apply(TaskId{"t"}, TaskEvent::kExecutionReceived, Claim{AgentId{"r3"}, 0.4, 9, 0});
   CHECK(h.models.find(TaskId{"t"})->estimated_achievement == 0);
 }
+
+namespace {
+
+/// Three tasks every agent derives alike, given in this order (not id order).
+std::vector<Task> commonTasks() {
+  return {makeTask("c", 1, 0), makeTask("a", 2, 0), makeTask("b", 3, 0)};
+}
+
+std::vector<std::string> idsOf(const ModelManager& m) {
+  std::vector<std::string> out;
+  m.forEachTask([&](const TaskModel& t) { out.push_back(t.task.id.value); });
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("shared common tasks read as learned ones until an agent changes one") {
+  const auto common = std::make_shared<const CommonTasks>(commonTasks());
+  ModelHarness one;
+  ModelHarness two;
+  ModelHarness eager;
+  REQUIRE(one.models.shareCommon(common));
+  REQUIRE(two.models.shareCommon(common));
+  for (const Task& t : commonTasks()) {
+    eager.models.learn(t, false).known_to_all = true;
+  }
+  // Untouched: the snapshot's models, in id order, Available and known to all; nothing copied.
+  CHECK(idsOf(one.models) == std::vector<std::string>{"a", "b", "c"});
+  CHECK(idsOf(one.models) == idsOf(eager.models));
+  CHECK(one.models.ownTaskCount() == 0);
+  CHECK(one.models.taskCount() == 3);
+  CHECK(one.changes == 3);  // the selector hears of every task, as learn() tells it
+  const ModelManager& ro1 = one.models;
+  const ModelManager& ro2 = two.models;
+  REQUIRE(ro1.find(TaskId{"b"}) != nullptr);
+  CHECK(ro1.find(TaskId{"b"}) == ro2.find(TaskId{"b"}));  // one shared model, not a copy each
+  CHECK(ro1.find(TaskId{"b"})->known_to_all);
+  CHECK(ro1.find(TaskId{"b"})->state == TaskState::kAvailable);
+
+  // One agent's change is its own: it copies the model first; the other still reads the
+  // snapshot's.
+  CHECK(one.models.apply(TaskId{"b"}, TaskEvent::kSelectedForAuction));
+  CHECK(eager.models.apply(TaskId{"b"}, TaskEvent::kSelectedForAuction));
+  CHECK(one.models.ownTaskCount() == 1);
+  CHECK(ro1.find(TaskId{"b"})->state == TaskState::kSelfAuctioned);
+  CHECK(ro2.find(TaskId{"b"})->state == TaskState::kAvailable);
+  CHECK(two.models.ownTaskCount() == 0);
+  CHECK(one.models.inState(TaskState::kSelfAuctioned).size() == 1);
+  CHECK(two.models.inState(TaskState::kSelfAuctioned).empty());
+  // The copy is what eager learning gives: same state, executor and flags, same order.
+  const TaskModel* mine = ro1.find(TaskId{"b"});
+  const TaskModel* theirs = static_cast<const ModelManager&>(eager.models).find(TaskId{"b"});
+  CHECK(mine->state == theirs->state);
+  CHECK(mine->executor == theirs->executor);
+  CHECK(mine->known_to_all == theirs->known_to_all);
+  CHECK(mine->task.required == theirs->task.required);
+  CHECK(idsOf(one.models) == idsOf(eager.models));
+  CHECK(one.models.taskCount() == 3);
+
+  // A task learned later merges into the id order.
+  one.models.learn(makeTask("ab", 0, 0), false);
+  CHECK(idsOf(one.models) == std::vector<std::string>{"a", "ab", "b", "c"});
+  CHECK(idsOf(two.models) == std::vector<std::string>{"a", "b", "c"});
+}
+
+TEST_CASE("an agent that already knows one of the common tasks learns them one by one") {
+  const auto common = std::make_shared<const CommonTasks>(commonTasks());
+  ModelHarness h;
+  h.models.learn(makeTask("a", 2, 0), true);
+  CHECK_FALSE(h.models.shareCommon(common));
+  ModelHarness twice;
+  CHECK(twice.models.shareCommon(common));
+  CHECK_FALSE(twice.models.shareCommon(std::make_shared<const CommonTasks>(commonTasks())));
+}

@@ -6,6 +6,7 @@ collbing_add_test_suite(organization_tests
   test_model_io.cpp
   test_render.cpp
   test_control_component.cpp
+  test_shared_snapshot.cpp
 )
 target_link_libraries(organization_tests PRIVATE collbing::organization)
 

@@ -161,11 +161,7 @@ void CentralPlanner::beginDecide(core::Turn now) {
 }
 
 std::size_t CentralPlanner::instances(org::SpecId spec) const {
-  std::size_t n = 0;
-  for (const auto& g : tree_.instances()) {
-    n += g.spec == spec ? 1 : 0;
-  }
-  return n;
+  return tree_.count(spec);  // every instance of spec ever created, as a walk would count
 }
 
 void CentralPlanner::raise(const core::TaskId& task, const std::string& event,

@@ -15,10 +15,10 @@ namespace {
 class DemircfAllocator final : public Allocator {
  public:
   DemircfAllocator(Robot& robot, const Scenario& scenario, const core::LogConfig& log,
-                   core::Observer* observer)
+                   core::Observer* observer, std::shared_ptr<org::SharedLoads> loads)
       : robot_(robot),
-        control_(core::AgentId{robot.name()}, scenario.goals, scenario.roles, robot.scores(),
-                 robot),
+        control_(core::AgentId{robot.name()}, scenario.goals, scenario.roles, robot.scores(), robot,
+                 org::ControlConfig{.loads = std::move(loads)}),
         demircf_(core::AgentId{robot.name()}, control_.capabilities(), scenario.agents.timing,
                  core::DEMiRCF::Dependencies{control_, robot, robot, robot, observer}, log) {
     control_.attach(demircf_);
@@ -40,6 +40,10 @@ class DemircfAllocator final : public Allocator {
   void raised(const core::TaskId& task, const std::string& event,
               const core::TaskParams& params) override {
     control_.raiseEvent(task, event, params);
+  }
+  void raisedAll(const core::TaskId& task, const org::EventList& events,
+                 const std::function<void(std::size_t)>& record) override {
+    control_.raiseEvents(task, events, record);
   }
   void achieved(const core::TaskId& task) override { control_.achieved(task); }
   void unachievable(const core::TaskId& task) override {
@@ -84,11 +88,13 @@ class DemircfTeam final : public TeamAllocator {
   explicit DemircfTeam(const Scenario& scenario) : scenario_(scenario) {}
   std::unique_ptr<Allocator> join(Robot& robot, const core::LogConfig& log,
                                   core::Observer* observer) override {
-    return std::make_unique<DemircfAllocator>(robot, scenario_, log, observer);
+    return std::make_unique<DemircfAllocator>(robot, scenario_, log, observer, loads_);
   }
 
  private:
   const Scenario& scenario_;
+  /// The team's shared initial snapshot (every replica loads the same scenario).
+  std::shared_ptr<org::SharedLoads> loads_ = std::make_shared<org::SharedLoads>();
 };
 
 }  // namespace

@@ -56,6 +56,29 @@ enum class TaskOrigin {
   kKnownToAll,  ///< Every agent derives it from what all agents know (e.g. a replicated model).
 };
 
+namespace detail {
+struct TaskBase;
+}
+
+/// Tasks that every agent derives alike and learns as known to all (TaskOrigin::kKnownToAll),
+/// made once and shared, immutable, by every DEMiRCF instance given them with
+/// DEMiRCF::newCommonTasks: an agent reads a task's model from here until the task first
+/// concerns it (a message about it, a selection, an update), and then from a copy of its own.
+/// No agent writes it, so none sees another's changes (docs/performance.md, "Loading and
+/// memory per robot").
+class CommonTasks {
+ public:
+  /// `tasks`: distinct ids; kept in this order (the order newTask would have been called in).
+  explicit CommonTasks(std::vector<Task> tasks);
+  ~CommonTasks();
+  const std::vector<Task>& tasks() const { return tasks_; }
+  const detail::TaskBase& base() const { return *base_; }
+
+ private:
+  std::vector<Task> tasks_;
+  std::unique_ptr<const detail::TaskBase> base_;
+};
+
 class DEMiRCF {
  public:
   struct Dependencies {
@@ -103,6 +126,10 @@ class DEMiRCF {
   /// announced (auctioned so that the others learn it); one known to all is not: it is
   /// auctioned when some agent's DPTSS selects it.
   void newTask(const Task& task, TaskOrigin origin = TaskOrigin::kFoundHere);
+  /// The same as newTask(task, kKnownToAll) for every task of `tasks` in order, but an instance
+  /// that knows none of them yet (and was given no other CommonTasks) shares their models with
+  /// every other instance given the same object, copying one only when it first changes it.
+  void newCommonTasks(std::shared_ptr<const CommonTasks> tasks);
   /// This agent achieved `id` (it must be its current task or a local task). `created`: the
   /// tasks its achievement created (goal events raised while executing it); every AchievedTask
   /// message about `id`, from any agent, carries them.

@@ -15,11 +15,15 @@
 #pragma once
 
 #include <deque>
+#include <functional>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "collbing/core/demircf.h"
@@ -46,11 +50,53 @@ class ExecutionComponent {
   virtual core::Turn estimate(const core::Task& task) = 0;
 };
 
+/// Goal events raised in one go: (event, parameters), in order.
+using EventList = std::vector<std::pair<std::string, Params>>;
+
+/// The initial snapshots the replicas of one run share (docs/performance.md, "Loading and
+/// memory per robot"). A goal every robot executes (Load-scenario) raises the same events in
+/// every replica's initial tree, so every replica computes the same instances: the first to
+/// raise them builds, once, the tree after the events and after the goal's achievement, the
+/// leaf index and the tasks handed to DEMiR-CF, all immutable; the others take pointers to
+/// them and copy an instance or a task only when they first change it. Holds no robot's
+/// changing state. Thread-safe (robots stepped on several threads may load at once); what it
+/// holds does not depend on which robot builds it.
+class SharedLoads {
+ public:
+  struct Load;
+  /// The load of `events` raised by `from` in a tree equal to `origin` (built on first use).
+  /// Null when it cannot be shared (an event is refused, or the events or the achievement
+  /// change more than they do in a fresh tree): the replica then raises them itself.
+  std::shared_ptr<const Load> get(const GoalTree& origin, InstanceId from, const EventList& events,
+                                  const RoleModel& roles);
+  /// How many loads were built (for tests).
+  std::size_t built() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::shared_ptr<const Load>> loads_;
+};
+
+struct SharedLoads::Load {
+  GoalTree origin;  ///< The tree the events were raised in.
+  InstanceId from = 0;
+  EventList events;
+  GoalTree::Snapshot raised;                       ///< After the events.
+  GoalTree::Snapshot achieved;                     ///< After the events and `from`'s achievement.
+  std::map<core::TaskId, InstanceId> by_task;      ///< The leaves the events created, by task id.
+  std::set<InstanceId> created;                    ///< Every instance the events created.
+  std::shared_ptr<const core::CommonTasks> tasks;  ///< The leaves the achievement activated.
+  std::set<core::TaskId> known;                    ///< Their ids.
+};
+
 struct ControlConfig {
   RcfKind rcf = RcfKind::kGeometricMean;
   /// Turns (step() calls) an achievement may be held back while the goals its events created
   /// are not yet announced to the team (see docs/organization.md, "Bridge").
   int hold_limit = 5;
+  /// Where replicas share their initial snapshot (one object for all robots of a run); null:
+  /// every replica builds its own.
+  std::shared_ptr<SharedLoads> loads;
 };
 
 /// Prefix of the ids of notice tasks: a held-back (Triggered) leaf created by one of our
@@ -78,6 +124,13 @@ class ControlComponent final : public core::Agent {
   /// tree and their active leaves handed to DEMiR-CF (other robots learn them from its
   /// messages). False, with a problem recorded, when the tree refuses the event.
   bool raiseEvent(const core::TaskId& from, const std::string& event, const Params& params);
+  /// raiseEvent for each of `events` in order (false when one was refused). With
+  /// ControlConfig::loads, events of a goal every robot executes raised in a fresh tree are
+  /// taken from the shared snapshot instead (the same state, not copied).
+  /// `before(k)`, when given, is called before event k is raised (for a shared load: for
+  /// every k first, since the shared events change nothing DEMiR-CF sees).
+  bool raiseEvents(const core::TaskId& from, const EventList& events,
+                   const std::function<void(std::size_t)>& before = {});
   /// A plan achieved `id`: ACHIEVED in the local tree, then DEMiRCF::taskAchieved.
   bool achieved(const core::TaskId& id);
   /// Relays of the execution side's task updates to DEMiR-CF.
@@ -149,14 +202,25 @@ class ControlComponent final : public core::Agent {
   std::vector<core::Task> tasksOf(const std::vector<core::TaskId>& ids) const;
   void maybeFlush();
   bool isWithdrawn(const core::TaskId& id) const;
+  /// Whether DEMiR-CF has `id` from this replica (known_to_core_ or the shared load's).
+  bool knownToCore(const core::TaskId& id) const;
+  /// Records that DEMiR-CF has `id`; false when it already had.
+  bool markKnown(const core::TaskId& id);
+  bool isCommon(InstanceId i) const;
+  /// The shared achievement of the load's goal, when this replica still holds the load's tree
+  /// exactly and nothing waits: true when done.
+  bool achieveShared(const core::TaskId& id);
 
   core::AgentId self_;
   GoalTree tree_;
   Organization org_;
   ExecutionComponent& execution_;
   core::DEMiRCF* demircf_ = nullptr;
-  std::map<core::TaskId, InstanceId> by_task_;
+  std::map<core::TaskId, InstanceId> by_task_;  ///< Shadows load_->by_task.
   std::set<core::TaskId> known_to_core_;
+  std::shared_ptr<SharedLoads> loads_;
+  std::shared_ptr<const SharedLoads::Load> load_;  ///< The shared load this replica took.
+  bool load_achieved_ = false;                     ///< It took load_->achieved too.
   std::optional<core::TaskId> executing_;
   std::vector<core::TaskId> withdrawn_;
   std::vector<std::string> problems_;

@@ -9,10 +9,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "collbing/organization/goal_model.h"
@@ -78,11 +81,35 @@ class GoalTree {
     bool merge_duplicates = false;
   };
 
+  /// An immutable state of a tree that many replicas read through (copy on write): the
+  /// instances, their per-specification lists and counters. Made by freeze(), read by adopt().
+  struct Frozen;
+  using Snapshot = std::shared_ptr<const Frozen>;
+
   explicit GoalTree(GoalModel model) : GoalTree(std::move(model), Options{}) {}
   GoalTree(GoalModel model, Options options);
 
   const GoalModel& model() const { return model_; }
-  bool initialized() const { return !instances_.empty(); }
+  bool initialized() const { return size() != 0; }
+
+  // --- Shared snapshots (docs/performance.md, "Loading and memory per robot") --------------
+  /// An immutable copy of this tree's state. The tree itself is unchanged.
+  Snapshot freeze() const;
+  /// This tree takes `snapshot`'s state: it reads every instance from the snapshot until it
+  /// first changes it, and then from a copy of its own (the snapshot is never written, so no
+  /// replica sees another's changes). The snapshot must have been frozen from a tree of the
+  /// same goal model and options.
+  void adopt(Snapshot snapshot);
+  /// Whether the tree's state is exactly `snapshot` (adopted and nothing changed since).
+  bool holds(const Snapshot& snapshot) const;
+  /// Copies every shared instance into the tree's own storage (the state is unchanged).
+  void materialize();
+  /// How many instances the tree holds copies of (its own storage): the shared ones it
+  /// changed and those it created after adopt().
+  std::size_t ownInstances() const { return overlay_.size() + own_.size(); }
+  /// Whether `a` and `b` have equal states: the same instances (spec, number, parameters,
+  /// parent, children, state) and counters.
+  static bool sameState(const GoalTree& a, const GoalTree& b);
 
   /// Creates the root instance (with `root_params`) and every untriggered goal below it.
   /// May be called once.
@@ -109,16 +136,16 @@ class GoalTree {
   TreeChanges create(SpecId spec, const Params& params);
 
   // --- Queries ---------------------------------------------------------------------------
-  const InstanceGoal& instance(InstanceId id) const { return instances_.at(id); }
-  const std::vector<InstanceGoal>& instances() const { return instances_; }
-  std::size_t size() const { return instances_.size(); }
+  /// Throws std::out_of_range for an id the tree does not hold.
+  const InstanceGoal& instance(InstanceId id) const;
+  /// Every instance, in id order (a copy).
+  std::vector<InstanceGoal> instances() const;
+  std::size_t size() const { return baseSize() + own_.size(); }
   /// Grows whenever an instance is created or changes state: equal values, equal states.
   std::uint64_t changes() const { return changes_; }
   /// How many instances of `spec` were ever created (whatever their state now).
-  std::size_t count(SpecId spec) const {
-    return spec < by_spec_.size() ? by_spec_[spec].size() : 0;
-  }
-  bool isLeaf(InstanceId id) const { return model_.goal(instances_.at(id).spec).isLeaf(); }
+  std::size_t count(SpecId spec) const;
+  bool isLeaf(InstanceId id) const { return model_.goal(instance(id).spec).isLeaf(); }
   /// "Spec[n]".
   std::string label(InstanceId id) const;
   std::optional<InstanceId> findLabel(std::string_view label) const;
@@ -161,22 +188,55 @@ class GoalTree {
   bool promote(InstanceId x);
   void settle();
 
+  std::size_t baseSize() const;
+  /// The instance `i` as this replica holds it (shared, or its own copy).
+  const InstanceGoal& get(InstanceId i) const {
+    const std::size_t nb = baseSize();
+    if (i >= nb) {
+      return own_[i - nb];
+    }
+    return shared(i);
+  }
+  const InstanceGoal& shared(InstanceId i) const;
+  /// The instance `i`, to change: a shared one is copied into the overlay first.
+  InstanceGoal& mut(InstanceId i);
+  /// Calls f(id) for the instances of `spec` with ids above `after` (all: after = npos), in id
+  /// order; stops when f returns false.
+  template <class F>
+  void forSpec(SpecId spec, InstanceId after, F&& f) const;
+
   GoalModel model_;
   Options options_;
-  std::vector<InstanceGoal> instances_;
+  // Storage: ids below baseSize() are the snapshot's (read from base_ unless changed here,
+  // then from overlay_), the rest are own_[id - baseSize()].
+  Snapshot base_;
+  std::unordered_map<InstanceId, InstanceGoal> overlay_;
+  std::vector<InstanceGoal> own_;
   // What the running apply() touched: (instance, was an active leaf before), once each.
   bool isActiveLeaf(InstanceId i) const;
   void setState(InstanceId i, GoalState s);
   void track(InstanceId i);              // keeps active_parents_ up to date
   std::set<InstanceId> active_parents_;  // Active non-leaf instances
   bool applying_ = false;
-  std::uint32_t epoch_ = 0;
   InstanceId first_new_ = 0;
-  std::vector<std::uint32_t> touched_mark_;  // per instance: the epoch it was last touched in
+  std::unordered_set<InstanceId> touched_set_;  // the instances the running apply() touched
   std::vector<std::pair<InstanceId, bool>> touched_;
-  std::vector<std::vector<InstanceId>> by_spec_;  // per spec: its instances, in id order
-  std::vector<int> counters_;                     // per spec: last number used
+  // per spec: its instances created after the snapshot, in id order (the snapshot's first)
+  std::vector<std::vector<InstanceId>> by_spec_;
+  std::vector<int> counters_;  // per spec: last number used
   std::uint64_t changes_ = 0;
+};
+
+}  // namespace collbing::org
+
+namespace collbing::org {
+
+struct GoalTree::Frozen {
+  std::vector<InstanceGoal> instances;
+  std::vector<std::vector<InstanceId>> by_spec;
+  std::vector<int> counters;
+  std::set<InstanceId> active_parents;
+  std::uint64_t changes = 0;
 };
 
 }  // namespace collbing::org

@@ -57,11 +57,21 @@ class MissionKnowledge {
   virtual int found(BlockType type) const = 0;
 };
 
+/// Goal events raised in one go: (event, parameters), in order.
+using GoalEventList = std::vector<std::pair<std::string, core::TaskParams>>;
+
 /// Where plans raise goal events (foundA, adjacentB, loadA, ...) for the task they execute.
 class GoalEvents {
  public:
   virtual ~GoalEvents() = default;
   virtual void raise(std::string_view event, const core::TaskParams& params) = 0;
+  /// raise() for each of `events`, in order; a robot may hand them on in one go (every
+  /// replica that raises the same list shares what it creates: docs/performance.md).
+  virtual void raiseAll(const GoalEventList& events) {
+    for (const auto& [event, params] : events) {
+      raise(event, params);
+    }
+  }
 };
 
 /// A delivery plan that makes no progress for this many turns (its block gets no closer to its
