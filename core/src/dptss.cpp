@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -125,34 +126,25 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   return schedule;
 }
 
+namespace {
+
+struct Ranked {
+  int group;  // 0 awarded, 1 under own auction, 2 scheduled for this agent, 3 other free
+  ScheduledTask entry;
+  bool operator<(const Ranked& b) const {
+    return std::tie(group, entry.cost, entry.model->task.id) <
+           std::tie(b.group, b.entry.cost, b.entry.model->task.id);
+  }
+};
+
+}  // namespace
+
 std::vector<ScheduledTask> Dptss::generatePriorityList(
     const std::vector<EligibleTask>& eligible, const std::vector<ScheduledTask>& schedule) const {
-  std::set<TaskId> mine;
-  for (const auto& s : schedule) {
-    if (s.agent == ctx_.self) {
-      mine.insert(s.model->task.id);
-    }
-  }
-  struct Ranked {
-    int group;  // 0 awarded, 1 under own auction, 2 scheduled for this agent, 3 other free
-    ScheduledTask entry;
-  };
   std::vector<Ranked> ranked;
-  for (const auto& e : eligible) {
-    int group = 3;
-    if (e.model->state == TaskState::kAwarded) {
-      group = 0;
-    } else if (e.model->state == TaskState::kSelfAuctioned) {
-      group = 1;
-    } else if (mine.count(e.model->task.id) != 0) {
-      group = 2;
-    }
-    ranked.push_back({group, {e.model, ctx_.self, e.cost, false}});
-  }
-  std::sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
-    return std::tie(a.group, a.entry.cost, a.entry.model->task.id) <
-           std::tie(b.group, b.entry.cost, b.entry.model->task.id);
-  });
+  ranked.reserve(eligible.size());
+  rank(eligible, schedule, [&](const Ranked& r) { ranked.push_back(r); });
+  std::sort(ranked.begin(), ranked.end());
   std::vector<ScheduledTask> out;
   out.reserve(ranked.size());
   for (auto& r : ranked) {
@@ -176,6 +168,41 @@ std::vector<EligibleTask> Dptss::committedEligibleTasks() const {
   return out;
 }
 
+template <class F>
+void Dptss::rank(const std::vector<EligibleTask>& eligible,
+                 const std::vector<ScheduledTask>& schedule, F&& f) const {
+  std::set<const TaskId*> mine;  // by address: each task model owns its id
+  for (const auto& s : schedule) {
+    if (s.agent == ctx_.self) {
+      mine.insert(&s.model->task.id);
+    }
+  }
+  for (const auto& e : eligible) {
+    int group = 3;
+    if (e.model->state == TaskState::kAwarded) {
+      group = 0;
+    } else if (e.model->state == TaskState::kSelfAuctioned) {
+      group = 1;
+    } else if (mine.count(&e.model->task.id) != 0) {
+      group = 2;
+    }
+    f(Ranked{group, {e.model, ctx_.self, e.cost, false}});
+  }
+}
+
+ScheduledTask Dptss::bestPriority(const std::vector<EligibleTask>& eligible,
+                                  const std::vector<ScheduledTask>& schedule) const {
+  // The head of generatePriorityList without sorting the rest: the order is total (task ids
+  // are distinct), so the least entry is the sorted list's first.
+  std::optional<Ranked> best;
+  rank(eligible, schedule, [&](const Ranked& r) {
+    if (!best || r < *best) {
+      best = r;
+    }
+  });
+  return best->entry;
+}
+
 Selection Dptss::selectTask() const {
   // An awarded task, or the one under this agent's own auction, heads the priority list
   // whatever the free tasks cost (groups 0 and 1 come before 2 and 3): when there is one,
@@ -194,8 +221,7 @@ Selection Dptss::selectTask() const {
     schedule = generateRoughSchedule(eligible, generateCriticalTaskList(eligible),
                                      /*until_self=*/true);
   }
-  const auto priority = generatePriorityList(eligible, schedule);
-  const ScheduledTask& best = priority.front();
+  const ScheduledTask best = bestPriority(eligible, schedule);
   Selection s;
   s.task = best.model;
   s.cost = best.cost;

@@ -59,6 +59,9 @@ class Dptss {
                                                    bool until_self = false) const;
   /// This agent's candidates, best first: AWARDED tasks before FREE ones; among FREE, tasks the
   /// rough schedule gives this agent before the others; within each group, lowest cost, then id.
+  /// The first entry of generatePriorityList(e, schedule) (e not empty), without the sort.
+  ScheduledTask bestPriority(const std::vector<EligibleTask>& e,
+                             const std::vector<ScheduledTask>& schedule) const;
   std::vector<ScheduledTask> generatePriorityList(const std::vector<EligibleTask>& e,
                                                   const std::vector<ScheduledTask>& s) const;
   /// The eligible tasks awarded to this agent or under its own open auction.
@@ -67,6 +70,10 @@ class Dptss {
   Selection selectTask() const;
 
  private:
+  /// Calls f(Ranked) for every eligible task with its priority group (dptss.cpp).
+  template <class F>
+  void rank(const std::vector<EligibleTask>& e, const std::vector<ScheduledTask>& schedule,
+            F&& f) const;
   const Context& ctx_;
   const ModelManager& models_;
   const AuctionManager& auctions_;
