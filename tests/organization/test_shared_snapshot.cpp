@@ -82,6 +82,12 @@ TEST_CASE("a tree that adopts a snapshot reads every untouched goal from it") {
   CHECK(toString(one.instance(find_a2).state) == toString(GoalState::kActive));
   CHECK(&one.instance(find_a2) == &two.instance(find_a2));  // the snapshot's, not a copy
   CHECK(one.count(*model.find("Find-object-A")) == 3);
+  std::vector<int> numbers;
+  one.forEachOfSpec(*model.find("Find-object-A"), [&](const InstanceGoal& g) {
+    numbers.push_back(g.number);
+    return true;
+  });
+  CHECK(numbers == std::vector<int>{1, 2, 3});
   CHECK(one.activeLeaves() == eager.activeLeaves());
 }
 

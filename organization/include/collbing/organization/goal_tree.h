@@ -138,8 +138,27 @@ class GoalTree {
   // --- Queries ---------------------------------------------------------------------------
   /// Throws std::out_of_range for an id the tree does not hold.
   const InstanceGoal& instance(InstanceId id) const;
-  /// Every instance, in id order (a copy).
+  /// Every instance, in id order (a copy: O(size) — prefer forEachOfSpec to look for one).
   std::vector<InstanceGoal> instances() const;
+  /// Calls f(const InstanceGoal&) for every instance of `spec` ever created, in id order,
+  /// without copying; stops when f returns false.
+  template <class F>
+  void forEachOfSpec(SpecId spec, F&& f) const {
+    const auto visit = [&](const std::vector<InstanceId>& ids) {
+      for (InstanceId i : ids) {
+        if (!f(get(i))) {
+          return false;
+        }
+      }
+      return true;
+    };
+    if (base_ && spec < base_->by_spec.size() && !visit(base_->by_spec[spec])) {
+      return;
+    }
+    if (spec < by_spec_.size()) {
+      visit(by_spec_[spec]);
+    }
+  }
   std::size_t size() const { return baseSize() + own_.size(); }
   /// Grows whenever an instance is created or changes state: equal values, equal states.
   std::uint64_t changes() const { return changes_; }
