@@ -35,16 +35,15 @@ class Robot;
 /// Whether `tree` holds an instance of `spec`, not removed, whose parameter `param` is `value`.
 inline bool hasInstance(const org::GoalTree& tree, org::SpecId spec, std::string_view param,
                         std::string_view value) {
-  for (const org::InstanceGoal& g : tree.instances()) {
-    if (g.spec != spec || g.state == org::GoalState::kRemoved) {
-      continue;
+  bool found = false;
+  tree.forEachOfSpec(spec, [&](const org::InstanceGoal& g) {
+    if (g.state != org::GoalState::kRemoved) {
+      const auto it = g.params.find(std::string(param));
+      found = it != g.params.end() && it->second == value;
     }
-    const auto it = g.params.find(std::string(param));
-    if (it != g.params.end() && it->second == value) {
-      return true;
-    }
-  }
-  return false;
+    return !found;
+  });
+  return found;
 }
 
 /// Turns after which a robot may take again a task its plan reported unachievable. The world
