@@ -1062,6 +1062,37 @@ class DeliverPlan final : public Plan {
   }
 
   Vec2 stagingOf(int cell) const { return destination().cellCentre(cell) + normal() * 1.3; }
+
+  /// Where a carrier waits for the gate in front of `cell`: 3 m out from the cell (1.7 m
+  /// behind its staging point), and kGateRowSpacing further out for each row behind.
+  Vec2 gateSpotOf(int cell, int row) const {
+    return stagingOf(cell) + normal() * (1.7 + kGateRowSpacing * row);
+  }
+
+  /// Waits for the gate at a spot of its own. All carriers of a layer chose its lowest free cell
+  /// when they took their block, and so waited on one spot, 3 m in front of that cell; when the
+  /// gate opened they docked one after the other, each forcing its way out of the crowd (60
+  /// robots, generated seed 1: the 20 B blocks went on in 790 turns after the A layer was
+  /// complete). Choosing a spot by sonar did not help (the rays miss a robot a few metres away,
+  /// and the carriers crowded as before), nor did the tower cell the block came from (Push tasks
+  /// fill the lowest free tower cell, which an Add task has just emptied, so several blocks
+  /// share one). The block's id does: a carrier waits in front of the layer's cell at the id's
+  /// offset (the id modulo the layer's size: distinct for the blocks of a type when their ids
+  /// run on, as in every generated scenario and the default one), the even offsets in a first
+  /// row and the odd ones in a second row behind it, so that neighbours stand a metre apart.
+  void waitAtGate() {
+    waiting_ = true;
+    const auto [first, end] = layer();
+    if (end <= first) {
+      nav_.drive(staging() + normal() * 1.7, env_.settings.cruise_speed, true);
+      return;
+    }
+    const int offset = static_cast<int>(block_id_ % static_cast<std::uint32_t>(end - first));
+    cell_ = first + offset;
+    nav_.drive(gateSpotOf(*cell_, offset % 2), env_.settings.cruise_speed, true);
+  }
+  /// The spacing (m) of the rows of gate spots: a robot holding its block is about a metre deep.
+  static constexpr double kGateRowSpacing = 1.2;
   Vec2 staging() const { return stagingOf(*cell_); }
 
   PlanStatus carry() {
@@ -1125,10 +1156,10 @@ class DeliverPlan final : public Plan {
       wait_turns_ = 10 + static_cast<int>(env_.rng->below(20));
       return PlanStatus::kRunning;
     }
-    // Wait for the gate out of the lanes, behind the queue, not on the staging point.
+    // Wait for the gate out of the lanes, not on the staging point, each carrier in front of a
+    // cell of its own (see waitAtGate()).
     if (!gateOpen()) {
-      nav_.drive(staging() + normal() * 1.7, env_.settings.cruise_speed, true);
-      waiting_ = true;
+      waitAtGate();
       return PlanStatus::kRunning;
     }
     const double d = nav_.drive(staging(), env_.settings.cruise_speed, true);

@@ -134,6 +134,36 @@ TEST_CASE("add-object-B holds its block off the building until the A layer is co
   CHECK(rig.events.events.empty());  // the building raises no drop event
 }
 
+TEST_CASE(
+    "carriers of a layer wait for the gate each in front of the cell their block's id picks") {
+  // Building cells at x = 4.0, 4.5, 5.0, 5.5 (y = 10.5, delivered from the south); one A below
+  // two B's, so the B layer is cells 1 and 2. Block 0 has offset 0 (cell 1, first row, 3 m
+  // out), block 1 offset 1 (cell 2, second row, 1.2 m further out): neighbours a metre apart.
+  struct Case {
+    std::uint32_t block;
+    Vec2 spot;
+    int cell;
+  };
+  for (const Case& c : {Case{0, {4.5, 7.5}, 1}, Case{1, {5.0, 6.3}, 2}}) {
+    CAPTURE(c.block);
+    Rig rig({7.0, 6.0});
+    rig.useProd({BlockType::B});
+    rig.knowledge.totals = {1, 2, 0};
+    rig.world.addBlock(BlockType::B, {8.5, 10.5});  // id 0, in its tower
+    rig.world.addBlock(BlockType::B, {9.0, 10.5});  // id 1
+    auto plan = startDeliver(rig, "Add-object-B", c.block, rig.world.block(c.block).pos);
+    CHECK(rig.run(*plan, 1500) == PlanStatus::kRunning);
+    CHECK(rig.prod.held() == physics::BlockId{c.block});
+    // In front of its cell, and at its row (the navigator stops within 0.35 m of a point).
+    CHECK(std::abs(rig.pos().x - c.spot.x) < 0.1);
+    CHECK(std::abs(rig.pos().y - c.spot.y) < 0.35);
+
+    rig.world.addBlock(BlockType::A, {4.0, 10.5});  // the A layer is complete
+    CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+    CHECK(rig.world.cellOfBlock(StructureKind::Building, c.block) == c.cell);
+  }
+}
+
 TEST_CASE("add-object-B takes its block straight off the B tower when the A layer is complete") {
   Rig rig({7.0, 6.0});
   rig.useProd({BlockType::B});
