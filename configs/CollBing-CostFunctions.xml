@@ -6,9 +6,13 @@
   <cost-function type="DistanceToObjectCost">
     <task name="Push-object-A"/>
     <task name="Push-object-B"/>
-    <task name="Push-object-C"/>
     <task name="Add-object-B"/>
     <task name="Add-object-C"/>
+  </cost-function>
+  <!-- Push-object-C competes with Push-object-A for the ACProd robots: 30 m more, so that the
+       A layer, which gates the layers above it, is done first. -->
+  <cost-function type="UpperLayerDistanceCost">
+    <task name="Push-object-C"/>
   </cost-function>
   <cost-function type="RandomCost">
     <task name="Find-object-A"/>

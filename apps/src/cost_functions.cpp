@@ -78,6 +78,9 @@ const CostFunctionRegistry& CostFunctionRegistry::builtin() {
     CostFunctionRegistry reg;
     reg.add({"DistanceToObjectCost", "distance from the agent to the pickup location (x, y)",
              &make<DistanceToObjectCost>});
+    reg.add({"UpperLayerDistanceCost",
+             "DistanceToObjectCost plus 30 m: lower layers' tasks of the same robots go first",
+             &make<UpperLayerDistanceCost>});
     reg.add({"RandomCost", "a seeded pseudo-random cost, stable per task and agent",
              &make<RandomCost>});
     return reg;

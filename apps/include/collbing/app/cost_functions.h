@@ -36,6 +36,22 @@ class DistanceToObjectCost final : public core::CostFunction {
   CostSettings s_;
 };
 
+/// DistanceToObjectCost plus kPenalty metres: for the tasks of an upper layer that compete for the
+/// same robots as a lower one (Push-object-C and Push-object-A both need an ACProd). A robot
+/// takes such a task only where no lower-layer task is offered within kPenalty metres more, so
+/// the lower layer, which gates the ones above it, is done first.
+class UpperLayerDistanceCost final : public core::CostFunction {
+ public:
+  static constexpr double kPenalty = 30.0;
+  explicit UpperLayerDistanceCost(CostSettings s) : distance_(s) {}
+  double getCost(const core::Task& task, const core::CostContext& c) const override {
+    return distance_.getCost(task, c) + kPenalty;
+  }
+
+ private:
+  DistanceToObjectCost distance_;
+};
+
 /// `task` with its pickup parameters "x" and "y" set to `at` (shortest exact decimal text), for
 /// pricing a task whose object is no longer where the task says it was found. A task without
 /// both parameters is returned as it is.
