@@ -16,11 +16,11 @@
       <precedes target="Construct-C-objects"/>
     </goal>
 
-    <!-- Add-object-B is not held back here: its carriers fetch their B from the tower before the
-         A layer is complete and wait at the gate (the plan docks it only once the building holds
-         every A). Add-object-C is held back until the A layer is complete, not only the B
-         layer: its carriers are the A carriers, and one waiting with a C would not carry an A. -->
+    <!-- Add-object-C is held back until the A layer is complete, not until the B layer is: its
+         carriers fetch their C from the tower while the B's are docked and wait at the plans'
+         gate (the plan docks it only once the building holds every A and B). -->
     <goal name="Construct-A-objects" type="and">
+      <precedes target="Add-object-B"/>
       <precedes target="Add-object-C"/>
       <goal name="Find-object-A">
         <parameter name="n" type="integer"/>

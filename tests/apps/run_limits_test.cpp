@@ -61,7 +61,7 @@ TEST_CASE(
 
 TEST_CASE("a run whose blocks nobody can push ends early naming the blocks and the robots") {
   // Both ACAgents keep their prod with score 0: nobody bids for A or C blocks. The B blocks go
-  // to their tower and one on to the gate, then nothing more can happen.
+  // to their tower, then nothing more can happen.
   const Scenario scenario = withoutACPushers();
   RunOptions o;
   o.stall_turns = 1000;
@@ -72,9 +72,8 @@ TEST_CASE("a run whose blocks nobody can push ends early naming the blocks and t
   CHECK(s.reason.rfind("no progress for 1000 turns (", 0) == 0);
   CHECK(s.reason.find("7 of 7 blocks not in place: A block 0 at (3.0, 6.0), A block 1 at (10.0, "
                       "9.0)") != std::string::npos);
-  // b2 waits at the gate with a B (Add-object-B is not held back by the goal model).
-  CHECK(s.reason.find("; robots that can move them: ac1 idle, ac2 idle, b1 idle, b2 "
-                      "Add-object-B") != std::string::npos);
+  CHECK(s.reason.find("; robots that can move them: ac1 idle, ac2 idle, b1 idle, b2 idle") !=
+        std::string::npos);
 }
 
 TEST_CASE("the no-progress window can be switched off") {

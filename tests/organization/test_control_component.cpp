@@ -525,10 +525,11 @@ TEST_CASE("the object construction models run to completion with the seed's thre
     CHECK(toString(r->control->goalTree().instance(0).state) == "Achieved");
     CHECK(r->control->problems().empty());
   }
-  // Team-wide ordering: no robot activated Add-object-C before the last Push-object-A was done
-  // (Add-object-B is not held back: its plan waits at the gate).
+  // Team-wide ordering: no robot activated Add-object-B or Add-object-C before the last
+  // Push-object-A was done (Add-object-C's plan waits at the gate for the B's).
   REQUIRE(first_active.count("Add-object-B"));
   REQUIRE(first_active.count("Add-object-C"));
+  CHECK(first_active["Add-object-B"] >= last_achieved["Push-object-A"]);
   CHECK(first_active["Add-object-C"] >= last_achieved["Push-object-A"]);
   CHECK(team.executor["Push-object-B(object=B1,x=1,y=2)"] == "b");
   CHECK(team.executor["Push-object-A(object=A1,x=1,y=1)"] == "ac");

@@ -51,8 +51,11 @@ bool anyIn(const GoalTree& tree, const std::string& name, GoalState state) {
 
 /// The invariants of the application, checked after every event.
 void checkOrdering(const GoalTree& tree) {
-  // Add-object-B is not held back (its plan waits at the gate); Add-object-C waits for the A
-  // layer, whose carriers it shares.
+  if (anyIn(tree, "Add-object-B", GoalState::kActive)) {
+    CHECK(allIn(tree, "Push-object-A", GoalState::kAchieved));
+    CHECK(allIn(tree, "Find-object-A", GoalState::kAchieved));
+  }
+  // Add-object-C waits for the A layer only (its plan waits at the gate for the B's).
   if (anyIn(tree, "Add-object-C", GoalState::kActive)) {
     CHECK(allIn(tree, "Push-object-A", GoalState::kAchieved));
     CHECK(allIn(tree, "Find-object-A", GoalState::kAchieved));
@@ -69,14 +72,14 @@ TEST_CASE("the application goal model loads from configs with its goals, trigger
   CHECK(m.goal(m.root()).name == "Construct-objects");
   CHECK(m.size() == 13);
   CHECK(m.positiveTriggerCount() == 8);
-  CHECK(m.precedes().size() == 4);
+  CHECK(m.precedes().size() == 5);
   CHECK_FALSE(m.goal(*m.find("Load-scenario")).auctioned);
   CHECK(m.goal(*m.find("Push-object-A")).auctioned);
 }
 
 TEST_CASE(
     "the object construction mission reaches Construct-objects achieved and never "
-    "activates an Add-object-C before every Push-object-A is achieved") {
+    "activates an Add-object-B before every Push-object-A is achieved") {
   GoalTree tree(loadConfig());
   auto c = tree.initialize();
   CHECK(labelsOf(tree, c.added) == "Load-scenario[1]");
@@ -94,15 +97,14 @@ TEST_CASE(
         "Find-object-A[1] Find-object-A[2] Find-object-B[1] Find-object-C[1]");
   checkOrdering(tree);
 
-  // B is found and pushed next to the building first: Add-object-B is active at once (its plan
-  // waits at the gate for the As).
+  // B is found and pushed next to the building first: Add-object-B must wait for the As.
   raise(tree, "Find-object-B[1]", "foundB", {{"object", "B1"}, {"x", "4"}, {"y", "1"}});
   achieve(tree, "Find-object-B[1]");
   raise(tree, "Push-object-B[1]", "adjacentB",
         {{"object", "B1"}, {"x", "4"}, {"y", "1"}, {"cell", "0"}});
   c = achieve(tree, "Push-object-B[1]");
-  CHECK(c.added.empty());  // made by the adjacentB event
-  CHECK(toString(tree.instance(id(tree, "Add-object-B[1]")).state) == "Active");
+  CHECK(c.added.empty());
+  CHECK(toString(tree.instance(id(tree, "Add-object-B[1]")).state) == "Triggered");
   CHECK(tree.instance(id(tree, "Add-object-B[1]")).params.at("cell") == "0");
   checkOrdering(tree);
 
@@ -117,7 +119,7 @@ TEST_CASE(
   CHECK(c.added.empty());
   checkOrdering(tree);
   c = achieve(tree, "Push-object-A[2]");
-  CHECK(c.added.empty());
+  CHECK(labelsOf(tree, c.added) == "Add-object-B[1]");
   CHECK(toString(tree.instance(id(tree, "Construct-A-objects[1]")).state) == "Achieved");
   checkOrdering(tree);
 
