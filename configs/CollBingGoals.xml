@@ -16,8 +16,12 @@
       <precedes target="Construct-C-objects"/>
     </goal>
 
+    <!-- Add-object-C is held back until the A layer is complete, not until the B layer is: its
+         carriers fetch their C from the tower while the B's are docked and wait at the plans'
+         gate (the plan docks it only once the building holds every A and B). -->
     <goal name="Construct-A-objects" type="and">
       <precedes target="Add-object-B"/>
+      <precedes target="Add-object-C"/>
       <goal name="Find-object-A">
         <parameter name="n" type="integer"/>
         <trigger event="foundA" target="Push-object-A">
@@ -32,7 +36,6 @@
     </goal>
 
     <goal name="Construct-B-objects" type="and">
-      <precedes target="Add-object-C"/>
       <goal name="Find-object-B">
         <parameter name="n" type="integer"/>
         <trigger event="foundB" target="Push-object-B">

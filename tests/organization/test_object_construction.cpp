@@ -55,9 +55,10 @@ void checkOrdering(const GoalTree& tree) {
     CHECK(allIn(tree, "Push-object-A", GoalState::kAchieved));
     CHECK(allIn(tree, "Find-object-A", GoalState::kAchieved));
   }
+  // Add-object-C waits for the A layer only (its plan waits at the gate for the B's).
   if (anyIn(tree, "Add-object-C", GoalState::kActive)) {
-    CHECK(allIn(tree, "Add-object-B", GoalState::kAchieved));
-    CHECK(allIn(tree, "Push-object-B", GoalState::kAchieved));
+    CHECK(allIn(tree, "Push-object-A", GoalState::kAchieved));
+    CHECK(allIn(tree, "Find-object-A", GoalState::kAchieved));
   }
   if (anyIn(tree, "Find-object-A", GoalState::kActive)) {
     CHECK(allIn(tree, "Load-scenario", GoalState::kAchieved));
@@ -122,16 +123,18 @@ TEST_CASE(
   CHECK(toString(tree.instance(id(tree, "Construct-A-objects[1]")).state) == "Achieved");
   checkOrdering(tree);
 
-  // C is pushed next to the building before B is added.
+  // C is pushed next to the building before B is added: with the A layer complete,
+  // Add-object-C is active at once (its plan waits at the gate for the B).
   raise(tree, "Find-object-C[1]", "foundC", {{"object", "C1"}, {"x", "9"}, {"y", "9"}});
   achieve(tree, "Find-object-C[1]");
   raise(tree, "Push-object-C[1]", "adjacentC",
         {{"object", "C1"}, {"x", "9"}, {"y", "9"}, {"cell", "1"}});
   c = achieve(tree, "Push-object-C[1]");
-  CHECK(c.added.empty());
+  CHECK(c.added.empty());  // made by the adjacentC event
+  CHECK(toString(tree.instance(id(tree, "Add-object-C[1]")).state) == "Active");
   checkOrdering(tree);
   c = achieve(tree, "Add-object-B[1]");
-  CHECK(labelsOf(tree, c.added) == "Add-object-C[1]");
+  CHECK(c.added.empty());
   checkOrdering(tree);
   achieve(tree, "Add-object-C[1]");
 
