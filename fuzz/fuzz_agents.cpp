@@ -6,10 +6,12 @@
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/physics/environment.h"
+#include "collbing/plans/construction.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const auto env =
-      collbing::physics::parseEnvironment(collbing::caps::defaultEnvironmentXml(), "env.xml");
+      collbing::physics::parseEnvironment(collbing::caps::defaultEnvironmentXml(), "env.xml",
+                                          collbing::construction::environmentVocabulary());
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto load = collbing::caps::parseAgents(text, "fuzz.xml");
   if (load.agents.has_value() != load.diagnostics.ok()) {

@@ -7,10 +7,12 @@
 
 #include "collbing/physics/environment.h"
 #include "collbing/physics/world.h"
+#include "collbing/plans/construction.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  const auto load = collbing::physics::parseEnvironment(text, "fuzz.xml");
+  const auto load = collbing::physics::parseEnvironment(
+      text, "fuzz.xml", collbing::construction::environmentVocabulary());
   if (load.environment.has_value() != load.diagnostics.ok()) {
     __builtin_trap();  // a definition only without diagnostics, and always then
   }

@@ -18,6 +18,7 @@
 #include "collbing/app/applications.h"
 #include "collbing/app/cost_functions.h"
 #include "collbing/app/scenario.h"
+#include "collbing/capabilities/simulated.h"
 #include "collbing/core/task.h"
 #include "collbing/physics/world.h"
 #include "collbing/plans/plan.h"
@@ -57,6 +58,11 @@ class Application {
   virtual const CostFunctionRegistry& costFunctions() const = 0;
   /// What the cost functions are made with.
   virtual CostSettings costSettings(const Scenario& scenario, std::uint64_t seed) const = 0;
+  /// What the environment file calls the application's object kinds and zones.
+  virtual physics::EnvironmentVocabulary environmentVocabulary() const = 0;
+  /// What its capability names mean in the world: which prod holds which kinds, which status
+  /// capability reports which zone (caps::makeRobotCapabilities).
+  virtual caps::CapabilityVocabulary capabilityVocabulary() const = 0;
   /// The run's turn limit when RunOptions::max_turns is not given.
   virtual core::Turn defaultMaxTurns(const Scenario& scenario) const = 0;
 
@@ -83,6 +89,9 @@ class Application {
   virtual std::string whyStalled(const physics::World& world,
                                  const std::vector<std::unique_ptr<Robot>>& robots, int placed,
                                  core::Turn window) const = 0;
+  /// How far `block` is from its place, m (0: in place): a block that comes closer than ever
+  /// before is progress (ProgressWatch).
+  virtual double objectPotential(const physics::World& world, physics::BlockId block) const = 0;
   /// Whether executing `task` is a search (a sweep of the search area whose new ground counts as
   /// progress; ProgressWatch::searching).
   virtual bool isSearch(const core::Task& task) const = 0;

@@ -95,7 +95,8 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
     }
     const std::string root = rootName(*text);
     if (root == "environment") {
-      auto env = physics::parseEnvironment(*text, path);
+      auto env = physics::parseEnvironment(
+          *text, path, detail::makeApplication(files.application)->environmentVocabulary());
       d.append(env.diagnostics);
       if (env.environment) {
         std::cout << path << ": environment '" << env.environment->name

@@ -67,7 +67,7 @@ class OsMesaFrames final : public FrameRecorder {
       sb.position = world.blockPosition(b);
       sb.angle = world.blockAngle(b);
       sb.size = env.block_settings.size;
-      sb.type = static_cast<char>('A' + static_cast<int>(world.blockType(b)));
+      sb.type = env.kindName(world.objectKind(b)).front();
       sb.identified = world.identified(b);
       sb.held = world.holder(b).has_value();
       s.blocks.push_back(sb);

@@ -10,6 +10,7 @@
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/configio/numbers.h"
 #include "collbing/core/random.h"
+#include "collbing/plans/construction.h"
 
 namespace collbing::app {
 
@@ -117,7 +118,7 @@ struct Builder {
 
   /// From the first C cell's centre to the last B cell's centre, along the row.
   double rowSpan() const {
-    const double cell = env.building.cell_size;
+    const double cell = env.zone(construction::kBuilding).cell_size;
     return cell * (std::max(1, blocks[2]) - 1) + 2.75 + cell * (totalBlocks() - 1) + 2.75 +
            cell * (std::max(1, blocks[1]) - 1);
   }
@@ -185,7 +186,7 @@ struct Builder {
   }
 
   void rowAt(double x0, double y) {
-    const double cell = env.building.cell_size;
+    const double cell = env.zone(construction::kBuilding).cell_size;
     const auto row = [&](ph::StructureDef& st, double x, int cells) {
       st.origin = {x, y};
       st.direction = {1.0, 0.0};
@@ -193,9 +194,9 @@ struct Builder {
       st.cell_count = cells;
       return x + cell * (cells - 1);
     };
-    double x = row(env.c_tower, x0, std::max(1, blocks[2]));
-    x = row(env.building, x + 2.25 + 0.5, totalBlocks());
-    row(env.b_tower, x + 2.25 + 0.5, std::max(1, blocks[1]));
+    double x = row(env.zone(construction::kCTower), x0, std::max(1, blocks[2]));
+    x = row(env.zone(construction::kBuilding), x + 2.25 + 0.5, totalBlocks());
+    row(env.zone(construction::kBTower), x + 2.25 + 0.5, std::max(1, blocks[1]));
   }
 
   bool structures(core::Rng& rng) {
@@ -204,7 +205,9 @@ struct Builder {
     } else if (o.layout == StructureLayout::kMiddle) {
       rowAt((env.arena_width - rowSpan()) / 2.0, env.arena_height / 2.0);
     } else {
-      ph::StructureDef* order[3] = {&env.building, &env.b_tower, &env.c_tower};
+      ph::StructureDef* order[3] = {&env.zone(construction::kBuilding),
+                                    &env.zone(construction::kBTower),
+                                    &env.zone(construction::kCTower)};
       const int cells[3] = {totalBlocks(), std::max(1, blocks[1]), std::max(1, blocks[2])};
       const Vec2 normals[4] = {{0.0, -1.0}, {1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}};
       const double floor_y = o.placement == Placement::kRows ? top_robot + 1.0 : 1.0;
@@ -234,7 +237,8 @@ struct Builder {
         placed.push_back(keepOut(st, c));
       }
     }
-    for (const auto* st : {&env.building, &env.b_tower, &env.c_tower}) {
+    for (const auto* st : {&env.zone(construction::kBuilding), &env.zone(construction::kBTower),
+                           &env.zone(construction::kCTower)}) {
       keep_out.push_back(keepOut(*st, c));
     }
     return true;
@@ -338,7 +342,7 @@ struct Builder {
   /// robots and the row, as bench/mission_bench has always drawn them.
   bool benchBlocks() {
     const double width = env.arena_width, height = env.arena_height;
-    const double y_row = env.building.origin.y;
+    const double y_row = env.zone(construction::kBuilding).origin.y;
     const double y0 = std::max(0.125 * height, top_robot + 1.5);
     const double y1 = std::min(0.75 * height, y_row - 2.0);
     if (y1 - y0 < 1.5) {
@@ -368,7 +372,7 @@ struct Builder {
     PointSet set(env.arena_width, env.arena_height, 1.0);
     for (int i = 0; i < totalBlocks(); ++i) {
       ph::BlockDef b;
-      b.type = typeOf(i);
+      b.kind = typeOf(i);
       bool ok = false;
       for (int attempt = 0; attempt < kAttempts && !ok; ++attempt) {
         const Vec2 p = draw();
@@ -386,9 +390,10 @@ struct Builder {
     return true;
   }
 
-  ph::BlockType typeOf(int i) const {
-    return i < blocks[0] ? ph::BlockType::A
-                         : (i < blocks[0] + blocks[1] ? ph::BlockType::B : ph::BlockType::C);
+  construction::BlockType typeOf(int i) const {
+    return i < blocks[0] ? construction::BlockType::A
+                         : (i < blocks[0] + blocks[1] ? construction::BlockType::B
+                                                      : construction::BlockType::C);
   }
 
   bool tooMany(int placed) {
@@ -464,7 +469,8 @@ struct Builder {
   }
 
   bool build() {
-    const auto base_env = ph::parseEnvironment(caps::defaultEnvironmentXml(), "<built-in>");
+    const auto base_env = ph::parseEnvironment(caps::defaultEnvironmentXml(), "<built-in>",
+                                               construction::environmentVocabulary());
     const auto base_agents = caps::parseAgents(caps::defaultAgentsXml(), "<built-in>");
     if (!base_env.environment || !base_agents.agents) {
       return fail("the built-in scenario does not load");
@@ -562,7 +568,7 @@ std::string environmentXml(const physics::EnvironmentDef& e, std::string_view co
   attr(out, "friction", e.block_settings.friction);
   out << ">\n";
   for (const auto& b : e.blocks) {
-    out << "    <block type=\"" << ph::blockTypeName(b.type) << '"';
+    out << "    <block type=\"" << construction::blockTypeName(b.kind) << '"';
     attr(out, "x", b.position.x);
     attr(out, "y", b.position.y);
     if (b.angle != 0.0) {
@@ -576,9 +582,9 @@ std::string environmentXml(const physics::EnvironmentDef& e, std::string_view co
   attr(out, "width", e.search_area.width());
   attr(out, "height", e.search_area.height());
   out << "/>\n";
-  structureXml(out, "building", e.building);
-  structureXml(out, "bTower", e.b_tower);
-  structureXml(out, "cTower", e.c_tower);
+  structureXml(out, "building", e.zone(construction::kBuilding));
+  structureXml(out, "bTower", e.zone(construction::kBTower));
+  structureXml(out, "cTower", e.zone(construction::kCTower));
   for (const auto& box : e.obstacles) {
     // The size in millimetres when that reads back as the same box (as the generator's do).
     const auto side = [](double lo, double hi) {

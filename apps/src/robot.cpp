@@ -15,7 +15,7 @@ class TracedProd final : public caps::Prod {
   TracedProd(caps::Prod& inner, RobotEvents& events,
              std::function<void(std::string_view, physics::BlockId)> report)
       : inner_(inner), events_(events), report_(std::move(report)) {}
-  bool allows(physics::BlockType t) const override { return inner_.allows(t); }
+  bool allows(physics::ObjectKind t) const override { return inner_.allows(t); }
   std::optional<physics::BlockId> grab() override {
     events_.awaitWorld();
     return note("grab", inner_.grab());
@@ -52,7 +52,7 @@ class OrderedBlobFinder final : public caps::BlobFinder {
   OrderedBlobFinder(caps::BlobFinder& inner, RobotEvents& events)
       : inner_(inner), events_(events) {}
   std::optional<caps::Identification> identify(core::Vec2 position,
-                                               physics::BlockType desired) override {
+                                               physics::ObjectKind desired) override {
     events_.awaitWorld();
     return inner_.identify(position, desired);
   }
@@ -99,7 +99,7 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
       def_(def),
       id_(world_.addRobot(def.position, def.heading)),
       caps_(caps::makeRobotCapabilities(world_, id_, def, shared.scenario.agents.sensors,
-                                        shared.seed)),
+                                        shared.seed, shared.application.capabilityVocabulary())),
       rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)),
       application_(shared.application),
       knowledge_(application_.knowledge(
@@ -114,17 +114,24 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
   if (caps_.blob_finder) {
     blob_finder_ = std::make_unique<OrderedBlobFinder>(*caps_.blob_finder, events_);
   }
-  const std::array<caps::StructureStatus*, 3> structures = {
-      caps_.building.get(), caps_.b_tower.get(), caps_.c_tower.get()};
-  for (std::size_t i = 0; i < structures.size(); ++i) {
-    if (structures[i] != nullptr) {
-      structures_[i] = std::make_unique<OrderedStructureStatus>(*structures[i], events_);
-    }
+  std::vector<caps::StructureStatus*> zones;
+  for (const auto& z : caps_.zones) {
+    structures_.push_back(z ? std::make_unique<OrderedStructureStatus>(*z, events_) : nullptr);
+    zones.push_back(structures_.back().get());
   }
+  // The first three zone statuses are also the construction plans' building, B and C tower.
+  const auto zone = [&](std::size_t i) { return i < zones.size() ? zones[i] : nullptr; };
   const auto& env = scenario_.environment;
-  env_.caps = {caps_.movement.get(), caps_.location.get(), caps_.sonar.get(),
-               blob_finder_.get(),   traced_prod_.get(),   structures_[0].get(),
-               structures_[1].get(), structures_[2].get(), caps_.clock.get()};
+  env_.caps = {caps_.movement.get(),
+               caps_.location.get(),
+               caps_.sonar.get(),
+               blob_finder_.get(),
+               traced_prod_.get(),
+               zone(0),
+               zone(1),
+               zone(2),
+               caps_.clock.get(),
+               zones};
   env_.knowledge = knowledge_.get();
   env_.events = this;
   env_.rng = &rng_;

@@ -123,8 +123,8 @@ class Robot final : public org::ExecutionComponent,
   physics::RobotId id_;
   caps::RobotCapabilities caps_;
   std::unique_ptr<caps::Prod> traced_prod_;
-  std::unique_ptr<caps::BlobFinder> blob_finder_;                     // ordered (robot_stepper.h)
-  std::array<std::unique_ptr<caps::StructureStatus>, 3> structures_;  // building, B, C tower
+  std::unique_ptr<caps::BlobFinder> blob_finder_;                   // ordered (robot_stepper.h)
+  std::vector<std::unique_ptr<caps::StructureStatus>> structures_;  // ordered, one per zone
   core::Rng rng_;
   plans::PlanEnv env_;
   std::unique_ptr<plans::Plan> plan_;

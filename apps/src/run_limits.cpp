@@ -20,26 +20,12 @@ core::Turn defaultStallTurns() {
 
 namespace detail {
 
-namespace {
-
-using physics::BlockType;
-using physics::StructureKind;
-
-/// Distance from `p` to the segment through a structure's cell centres.
-double toRow(physics::Vec2 p, const physics::StructureDef& s) {
-  const physics::Vec2 a = s.cellCentre(0);
-  const physics::Vec2 b = s.cellCentre(s.cell_count - 1);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
-}  // namespace
-
-ProgressWatch::ProgressWatch(const physics::World& world, core::Turn window)
-    : window_(window), last_progress_(world.turn()), area_(world.environment().search_area) {
+ProgressWatch::ProgressWatch(const physics::World& world, core::Turn window,
+                             Potential object_potential)
+    : window_(window),
+      last_progress_(world.turn()),
+      potential_(std::move(object_potential)),
+      area_(world.environment().search_area) {
   for (const physics::BlockId b : world.blocks()) {
     best_.push_back(potential(world, b));
     identified_ += world.identified(b) ? 1 : 0;
@@ -49,21 +35,7 @@ ProgressWatch::ProgressWatch(const physics::World& world, core::Turn window)
 }
 
 double ProgressWatch::potential(const physics::World& world, physics::BlockId block) const {
-  const auto& building = world.structure(StructureKind::Building);
-  const physics::Vec2 p = world.blockPosition(block);
-  if (!world.holder(block) && building.cellOf(p)) {
-    return 0.0;
-  }
-  const BlockType t = world.blockType(block);
-  if (t == BlockType::A) {
-    return toRow(p, building);
-  }
-  const auto& tower =
-      world.structure(t == BlockType::B ? StructureKind::BTower : StructureKind::CTower);
-  if (!world.holder(block) && tower.cellOf(p)) {
-    return toRow(p, building);
-  }
-  return toRow(p, tower) + toRow(tower.cellCentre(0), building);
+  return potential_ ? potential_(world, block) : 0.0;
 }
 
 void ProgressWatch::taskState(const core::TaskId& task, core::TaskState state, core::Turn now) {

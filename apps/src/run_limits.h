@@ -3,6 +3,7 @@
 // gives. The turn limits are in collbing/app/simulation.h (defaultMaxTurns, defaultStallTurns).
 #pragma once
 
+#include <functional>
 #include <set>
 #include <span>
 #include <string>
@@ -35,7 +36,11 @@ class ProgressWatch {
   /// The blocks are looked at every this many turns.
   static constexpr core::Turn kBlockPeriod = 10;
 
-  ProgressWatch(const physics::World& world, core::Turn window);
+  /// How far a block is from its place (0: in place); the application's
+  /// (Application::objectPotential). Empty: blocks never count as progress.
+  using Potential = std::function<double(const physics::World&, physics::BlockId)>;
+
+  ProgressWatch(const physics::World& world, core::Turn window, Potential potential = {});
 
   void taskState(const core::TaskId& task, core::TaskState state, core::Turn now);
   /// Robot `robot` (an index) starts a search: its sweep starts over.
@@ -51,6 +56,7 @@ class ProgressWatch {
 
   core::Turn window_;
   core::Turn last_progress_ = 0;
+  Potential potential_;
   std::vector<double> best_;  ///< Per block, the lowest potential so far (0: in place).
   int placed_ = 0;
   int achieved_ = 0;

@@ -22,10 +22,12 @@ ScenarioLoad loadScenario(const ScenarioFiles& files, std::optional<std::uint64_
   using File = detail::Application::ConfigFile;
   const auto builtin = [&](File f) { return application->builtinConfig(f); };
 
-  auto env = files.environment.empty()
-                 ? physics::parseEnvironment(builtin(File::kEnvironment).text,
-                                             builtin(File::kEnvironment).name, seed)
-                 : physics::loadEnvironment(files.environment, seed);
+  auto env =
+      files.environment.empty()
+          ? physics::parseEnvironment(builtin(File::kEnvironment).text,
+                                      builtin(File::kEnvironment).name,
+                                      application->environmentVocabulary(), seed)
+          : physics::loadEnvironment(files.environment, application->environmentVocabulary(), seed);
   d.append(env.diagnostics);
   const std::string agents_name = files.agents.empty() ? builtin(File::kAgents).name : files.agents;
   auto agents = files.agents.empty() ? caps::parseAgents(builtin(File::kAgents).text, agents_name)

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "collbing/app/generator.h"
+#include "collbing/plans/construction.h"
 #include "commands.h"
 
 namespace collbing::app {
@@ -90,11 +91,11 @@ int runScenario(ScenarioArgs& a, bool robots_given) {
   }
   const auto& e = g.scenario->environment;
   std::cout << "wrote " << env_path.string() << " and " << agents_path.string() << ": "
-            << g.scenario->agents.agents.size() << " robots, " << e.count(physics::BlockType::A)
-            << " A + " << e.count(physics::BlockType::B) << " B + "
-            << e.count(physics::BlockType::C) << " C blocks, arena " << e.arena_width << " x "
-            << e.arena_height << " m (" << layoutName(o.layout) << " layout, "
-            << placementName(o.placement) << " placement, "
+            << g.scenario->agents.agents.size() << " robots, "
+            << e.count(construction::BlockType::A) << " A + " << e.count(construction::BlockType::B)
+            << " B + " << e.count(construction::BlockType::C) << " C blocks, arena "
+            << e.arena_width << " x " << e.arena_height << " m (" << layoutName(o.layout)
+            << " layout, " << placementName(o.placement) << " placement, "
             << (e.obstacles.empty() ? std::string()
                                     : std::to_string(e.obstacles.size()) + " obstacles, ")
             << "seed " << o.seed << ")\n"

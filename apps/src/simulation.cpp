@@ -43,7 +43,10 @@ struct Simulation::Impl final : detail::ReportSink {
         schedule(o.failures),
         started(std::chrono::steady_clock::now()),
         max_turns(o.max_turns ? *o.max_turns : application->defaultMaxTurns(s)),
-        progress(world, o.stall_turns.value_or(defaultStallTurns())) {
+        progress(world, o.stall_turns.value_or(defaultStallTurns()),
+                 [app = application.get()](const physics::World& w, physics::BlockId b) {
+                   return app->objectPotential(w, b);
+                 }) {
     trace.setListener(o.trace_listener);
     for (const auto& b : world.blocks()) {
       (void)b;

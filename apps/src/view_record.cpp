@@ -53,7 +53,7 @@ void ViewRecorder::scene(Trace& trace, const Scenario& scenario,
   j["block_size"] = env.block_settings.size;
   std::string types;
   for (const auto& b : env.blocks) {
-    types += static_cast<char>('A' + static_cast<int>(b.type));
+    types += env.kindName(b.kind).front();
   }
   j["blocks"] = types;
   j["robot_radius"] = env.robots.radius;

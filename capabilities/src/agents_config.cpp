@@ -291,7 +291,7 @@ core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,
       const physics::Square sq{b.position, env.block_settings.size, b.angle};
       if (physics::distanceToSquare(p, sq) < radius) {
         d.add(file, a.line,
-              "<agent>: '" + a.name + "' starts on a block " + std::string(blockTypeName(b.type)) +
+              "<agent>: '" + a.name + "' starts on a block " + std::string(env.kindName(b.kind)) +
                   " at (" + configio::formatNumber(b.position.x) + ", " +
                   configio::formatNumber(b.position.y) + ")");
       }

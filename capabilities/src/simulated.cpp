@@ -143,7 +143,7 @@ class WorldBlobFinder final : public BlobFinder {
  public:
   WorldBlobFinder(World& world, RobotId robot, double range, double tolerance)
       : world_(world), robot_(robot), range_(range), tolerance_(tolerance) {}
-  std::optional<Identification> identify(Vec2 position, BlockType desired) override {
+  std::optional<Identification> identify(Vec2 position, ObjectKind desired) override {
     if (physics::dist(world_.robotPosition(robot_), position) > range_) {
       return std::nullopt;
     }
@@ -151,7 +151,7 @@ class WorldBlobFinder final : public BlobFinder {
     if (!block) {
       return std::nullopt;
     }
-    Identification id{*block, world_.blockType(*block), false};
+    Identification id{*block, world_.objectKind(*block), false};
     if (id.type == desired && !world_.identified(*block)) {
       world_.markIdentified(*block);
       id.newly_identified = true;
@@ -173,10 +173,10 @@ class WorldProd final : public Prod {
   /// Tolerance of grabAt between the asked position and a block centre, m.
   static constexpr double kGrabAtTolerance = 0.3;
 
-  WorldProd(World& world, RobotId robot, std::vector<BlockType> allowed, double reach)
+  WorldProd(World& world, RobotId robot, std::vector<ObjectKind> allowed, double reach)
       : world_(world), robot_(robot), allowed_(std::move(allowed)), reach_(reach) {}
-  bool allows(BlockType type) const override {
-    return std::find(allowed_.begin(), allowed_.end(), type) != allowed_.end();
+  bool allows(ObjectKind kind) const override {
+    return std::find(allowed_.begin(), allowed_.end(), kind) != allowed_.end();
   }
   std::optional<BlockId> grab() override {
     std::optional<BlockId> best;
@@ -214,7 +214,7 @@ class WorldProd final : public Prod {
   double reach() const override { return reach_; }
 
  private:
-  bool candidate(BlockId b) const { return allows(world_.blockType(b)) && !world_.holder(b); }
+  bool candidate(BlockId b) const { return allows(world_.objectKind(b)) && !world_.holder(b); }
   std::optional<BlockId> attach(BlockId b) {
     if (world_.grab(robot_, b, reach_)) {
       return b;
@@ -224,31 +224,21 @@ class WorldProd final : public Prod {
 
   World& world_;
   RobotId robot_;
-  std::vector<BlockType> allowed_;
+  std::vector<ObjectKind> allowed_;
   double reach_;
 };
 
 class WorldStructureStatus final : public StructureStatus {
  public:
-  WorldStructureStatus(const World& world, physics::StructureKind kind)
-      : world_(world), kind_(kind) {}
-  std::string_view name() const override {
-    switch (kind_) {
-      case physics::StructureKind::BTower:
-        return "ObjectBTowerStatus";
-      case physics::StructureKind::CTower:
-        return "ObjectCTowerStatus";
-      case physics::StructureKind::Building:
-        break;
-    }
-    return "BuildingStatus";
-  }
-  const physics::StructureDef& geometry() const override { return world_.structure(kind_); }
+  WorldStructureStatus(const World& world, ZoneId zone, std::string name)
+      : world_(world), zone_(zone), name_(std::move(name)) {}
+  std::string_view name() const override { return name_; }
+  const physics::StructureDef& geometry() const override { return world_.zone(zone_); }
   std::vector<std::optional<Occupant>> occupancy() const override {
     std::vector<std::optional<Occupant>> out;
-    for (const std::optional<BlockId>& b : world_.occupancy(kind_)) {
+    for (const std::optional<BlockId>& b : world_.occupancy(zone_)) {
       if (b) {
-        out.push_back(Occupant{*b, world_.blockType(*b)});
+        out.push_back(Occupant{*b, world_.objectKind(*b)});
       } else {
         out.emplace_back();
       }
@@ -258,7 +248,8 @@ class WorldStructureStatus final : public StructureStatus {
 
  private:
   const World& world_;
-  physics::StructureKind kind_;
+  ZoneId zone_;
+  std::string name_;
 };
 
 class WorldClock final : public Clock {
@@ -297,19 +288,13 @@ std::unique_ptr<BlobFinder> makeBlobFinder(World& world, RobotId robot, double r
                                            double tolerance) {
   return std::make_unique<WorldBlobFinder>(world, robot, range, tolerance);
 }
-std::unique_ptr<Prod> makeProd(World& world, RobotId robot, std::vector<BlockType> allowed,
+std::unique_ptr<Prod> makeProd(World& world, RobotId robot, std::vector<ObjectKind> allowed,
                                double reach) {
   return std::make_unique<WorldProd>(world, robot, std::move(allowed), reach);
 }
-std::unique_ptr<Prod> makeACProd(World& world, RobotId robot, double reach) {
-  return makeProd(world, robot, {BlockType::A, BlockType::C}, reach);
-}
-std::unique_ptr<Prod> makeBProd(World& world, RobotId robot, double reach) {
-  return makeProd(world, robot, {BlockType::B}, reach);
-}
-std::unique_ptr<StructureStatus> makeStructureStatus(const World& world,
-                                                     physics::StructureKind kind) {
-  return std::make_unique<WorldStructureStatus>(world, kind);
+std::unique_ptr<StructureStatus> makeStructureStatus(const World& world, ZoneId zone,
+                                                     std::string name) {
+  return std::make_unique<WorldStructureStatus>(world, zone, std::move(name));
 }
 std::unique_ptr<Clock> makeClock(const World& world) {
   return std::make_unique<WorldClock>(world);
@@ -319,7 +304,8 @@ std::unique_ptr<AgentStatus> makeAgentStatus(const World& world, RobotId robot) 
 }
 
 RobotCapabilities makeRobotCapabilities(World& world, RobotId robot, const AgentDef& agent,
-                                        const SensorSettings& sensors, std::uint64_t seed) {
+                                        const SensorSettings& sensors, std::uint64_t seed,
+                                        const CapabilityVocabulary& vocabulary) {
   RobotCapabilities c;
   if (agent.has("CBMovement")) {
     c.movement = makeMovement(world, robot);
@@ -334,24 +320,17 @@ RobotCapabilities makeRobotCapabilities(World& world, RobotId robot, const Agent
   if (agent.has("BlobFinder")) {
     c.blob_finder = makeBlobFinder(world, robot, sensors.blob_range, sensors.blob_tolerance);
   }
-  std::vector<BlockType> allowed;
-  if (agent.has("ACProd")) {
-    allowed = {BlockType::A, BlockType::C};
-  }
-  if (agent.has("BProd")) {
-    allowed.push_back(BlockType::B);
+  std::vector<ObjectKind> allowed;
+  for (const CapabilityVocabulary::ProdSpec& p : vocabulary.prods) {
+    if (agent.has(p.name)) {
+      allowed.insert(allowed.end(), p.kinds.begin(), p.kinds.end());
+    }
   }
   if (!allowed.empty()) {
     c.prod = makeProd(world, robot, std::move(allowed), sensors.prod_reach);
   }
-  if (agent.has("BuildingStatus")) {
-    c.building = makeStructureStatus(world, physics::StructureKind::Building);
-  }
-  if (agent.has("ObjectBTowerStatus")) {
-    c.b_tower = makeStructureStatus(world, physics::StructureKind::BTower);
-  }
-  if (agent.has("ObjectCTowerStatus")) {
-    c.c_tower = makeStructureStatus(world, physics::StructureKind::CTower);
+  for (const CapabilityVocabulary::ZoneStatusSpec& z : vocabulary.zone_statuses) {
+    c.zones.push_back(agent.has(z.name) ? makeStructureStatus(world, z.zone, z.name) : nullptr);
   }
   if (agent.has("Clock")) {
     c.clock = makeClock(world);

@@ -62,26 +62,43 @@ void readRobots(XmlReader& r, const pugi::xml_node& node, RobotSettings& s) {
   s.friction = r.real(node, "friction", s.friction, kFriction);
 }
 
-std::optional<BlockType> readType(XmlReader& r, const pugi::xml_node& node) {
+/// "A", "A or B", "A, B or C", ...
+std::string alternatives(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) {
+      out += i + 1 == names.size() ? " or " : ", ";
+    }
+    out += names[i];
+  }
+  return out;
+}
+
+std::optional<ObjectKind> readType(XmlReader& r, const pugi::xml_node& node,
+                                   const EnvironmentVocabulary& vocabulary) {
   const std::optional<std::string> name = r.text(node, "type");
   if (!name) {
     return std::nullopt;
   }
-  const std::optional<BlockType> type = parseBlockType(*name);
-  if (!type) {
-    r.error(node, "unknown block type '" + *name + "' (expected A, B or C)");
+  for (std::size_t i = 0; i < vocabulary.kinds.size(); ++i) {
+    if (vocabulary.kinds[i] == *name) {
+      return ObjectKind{static_cast<std::uint8_t>(i)};
+    }
   }
-  return type;
+  r.error(node,
+          "unknown block type '" + *name + "' (expected " + alternatives(vocabulary.kinds) + ")");
+  return std::nullopt;
 }
 
 struct RandomRequest {
-  BlockType type;
+  ObjectKind type;
   int count;
   int line;
 };
 
-void readBlocks(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env,
-                std::vector<PlacedBlock>& fixed, std::vector<RandomRequest>& random) {
+void readBlocks(XmlReader& r, const pugi::xml_node& node, const EnvironmentVocabulary& vocabulary,
+                EnvironmentDef& env, std::vector<PlacedBlock>& fixed,
+                std::vector<RandomRequest>& random) {
   r.onlyAttributes(node, {"size", "density", "groundFriction", "friction"});
   BlockSettings& s = env.block_settings;
   s.size = r.real(node, "size", s.size, kBodySize);
@@ -95,7 +112,7 @@ void readBlocks(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env,
     const std::string_view name = child.name();
     if (name == "block") {
       r.onlyAttributes(child, {"type", "x", "y", "angle"});
-      const std::optional<BlockType> type = readType(r, child);
+      const std::optional<ObjectKind> type = readType(r, child, vocabulary);
       const std::optional<double> x = r.real(child, "x", kCoordinate);
       const std::optional<double> y = r.real(child, "y", kCoordinate);
       const double angle = r.real(child, "angle", 0.0, kAngle);
@@ -104,7 +121,7 @@ void readBlocks(XmlReader& r, const pugi::xml_node& node, EnvironmentDef& env,
       }
     } else if (name == "random") {
       r.onlyAttributes(child, {"type", "count"});
-      const std::optional<BlockType> type = readType(r, child);
+      const std::optional<ObjectKind> type = readType(r, child, vocabulary);
       const std::optional<std::int64_t> count = r.integer(child, "count", 1, limits::kMaxBlocks);
       if (type && count) {
         random.push_back({*type, static_cast<int>(*count), r.line(child)});
@@ -237,9 +254,9 @@ bool overlapsAny(const Square& sq, const std::vector<PlacedBlock>& blocks, doubl
 }
 
 bool overlapsStructures(const Square& sq, const EnvironmentDef& env) {
-  for (const StructureDef* s : {&env.building, &env.b_tower, &env.c_tower}) {
-    for (int i = 0; i < s->cell_count; ++i) {
-      const Square cell = s->cellSquare(i);
+  for (const Zone& z : env.zones) {
+    for (int i = 0; i < z.def.cell_count; ++i) {
+      const Square cell = z.def.cellSquare(i);
       if (mayOverlap(sq, cell) && overlaps(sq, cell)) {
         return true;
       }
@@ -250,27 +267,29 @@ bool overlapsStructures(const Square& sq, const EnvironmentDef& env) {
 
 }  // namespace
 
-const StructureDef& EnvironmentDef::structure(StructureKind kind) const {
-  switch (kind) {
-    case StructureKind::BTower:
-      return b_tower;
-    case StructureKind::CTower:
-      return c_tower;
-    case StructureKind::Building:
-      break;
+std::optional<ZoneId> EnvironmentDef::findZone(std::string_view name) const {
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    if (zones[i].name == name) {
+      return ZoneId{static_cast<std::uint32_t>(i)};
+    }
   }
-  return building;
+  return std::nullopt;
 }
 
-int EnvironmentDef::count(BlockType type) const {
+int EnvironmentDef::count(ObjectKind kind) const {
   int n = 0;
   for (const BlockDef& b : blocks) {
-    n += b.type == type ? 1 : 0;
+    n += b.kind == kind ? 1 : 0;
   }
   return n;
 }
 
+std::string_view EnvironmentDef::kindName(ObjectKind kind) const {
+  return kind.value < kinds.size() ? std::string_view(kinds[kind.value]) : std::string_view("?");
+}
+
 EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename,
+                                 const EnvironmentVocabulary& vocabulary,
                                  std::optional<std::uint64_t> seed) {
   EnvironmentLoad out;
   XmlReader r(xml, filename, out.diagnostics);
@@ -285,6 +304,10 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   }
   r.onlyAttributes(root, {"name", "seed"});
   EnvironmentDef env;
+  env.kinds = vocabulary.kinds;
+  for (const EnvironmentVocabulary::ZoneSpec& z : vocabulary.zones) {
+    env.zones.push_back({z.element, StructureDef{}});
+  }
   if (const pugi::xml_attribute name = root.attribute("name")) {
     env.name = name.value();
   }
@@ -298,20 +321,18 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   bool have_arena = false;
   bool have_search_area = false;
   struct StructureSlot {
-    const char* element = "";
+    std::string element;
     StructureDef* def = nullptr;
     bool seen = false;
     bool ok = false;
     int line = 0;
     pugi::xml_node node;
   };
-  std::vector<StructureSlot> slots(3);
-  slots[0].element = "building";
-  slots[0].def = &env.building;
-  slots[1].element = "bTower";
-  slots[1].def = &env.b_tower;
-  slots[2].element = "cTower";
-  slots[2].def = &env.c_tower;
+  std::vector<StructureSlot> slots(vocabulary.zones.size());
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    slots[k].element = vocabulary.zones[k].element;
+    slots[k].def = &env.zones[k].def;
+  }
 
   std::vector<pugi::xml_node> obstacle_nodes;
   for (const pugi::xml_node child : root.children()) {
@@ -327,7 +348,7 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
     } else if (name == "robots") {
       readRobots(r, child, env.robots);
     } else if (name == "blocks") {
-      readBlocks(r, child, env, fixed, random);
+      readBlocks(r, child, vocabulary, env, fixed, random);
     } else if (name == "obstacle") {
       obstacle_nodes.push_back(child);
     } else if (name == "searchArea") {
@@ -432,14 +453,19 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   }
 
   // Structures: the cell counts default to the number of blocks each one must hold.
-  int counts[3] = {0, 0, 0};
+  std::vector<int> counts(vocabulary.kinds.size(), 0);
   for (const PlacedBlock& b : fixed) {
-    ++counts[static_cast<int>(b.def.type)];
+    ++counts[b.def.kind.value];
   }
   for (const RandomRequest& q : random) {
-    counts[static_cast<int>(q.type)] += q.count;
+    counts[q.type.value] += q.count;
   }
-  const int needed[3] = {counts[0] + counts[1] + counts[2], counts[1], counts[2]};
+  std::vector<int> needed(slots.size(), 0);
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    for (const ObjectKind held : vocabulary.zones[k].holds) {
+      needed[k] += counts[held.value];
+    }
+  }
   bool structures_ok = true;
   for (std::size_t k = 0; k < slots.size(); ++k) {
     StructureSlot& slot = slots[k];
@@ -545,14 +571,15 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   return out;
 }
 
-EnvironmentLoad loadEnvironment(const std::string& path, std::optional<std::uint64_t> seed) {
+EnvironmentLoad loadEnvironment(const std::string& path, const EnvironmentVocabulary& vocabulary,
+                                std::optional<std::uint64_t> seed) {
   EnvironmentLoad out;
   const std::optional<std::string> text =
       configio::readTextFile(path, out.diagnostics, "environment file");
   if (!text) {
     return out;
   }
-  return parseEnvironment(*text, path, seed);
+  return parseEnvironment(*text, path, vocabulary, seed);
 }
 
 }  // namespace collbing::physics

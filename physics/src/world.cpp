@@ -261,7 +261,7 @@ struct World::Impl {
   };
   struct Block {
     b2Body* body = nullptr;
-    BlockType type = BlockType::A;
+    ObjectKind kind;
     b2FrictionJoint* friction = nullptr;
     float max_force = 0.0f;
     float max_torque = 0.0f;
@@ -355,7 +355,7 @@ struct World::Impl {
     // of a uniformly loaded square spinning about its centre (mean distance 0.383*side).
     Block b;
     b.body = body;
-    b.type = def.type;
+    b.kind = def.kind;
     const double weight = body->GetMass() * env.physics.gravity;
     b.max_force = static_cast<float>(s.ground_friction * weight);
     b.max_torque = static_cast<float>(s.ground_friction * weight * 0.383 * s.size);
@@ -530,8 +530,8 @@ std::vector<BlockId> World::blocks() const {
   return out;
 }
 
-BlockType World::blockType(BlockId block) const {
-  return impl_->block(block).type;
+ObjectKind World::objectKind(BlockId block) const {
+  return impl_->block(block).kind;
 }
 Vec2 World::blockPosition(BlockId block) const {
   return fromB2(impl_->block(block).body->GetPosition());
@@ -750,12 +750,12 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
   return hits;
 }
 
-const StructureDef& World::structure(StructureKind kind) const {
-  return impl_->env.structure(kind);
+const StructureDef& World::zone(ZoneId zone) const {
+  return impl_->env.zone(zone);
 }
 
-std::optional<BlockId> World::cellOccupant(StructureKind kind, int cell) const {
-  const StructureDef& s = structure(kind);
+std::optional<BlockId> World::cellOccupant(ZoneId zone, int cell) const {
+  const StructureDef& s = this->zone(zone);
   if (cell < 0 || cell >= s.cell_count) {
     return std::nullopt;
   }
@@ -768,8 +768,8 @@ std::optional<BlockId> World::cellOccupant(StructureKind kind, int cell) const {
   return std::nullopt;
 }
 
-std::vector<std::optional<BlockId>> World::occupancy(StructureKind kind) const {
-  const StructureDef& s = structure(kind);
+std::vector<std::optional<BlockId>> World::occupancy(ZoneId zone) const {
+  const StructureDef& s = this->zone(zone);
   std::vector<std::optional<BlockId>> out(static_cast<std::size_t>(s.cell_count));
   for (std::uint32_t i = 0; i < impl_->blocks.size(); ++i) {
     const Impl::Block& b = impl_->blocks[i];

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../physics/construction_env.h"
 #include "collbing/app/scenario.h"
 
 using namespace collbing;
@@ -54,11 +55,11 @@ TEST_CASE(
           const auto& e = g.environment;
           const int s = robots / 6;
           CHECK(g.agents.agents.size() == static_cast<std::size_t>(robots));
-          CHECK(e.count(physics::BlockType::A) == 3 * s);
-          CHECK(e.count(physics::BlockType::B) == 2 * s);
-          CHECK(e.count(physics::BlockType::C) == 2 * s);
+          CHECK(e.count(construction::BlockType::A) == 3 * s);
+          CHECK(e.count(construction::BlockType::B) == 2 * s);
+          CHECK(e.count(construction::BlockType::C) == 2 * s);
           CHECK(e.arena_width * e.arena_height == doctest::Approx(400.0 * s));
-          CHECK(e.building.cell_count == 7 * s);
+          CHECK(e.zone(construction::kBuilding).cell_count == 7 * s);
           // Read back through the loaders: no diagnostics, the same blocks and robots.
           const auto env = physics::parseEnvironment(environmentXml(e, "test"), "env.xml");
           const auto agents = caps::parseAgents(agentsXml(g.agents, "test"), "agents.xml");
@@ -68,15 +69,17 @@ TEST_CASE(
           REQUIRE(env.environment->blocks.size() == e.blocks.size());
           for (std::size_t i = 0; i < e.blocks.size(); ++i) {
             CHECK(env.environment->blocks[i].position == e.blocks[i].position);
-            CHECK(env.environment->blocks[i].type == e.blocks[i].type);
+            CHECK(env.environment->blocks[i].kind == e.blocks[i].kind);
           }
           REQUIRE(agents.agents->agents.size() == g.agents.agents.size());
           for (std::size_t i = 0; i < g.agents.agents.size(); ++i) {
             CHECK(agents.agents->agents[i].position == g.agents.agents[i].position);
             CHECK(agents.agents->agents[i].type == g.agents.agents[i].type);
           }
-          CHECK(env.environment->building.origin == e.building.origin);
-          CHECK(env.environment->b_tower.approach_normal == e.b_tower.approach_normal);
+          CHECK(env.environment->zone(construction::kBuilding).origin ==
+                e.zone(construction::kBuilding).origin);
+          CHECK(env.environment->zone(construction::kBTower).approach_normal ==
+                e.zone(construction::kBTower).approach_normal);
           // Clearances: blocks 1 m apart, 1.5 m from the walls, 1 m from every cell, in the
           // search area; robots 0.75 m from the walls.
           for (std::size_t i = 0; i < e.blocks.size(); ++i) {
@@ -86,7 +89,8 @@ TEST_CASE(
             CHECK(p.x <= e.arena_width - 1.5);
             CHECK(p.y <= e.arena_height - 1.5);
             CHECK(e.search_area.contains(p));
-            for (const auto* st : {&e.building, &e.b_tower, &e.c_tower}) {
+            for (const auto* st : {&e.zone(construction::kBuilding), &e.zone(construction::kBTower),
+                                   &e.zone(construction::kCTower)}) {
               CHECK(distanceToCells(p, *st) >= 1.0);
             }
             for (std::size_t j = 0; j < i; ++j) {
@@ -148,10 +152,10 @@ TEST_CASE("the team splits evenly and explicit block counts and arenas are kept"
   CHECK(types[0] == 2);
   CHECK(types[1] == 3);
   CHECK(types[2] == 3);
-  CHECK(g.environment.count(physics::BlockType::A) == 5);
-  CHECK(g.environment.count(physics::BlockType::B) == 0);
-  CHECK(g.environment.count(physics::BlockType::C) == 1);
-  CHECK(g.environment.b_tower.cell_count == 1);
+  CHECK(g.environment.count(construction::BlockType::A) == 5);
+  CHECK(g.environment.count(construction::BlockType::B) == 0);
+  CHECK(g.environment.count(construction::BlockType::C) == 1);
+  CHECK(g.environment.zone(construction::kBTower).cell_count == 1);
   CHECK(g.environment.arena_width == 30.0);
   CHECK(g.environment.arena_height == 20.0);
 }
@@ -246,7 +250,8 @@ TEST_CASE(
           if (placement == Placement::kRows) {
             CHECK(box.min.y >= top_robot + 0.25 + 2.0 - 1e-9);
           }
-          for (const auto* st : {&e.building, &e.b_tower, &e.c_tower}) {
+          for (const auto* st : {&e.zone(construction::kBuilding), &e.zone(construction::kBTower),
+                                 &e.zone(construction::kCTower)}) {
             for (int c = 0; c < st->cell_count; ++c) {
               // Cell half-size, the 0.75 m margin and the 2 m gap.
               CHECK(distToBox(st->cellCentre(c), box) >= 0.25 + 0.75 + 2.0 - 1e-9);

@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include "../physics/construction_env.h"
 #include "collbing/app/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
@@ -108,15 +109,15 @@ TEST_CASE("a run that becomes impossible names the blocks left and the failed ro
 namespace {
 /// A 10 x 10 arena, search area (0, 0)..(10, 10), one A block far from the building.
 physics::World quietWorld() {
-  physics::EnvironmentDef env;
+  physics::EnvironmentDef env = physics::withConstructionZones({});
   env.arena_width = 10;
   env.arena_height = 10;
   env.search_area = {{0, 0}, {10, 10}};
-  env.building.origin = {3, 8};
-  env.building.cell_count = 3;
-  env.b_tower.origin = {8, 8};
-  env.c_tower.origin = {1, 8};
-  env.blocks = {{physics::BlockType::A, {5, 2}, 0.0}};
+  env.zone(construction::kBuilding).origin = {3, 8};
+  env.zone(construction::kBuilding).cell_count = 3;
+  env.zone(construction::kBTower).origin = {8, 8};
+  env.zone(construction::kCTower).origin = {1, 8};
+  env.blocks = {{construction::BlockType::A, {5, 2}, 0.0}};
   return physics::World(env);
 }
 /// Steps `world` `turns` times, reporting robot 0 searching at the point `at(turn)` each turn;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "../physics/construction_env.h"
 #include "collbing/capabilities/agents_config.h"
 
 using namespace collbing;

@@ -5,6 +5,7 @@
 
 using namespace collbing;
 using namespace collbing::physics;
+using collbing::construction::BlockType;
 
 TEST_CASE("the blob finder marks an object once and nobody identifies it again") {
   World world(caps::testing::smallEnvironment());

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 
+#include "../physics/construction_env.h"
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/capabilities/default_configs.h"
 

@@ -5,6 +5,7 @@
 
 using namespace collbing;
 using namespace collbing::physics;
+using collbing::construction::BlockType;
 
 TEST_CASE("a prod grabs only the block types it allows") {
   World world(caps::testing::smallEnvironment());

@@ -5,14 +5,15 @@
 
 using namespace collbing;
 using namespace collbing::physics;
+using collbing::construction::BlockType;
 
 TEST_CASE("structure status reports top occupied and next free cells as blocks arrive") {
   EnvironmentDef env = caps::testing::smallEnvironment();
   env.blocks.push_back({BlockType::A, {2.0, 9.0}, 0.0});  // building cell 0 (id 3)
   env.blocks.push_back({BlockType::B, {3.0, 9.0}, 0.0});  // building cell 2 (id 4)
   World world(env);
-  auto building = caps::makeStructureStatus(world, StructureKind::Building);
-  auto b_tower = caps::makeStructureStatus(world, StructureKind::BTower);
+  auto building = caps::makeStructureStatus(world, construction::kBuilding, "BuildingStatus");
+  auto b_tower = caps::makeStructureStatus(world, construction::kBTower, "ObjectBTowerStatus");
   CHECK(building->name() == "BuildingStatus");
   CHECK(b_tower->name() == "ObjectBTowerStatus");
   CHECK(building->cellCount() == 4);
@@ -33,7 +34,7 @@ TEST_CASE("a block pushed onto a cell is observed there once it is released") {
   const RobotId r = world.addRobot({5.0, 4.5});
   auto prod = caps::makeACProd(world, r);
   auto move = caps::makeMovement(world, r);
-  auto building = caps::makeStructureStatus(world, StructureKind::Building);
+  auto building = caps::makeStructureStatus(world, construction::kBuilding, "BuildingStatus");
   REQUIRE(prod->grab() == BlockId{0});
   // Steer the block (0.5 m north of the robot) onto cell 1 at (2.5, 9).
   const Vec2 cell = building->cellCentre(1);
@@ -54,7 +55,7 @@ TEST_CASE("a full structure has no next free cell") {
   EnvironmentDef env = caps::testing::smallEnvironment();
   env.blocks.push_back({BlockType::C, {8.5, 9.0}, 0.0});
   World world(env);
-  auto c_tower = caps::makeStructureStatus(world, StructureKind::CTower);
+  auto c_tower = caps::makeStructureStatus(world, construction::kCTower, "ObjectCTowerStatus");
   CHECK(c_tower->name() == "ObjectCTowerStatus");
   CHECK(c_tower->topOccupiedCell() == 0);
   CHECK_FALSE(c_tower->nextFreeCell().has_value());

@@ -8,8 +8,10 @@
 
 #include "collbing/base/random.h"
 #include "collbing/physics/world.h"
+#include "construction_env.h"
 
 using namespace collbing::physics;
+using collbing::construction::BlockType;
 
 namespace {
 
@@ -20,7 +22,7 @@ World crowdedWorld(std::uint64_t seed) {
   env.arena_width = 12.0;
   env.arena_height = 12.0;
   for (int i = 0; i < 40; ++i) {
-    env.blocks.push_back({static_cast<BlockType>(i % 3),
+    env.blocks.push_back({ObjectKind{static_cast<std::uint8_t>(i % 3)},
                           {rng.uniform(0.5, 11.5), rng.uniform(0.5, 11.5)},
                           rng.uniform(-3.0, 3.0)});
   }

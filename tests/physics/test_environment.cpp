@@ -5,8 +5,10 @@
 
 #include "collbing/physics/environment.h"
 #include "collbing/physics/world.h"
+#include "construction_env.h"
 
 using namespace collbing::physics;
+using collbing::construction::BlockType;
 
 namespace {
 
@@ -48,9 +50,9 @@ TEST_CASE("the shipped environment file loads without diagnostics") {
   CHECK(env.count(BlockType::A) == 3);
   CHECK(env.count(BlockType::B) == 2);
   CHECK(env.count(BlockType::C) == 2);
-  CHECK(env.building.cell_count == 7);
-  CHECK(env.b_tower.cell_count == 2);
-  CHECK(env.c_tower.cell_count == 2);
+  CHECK(env.zone(collbing::construction::kBuilding).cell_count == 7);
+  CHECK(env.zone(collbing::construction::kBTower).cell_count == 2);
+  CHECK(env.zone(collbing::construction::kCTower).cell_count == 2);
   CHECK(env.arena_width == 20.0);
   CHECK(env.physics.steps_per_turn == 6);
   for (const BlockDef& b : env.blocks) {
@@ -63,10 +65,12 @@ TEST_CASE("a valid small environment gives structures their default cell counts"
   INFO(load.diagnostics.str());
   REQUIRE(load.environment.has_value());
   CHECK(load.environment->seed == 7);
-  CHECK(load.environment->building.cell_count == 4);
-  CHECK(load.environment->b_tower.cell_count == 1);  // one B block
-  CHECK(load.environment->c_tower.cell_count == 1);  // no C block, but at least one cell
-  CHECK(load.environment->building.approach_normal.y == doctest::Approx(-1.0));
+  CHECK(load.environment->zone(collbing::construction::kBuilding).cell_count == 4);
+  CHECK(load.environment->zone(collbing::construction::kBTower).cell_count == 1);  // one B block
+  CHECK(load.environment->zone(collbing::construction::kCTower).cell_count ==
+        1);  // no C block, but at least one cell
+  CHECK(load.environment->zone(collbing::construction::kBuilding).approach_normal.y ==
+        doctest::Approx(-1.0));
 }
 
 TEST_CASE("a missing attribute is reported at its element's line") {
@@ -190,7 +194,7 @@ TEST_CASE("random blocks are placed inside the search area without overlap") {
   REQUIRE(env.blocks.size() == 8);
   CHECK(env.count(BlockType::A) == 5);
   CHECK(env.count(BlockType::C) == 3);
-  CHECK(env.building.cell_count == 8);
+  CHECK(env.zone(collbing::construction::kBuilding).cell_count == 8);
   for (std::size_t i = 0; i < env.blocks.size(); ++i) {
     const Square si{env.blocks[i].position, env.block_settings.size, env.blocks[i].angle};
     if (i > 0) {

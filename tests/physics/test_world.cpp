@@ -4,22 +4,24 @@
 #include <string>
 
 #include "collbing/physics/world.h"
+#include "construction_env.h"
 
 using namespace collbing::physics;
+using collbing::construction::BlockType;
 
 namespace {
 
 /// 10 m x 10 m arena; A at (5,5), B at (7,5), C at (5,8). Building along y = 9 from x = 2.
 EnvironmentDef testEnvironment() {
-  EnvironmentDef env;
+  EnvironmentDef env = withConstructionZones({});
   env.arena_width = 10.0;
   env.arena_height = 10.0;
   env.blocks = {{BlockType::A, {5.0, 5.0}, 0.0},
                 {BlockType::B, {7.0, 5.0}, 0.0},
                 {BlockType::C, {5.0, 8.0}, 0.0}};
-  env.building = {{2.0, 9.0}, {1.0, 0.0}, 0.5, 4, {0.0, -1.0}};
-  env.b_tower = {{7.0, 9.0}, {1.0, 0.0}, 0.5, 1, {0.0, -1.0}};
-  env.c_tower = {{8.5, 9.0}, {1.0, 0.0}, 0.5, 1, {0.0, -1.0}};
+  env.zone(collbing::construction::kBuilding) = {{2.0, 9.0}, {1.0, 0.0}, 0.5, 4, {0.0, -1.0}};
+  env.zone(collbing::construction::kBTower) = {{7.0, 9.0}, {1.0, 0.0}, 0.5, 1, {0.0, -1.0}};
+  env.zone(collbing::construction::kCTower) = {{8.5, 9.0}, {1.0, 0.0}, 0.5, 1, {0.0, -1.0}};
   return env;
 }
 
@@ -150,21 +152,21 @@ TEST_CASE("structure occupancy reports the unheld block whose centre is in each 
   env.blocks.push_back({BlockType::B, {3.0, 8.9}, 0.3});   // building cell 2
   env.blocks.push_back({BlockType::B, {7.0, 9.0}, 0.0});   // B tower cell 0
   World world(env);
-  const auto cells = world.occupancy(StructureKind::Building);
+  const auto cells = world.occupancy(collbing::construction::kBuilding);
   REQUIRE(cells.size() == 4);
   CHECK(cells[0] == BlockId{3});
   CHECK_FALSE(cells[1].has_value());
   CHECK(cells[2] == BlockId{4});
   CHECK_FALSE(cells[3].has_value());
-  CHECK(world.cellOccupant(StructureKind::BTower, 0) == BlockId{5});
-  CHECK_FALSE(world.cellOccupant(StructureKind::CTower, 0).has_value());
-  CHECK_FALSE(world.cellOccupant(StructureKind::Building, 4).has_value());
-  CHECK_FALSE(world.cellOccupant(StructureKind::Building, -1).has_value());
+  CHECK(world.cellOccupant(collbing::construction::kBTower, 0) == BlockId{5});
+  CHECK_FALSE(world.cellOccupant(collbing::construction::kCTower, 0).has_value());
+  CHECK_FALSE(world.cellOccupant(collbing::construction::kBuilding, 4).has_value());
+  CHECK_FALSE(world.cellOccupant(collbing::construction::kBuilding, -1).has_value());
 
   // A held block is no longer part of the structure.
   const RobotId r = world.addRobot({2.05, 8.6});
   REQUIRE(world.grab(r, BlockId{3}, 0.35));
-  CHECK_FALSE(world.cellOccupant(StructureKind::Building, 0).has_value());
+  CHECK_FALSE(world.cellOccupant(collbing::construction::kBuilding, 0).has_value());
 }
 
 TEST_CASE("block lookup by position finds the nearest block within the tolerance") {
@@ -172,7 +174,7 @@ TEST_CASE("block lookup by position finds the nearest block within the tolerance
   CHECK(world.blockAt({5.2, 5.1}, 0.3) == BlockId{0});
   CHECK(world.blockAt({6.8, 5.0}, 0.3) == BlockId{1});
   CHECK_FALSE(world.blockAt({6.0, 5.0}, 0.3).has_value());
-  CHECK(world.blockType(BlockId{2}) == BlockType::C);
+  CHECK(world.objectKind(BlockId{2}) == BlockType::C);
 }
 
 TEST_CASE("block lookup gives the same block before and after steps, ties to the higher id") {

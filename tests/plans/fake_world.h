@@ -37,12 +37,13 @@
 
 namespace collbing::plans::testing {
 
+using construction::BlockType;
 using core::Vec2;
-using physics::BlockType;
 using physics::HitKind;
 using physics::Rect;
 using physics::StructureDef;
-using physics::StructureKind;
+/// The construction zones the fake world keeps (its own names; the real world indexes zones).
+enum class StructureKind : std::uint8_t { Building, BTower, CTower };
 using physics::operator+;
 using physics::operator-;
 using physics::operator*;
@@ -416,7 +417,8 @@ class FakeBlobFinder final : public caps::BlobFinder {
  public:
   FakeBlobFinder(FakeWorld& w, std::uint32_t r, double range = 3.0, double tolerance = 0.3)
       : w_(w), r_(r), range_(range), tolerance_(tolerance) {}
-  std::optional<caps::Identification> identify(Vec2 position, BlockType desired) override {
+  std::optional<caps::Identification> identify(Vec2 position,
+                                               physics::ObjectKind desired) override {
     ++calls;
     if (dist(w_.robot(r_).pos, position) > range_) {
       return std::nullopt;
@@ -448,7 +450,7 @@ class FakeProd final : public caps::Prod {
  public:
   FakeProd(FakeWorld& w, std::uint32_t r, std::vector<BlockType> allowed, double reach = 0.35)
       : w_(w), r_(r), allowed_(std::move(allowed)), reach_(reach) {}
-  bool allows(BlockType t) const override {
+  bool allows(physics::ObjectKind t) const override {
     return std::find(allowed_.begin(), allowed_.end(), t) != allowed_.end();
   }
   std::optional<physics::BlockId> grab() override {
@@ -639,7 +641,7 @@ class Rig {
     world.setStructure(StructureKind::BTower, row({8.5, 10.5}, 2));
     world.setStructure(StructureKind::CTower, row({1.5, 10.5}, 2));
     env.caps = {&movement, &location, &sonar,   &blob_finder, &prod,
-                &building, &b_tower,  &c_tower, &clock};
+                &building, &b_tower,  &c_tower, &clock,       {&building, &b_tower, &c_tower}};
     env.knowledge = &knowledge;
     env.events = &events;
     env.rng = &rng;
@@ -718,7 +720,7 @@ class Teammate {
         rng(seed) {
     env = rig.env;
     env.caps = {&movement, &location, &sonar,   &blob_finder, &prod,
-                &building, &b_tower,  &c_tower, &clock};
+                &building, &b_tower,  &c_tower, &clock,       {&building, &b_tower, &c_tower}};
     env.rng = &rng;
   }
   Teammate(const Teammate&) = delete;

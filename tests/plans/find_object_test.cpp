@@ -66,7 +66,7 @@ TEST_CASE("find-object-A reports the centre of a block seen obliquely within 0.1
 
 TEST_CASE("find-object-B and find-object-C report blocks of their own type") {
   for (const BlockType type : {BlockType::B, BlockType::C}) {
-    const std::string letter(physics::blockTypeName(type));
+    const std::string letter(construction::blockTypeName(type));
     CAPTURE(letter);
     Rig rig({6.0, 4.0});
     rig.knowledge.totals = {1, 1, 1};

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "allocator.h"
+#include "application.h"
 #include "collbing/app/allocators.h"
 #include "collbing/core/cbba.h"
 #include "collbing/organization/goal_tree.h"
@@ -134,17 +135,13 @@ class CbbaMember final : public Allocator, public core::Cbba::Listener {
  private:
   /// The scenario's non-auctioned goal (Load-scenario), as its plan would raise it.
   void loadScenario() {
+    const auto events = makeApplication(scenario_.application)->setupEvents(scenario_);
     for (org::InstanceId leaf : tree_.activeLeaves()) {
       if (tree_.model().goal(tree_.instance(leaf).spec).auctioned) {
         continue;
       }
-      for (physics::BlockType t :
-           {physics::BlockType::A, physics::BlockType::B, physics::BlockType::C}) {
-        const std::string event =
-            std::string("load") + static_cast<char>('A' + static_cast<int>(t));
-        for (int n = 1; n <= scenario_.environment.count(t); ++n) {
-          apply(tree_.raise(leaf, event, {{"n", std::to_string(n)}}));
-        }
+      for (const auto& [event, params] : events) {
+        apply(tree_.raise(leaf, event, params));
       }
       apply(tree_.achieve(leaf));
     }

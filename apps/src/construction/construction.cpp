@@ -11,14 +11,26 @@
 #include "collbing/app/construction/oracle.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/default_configs.h"
+#include "collbing/plans/construction.h"
 #include "mission_end.h"
 
 namespace collbing::app::detail {
 
 namespace {
 
-constexpr std::array<physics::BlockType, 3> kTypes = {physics::BlockType::A, physics::BlockType::B,
-                                                      physics::BlockType::C};
+/// Distance from `p` to the segment through a structure's cell centres.
+double toRow(physics::Vec2 p, const physics::StructureDef& s) {
+  const physics::Vec2 a = s.cellCentre(0);
+  const physics::Vec2 b = s.cellCentre(s.cell_count - 1);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+constexpr std::array<construction::BlockType, 3> kTypes = {
+    construction::BlockType::A, construction::BlockType::B, construction::BlockType::C};
 
 /// The blocks of each type in the scenario (the seed's LoadScenarioPlan reads them from the
 /// environment) and how many of a type the team has found: the Push-object-X goals the robot's
@@ -30,14 +42,14 @@ class ConstructionKnowledge final : public plans::MissionKnowledge {
     for (const char* g : {"Push-object-A", "Push-object-B", "Push-object-C"}) {
       push_specs_.push_back(scenario.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
     }
-    for (physics::BlockType t : kTypes) {
+    for (construction::BlockType t : kTypes) {
       totals_[static_cast<std::size_t>(t)] = scenario.environment.count(t);
     }
   }
-  int total(physics::BlockType type) const override {
+  int total(construction::BlockType type) const override {
     return totals_[static_cast<std::size_t>(type)];
   }
-  int found(physics::BlockType type) const override {
+  int found(construction::BlockType type) const override {
     return static_cast<int>(instances_(push_specs_[static_cast<std::size_t>(type)]));
   }
 
@@ -69,7 +81,39 @@ class Construction final : public Application {
     return CostFunctionRegistry::builtin();
   }
   CostSettings costSettings(const Scenario& scenario, std::uint64_t seed) const override {
-    return CostSettings{scenario.environment.building.cellCentre(0), seed};
+    return CostSettings{scenario.environment.zone(construction::kBuilding).cellCentre(0), seed};
+  }
+  physics::EnvironmentVocabulary environmentVocabulary() const override {
+    return construction::environmentVocabulary();
+  }
+  /// ACProd holds A and C, BProd holds B; the three status capabilities report the building
+  /// site and the B and C towers.
+  caps::CapabilityVocabulary capabilityVocabulary() const override {
+    using construction::BlockType;
+    return {{{"ACProd", {BlockType::A, BlockType::C}}, {"BProd", {BlockType::B}}},
+            {{"BuildingStatus", construction::kBuilding},
+             {"ObjectBTowerStatus", construction::kBTower},
+             {"ObjectCTowerStatus", construction::kCTower}}};
+  }
+  /// An A block: its distance to the building's row; a B or C block: to its tower's row, then
+  /// from the tower to the building (from its tower on, the distance to the building).
+  double objectPotential(const physics::World& world, physics::BlockId block) const override {
+    using construction::BlockType;
+    const auto& building = world.zone(construction::kBuilding);
+    const physics::Vec2 p = world.blockPosition(block);
+    if (!world.holder(block) && building.cellOf(p)) {
+      return 0.0;
+    }
+    const BlockType t = world.objectKind(block);
+    if (t == BlockType::A) {
+      return toRow(p, building);
+    }
+    const auto& tower =
+        world.zone(t == BlockType::B ? construction::kBTower : construction::kCTower);
+    if (!world.holder(block) && tower.cellOf(p)) {
+      return toRow(p, building);
+    }
+    return toRow(p, tower) + toRow(tower.cellCentre(0), building);
   }
 
   /// kBaseMaxTurns x (blocks / 7) x (sqrt(arena area) / 20 m) x (4 / constructors), rounded up
@@ -97,7 +141,7 @@ class Construction final : public Application {
   std::vector<std::pair<std::string, core::TaskParams>> setupEvents(
       const Scenario& scenario) const override {
     std::vector<std::pair<std::string, core::TaskParams>> out;
-    for (physics::BlockType t : kTypes) {
+    for (construction::BlockType t : kTypes) {
       const std::string event = std::string("load") + static_cast<char>('A' + static_cast<int>(t));
       for (int n = 1; n <= scenario.environment.count(t); ++n) {
         out.push_back({event, {{"n", std::to_string(n)}}});
@@ -128,9 +172,9 @@ class Construction final : public Application {
   bool isSearch(const core::Task& task) const override { return task.kind.rfind("Find-", 0) == 0; }
 
   std::vector<Structure> structures(const physics::EnvironmentDef& env) const override {
-    return {{"building", "building site", env.building},
-            {"B tower", "B tower", env.b_tower},
-            {"C tower", "C tower", env.c_tower}};
+    return {{"building", "building site", env.zone(construction::kBuilding)},
+            {"B tower", "B tower", env.zone(construction::kBTower)},
+            {"C tower", "C tower", env.zone(construction::kCTower)}};
   }
 
  private:

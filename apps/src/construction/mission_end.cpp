@@ -2,12 +2,13 @@
 
 #include <cstdio>
 
+#include "collbing/plans/construction.h"
+
 namespace collbing::app::detail {
 
 namespace {
 
-using physics::BlockType;
-using physics::StructureKind;
+using construction::BlockType;
 
 std::string fixed1(double v) {
   char buf[32];
@@ -21,7 +22,7 @@ constexpr std::size_t kListed = 6;
 
 std::string describeStuck(const physics::World& world, int placed, unsigned types,
                           std::span<const RobotView> robots) {
-  const auto& building = world.structure(StructureKind::Building);
+  const auto& building = world.zone(construction::kBuilding);
   std::vector<std::string> blocks;
   bool need_ac = false, need_b = false;
   int not_placed = 0;
@@ -31,15 +32,15 @@ std::string describeStuck(const physics::World& world, int placed, unsigned type
       continue;
     }
     ++not_placed;
-    const BlockType t = world.blockType(b);
+    const BlockType t = world.objectKind(b);
     if ((types & (1u << static_cast<unsigned>(t))) == 0) {
       continue;
     }
     need_ac = need_ac || t != BlockType::B;
     need_b = need_b || t == BlockType::B;
     const auto p = world.blockPosition(b);
-    blocks.push_back(std::string(physics::blockTypeName(t)) + " block " + std::to_string(b.value) +
-                     " at (" + fixed1(p.x) + ", " + fixed1(p.y) + ")" +
+    blocks.push_back(std::string(construction::blockTypeName(t)) + " block " +
+                     std::to_string(b.value) + " at (" + fixed1(p.x) + ", " + fixed1(p.y) + ")" +
                      (world.holder(b) ? " held" : "") + (world.identified(b) ? "" : " not found"));
   }
   std::vector<std::string> movers;
@@ -93,10 +94,10 @@ std::optional<std::string> whyImpossible(const physics::World& world,
   const auto stuck = [&](unsigned types) { return describeStuck(world, robots, placed, types); };
   int unplaced[3] = {0, 0, 0};
   bool unidentified = false;
-  const auto& building = world.structure(physics::StructureKind::Building);
+  const auto& building = world.zone(construction::kBuilding);
   for (auto b : world.blocks()) {
     if (!building.cellOf(world.blockPosition(b))) {
-      ++unplaced[static_cast<int>(world.blockType(b))];
+      ++unplaced[static_cast<int>(world.objectKind(b).value)];
     }
     unidentified = unidentified || !world.identified(b);
   }
@@ -110,7 +111,7 @@ std::optional<std::string> whyImpossible(const physics::World& world,
     const auto p = world.blockPosition(b);
     if (p.x < 0.0 || p.y < 0.0 || p.x > world.environment().arena_width ||
         p.y > world.environment().arena_height) {
-      return std::string(physics::blockTypeName(world.blockType(b))) + " block " +
+      return std::string(construction::blockTypeName(world.objectKind(b))) + " block " +
              std::to_string(b.value) + " lies outside the arena. " + stuck(0b111);
     }
   }

@@ -2,14 +2,16 @@
 
 #include <map>
 
+#include "collbing/plans/construction.h"
+
 namespace collbing::app {
 
 MissionCheck checkMission(const physics::World& world) {
   MissionCheck c;
-  const auto& building = world.structure(physics::StructureKind::Building);
+  const auto& building = world.zone(construction::kBuilding);
   const auto blocks = world.blocks();
   c.total = static_cast<int>(blocks.size());
-  std::map<int, std::vector<physics::BlockType>> cells;
+  std::map<int, std::vector<construction::BlockType>> cells;
   int off_site = 0;
   for (physics::BlockId b : blocks) {
     const auto cell = world.holder(b) ? std::nullopt : building.cellOf(world.blockPosition(b));
@@ -17,13 +19,13 @@ MissionCheck checkMission(const physics::World& world) {
       ++off_site;
       continue;
     }
-    cells[*cell].push_back(world.blockType(b));
+    cells[*cell].push_back(world.objectKind(b));
   }
   for (const auto& [cell, types] : cells) {
     c.crowded_cells += types.size() > 1 ? 1 : 0;
   }
   // The finished part: cells 0, 1, ... each with exactly one block, types never decreasing.
-  physics::BlockType last = physics::BlockType::A;
+  construction::BlockType last = construction::BlockType::A;
   for (int i = 0;; ++i) {
     auto it = cells.find(i);
     if (it == cells.end() || it->second.size() != 1 || it->second[0] < last) {

@@ -10,7 +10,7 @@ namespace collbing::caps {
 
 struct Identification {
   BlockId block;
-  BlockType type = BlockType::A;
+  ObjectKind type;
   /// True only for the first identification of a block of the desired type (by any robot).
   bool newly_identified = false;
 };
@@ -19,10 +19,10 @@ class BlobFinder {
  public:
   virtual ~BlobFinder() = default;
   /// Looks at the absolute `position` (m). When it lies within range() of the robot and a block
-  /// centre lies within tolerance() of it, returns that block and its type. If the type equals
+  /// centre lies within tolerance() of it, returns that block and its kind. If the kind equals
   /// `desired` and nobody has identified the block yet, marks it identified and reports
   /// newly_identified. Returns nullopt when out of range or nothing is there.
-  virtual std::optional<Identification> identify(Vec2 position, BlockType desired) = 0;
+  virtual std::optional<Identification> identify(Vec2 position, ObjectKind desired) = 0;
   /// m
   virtual double range() const = 0;
   /// m

@@ -1,4 +1,4 @@
-// Prod (ACProd, BProd): grabs one block of an allowed type with a rigid joint and drops it.
+// Prod: grabs one block of an allowed kind with a rigid joint and drops it.
 #pragma once
 
 #include <optional>
@@ -10,8 +10,9 @@ namespace collbing::caps {
 class Prod {
  public:
   virtual ~Prod() = default;
-  /// Whether this prod may hold blocks of `type` (ACProd: A and C; BProd: B).
-  virtual bool allows(BlockType type) const = 0;
+  /// Whether this prod may hold blocks of `kind` (the application says which prod capability
+  /// holds which kinds: CapabilityVocabulary::prods).
+  virtual bool allows(ObjectKind kind) const = 0;
   /// Grabs the allowed, unheld block nearest to the robot whose edge is within reach() of the
   /// robot's edge. Returns it, or nullopt (nothing changes) when none qualifies, the robot
   /// already holds a block, or the robot is failed.

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "collbing/capabilities/agent_status.h"
@@ -31,17 +32,31 @@ std::unique_ptr<Sonar> makeSonar(const physics::World& world, RobotId robot, int
                                  double range = 3.0);
 std::unique_ptr<BlobFinder> makeBlobFinder(physics::World& world, RobotId robot, double range = 3.0,
                                            double tolerance = 0.3);
-/// A prod that may hold only the `allowed` types.
-std::unique_ptr<Prod> makeProd(physics::World& world, RobotId robot, std::vector<BlockType> allowed,
-                               double reach = 0.35);
-/// Allows A and C.
-std::unique_ptr<Prod> makeACProd(physics::World& world, RobotId robot, double reach = 0.35);
-/// Allows B only.
-std::unique_ptr<Prod> makeBProd(physics::World& world, RobotId robot, double reach = 0.35);
-std::unique_ptr<StructureStatus> makeStructureStatus(const physics::World& world,
-                                                     physics::StructureKind kind);
+/// A prod that may hold only the `allowed` kinds.
+std::unique_ptr<Prod> makeProd(physics::World& world, RobotId robot,
+                               std::vector<ObjectKind> allowed, double reach = 0.35);
+/// The status of `zone`, reporting itself as `name`. REQUIRES: `zone` exists in `world`.
+std::unique_ptr<StructureStatus> makeStructureStatus(const physics::World& world, ZoneId zone,
+                                                     std::string name);
 std::unique_ptr<Clock> makeClock(const physics::World& world);
 std::unique_ptr<AgentStatus> makeAgentStatus(const physics::World& world, RobotId robot);
+
+/// What an application's capability names mean in its world: which kinds a prod capability
+/// holds and which zone a status capability reports.
+struct CapabilityVocabulary {
+  struct ProdSpec {
+    std::string name;               ///< e.g. "ACProd"
+    std::vector<ObjectKind> kinds;  ///< the kinds it may hold
+  };
+  /// An agent with several of them gets one prod allowing all their kinds (in this order).
+  std::vector<ProdSpec> prods;
+  struct ZoneStatusSpec {
+    std::string name;  ///< e.g. "BuildingStatus"
+    ZoneId zone;
+  };
+  /// RobotCapabilities::zones[i] is zone_statuses[i] (null when the agent lacks it).
+  std::vector<ZoneStatusSpec> zone_statuses;
+};
 
 /// One robot's capabilities. A member is null when the agent lacks that capability (only the
 /// prod differs between the default agent types).
@@ -51,19 +66,18 @@ struct RobotCapabilities {
   std::unique_ptr<Sonar> sonar;
   std::unique_ptr<BlobFinder> blob_finder;
   std::unique_ptr<Prod> prod;
-  std::unique_ptr<StructureStatus> building;
-  std::unique_ptr<StructureStatus> b_tower;
-  std::unique_ptr<StructureStatus> c_tower;
+  /// One per CapabilityVocabulary::zone_statuses entry, in its order.
+  std::vector<std::unique_ptr<StructureStatus>> zones;
   std::unique_ptr<Clock> clock;
   std::unique_ptr<AgentStatus> status;
 };
 
-/// Builds what `agent` lists (CBMovement, CBLocation, Sonar, BlobFinder, ACProd/BProd,
-/// BuildingStatus, ObjectBTowerStatus, ObjectCTowerStatus, Clock, AgentStatus) with
-/// `sensors`' settings. An agent with both ACProd and BProd gets one prod allowing A, B and C.
-/// CBCommunication is the shared Radio, not built here. Location noise uses
-/// Rng::deriveSeed(seed, "location", robot).
+/// Builds what `agent` lists (CBMovement, CBLocation, Sonar, BlobFinder, Clock, AgentStatus,
+/// and the prods and zone statuses `vocabulary` names) with `sensors`' settings. An agent with
+/// several prod capabilities gets one prod allowing all their kinds. CBCommunication is the
+/// shared Radio, not built here. Location noise uses Rng::deriveSeed(seed, "location", robot).
 RobotCapabilities makeRobotCapabilities(physics::World& world, RobotId robot, const AgentDef& agent,
-                                        const SensorSettings& sensors, std::uint64_t seed);
+                                        const SensorSettings& sensors, std::uint64_t seed,
+                                        const CapabilityVocabulary& vocabulary);
 
 }  // namespace collbing::caps

@@ -1,5 +1,6 @@
-// BuildingStatus / ObjectBTowerStatus / ObjectCTowerStatus: one class, three instances. Each
-// reports a structure's geometry and, read from the world when asked, which cells hold a block.
+// A zone's status (construction: BuildingStatus, ObjectBTowerStatus, ObjectCTowerStatus): one
+// class, one instance per zone status capability. Each reports a zone's geometry and, read from the
+// world when asked, which cells hold a block.
 #pragma once
 
 #include <optional>
@@ -13,13 +14,13 @@ namespace collbing::caps {
 
 struct Occupant {
   BlockId block;
-  BlockType type = BlockType::A;
+  ObjectKind type;
 };
 
 class StructureStatus {
  public:
   virtual ~StructureStatus() = default;
-  /// "BuildingStatus", "ObjectBTowerStatus" or "ObjectCTowerStatus".
+  /// The capability's name (construction: "BuildingStatus", ...).
   virtual std::string_view name() const = 0;
   /// Row origin (centre of cell 0), direction, cell size and approach normal.
   virtual const physics::StructureDef& geometry() const = 0;

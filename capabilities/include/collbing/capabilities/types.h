@@ -8,8 +8,9 @@ namespace collbing::caps {
 
 using core::Vec2;
 using physics::BlockId;
-using physics::BlockType;
 using physics::HitKind;
+using physics::ObjectKind;
 using physics::RobotId;
+using physics::ZoneId;
 
 }  // namespace collbing::caps

@@ -1,4 +1,4 @@
-// The simulated environment (arena, physics settings, blocks, structures) and its XML loader.
+// The simulated environment (arena, physics settings, blocks, zones) and its XML loader.
 // The file format is described in docs/configs.md.
 #pragma once
 
@@ -66,9 +66,30 @@ struct BlockSettings {
 
 /// One block in its initial pose.
 struct BlockDef {
-  BlockType type = BlockType::A;
+  ObjectKind kind;
   Vec2 position;       ///< Centre, m.
   double angle = 0.0;  ///< rad.
+};
+
+/// A named zone: a row of square cells (a building site, a tower, a nest).
+struct Zone {
+  std::string name;  ///< The element that declares it in the environment file.
+  StructureDef def;
+};
+
+/// What an application calls the things of its world in the environment file: the names of its
+/// object kinds (`<block type="NAME">`) and its zones (each an element `<NAME x= y= .../>`
+/// that must appear exactly once). The physics knows no kind or zone of its own.
+struct EnvironmentVocabulary {
+  /// Kind i is called kinds[i] (at most 255 kinds).
+  std::vector<std::string> kinds;
+  struct ZoneSpec {
+    std::string element;
+    /// The kinds whose blocks must all fit in the zone: its cell count defaults to their number
+    /// (at least 1), and a smaller `cells` is refused.
+    std::vector<ObjectKind> holds;
+  };
+  std::vector<ZoneSpec> zones;
 };
 
 struct EnvironmentDef {
@@ -87,17 +108,24 @@ struct EnvironmentDef {
   std::vector<BlockDef> blocks;
   /// Where blocks may be found; searchers explore it.
   Rect search_area{{0.0, 0.0}, {20.0, 20.0}};
-  StructureDef building;
-  StructureDef b_tower;
-  StructureDef c_tower;
+  /// The kinds' names (kind i is kinds[i]), from the vocabulary the file was read with.
+  std::vector<std::string> kinds;
+  /// The zones, in the vocabulary's order (ZoneId i is zones[i]).
+  std::vector<Zone> zones;
   /// Static boxes on the floor, axis-aligned (<obstacle x y width height/>, x and y the
   /// south-west corner): walls to robots, blocks and sensors alike.
   std::vector<Rect> obstacles;
 
   Rect arena() const { return {{0.0, 0.0}, {arena_width, arena_height}}; }
-  const StructureDef& structure(StructureKind kind) const;
-  /// Number of blocks of `type`.
-  int count(BlockType type) const;
+  /// REQUIRES: `zone` names one of `zones`.
+  const StructureDef& zone(ZoneId zone) const { return zones.at(zone.value).def; }
+  StructureDef& zone(ZoneId zone) { return zones.at(zone.value).def; }
+  /// The zone called `name`, or nullopt.
+  std::optional<ZoneId> findZone(std::string_view name) const;
+  /// Number of blocks of `kind`.
+  int count(ObjectKind kind) const;
+  /// The name of `kind` ("?" when the vocabulary has none).
+  std::string_view kindName(ObjectKind kind) const;
 };
 
 struct EnvironmentLoad {
@@ -106,14 +134,16 @@ struct EnvironmentLoad {
   base::Diagnostics diagnostics;
 };
 
-/// Parses an environment file. `filename` is used in diagnostics only. `seed`, when given,
+/// Parses an environment file with the application's `vocabulary`. `filename` is used in
+/// diagnostics only. `seed`, when given,
 /// overrides the root's seed attribute (it places the <random> blocks). Never throws on bad
 /// input: every problem found becomes a "file:line: ..." diagnostic.
 EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename,
+                                 const EnvironmentVocabulary& vocabulary,
                                  std::optional<std::uint64_t> seed = std::nullopt);
 
 /// Reads and parses the file at `path`. A missing or unreadable file is a diagnostic.
-EnvironmentLoad loadEnvironment(const std::string& path,
+EnvironmentLoad loadEnvironment(const std::string& path, const EnvironmentVocabulary& vocabulary,
                                 std::optional<std::uint64_t> seed = std::nullopt);
 
 }  // namespace collbing::physics

@@ -4,8 +4,6 @@
 
 #include <compare>
 #include <cstdint>
-#include <optional>
-#include <string_view>
 
 namespace collbing::physics {
 
@@ -21,40 +19,21 @@ struct BlockId {
   auto operator<=>(const BlockId&) const = default;
 };
 
-/// The three object types of the construction application.
-enum class BlockType : std::uint8_t { A, B, C };
+/// An object's kind: a small integer whose meaning (and name) the application gives, through
+/// the environment file's vocabulary (EnvironmentVocabulary::kinds: kind i is kinds[i]).
+struct ObjectKind {
+  std::uint8_t value = 0;
+  auto operator<=>(const ObjectKind&) const = default;
+};
 
-/// "A", "B" or "C".
-constexpr std::string_view blockTypeName(BlockType type) {
-  switch (type) {
-    case BlockType::A:
-      return "A";
-    case BlockType::B:
-      return "B";
-    case BlockType::C:
-      return "C";
-  }
-  return "?";
-}
-
-/// The block type called `name` ("A", "B", "C"; case-sensitive), or nullopt.
-constexpr std::optional<BlockType> parseBlockType(std::string_view name) {
-  if (name == "A") {
-    return BlockType::A;
-  }
-  if (name == "B") {
-    return BlockType::B;
-  }
-  if (name == "C") {
-    return BlockType::C;
-  }
-  return std::nullopt;
-}
+/// A zone of the environment (a named row of cells: a building site, a tower, a nest): its
+/// index in EnvironmentDef::zones, the order of the vocabulary's zones.
+struct ZoneId {
+  std::uint32_t value = 0;
+  auto operator<=>(const ZoneId&) const = default;
+};
 
 /// What a ray (or anything else that touches the world) ran into.
 enum class HitKind : std::uint8_t { None, Wall, Robot, Block };
-
-/// The three structures of the construction application.
-enum class StructureKind : std::uint8_t { Building, BTower, CTower };
 
 }  // namespace collbing::physics

@@ -1,5 +1,5 @@
-// Geometry of a structure: the building site and the B and C towers are each a straight row of
-// square cells. Cell 0 is the "bottom" of the structure; blocks are added at increasing indices.
+// Geometry of a zone (a structure): a straight row of square cells. Cell 0 is the "bottom" of
+// the row; blocks are added at increasing indices.
 #pragma once
 
 #include <optional>

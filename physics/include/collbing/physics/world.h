@@ -78,7 +78,7 @@ class World {
   // --- blocks ---
   std::size_t blockCount() const;
   std::vector<BlockId> blocks() const;
-  BlockType blockType(BlockId block) const;
+  ObjectKind objectKind(BlockId block) const;
   Vec2 blockPosition(BlockId block) const;
   double blockAngle(BlockId block) const;
   /// The robot holding `block`, if any.
@@ -117,13 +117,14 @@ class World {
   std::size_t castRays(RobotId robot, std::span<const Vec2> directions, double start, double range,
                        std::span<RayHit> out) const;
 
-  // --- structures ---
-  const StructureDef& structure(StructureKind kind) const;
-  /// The block (not held by a robot) whose centre lies in cell `cell` of `kind`; the lowest id
+  // --- zones ---
+  /// REQUIRES: `zone` < environment().zones.size().
+  const StructureDef& zone(ZoneId zone) const;
+  /// The block (not held by a robot) whose centre lies in cell `cell` of `zone`; the lowest id
   /// if several do. nullopt for an empty cell or a cell index out of range.
-  std::optional<BlockId> cellOccupant(StructureKind kind, int cell) const;
+  std::optional<BlockId> cellOccupant(ZoneId zone, int cell) const;
   /// cellOccupant for every cell, index = cell.
-  std::vector<std::optional<BlockId>> occupancy(StructureKind kind) const;
+  std::vector<std::optional<BlockId>> occupancy(ZoneId zone) const;
 
   /// FNV-1a over the raw float bits of position, angle, linear and angular velocity of every
   /// body in creation order (walls, blocks, robots), then each robot's held block and failed

@@ -19,12 +19,13 @@
 #include "collbing/core/random.h"
 #include "collbing/core/task.h"
 #include "collbing/physics/geometry.h"
+#include "collbing/plans/construction.h"
 #include "collbing/plans/parameters.h"
 
 namespace collbing::plans {
 
+using construction::BlockType;
 using core::Vec2;
-using physics::BlockType;
 
 enum class PlanStatus {
   kRunning,       ///< Not done yet: tick again next turn.
@@ -45,6 +46,10 @@ struct PlanCapabilities {
   caps::StructureStatus* b_tower = nullptr;
   caps::StructureStatus* c_tower = nullptr;
   caps::Clock* clock = nullptr;
+  /// Every zone status the robot has, in the application's order (CapabilityVocabulary::
+  /// zone_statuses); null where it lacks one. Construction's building, b_tower and c_tower are
+  /// zones[0..2].
+  std::vector<caps::StructureStatus*> zones;
 };
 
 /// What the robot knows about the mission: the scenario's object counts (the seed's
