@@ -22,6 +22,9 @@ add_library(collbing_app STATIC
   src/construction/construction.cpp
   src/construction/mission_end.cpp
   src/construction/oracle.cpp
+  src/foraging/configs.cpp
+  src/foraging/foraging.cpp
+  src/foraging/plans.cpp
   src/cost_functions.cpp
   src/failure_schedule.cpp
   src/option_values.cpp

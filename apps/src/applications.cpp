@@ -7,7 +7,7 @@
 
 #include "application.h"
 
-#define COLLBING_APPLICATIONS(X) X(construction)
+#define COLLBING_APPLICATIONS(X) X(construction) X(foraging)
 
 namespace collbing::app {
 

@@ -13,10 +13,23 @@ namespace {
 using configio::Bounds;
 using configio::XmlReader;
 
-constexpr std::array<std::string_view, 12> kCapabilities = {
-    "Sonar",      "BlobFinder",     "CBMovement",         "CBCommunication",    "AgentStatus",
-    "CBLocation", "BuildingStatus", "ObjectBTowerStatus", "ObjectCTowerStatus", "Clock",
-    "ACProd",     "BProd"};
+/// The ten base capabilities, the construction prods, then the foraging grippers and nest
+/// status (an agent lists these in <capability> children).
+constexpr std::array<std::string_view, 15> kCapabilities = {"Sonar",
+                                                            "BlobFinder",
+                                                            "CBMovement",
+                                                            "CBCommunication",
+                                                            "AgentStatus",
+                                                            "CBLocation",
+                                                            "BuildingStatus",
+                                                            "ObjectBTowerStatus",
+                                                            "ObjectCTowerStatus",
+                                                            "Clock",
+                                                            "ACProd",
+                                                            "BProd",
+                                                            "Gripper",
+                                                            "HeavyGripper",
+                                                            "NestStatus"};
 constexpr std::size_t kBaseCapabilityCount = 10;
 
 constexpr core::Turn kMaxTurns = 1'000'000;

@@ -1,0 +1,228 @@
+// The foraging application: robots find items of two kinds, food and ore, in the search area
+// and carry them into the nest. Every robot with a Gripper can carry food; ore needs a
+// HeavyGripper, which only some robots have, so the OMACS roles decide who may carry what. The
+// goal model's Collect-food precedes Carry-ore: ore is found from the start, but no ore is
+// carried before every food item is in the nest. Its plans are plans.cpp, its built-in configs
+// configs.cpp (both in this folder). See docs/foraging.md.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "application.h"
+#include "collbing/app/simulation.h"
+#include "collbing/configio/numbers.h"
+#include "failure_schedule.h"
+#include "plans.h"
+#include "robot.h"
+
+namespace collbing::app::detail {
+
+std::string_view foragingConfig(Application::ConfigFile file);
+
+namespace {
+
+using foraging::kFood;
+using foraging::kNest;
+using foraging::kOre;
+
+/// What a robot knows: the items of each kind in the scenario, and how many of a kind the team
+/// has found (the Carry-X goals its allocator knows). MissionKnowledge's type is construction's
+/// BlockType; here it is only the kind's index (food 0, ore 1).
+class ForagingKnowledge final : public plans::MissionKnowledge {
+ public:
+  ForagingKnowledge(const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances)
+      : instances_(std::move(instances)) {
+    for (const char* g : {"Carry-food", "Carry-ore"}) {
+      carry_specs_.push_back(scenario.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
+    }
+    totals_ = {scenario.environment.count(kFood), scenario.environment.count(kOre)};
+  }
+  int total(plans::BlockType kind) const override {
+    return kind.value < 2 ? totals_[kind.value] : 0;
+  }
+  int found(plans::BlockType kind) const override {
+    return kind.value < 2 ? static_cast<int>(instances_(carry_specs_[kind.value])) : 0;
+  }
+
+ private:
+  std::function<std::size_t(org::SpecId)> instances_;
+  std::vector<org::SpecId> carry_specs_;
+  std::array<int, 2> totals_{};
+};
+
+/// Distance from `p` to the segment through a zone's cell centres.
+double toRow(physics::Vec2 p, const physics::StructureDef& s) {
+  const physics::Vec2 a = s.cellCentre(0);
+  const physics::Vec2 b = s.cellCentre(s.cell_count - 1);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
+/// The item to the nest's cell 0, m: the foraging cost of Carry-X is the way to the item and
+/// on to the nest.
+class DistanceViaNestCost final : public core::CostFunction {
+ public:
+  explicit DistanceViaNestCost(CostSettings s) : s_(s) {}
+  double getCost(const core::Task& task, const core::CostContext& c) const override {
+    const auto x = task.params.find("x");
+    const auto y = task.params.find("y");
+    if (x == task.params.end() || y == task.params.end()) {
+      return 1e9;
+    }
+    const auto ix = configio::parseReal(x->second);
+    const auto iy = configio::parseReal(y->second);
+    if (!ix || !iy) {
+      return 1e9;
+    }
+    const core::Vec2 item{*ix, *iy};
+    return core::distance(c.location, item) + core::distance(item, s_.building) +
+           (c.current_task != nullptr ? s_.busy_penalty : 0.0);
+  }
+
+ private:
+  CostSettings s_;
+};
+
+template <class C>
+std::unique_ptr<core::CostFunction> makeCost(const CostSettings& s) {
+  return std::make_unique<C>(s);
+}
+
+bool inNest(const physics::World& world, physics::BlockId b) {
+  return !world.holder(b) && world.zone(kNest).cellOf(world.blockPosition(b)).has_value();
+}
+
+class Foraging final : public Application {
+ public:
+  BuiltinConfig builtinConfig(ConfigFile file) const override {
+    static constexpr std::array<const char*, 5> kNames = {
+        "ForagingEnvironment.xml", "Foraging-Agents.xml", "Foraging-CostFunctions.xml",
+        "ForagingGoals.xml", "ForagingRoles.xml"};
+    return {"<built-in foraging/" + std::string(kNames[static_cast<std::size_t>(file)]) + ">",
+            foragingConfig(file)};
+  }
+  const plans::PlanRegistry& plans() const override { return foraging::planRegistry(); }
+  const CostFunctionRegistry& costFunctions() const override {
+    static const CostFunctionRegistry r = [] {
+      CostFunctionRegistry reg;
+      reg.add({"DistanceViaNestCost",
+               "distance from the agent to the item (x, y), then on to the nest",
+               &makeCost<DistanceViaNestCost>});
+      for (const auto& e : CostFunctionRegistry::builtin().entries()) {
+        if (e.name == "RandomCost") {
+          reg.add(e);
+        }
+      }
+      return reg;
+    }();
+    return r;
+  }
+  CostSettings costSettings(const Scenario& scenario, std::uint64_t seed) const override {
+    return CostSettings{scenario.environment.zone(kNest).cellCentre(0), seed};
+  }
+  physics::EnvironmentVocabulary environmentVocabulary() const override {
+    return {{"food", "ore"}, {{"nest", {}}}};
+  }
+  /// Gripper holds food, HeavyGripper holds ore (a robot with both holds either); NestStatus
+  /// reports the nest.
+  caps::CapabilityVocabulary capabilityVocabulary() const override {
+    return {{{"Gripper", {kFood}}, {"HeavyGripper", {kOre}}}, {{"NestStatus", kNest}}};
+  }
+  double objectPotential(const physics::World& world, physics::BlockId block) const override {
+    return inNest(world, block) ? 0.0 : toRow(world.blockPosition(block), world.zone(kNest));
+  }
+  core::Turn defaultMaxTurns(const Scenario&) const override { return 12000; }
+
+  std::unique_ptr<plans::MissionKnowledge> knowledge(
+      const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances) const override {
+    return std::make_unique<ForagingKnowledge>(scenario, std::move(instances));
+  }
+  /// Survey's events: loadFood(n) for n = 1..items of food, then loadOre(n).
+  std::vector<std::pair<std::string, core::TaskParams>> setupEvents(
+      const Scenario& scenario) const override {
+    std::vector<std::pair<std::string, core::TaskParams>> out;
+    for (const physics::ObjectKind k : {kFood, kOre}) {
+      for (int n = 1; n <= scenario.environment.count(k); ++n) {
+        out.push_back({std::string("load") + foraging::eventName(k), {{"n", std::to_string(n)}}});
+      }
+    }
+    return out;
+  }
+
+  /// Complete when every item lies, not held, in the nest.
+  MissionState check(const physics::World& world) const override {
+    MissionState s;
+    const int total = static_cast<int>(world.blockCount());
+    for (const physics::BlockId b : world.blocks()) {
+      s.placed += inNest(world, b) ? 1 : 0;
+    }
+    s.complete = s.placed == total;
+    if (!s.complete) {
+      s.missing = std::to_string(total - s.placed) + " of " + std::to_string(total) +
+                  " items not in the nest";
+    }
+    return s;
+  }
+  /// Impossible when a kind has items outside the nest and no robot alive (or recovering) has
+  /// its gripper, or nobody can search any more.
+  std::optional<std::string> whyImpossible(const physics::World& world,
+                                           const std::vector<std::unique_ptr<Robot>>& robots,
+                                           const FailureSchedule& schedule, int) const override {
+    const auto can = [&](const char* capability) {
+      for (const auto& r : robots) {
+        if (r->def().has(capability) &&
+            (!r->failed() || schedule.recoversFrom(r->name(), world.turn()))) {
+          return true;
+        }
+      }
+      return false;
+    };
+    int left[2] = {0, 0};
+    for (const physics::BlockId b : world.blocks()) {
+      if (!inNest(world, b)) {
+        ++left[world.objectKind(b).value];
+      }
+    }
+    if (left[0] > 0 && !can("Gripper")) {
+      return std::to_string(left[0]) + " food items left and no living robot has a Gripper";
+    }
+    if (left[1] > 0 && !can("HeavyGripper")) {
+      return std::to_string(left[1]) + " ore items left and no living robot has a HeavyGripper";
+    }
+    return std::nullopt;
+  }
+  std::string whyStalled(const physics::World& world,
+                         const std::vector<std::unique_ptr<Robot>>& robots, int placed,
+                         core::Turn window) const override {
+    std::string busy;
+    for (const auto& r : robots) {
+      busy += (busy.empty() ? "" : ", ") + r->name() + " " +
+              (r->failed()      ? "failed"
+               : r->executing() ? r->executing()->kind
+                                : "idle");
+    }
+    return "no progress for " + std::to_string(window) +
+           " turns (no item came closer to the "
+           "nest, none was found, no task reached a new state, no search covered new ground): " +
+           std::to_string(static_cast<int>(world.blockCount()) - placed) +
+           " items not in the nest; robots: " + busy;
+  }
+  bool isSearch(const core::Task& task) const override { return task.kind.rfind("Find-", 0) == 0; }
+  std::vector<Structure> structures(const physics::EnvironmentDef& env) const override {
+    return {{"nest", "nest", env.zone(kNest)}};
+  }
+};
+
+}  // namespace
+
+ApplicationRegistry::Entry foragingApplication() {
+  return {"foraging",
+          "foraging: find food and ore and carry them to the nest; ore needs a HeavyGripper and "
+          "waits until all food is in",
+          [] { return std::unique_ptr<Application>(std::make_unique<Foraging>()); }};
+}
+
+}  // namespace collbing::app::detail
