@@ -31,6 +31,7 @@ collbing_add_test_suite(app_tests
   generator_test.cpp
   option_values_test.cpp
   oracle_test.cpp
+  foraging_test.cpp
   plan_binding_test.cpp
   recovery_test.cpp
   robot_stepper_test.cpp

@@ -24,10 +24,9 @@ struct Row {
   core::Turn turns = 0;
 };
 
-std::vector<Row> readTable() {
-  std::ifstream in("tests/golden/completion_times.csv");
-  REQUIRE_MESSAGE(in.good(),
-                  "tests/golden/completion_times.csv not found (run from the repo root)");
+std::vector<Row> readTable(const std::string& path = "tests/golden/completion_times.csv") {
+  std::ifstream in(path);
+  REQUIRE_MESSAGE(in.good(), path << " not found (run from the repo root)");
   std::vector<Row> rows;
   std::string line;
   std::getline(in, line);  // header
@@ -58,10 +57,14 @@ std::vector<Row> readTable() {
   return rows;
 }
 
-void checkRows(std::size_t first, std::size_t count) {
-  const auto rows = readTable();
-  REQUIRE(rows.size() >= 20);
-  const auto load = loadScenario({});
+void checkRows(std::size_t first, std::size_t count,
+               const std::string& path = "tests/golden/completion_times.csv",
+               const std::string& application = "") {
+  const auto rows = readTable(path);
+  REQUIRE(rows.size() >= (application.empty() ? 20u : 1u));
+  ScenarioFiles files;
+  files.application = application;
+  const auto load = loadScenario(files);
   REQUIRE(load.scenario.has_value());
   for (std::size_t i = first; i < std::min(rows.size(), first + count); ++i) {
     const Row& r = rows[i];
@@ -90,4 +93,7 @@ TEST_CASE("golden completion times match the table, rows 13 to 18") {
 }
 TEST_CASE("golden completion times match the table, rows 19 to 24") {
   checkRows(18, 6);
+}
+TEST_CASE("golden completion times of the foraging application match its table") {
+  checkRows(0, 100, "tests/golden/foraging_completion_times.csv", "foraging");
 }
