@@ -6,11 +6,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build/apps/collbing}
-table=tests/golden/completion_times.csv
+for app in construction foraging; do
+if [ "$app" = construction ]; then
+  table=tests/golden/completion_times.csv
+else
+  table=tests/golden/${app}_completion_times.csv
+fi
 tmp=$(mktemp)
 head -n 1 "$table" >"$tmp"
 tail -n +2 "$table" | while IFS=, read -r name seed loss failures completed turns; do
-  args=(run --json --max-turns 20000 --seed "$seed" --loss "$loss")
+  args=(run --app "$app" --json --max-turns 20000 --seed "$seed" --loss "$loss")
   for f in $failures; do args+=(--fail "$f"); done
   json=$("$bin" "${args[@]}" || true)
   c=$(sed -E 's/.*"completed":(true|false).*/\1/' <<<"$json")
@@ -19,3 +24,4 @@ tail -n +2 "$table" | while IFS=, read -r name seed loss failures completed turn
   echo "$name seed $seed: completed=$c turns=$t" >&2
 done
 mv "$tmp" "$table"
+done
