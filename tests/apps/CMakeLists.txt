@@ -176,9 +176,9 @@ collbing_cli_test("an unknown allocator exits with the registered names" 2
 collbing_cli_test("validate --list shows the construction application as the default" 0
                   "^  construction \\(default\\): object construction" validate --list)
 collbing_cli_test("an unknown application exits with the registered names" 2
-                  "--app: foraging not in \\{construction\\}" run --app foraging)
+                  "--app: swarm not in \\{construction,foraging\\}" run --app swarm)
 collbing_cli_test("batch refuses an unknown application with the registered names" 2
-                  "--app: foraging not in \\{construction\\}" batch --app foraging --dry-run)
+                  "--app: swarm not in \\{construction,foraging\\}" batch --app swarm --dry-run)
 collbing_cli_test("tree prints the named application's built-in goal model" 0
                   "Construct-objects" tree --app construction)
 collbing_cli_test("validate checks the scenario of the named application" 0

@@ -12,9 +12,11 @@ using namespace collbing;
 using app::ApplicationRegistry;
 using File = app::detail::Application::ConfigFile;
 
-TEST_CASE("the registry lists construction first, as the default, with a description") {
+TEST_CASE(
+    "the registry lists construction first, as the default, then foraging, each with a "
+    "description") {
   const auto& reg = ApplicationRegistry::builtin();
-  REQUIRE(reg.names() == std::vector<std::string>{"construction"});
+  REQUIRE(reg.names() == std::vector<std::string>{"construction", "foraging"});
   for (const auto& e : reg.entries()) {
     CAPTURE(e.name);
     CHECK(!e.description.empty());
@@ -22,7 +24,7 @@ TEST_CASE("the registry lists construction first, as the default, with a descrip
     CHECK(reg.find(e.name) == &e);
   }
   CHECK(reg.find("") == &reg.entries().front());
-  CHECK(reg.find("foraging") == nullptr);
+  CHECK(reg.find("swarm") == nullptr);
 }
 
 TEST_CASE("the application namesText joins the names with commas and the last separator") {
@@ -36,10 +38,11 @@ TEST_CASE("the application namesText joins the names with commas and the last se
 
 TEST_CASE("the scenario loader refuses an unknown application and names the known ones") {
   app::ScenarioFiles files;
-  files.application = "foraging";
+  files.application = "swarm";
   const auto load = app::loadScenario(files);
   CHECK_FALSE(load.scenario.has_value());
-  CHECK(load.diagnostics.str() == "--app: unknown application 'foraging' (known: construction)\n");
+  CHECK(load.diagnostics.str() ==
+        "--app: unknown application 'swarm' (known: construction, foraging)\n");
 }
 
 TEST_CASE("a scenario loaded without an application is the construction application's") {
