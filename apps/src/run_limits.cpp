@@ -25,11 +25,18 @@ ProgressWatch::ProgressWatch(const physics::World& world, core::Turn window,
     : window_(window),
       last_progress_(world.turn()),
       potential_(std::move(object_potential)),
+      last_work_(world.turn()),
       area_(world.environment().search_area) {
   for (const physics::BlockId b : world.blocks()) {
     best_.push_back(potential(world, b));
     identified_ += world.identified(b) ? 1 : 0;
   }
+  const double pass = area_.width() * area_.height() /
+                      (kSweepWidth * kSweepSpeed * world.environment().physics.turn_seconds);
+  search_window_ = window_ <= 0
+                       ? 0
+                       : std::max(kSearchOnlyWindows * window_,
+                                  static_cast<core::Turn>(std::ceil(kSearchOnlyPasses * pass)));
   cols_ = std::max(1, static_cast<int>(std::ceil(area_.width() / kSquare)));
   rows_ = std::max(1, static_cast<int>(std::ceil(area_.height() / kSquare)));
 }
@@ -38,12 +45,16 @@ double ProgressWatch::potential(const physics::World& world, physics::BlockId bl
   return potential_ ? potential_(world, block) : 0.0;
 }
 
-void ProgressWatch::taskState(const core::TaskId& task, core::TaskState state, core::Turn now) {
+void ProgressWatch::taskState(const core::TaskId& task, core::TaskState state, core::Turn now,
+                              bool search) {
   unsigned& bits = seen_[task.value];
   const unsigned bit = 1u << static_cast<unsigned>(state);
   if ((bits & bit) == 0) {
     bits |= bit;
     last_progress_ = now;
+    if (!search) {
+      last_work_ = now;
+    }
   }
 }
 
@@ -97,8 +108,13 @@ bool ProgressWatch::stalled(const physics::World& world, int placed, int achieve
   }
   if (progress) {
     last_progress_ = now;
+    last_work_ = now;
   }
-  return window_ > 0 && now - last_progress_ >= window_;
+  if (window_ <= 0) {
+    return false;
+  }
+  only_searching_ = now - last_progress_ < window_ && now - last_work_ >= search_window_;
+  return now - last_progress_ >= window_ || only_searching_;
 }
 
 }  // namespace detail

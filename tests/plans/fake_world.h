@@ -16,6 +16,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -396,12 +397,12 @@ class FakeSonar final : public caps::Sonar {
  public:
   FakeSonar(FakeWorld& w, std::uint32_t r, int rays = 16, double range = 3.0)
       : w_(w), r_(r), rays_(rays), range_(range) {}
-  std::vector<caps::SonarReading> scan() const override {
-    std::vector<caps::SonarReading> out;
+  const std::vector<caps::SonarReading>& scan() const override {
+    last_.clear();
     for (int i = 0; i < rays_; ++i) {
-      out.push_back(w_.castRay(r_, 2.0 * std::numbers::pi * i / rays_, range_));
+      last_.push_back(w_.castRay(r_, 2.0 * std::numbers::pi * i / rays_, range_));
     }
-    return out;
+    return last_;
   }
   int rayCount() const override { return rays_; }
   double range() const override { return range_; }
@@ -411,6 +412,7 @@ class FakeSonar final : public caps::Sonar {
   std::uint32_t r_;
   int rays_;
   double range_;
+  mutable std::vector<caps::SonarReading> last_;
 };
 
 class FakeBlobFinder final : public caps::BlobFinder {
@@ -554,8 +556,12 @@ class FakeKnowledge final : public MissionKnowledge {
  public:
   int total(BlockType t) const override { return totals[static_cast<std::size_t>(t)]; }
   int found(BlockType t) const override { return founds[static_cast<std::size_t>(t)]; }
+  bool covered(BlockType, caps::BlockId block) const override {
+    return covered_blocks.contains(block.value);
+  }
   std::array<int, 3> totals{0, 0, 0};
   std::array<int, 3> founds{0, 0, 0};
+  std::set<std::uint32_t> covered_blocks;  ///< Blocks a task the robot knows of is about.
 };
 
 struct RaisedEvent {

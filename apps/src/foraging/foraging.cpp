@@ -25,13 +25,14 @@ using foraging::kFood;
 using foraging::kNest;
 using foraging::kOre;
 
-/// What a robot knows: the items of each kind in the scenario, and how many of a kind the team
-/// has found (the Carry-X goals its allocator knows). MissionKnowledge's type is construction's
-/// BlockType; here it is only the kind's index (food 0, ore 1).
+/// What a robot knows: the items of each kind in the scenario, how many of a kind the team has
+/// found (the Carry-X goals its allocator knows) and which items its goals are about (Carry-X by
+/// its object parameter). MissionKnowledge's type is construction's BlockType; here it is only
+/// the kind's index (food 0, ore 1).
 class ForagingKnowledge final : public plans::MissionKnowledge {
  public:
-  ForagingKnowledge(const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances)
-      : instances_(std::move(instances)) {
+  ForagingKnowledge(const Scenario& scenario, std::function<const Allocator&()> allocator)
+      : allocator_(std::move(allocator)) {
     for (const char* g : {"Carry-food", "Carry-ore"}) {
       carry_specs_.push_back(scenario.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
     }
@@ -41,11 +42,15 @@ class ForagingKnowledge final : public plans::MissionKnowledge {
     return kind.value < 2 ? totals_[kind.value] : 0;
   }
   int found(plans::BlockType kind) const override {
-    return kind.value < 2 ? static_cast<int>(instances_(carry_specs_[kind.value])) : 0;
+    return kind.value < 2 ? static_cast<int>(allocator_().instances(carry_specs_[kind.value])) : 0;
+  }
+  bool covered(plans::BlockType kind, physics::BlockId item) const override {
+    return kind.value < 2 && allocator_().knowsInstance(carry_specs_[kind.value], "object",
+                                                        std::to_string(item.value));
   }
 
  private:
-  std::function<std::size_t(org::SpecId)> instances_;
+  std::function<const Allocator&()> allocator_;
   std::vector<org::SpecId> carry_specs_;
   std::array<int, 2> totals_{};
 };
@@ -137,8 +142,8 @@ class Foraging final : public Application {
   core::Turn defaultMaxTurns(const Scenario&) const override { return 12000; }
 
   std::unique_ptr<plans::MissionKnowledge> knowledge(
-      const Scenario& scenario, std::function<std::size_t(org::SpecId)> instances) const override {
-    return std::make_unique<ForagingKnowledge>(scenario, std::move(instances));
+      const Scenario& scenario, std::function<const Allocator&()> allocator) const override {
+    return std::make_unique<ForagingKnowledge>(scenario, std::move(allocator));
   }
   /// Survey's events: loadFood(n) for n = 1..items of food, then loadOre(n).
   std::vector<std::pair<std::string, core::TaskParams>> setupEvents(
@@ -197,6 +202,28 @@ class Foraging final : public Application {
   std::string whyStalled(const physics::World& world,
                          const std::vector<std::unique_ptr<Robot>>& robots, int placed,
                          core::Turn window) const override {
+    return "no progress for " + std::to_string(window) +
+           " turns (no item came closer to the "
+           "nest, none was found, no task reached a new state, no search covered new ground): " +
+           describe(world, robots, placed);
+  }
+  std::string whySearchedOnly(const physics::World& world,
+                              const std::vector<std::unique_ptr<Robot>>& robots, int placed,
+                              core::Turn window) const override {
+    return "nothing but searching for " + std::to_string(window) +
+           " turns (the searches swept on, but no item was found, came closer to the nest or "
+           "reached it, and no other task reached a new state): " +
+           describe(world, robots, placed);
+  }
+  bool isSearch(const core::Task& task) const override { return task.kind.rfind("Find-", 0) == 0; }
+  std::vector<Structure> structures(const physics::EnvironmentDef& env) const override {
+    return {{"nest", "nest", env.zone(kNest)}};
+  }
+
+ private:
+  /// How many items are not in the nest, and what each robot does.
+  static std::string describe(const physics::World& world,
+                              const std::vector<std::unique_ptr<Robot>>& robots, int placed) {
     std::string busy;
     for (const auto& r : robots) {
       busy += (busy.empty() ? "" : ", ") + r->name() + " " +
@@ -204,15 +231,8 @@ class Foraging final : public Application {
                : r->executing() ? r->executing()->kind
                                 : "idle");
     }
-    return "no progress for " + std::to_string(window) +
-           " turns (no item came closer to the "
-           "nest, none was found, no task reached a new state, no search covered new ground): " +
-           std::to_string(static_cast<int>(world.blockCount()) - placed) +
+    return std::to_string(static_cast<int>(world.blockCount()) - placed) +
            " items not in the nest; robots: " + busy;
-  }
-  bool isSearch(const core::Task& task) const override { return task.kind.rfind("Find-", 0) == 0; }
-  std::vector<Structure> structures(const physics::EnvironmentDef& env) const override {
-    return {{"nest", "nest", env.zone(kNest)}};
   }
 };
 
