@@ -32,14 +32,15 @@ constexpr std::string_view kSmallNest = R"(<environment>
 
 }  // namespace
 
-TEST_CASE("the built-in foraging scenario has four food and three ore items and one nest") {
+TEST_CASE("the built-in foraging scenario has four food and three ore items and one nest of seven cells") {
   const Scenario s = foragingScenario();
   CHECK(s.environment.kinds == std::vector<std::string>{"food", "ore"});
   CHECK(s.environment.count(physics::ObjectKind{0}) == 4);
   CHECK(s.environment.count(physics::ObjectKind{1}) == 3);
   REQUIRE(s.environment.zones.size() == 1);
   CHECK(s.environment.zones[0].name == "nest");
-  CHECK(s.environment.zones[0].def.cell_count == 4);
+  CHECK(s.environment.zones[0].def.cell_count == 7);  // one cell per item
+  CHECK(s.environment.zones[0].def.cell_size == 1.2);
   CHECK(s.agents.agents.size() == 6);
 }
 
@@ -68,7 +69,7 @@ TEST_CASE("the foraging oracle counts the items lying in the nest") {
 TEST_CASE("the default foraging run carries every item into the nest") {
   const RunSummary s = Simulation(foragingScenario(), RunOptions{}).run();
   CHECK(s.completed);
-  CHECK(s.turns == 1196);
+  CHECK(s.turns == 1116);
   CHECK(s.blocks_placed == 7);
 }
 

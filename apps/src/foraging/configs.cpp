@@ -8,7 +8,7 @@ namespace {
 
 constexpr std::string_view kEnvironment = R"xml(<?xml version="1.0" encoding="UTF-8"?>
 <!-- Foraging: a 14 x 14 m arena, four food items scattered and three ore items in a cluster,
-     one nest (a row of four 1 m cells) by the south wall. Kinds: food, ore. -->
+     one nest (a row of seven 1.2 m cells, one per item) by the south wall. Kinds: food, ore. -->
 <environment name="Foraging" seed="1">
   <arena width="14" height="14" wallThickness="0.5"/>
   <physics turnSeconds="0.1" stepsPerTurn="6" velocityIterations="8" positionIterations="3"/>
@@ -23,8 +23,8 @@ constexpr std::string_view kEnvironment = R"xml(<?xml version="1.0" encoding="UT
     <block type="ore" x="2.4" y="12.4"/>
   </blocks>
   <searchArea x="1" y="4" width="12" height="9.5"/>
-  <nest x="5.5" y="2.5" directionX="1" directionY="0" normalX="0" normalY="1"
-        cellSize="1.0" cells="4"/>
+  <nest x="3.5" y="2.5" directionX="1" directionY="0" normalX="0" normalY="1"
+        cellSize="1.2" cells="7"/>
 </environment>
 )xml";
 
