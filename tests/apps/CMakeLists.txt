@@ -32,6 +32,7 @@ collbing_add_test_suite(app_tests
   option_values_test.cpp
   oracle_test.cpp
   foraging_test.cpp
+  foraging_plans_test.cpp
   plan_binding_test.cpp
   recovery_test.cpp
   robot_stepper_test.cpp
@@ -43,7 +44,8 @@ collbing_add_test_suite(app_tests
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
 # option_values.h, application.h
-target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src
+                                               ${PROJECT_SOURCE_DIR}/tests/plans)
 
 # The viewer's server (issue 15): the live feed's controls and pacing, the page and trace
 # served, paths outside them refused.

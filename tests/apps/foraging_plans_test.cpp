@@ -1,0 +1,50 @@
+// The foraging plans against the fake world of tests/plans (fake_world.h): a kinematic 2-D world
+// without Box2D. The rig's building row (4 cells of 0.5 m from (4.0, 10.5), delivered to from
+// the south) is zone status 0, which is the foraging nest; food is kind 0 (the rig's A), ore
+// kind 1 (its B).
+#include <doctest/doctest.h>
+
+#include "fake_world.h"
+#include "foraging/plans.h"
+
+using namespace collbing;
+using namespace collbing::plans;
+using namespace collbing::plans::testing;
+
+namespace {
+
+std::unique_ptr<Plan> startCarry(Rig& rig, const std::string& goal, std::uint32_t item,
+                                 Vec2 reported) {
+  auto plan = app::foraging::planRegistry().make(goal, rig.env);
+  REQUIRE(plan != nullptr);
+  plan->start(task(goal, blockParams(item, reported)));
+  return plan;
+}
+
+}  // namespace
+
+TEST_CASE("carry-food fetches its item and lets go of it in its cell of the nest") {
+  Rig rig({6.0, 2.0});
+  rig.useProd({BlockType::A});
+  rig.world.addBlock(BlockType::A, {2.0, 6.0});  // item 0, not this task's
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {7.0, 5.0});
+  auto plan = startCarry(rig, "Carry-food", food, {7.0, 5.0});
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK_FALSE(rig.prod.held().has_value());
+  CHECK_FALSE(rig.env.caps.prod->held().has_value());
+  // Item 1 of a four-cell nest: cell 1 mod 4 = 1, centre (4.5, 10.5); let go within 0.3 m of it.
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, food) == 1);
+  CHECK(dist(rig.world.block(food).pos, {4.5, 10.5}) < 0.3);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, 0) == std::nullopt);  // left where it was
+  CHECK(rig.events.events.empty());
+}
+
+TEST_CASE("carry-ore is unachievable at once for a robot whose prod cannot hold ore") {
+  Rig rig({6.0, 2.0});
+  rig.useProd({BlockType::A});  // a Gripper only: food
+  const std::uint32_t ore = rig.world.addBlock(BlockType::B, {7.0, 5.0});
+  auto plan = startCarry(rig, "Carry-ore", ore, {7.0, 5.0});
+  CHECK(plan->tick() == PlanStatus::kUnachievable);
+  CHECK(rig.world.block(ore).pos.x == 7.0);
+  CHECK(rig.world.block(ore).pos.y == 5.0);
+}
