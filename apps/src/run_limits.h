@@ -3,6 +3,7 @@
 // gives. The turn limits are in collbing/app/simulation.h (defaultMaxTurns, defaultStallTurns).
 #pragma once
 
+#include <functional>
 #include <set>
 #include <span>
 #include <string>
@@ -50,7 +51,11 @@ class ProgressWatch {
   static constexpr double kSweepWidth = 4.0;
   static constexpr double kSweepSpeed = 0.8;
 
-  ProgressWatch(const physics::World& world, core::Turn window);
+  /// How far a block is from its place (0: in place); the application's
+  /// (Application::objectPotential). Empty: blocks never count as progress.
+  using Potential = std::function<double(const physics::World&, physics::BlockId)>;
+
+  ProgressWatch(const physics::World& world, core::Turn window, Potential potential = {});
 
   /// Task `task` reached `state`; `search`: it is a search (Application::isSearch).
   void taskState(const core::TaskId& task, core::TaskState state, core::Turn now,
@@ -75,6 +80,7 @@ class ProgressWatch {
   core::Turn window_;
   core::Turn search_window_ = 0;
   core::Turn last_progress_ = 0;
+  Potential potential_;
   core::Turn last_work_ = 0;  ///< The last progress that was not a search's.
   bool only_searching_ = false;
   std::vector<double> best_;  ///< Per block, the lowest potential so far (0: in place).

@@ -31,6 +31,8 @@ collbing_add_test_suite(app_tests
   generator_test.cpp
   option_values_test.cpp
   oracle_test.cpp
+  foraging_test.cpp
+  foraging_plans_test.cpp
   plan_binding_test.cpp
   recovery_test.cpp
   robot_stepper_test.cpp
@@ -42,7 +44,8 @@ collbing_add_test_suite(app_tests
 )
 target_link_libraries(app_tests PRIVATE collbing::app)
 # option_values.h, application.h
-target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
+target_include_directories(app_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src
+                                               ${PROJECT_SOURCE_DIR}/tests/plans)
 
 # The viewer's server (issue 15): the live feed's controls and pacing, the page and trace
 # served, paths outside them refused.
@@ -175,9 +178,9 @@ collbing_cli_test("an unknown allocator exits with the registered names" 2
 collbing_cli_test("validate --list shows the construction application as the default" 0
                   "^  construction \\(default\\): object construction" validate --list)
 collbing_cli_test("an unknown application exits with the registered names" 2
-                  "--app: foraging not in \\{construction\\}" run --app foraging)
+                  "--app: swarm not in \\{construction,foraging\\}" run --app swarm)
 collbing_cli_test("batch refuses an unknown application with the registered names" 2
-                  "--app: foraging not in \\{construction\\}" batch --app foraging --dry-run)
+                  "--app: swarm not in \\{construction,foraging\\}" batch --app swarm --dry-run)
 collbing_cli_test("tree prints the named application's built-in goal model" 0
                   "Construct-objects" tree --app construction)
 collbing_cli_test("validate checks the scenario of the named application" 0
