@@ -63,6 +63,16 @@ double distanceToSquare(Vec2 p, const Square& s) {
   return std::sqrt(dx * dx + dy * dy);
 }
 
+double StructureDef::distanceToRow(Vec2 p) const {
+  const Vec2 a = cellCentre(0);
+  const Vec2 b = cellCentre(cell_count - 1);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
+}
+
 std::optional<int> StructureDef::cellOf(Vec2 p) const {
   const Vec2 d = p - origin;
   const double along = dot(d, direction) / cell_size;

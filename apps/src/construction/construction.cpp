@@ -19,17 +19,6 @@ namespace collbing::app::detail {
 
 namespace {
 
-/// Distance from `p` to the segment through a structure's cell centres.
-double toRow(physics::Vec2 p, const physics::StructureDef& s) {
-  const physics::Vec2 a = s.cellCentre(0);
-  const physics::Vec2 b = s.cellCentre(s.cell_count - 1);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
 constexpr std::array<construction::BlockType, 3> kTypes = {
     construction::BlockType::A, construction::BlockType::B, construction::BlockType::C};
 
@@ -120,14 +109,14 @@ class Construction final : public Application {
     }
     const BlockType t = world.objectKind(block);
     if (t == BlockType::A) {
-      return toRow(p, building);
+      return building.distanceToRow(p);
     }
     const auto& tower =
         world.zone(t == BlockType::B ? construction::kBTower : construction::kCTower);
     if (!world.holder(block) && tower.cellOf(p)) {
-      return toRow(p, building);
+      return building.distanceToRow(p);
     }
-    return toRow(p, tower) + toRow(tower.cellCentre(0), building);
+    return tower.distanceToRow(p) + building.distanceToRow(tower.cellCentre(0));
   }
 
   /// kBaseMaxTurns x (blocks / 7) x (sqrt(arena area) / 20 m) x (4 / constructors), rounded up

@@ -55,17 +55,6 @@ class ForagingKnowledge final : public plans::MissionKnowledge {
   std::array<int, 2> totals_{};
 };
 
-/// Distance from `p` to the segment through a zone's cell centres.
-double toRow(physics::Vec2 p, const physics::StructureDef& s) {
-  const physics::Vec2 a = s.cellCentre(0);
-  const physics::Vec2 b = s.cellCentre(s.cell_count - 1);
-  const double dx = b.x - a.x, dy = b.y - a.y;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return std::hypot(p.x - (a.x + t * dx), p.y - (a.y + t * dy));
-}
-
 /// The item to the nest's cell 0, m: the foraging cost of Carry-X is the way to the item and
 /// on to the nest.
 class DistanceViaNestCost final : public core::CostFunction {
@@ -137,7 +126,7 @@ class Foraging final : public Application {
     return {{{"Gripper", {kFood}}, {"HeavyGripper", {kOre}}}, {{"NestStatus", kNest}}};
   }
   double objectPotential(const physics::World& world, physics::BlockId block) const override {
-    return inNest(world, block) ? 0.0 : toRow(world.blockPosition(block), world.zone(kNest));
+    return inNest(world, block) ? 0.0 : world.zone(kNest).distanceToRow(world.blockPosition(block));
   }
   core::Turn defaultMaxTurns(const Scenario&) const override { return 12000; }
 

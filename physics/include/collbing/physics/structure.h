@@ -29,6 +29,8 @@ struct StructureDef {
   std::optional<int> cellOf(Vec2 p) const;
   /// The square of cell `i`.
   Square cellSquare(int i) const;
+  /// Distance from `p` to the segment from cell 0's centre to the last cell's, m.
+  double distanceToRow(Vec2 p) const;
 };
 
 }  // namespace collbing::physics
