@@ -35,7 +35,7 @@ ProgressWatch::ProgressWatch(const physics::World& world, core::Turn window,
                       (kSweepWidth * kSweepSpeed * world.environment().physics.turn_seconds);
   search_window_ = window_ <= 0
                        ? 0
-                       : std::max(kSearchOnlyWindows * window_,
+                       : std::max(kSearchOnlyWindows * std::min(window_, kMaxWindow),
                                   static_cast<core::Turn>(std::ceil(kSearchOnlyPasses * pass)));
   cols_ = std::max(1, static_cast<int>(std::ceil(area_.width() / kSquare)));
   rows_ = std::max(1, static_cast<int>(std::ceil(area_.height() / kSquare)));

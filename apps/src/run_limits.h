@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <set>
 #include <span>
 #include <string>
@@ -46,6 +47,8 @@ class ProgressWatch {
   /// A run in which nothing but searching progressed for this many windows, and for this many
   /// passes of one searcher over the search area, is stalled.
   static constexpr core::Turn kSearchOnlyWindows = 2;
+  /// A larger --stall-turns window counts as this one for the search-only bound (no overflow).
+  static constexpr core::Turn kMaxWindow = std::numeric_limits<core::Turn>::max() / 4;
   static constexpr int kSearchOnlyPasses = 3;
   /// The Find plans' sweep: a strip 4 m wide (their squares) at cruise speed, m and m/s.
   static constexpr double kSweepWidth = 4.0;

@@ -104,6 +104,10 @@ void GoalTree::forSpec(SpecId spec, InstanceId after, F&& f) const {
   }
 }
 
+const std::vector<InstanceId>* GoalTree::baseOfSpec(SpecId spec) const {
+  return base_ && spec < base_->by_spec.size() ? &base_->by_spec[spec] : nullptr;
+}
+
 std::size_t GoalTree::count(SpecId spec) const {
   std::size_t n = spec < by_spec_.size() ? by_spec_[spec].size() : 0;
   if (base_ && spec < base_->by_spec.size()) {

@@ -267,9 +267,9 @@ bool overlapsStructures(const Square& sq, const EnvironmentDef& env) {
 
 }  // namespace
 
-std::optional<ZoneId> EnvironmentDef::findZone(std::string_view name) const {
+std::optional<ZoneId> EnvironmentDef::findZone(std::string_view zone_name) const {
   for (std::size_t i = 0; i < zones.size(); ++i) {
-    if (zones[i].name == name) {
+    if (zones[i].name == zone_name) {
       return ZoneId{static_cast<std::uint32_t>(i)};
     }
   }

@@ -152,13 +152,16 @@ class GoalTree {
       }
       return true;
     };
-    if (base_ && spec < base_->by_spec.size() && !visit(base_->by_spec[spec])) {
+    if (const std::vector<InstanceId>* shared = baseOfSpec(spec);
+        shared != nullptr && !visit(*shared)) {
       return;
     }
     if (spec < by_spec_.size()) {
       visit(by_spec_[spec]);
     }
   }
+  /// The shared snapshot's instances of `spec`, in id order, or nullptr (no snapshot, or none).
+  const std::vector<InstanceId>* baseOfSpec(SpecId spec) const;
   std::size_t size() const { return baseSize() + own_.size(); }
   /// Grows whenever an instance is created or changes state: equal values, equal states.
   std::uint64_t changes() const { return changes_; }
