@@ -3,6 +3,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 
 #include "application.h"
+#include "failure_schedule.h"
 
 namespace collbing::app::detail {
 
@@ -287,6 +288,16 @@ void Robot::broadcast(core::Message m) {
 
 void Robot::send(SharedMessage m) {
   events_.send(def_.name, id_, std::move(m));
+}
+
+bool someRobotCan(const std::vector<std::unique_ptr<Robot>>& robots,
+                  const FailureSchedule& schedule, core::Turn turn, std::string_view capability) {
+  for (const auto& r : robots) {
+    if (r->def().has(capability) && (!r->failed() || schedule.recoversFrom(r->name(), turn))) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace collbing::app::detail

@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "allocator.h"
@@ -138,5 +139,12 @@ class Robot final : public org::ExecutionComponent,
   std::unique_ptr<plans::MissionKnowledge> knowledge_;  // the application's, for the plans
   std::unique_ptr<Allocator> allocator_;  // last: made from this robot, destroyed first
 };
+
+class FailureSchedule;
+
+/// Whether some robot of `robots` has `capability` and is alive at `turn` or will recover
+/// after it: the question every application's impossibility rules ask.
+bool someRobotCan(const std::vector<std::unique_ptr<Robot>>& robots,
+                  const FailureSchedule& schedule, core::Turn turn, std::string_view capability);
 
 }  // namespace collbing::app::detail

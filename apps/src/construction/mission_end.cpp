@@ -83,13 +83,7 @@ std::optional<std::string> whyImpossible(const physics::World& world,
                                          const std::vector<std::unique_ptr<Robot>>& robots,
                                          const FailureSchedule& schedule, int placed) {
   const auto can = [&](const char* capability) {
-    for (const auto& r : robots) {
-      if (r->def().has(capability) &&
-          (!r->failed() || schedule.recoversFrom(r->name(), world.turn()))) {
-        return true;
-      }
-    }
-    return false;
+    return someRobotCan(robots, schedule, world.turn(), capability);
   };
   const auto stuck = [&](unsigned types) { return describeStuck(world, robots, placed, types); };
   int unplaced[3] = {0, 0, 0};

@@ -166,13 +166,7 @@ class Foraging final : public Application {
                                            const std::vector<std::unique_ptr<Robot>>& robots,
                                            const FailureSchedule& schedule, int) const override {
     const auto can = [&](const char* capability) {
-      for (const auto& r : robots) {
-        if (r->def().has(capability) &&
-            (!r->failed() || schedule.recoversFrom(r->name(), world.turn()))) {
-          return true;
-        }
-      }
-      return false;
+      return someRobotCan(robots, schedule, world.turn(), capability);
     };
     int left[2] = {0, 0};
     for (const physics::BlockId b : world.blocks()) {
