@@ -6,7 +6,7 @@
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/physics/environment.h"
-#include "collbing/plans/construction.h"
+#include "collbing/app/construction/vocabulary.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const auto env =

@@ -7,7 +7,7 @@
 
 #include "collbing/physics/environment.h"
 #include "collbing/physics/world.h"
-#include "collbing/plans/construction.h"
+#include "collbing/app/construction/vocabulary.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -10,7 +10,7 @@
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/configio/numbers.h"
 #include "collbing/core/random.h"
-#include "collbing/plans/construction.h"
+#include "collbing/app/construction/vocabulary.h"
 
 namespace collbing::app {
 

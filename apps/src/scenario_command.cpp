@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "collbing/app/generator.h"
-#include "collbing/plans/construction.h"
+#include "collbing/app/construction/vocabulary.h"
 #include "commands.h"
 
 namespace collbing::app {

@@ -2,7 +2,7 @@
 
 #include <cassert>
 
-#include "builtin_plans.h"
+#include "construction/plans.h"
 
 namespace collbing::plans {
 

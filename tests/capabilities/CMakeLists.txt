@@ -10,4 +10,4 @@ collbing_add_test_suite(capabilities_tests
   test_agents_config.cpp
   test_default_configs.cpp)
 target_link_libraries(capabilities_tests PRIVATE collbing::capabilities)
-target_include_directories(capabilities_tests PRIVATE ${PROJECT_SOURCE_DIR}/plans/include)
+target_include_directories(capabilities_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/include)

@@ -4,5 +4,6 @@ collbing_add_test_suite(physics_tests
   test_world.cpp
   test_cast_rays.cpp)
 target_link_libraries(physics_tests PRIVATE collbing::physics)
-# construction_env.h: the construction vocabulary (a header of plans/) to load its files with.
-target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/plans/include)
+# construction_env.h: the construction vocabulary (apps/include/collbing/app/construction/) to
+# load its files with.
+target_include_directories(physics_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/include)

@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "collbing/physics/environment.h"
-#include "collbing/plans/construction.h"
+#include "collbing/app/construction/vocabulary.h"
 
 namespace collbing::physics {
 

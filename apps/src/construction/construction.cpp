@@ -12,7 +12,7 @@
 #include "collbing/app/construction/oracle.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/default_configs.h"
-#include "collbing/plans/construction.h"
+#include "collbing/app/construction/vocabulary.h"
 #include "mission_end.h"
 
 namespace collbing::app::detail {

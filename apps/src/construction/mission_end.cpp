@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "collbing/plans/construction.h"
+#include "collbing/app/construction/vocabulary.h"
 
 namespace collbing::app::detail {
 

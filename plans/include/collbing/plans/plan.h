@@ -19,7 +19,7 @@
 #include "collbing/core/random.h"
 #include "collbing/core/task.h"
 #include "collbing/physics/geometry.h"
-#include "collbing/plans/construction.h"
+#include "collbing/app/construction/vocabulary.h"
 #include "collbing/plans/parameters.h"
 
 namespace collbing::plans {

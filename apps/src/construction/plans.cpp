@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "builtin_plans.h"
+#include "plans.h"
 #include "collbing/plans/plan.h"
 #include "navigator.h"
 #include "params.h"
