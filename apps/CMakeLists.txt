@@ -13,6 +13,14 @@ file(READ ${collbing_roles_xml} COLLBING_DEFAULT_ROLES_XML)
 configure_file(src/construction/default_configs.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/construction_default_configs.cpp @ONLY)
 
+# The object construction application's plans (src/construction/plans.cpp) and vocabulary
+# (include/collbing/app/construction/vocabulary.h): a library of their own, so that the plan
+# tests (tests/plans) link them without the simulator.
+add_library(collbing_construction STATIC src/construction/plans.cpp)
+target_include_directories(collbing_construction PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(collbing_construction PUBLIC collbing::plans collbing::physics)
+collbing_target_defaults(collbing_construction)
+
 add_library(collbing_app STATIC
   src/allocators/cbba.cpp
   src/allocators/central.cpp
@@ -47,7 +55,7 @@ target_include_directories(collbing_app
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing_app
-  PUBLIC collbing::plans collbing::organization collbing::capabilities collbing::physics
+  PUBLIC collbing_construction collbing::plans collbing::organization collbing::capabilities collbing::physics
          collbing::core nlohmann_json::nlohmann_json
   PRIVATE collbing::configio pugixml::pugixml Threads::Threads)
 collbing_target_defaults(collbing_app)

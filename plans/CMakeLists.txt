@@ -1,17 +1,17 @@
-# collbing_plans: the object construction application's plans. They use the capability
-# interfaces only; nothing here includes Box2D.
-# (Moving: the construction plans and vocabulary now live in apps/src/construction/ and
-# apps/include/collbing/app/construction/; until the split that follows, collbing_plans still
-# compiles them from there.)
+# collbing_plans: what every application's plans share: the Plan interface, PlanStatus,
+# MissionKnowledge and GoalEvents, the plan registry and parameters, the navigator and the idle
+# plan. The applications' own plans live in their folders (apps/src/construction/plans.cpp,
+# apps/src/foraging/plans.cpp). They use the capability interfaces only; nothing here includes
+# Box2D.
 add_library(collbing_plans STATIC
+  src/idle.cpp
   src/navigator.cpp
   src/parameters.cpp
-  ${PROJECT_SOURCE_DIR}/apps/src/construction/plans.cpp
   src/registry.cpp
 )
 add_library(collbing::plans ALIAS collbing_plans)
 target_include_directories(collbing_plans
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/apps/include
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/apps/src)
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing_plans PUBLIC collbing::capabilities collbing::core)
 collbing_target_defaults(collbing_plans)

@@ -50,7 +50,7 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
       std::cout << "  " << a.name << (first ? " (default)" : "") << ": " << a.description << "\n";
     }
     std::cout << "Plans (one per leaf goal, with the goal parameters they read):\n";
-    for (const auto& p : plans::PlanRegistry::builtin().entries()) {
+    for (const auto& p : detail::makeApplication(files.application)->plans().entries()) {
       std::cout << "  " << p.goal << "(" << plans::describe(p.params) << "): " << p.description
                 << "\n";
     }

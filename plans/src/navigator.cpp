@@ -1,4 +1,4 @@
-#include "navigator.h"
+#include "collbing/plans/navigator.h"
 
 #include <algorithm>
 #include <cmath>

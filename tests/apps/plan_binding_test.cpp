@@ -6,6 +6,7 @@
 
 #include "collbing/app/scenario.h"
 #include "collbing/organization/model_io.h"
+#include "construction/plans.h"
 
 using namespace collbing;
 using namespace collbing::app;
@@ -53,7 +54,7 @@ TEST_CASE("the default goal model feeds every built-in plan") {
   core::Diagnostics d;
   const auto model = org::parseGoalModel(builtinConfig("CollBingGoals.xml"), "goals.xml", d);
   REQUIRE(model.has_value());
-  checkPlanBindings(*model, plans::PlanRegistry::builtin(), d);
+  checkPlanBindings(*model, construction::planRegistry(), d);
   CHECK(d.str().empty());
 }
 

@@ -1,5 +1,6 @@
-# Unit tests of every plan against fake capabilities (fake_world.h: a kinematic 2-D world, no
-# Box2D). The navigator is private to collbing_plans, hence its source folder on the include path.
+# Unit tests of the construction plans (collbing_construction, apps/src/construction/plans.cpp),
+# the idle plan and the navigator against fake capabilities (fake_world.h: a kinematic 2-D world,
+# no Box2D).
 collbing_add_test_suite(plans_tests
   fake_world_test.cpp
   load_scenario_test.cpp
@@ -9,6 +10,6 @@ collbing_add_test_suite(plans_tests
   recovery_test.cpp
   idle_test.cpp
   navigator_test.cpp)
-target_link_libraries(plans_tests PRIVATE collbing::plans)
-target_include_directories(plans_tests PRIVATE ${PROJECT_SOURCE_DIR}/plans/src
+target_link_libraries(plans_tests PRIVATE collbing_construction)
+target_include_directories(plans_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src
                                                ${CMAKE_CURRENT_SOURCE_DIR})

@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "collbing/app/construction/vocabulary.h"
 #include "collbing/capabilities/blob_finder.h"
 #include "collbing/capabilities/clock.h"
 #include "collbing/capabilities/location.h"
@@ -35,10 +36,16 @@
 #include "collbing/physics/geometry.h"
 #include "collbing/physics/structure.h"
 #include "collbing/plans/plan.h"
+#include "construction/plans.h"
 
 namespace collbing::plans::testing {
 
 using construction::BlockType;
+
+/// The construction plan for `goal` (construction::planRegistry()), or null.
+inline std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env) {
+  return construction::planRegistry().make(goal, env);
+}
 using core::Vec2;
 using physics::HitKind;
 using physics::Rect;
@@ -554,9 +561,9 @@ class FakeClock final : public caps::Clock {
 
 class FakeKnowledge final : public MissionKnowledge {
  public:
-  int total(BlockType t) const override { return totals[static_cast<std::size_t>(t)]; }
-  int found(BlockType t) const override { return founds[static_cast<std::size_t>(t)]; }
-  bool covered(BlockType, caps::BlockId block) const override {
+  int total(caps::ObjectKind t) const override { return totals[t.value]; }
+  int found(caps::ObjectKind t) const override { return founds[t.value]; }
+  bool covered(caps::ObjectKind, caps::BlockId block) const override {
     return covered_blocks.contains(block.value);
   }
   std::array<int, 3> totals{0, 0, 0};

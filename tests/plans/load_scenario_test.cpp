@@ -14,13 +14,13 @@ TEST_CASE("the plan registry knows every leaf goal of the object construction ap
        {"Load-scenario", "Find-object-A", "Find-object-B", "Find-object-C", "Push-object-A",
         "Push-object-B", "Push-object-C", "Add-object-B", "Add-object-C"}) {
     CAPTURE(goal);
-    const PlanInfo* info = PlanRegistry::builtin().find(goal);
+    const PlanInfo* info = construction::planRegistry().find(goal);
     REQUIRE(info != nullptr);
     CHECK(info->goal == goal);
     CHECK_FALSE(info->description.empty());
   }
-  CHECK(PlanRegistry::builtin().entries().size() == 9);
-  CHECK(PlanRegistry::builtin().find("Fly-away") == nullptr);
+  CHECK(construction::planRegistry().entries().size() == 9);
+  CHECK(construction::planRegistry().find("Fly-away") == nullptr);
   Rig rig;
   CHECK(rig.make("Fly-away") == nullptr);
   CHECK(rig.make("Push-object-A") != nullptr);

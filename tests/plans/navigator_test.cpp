@@ -5,8 +5,8 @@
 
 #include <cmath>
 
+#include "collbing/plans/navigator.h"
 #include "fake_world.h"
-#include "navigator.h"
 
 using namespace collbing;
 using namespace collbing::plans;

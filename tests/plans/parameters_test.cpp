@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include "collbing/plans/registry.h"
+#include "construction/plans.h"
 
 using namespace collbing;
 using namespace collbing::plans;
@@ -59,7 +60,7 @@ TEST_CASE("declarations read as name: type with optional ones marked") {
 
 TEST_CASE(
     "every delivery plan reads object, x and y, a find plan its optional n, and load nothing") {
-  const auto& reg = PlanRegistry::builtin();
+  const auto& reg = construction::planRegistry();
   for (std::string_view goal :
        {"Push-object-A", "Push-object-B", "Push-object-C", "Add-object-B", "Add-object-C"}) {
     CAPTURE(goal);

@@ -1,8 +1,8 @@
 // The object construction application (the seed report's section 3): blocks A, B and C found in
 // the search area and built into one tower on the building site, B and C by way of their own
 // towers. Its goal and role models, cost functions, agents and environment are the files of
-// configs/; its plans are plans/src/plans.cpp; its oracle is oracle.cpp, its impossibility rules
-// and reasons mission_end.cpp (both in this folder).
+// configs/; its plans are plans.cpp, its vocabulary collbing/app/construction/vocabulary.h; its
+// oracle is oracle.cpp, its impossibility rules and reasons mission_end.cpp (both in this folder).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -10,10 +10,11 @@
 #include "allocator.h"
 #include "application.h"
 #include "collbing/app/construction/oracle.h"
+#include "collbing/app/construction/vocabulary.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/default_configs.h"
-#include "collbing/app/construction/vocabulary.h"
 #include "mission_end.h"
+#include "plans.h"
 
 namespace collbing::app::detail {
 
@@ -41,14 +42,12 @@ class ConstructionKnowledge final : public plans::MissionKnowledge {
       totals_[i] = scenario.environment.count(t);
     }
   }
-  int total(construction::BlockType type) const override {
-    return totals_[static_cast<std::size_t>(type)];
+  int total(physics::ObjectKind type) const override { return totals_[type.value]; }
+  int found(physics::ObjectKind type) const override {
+    return static_cast<int>(allocator_().instances(push_specs_[type.value]));
   }
-  int found(construction::BlockType type) const override {
-    return static_cast<int>(allocator_().instances(push_specs_[static_cast<std::size_t>(type)]));
-  }
-  bool covered(construction::BlockType type, physics::BlockId block) const override {
-    const auto i = static_cast<std::size_t>(type);
+  bool covered(physics::ObjectKind type, physics::BlockId block) const override {
+    const std::size_t i = type.value;
     const std::string object = std::to_string(block.value);
     const Allocator& a = allocator_();
     return a.knowsInstance(push_specs_[i], "object", object) ||
@@ -79,7 +78,7 @@ class Construction final : public Application {
     }
     return {};
   }
-  const plans::PlanRegistry& plans() const override { return plans::PlanRegistry::builtin(); }
+  const plans::PlanRegistry& plans() const override { return construction::planRegistry(); }
   const CostFunctionRegistry& costFunctions() const override {
     return CostFunctionRegistry::builtin();
   }

@@ -1,21 +1,16 @@
-// The factories of the object construction application's plans (plans.cpp), which
-// registry.cpp registers under their goals' names.
+// The object construction application's plans (plans.cpp): Load-scenario (raises loadA/B/C(n)),
+// Find-object-A/B/C (sweep the search area until they identify an unclaimed block of their
+// type), Push-object-A/B/C (to the building, the B tower, the C tower) and Add-object-B/C (from
+// the tower onto the building once the layers below are complete). They see the robot only
+// through its capability interfaces; the building and the towers are its zone statuses kBuilding,
+// kBTower and kCTower (vocabulary.h).
 #pragma once
 
-#include <memory>
+#include "collbing/plans/registry.h"
 
-#include "collbing/plans/plan.h"
+namespace collbing::construction {
 
-namespace collbing::plans::detail {
+/// The registry of the construction plans, one per leaf goal.
+const plans::PlanRegistry& planRegistry();
 
-/// Load-scenario: raises loadA/B/C(n) once per object of each type.
-std::unique_ptr<Plan> makeLoadScenarioPlan(const PlanEnv& env);
-/// Find-object-X: wanders the search area until it identifies an unclaimed block of `type`.
-std::unique_ptr<Plan> makeFindPlan(const PlanEnv& env, BlockType type);
-/// Push-object-X (to `destination`) and Add-object-X (to the building, `gate` true: once the
-/// layers below are complete). Reads object (integer), x and y (numbers).
-std::unique_ptr<Plan> makeDeliverPlan(const PlanEnv& env, BlockType type,
-                                      caps::StructureStatus* PlanCapabilities::*destination,
-                                      bool gate);
-
-}  // namespace collbing::plans::detail
+}  // namespace collbing::construction

@@ -27,8 +27,7 @@ using foraging::kOre;
 
 /// What a robot knows: the items of each kind in the scenario, how many of a kind the team has
 /// found (the Carry-X goals its allocator knows) and which items its goals are about (Carry-X by
-/// its object parameter). MissionKnowledge's type is construction's BlockType; here it is only
-/// the kind's index (food 0, ore 1).
+/// its object parameter), by kind (food 0, ore 1).
 class ForagingKnowledge final : public plans::MissionKnowledge {
  public:
   ForagingKnowledge(const Scenario& scenario, std::function<const Allocator&()> allocator)
@@ -38,13 +37,13 @@ class ForagingKnowledge final : public plans::MissionKnowledge {
     }
     totals_ = {scenario.environment.count(kFood), scenario.environment.count(kOre)};
   }
-  int total(plans::BlockType kind) const override {
+  int total(physics::ObjectKind kind) const override {
     return kind.value < 2 ? totals_[kind.value] : 0;
   }
-  int found(plans::BlockType kind) const override {
+  int found(physics::ObjectKind kind) const override {
     return kind.value < 2 ? static_cast<int>(allocator_().instances(carry_specs_[kind.value])) : 0;
   }
-  bool covered(plans::BlockType kind, physics::BlockId item) const override {
+  bool covered(physics::ObjectKind kind, physics::BlockId item) const override {
     return kind.value < 2 && allocator_().knowsInstance(carry_specs_[kind.value], "object",
                                                         std::to_string(item.value));
   }

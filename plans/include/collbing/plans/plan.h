@@ -1,6 +1,7 @@
-// Plans: one preemptable state machine per leaf goal of the object construction application.
-// A plan sees the world only through the robot's capability interfaces (never Box2D), raises
-// goal events through GoalEvents, and asks MissionKnowledge what the robot knows of the mission.
+// Plans: one preemptable state machine per leaf goal of an application (the applications' plans
+// live in their folders: apps/src/construction/plans.cpp, apps/src/foraging/plans.cpp). A plan
+// sees the world only through the robot's capability interfaces (never Box2D), raises goal
+// events through GoalEvents, and asks MissionKnowledge what the robot knows of the mission.
 #pragma once
 
 #include <memory>
@@ -19,12 +20,10 @@
 #include "collbing/core/random.h"
 #include "collbing/core/task.h"
 #include "collbing/physics/geometry.h"
-#include "collbing/app/construction/vocabulary.h"
 #include "collbing/plans/parameters.h"
 
 namespace collbing::plans {
 
-using construction::BlockType;
 using core::Vec2;
 
 enum class PlanStatus {
@@ -52,20 +51,21 @@ struct PlanCapabilities {
   std::vector<caps::StructureStatus*> zones;
 };
 
-/// What the robot knows about the mission: the scenario's object counts (the seed's
-/// LoadScenarioPlan reads them from the environment) and, from its own organization replica
-/// (its own plans' events and what it heard by radio, never the world), how many distinct
-/// objects of a type the team has found so far and which blocks the team's tasks are about.
+/// What the robot knows about the mission, by object kind (the world's kind index; the
+/// application names them): the scenario's object counts (the seed's LoadScenarioPlan reads
+/// them from the environment) and, from its own organization replica (its own plans' events and
+/// what it heard by radio, never the world), how many distinct objects of a kind the team has
+/// found so far and which objects the team's tasks are about.
 class MissionKnowledge {
  public:
   virtual ~MissionKnowledge() = default;
-  virtual int total(BlockType type) const = 0;
-  virtual int found(BlockType type) const = 0;
-  /// Whether a task this robot knows of is about `block` of type `type` (construction: a
-  /// Push-object-X or Add-object-X goal whose object is `block`). A block some searcher
+  virtual int total(caps::ObjectKind kind) const = 0;
+  virtual int found(caps::ObjectKind kind) const = 0;
+  /// Whether a task this robot knows of is about `object` of kind `kind` (construction: a
+  /// Push-object-X or Add-object-X goal whose object is `object`). An object some searcher
   /// identified that no known task covers was reported by a robot that died, or its report was
-  /// lost (FindObjectPlan reports it again).
-  virtual bool covered(BlockType type, caps::BlockId block) const = 0;
+  /// lost (construction's Find-object-X reports it again).
+  virtual bool covered(caps::ObjectKind kind, caps::BlockId object) const = 0;
 };
 
 /// Goal events raised in one go: (event, parameters), in order.
@@ -157,10 +157,8 @@ class Plan {
   std::vector<ParamDecl> declared_;  ///< Set by PlanRegistry::make.
 };
 
-/// What a robot runs while it has no task: it keeps clear of the structures' delivery lanes.
+/// What a robot runs while it has no task: it keeps clear of the structures' delivery lanes
+/// (plans/src/idle.cpp).
 std::unique_ptr<Plan> makeIdlePlan(const PlanEnv& env);
-/// The built-in plan for `goal` (PlanRegistry::builtin().make), or null when no plan
-/// achieves it.
-std::unique_ptr<Plan> makePlan(std::string_view goal, const PlanEnv& env);
 
 }  // namespace collbing::plans

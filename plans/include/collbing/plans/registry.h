@@ -1,6 +1,7 @@
 // The plan registry: one entry per leaf goal a plan achieves, with the plan's description,
-// the parameters it reads and its factory. Adding a plan is one file (the plan and its
-// factory) plus one registration line in plans/src/registry.cpp (docs/architecture.md).
+// the parameters it reads and its factory. Each application has its own registry
+// (Application::plans(); construction::planRegistry, foraging::planRegistry): adding a plan is
+// the plan and its factory plus one registration line there (docs/architecture.md).
 #pragma once
 
 #include <memory>
@@ -25,9 +26,6 @@ struct PlanInfo {
 /// Named plan factories; goals are bound to plans by name.
 class PlanRegistry {
  public:
-  /// The plans of the object construction application, one per leaf goal: Load-scenario,
-  /// Find-object-A/B/C, Push-object-A/B/C, Add-object-B/C.
-  static const PlanRegistry& builtin();
   /// REQUIRES (asserted): no plan of that name yet, a factory.
   void add(PlanInfo info);
   /// The entry for `goal`, or null.
