@@ -120,17 +120,12 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
     structures_.push_back(z ? std::make_unique<OrderedStructureStatus>(*z, events_) : nullptr);
     zones.push_back(structures_.back().get());
   }
-  // The first three zone statuses are also the construction plans' building, B and C tower.
-  const auto zone = [&](std::size_t i) { return i < zones.size() ? zones[i] : nullptr; };
   const auto& env = scenario_.environment;
   env_.caps = {caps_.movement.get(),
                caps_.location.get(),
                caps_.sonar.get(),
                blob_finder_.get(),
                traced_prod_.get(),
-               zone(0),
-               zone(1),
-               zone(2),
                caps_.clock.get(),
                zones};
   env_.knowledge = knowledge_.get();

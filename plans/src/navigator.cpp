@@ -17,7 +17,7 @@ using physics::perpendicular;
 
 Structures structures(const PlanCapabilities& caps) {
   Structures out;
-  for (caps::StructureStatus* st : {caps.building, caps.b_tower, caps.c_tower}) {
+  for (caps::StructureStatus* st : caps.zones) {
     if (st != nullptr && st->cellCount() > 0) {
       out.push_back(st);
     }

@@ -653,8 +653,8 @@ class Rig {
     world.setStructure(StructureKind::Building, row({4.0, 10.5}, 4));
     world.setStructure(StructureKind::BTower, row({8.5, 10.5}, 2));
     world.setStructure(StructureKind::CTower, row({1.5, 10.5}, 2));
-    env.caps = {&movement, &location, &sonar,   &blob_finder, &prod,
-                &building, &b_tower,  &c_tower, &clock,       {&building, &b_tower, &c_tower}};
+    env.caps = {
+        &movement, &location, &sonar, &blob_finder, &prod, &clock, {&building, &b_tower, &c_tower}};
     env.knowledge = &knowledge;
     env.events = &events;
     env.rng = &rng;
@@ -732,8 +732,8 @@ class Teammate {
         clock(rig.world),
         rng(seed) {
     env = rig.env;
-    env.caps = {&movement, &location, &sonar,   &blob_finder, &prod,
-                &building, &b_tower,  &c_tower, &clock,       {&building, &b_tower, &c_tower}};
+    env.caps = {
+        &movement, &location, &sonar, &blob_finder, &prod, &clock, {&building, &b_tower, &c_tower}};
     env.rng = &rng;
   }
   Teammate(const Teammate&) = delete;

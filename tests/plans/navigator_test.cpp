@@ -30,7 +30,7 @@ TEST_CASE("structureClearance is the distance outside the nearest band of cells"
   CHECK(nav.structureClearance({4.75, 10.5}) == doctest::Approx(-0.25));
   CHECK(nav.structureClearance({3.0, 10.5}) == doctest::Approx(0.75));  // past cell 0's end
   CHECK(nav.structureClearance({9.0, 9.0}) == doctest::Approx(1.25));   // the B tower
-  rig.env.caps.building = rig.env.caps.b_tower = rig.env.caps.c_tower = nullptr;
+  rig.env.caps.zones = {nullptr, nullptr, nullptr};
   CHECK(nav.structureClearance({4.75, 10.5}) > 100.0);
 }
 

@@ -347,7 +347,7 @@ class DeliverPlan final : public Plan {
  public:
   struct Config {
     BlockType type;
-    caps::StructureStatus* PlanCapabilities::*destination;
+    caps::ZoneId destination;
     const char* drop_event;  ///< Event raised on drop, or null.
     bool gate;               ///< Wait until every lower layer is complete on the building.
   };
@@ -545,7 +545,7 @@ class DeliverPlan final : public Plan {
   static constexpr double kLaneTaken = 0.7;
   static constexpr double kLaneClear = 0.85;
 
-  caps::StructureStatus& destination() const { return *(env_.caps.*cfg_.destination); }
+  caps::StructureStatus& destination() const { return *env_.caps.zone(cfg_.destination); }
   Vec2 normal() const { return destination().approachNormal(); }
   double standOff() const {
     return env_.settings.robot_radius + env_.settings.block_size * 0.5 + 0.04;
@@ -1033,7 +1033,7 @@ class DeliverPlan final : public Plan {
   /// many cells as there are blocks of its type), on a tower every cell.
   std::pair<int, int> layer() const {
     const int count = destination().cellCount();
-    if (&destination() != env_.caps.building) {
+    if (&destination() != env_.caps.zone(kBuilding)) {
       return {0, count};
     }
     const int first = cfg_.gate ? lowerLayers() : 0;
@@ -1056,7 +1056,7 @@ class DeliverPlan final : public Plan {
 
   /// Whether this plan's block lies in a cell of the building while the destination is a tower.
   bool onBuilding() const {
-    const caps::StructureStatus* building = env_.caps.building;
+    const caps::StructureStatus* building = env_.caps.zone(kBuilding);
     if (building == nullptr || building == &destination()) {
       return false;
     }
@@ -1444,7 +1444,7 @@ class DeliverPlan final : public Plan {
       return true;
     }
     const int needed = lowerLayers();
-    const auto cells = env_.caps.building->occupancy();
+    const auto cells = env_.caps.zone(kBuilding)->occupancy();
     for (int i = 0; i < needed; ++i) {
       if (i >= static_cast<int>(cells.size()) || !cells[static_cast<std::size_t>(i)] ||
           cells[static_cast<std::size_t>(i)]->type >= cfg_.type) {
@@ -1580,26 +1580,23 @@ std::unique_ptr<Plan> makeFindPlan(const PlanEnv& env, BlockType type) {
 
 /// Push-object-X (to `destination`) and Add-object-X (to the building, `gate` true: once the
 /// layers below are complete). Reads object (integer), x and y (numbers).
-std::unique_ptr<Plan> makeDeliverPlan(const PlanEnv& env, BlockType type,
-                                      caps::StructureStatus* PlanCapabilities::*destination,
+std::unique_ptr<Plan> makeDeliverPlan(const PlanEnv& env, BlockType type, caps::ZoneId destination,
                                       bool gate) {
   const char* event = nullptr;
-  if (destination == &PlanCapabilities::b_tower) {
+  if (destination == kBTower) {
     event = "adjacentB";
-  } else if (destination == &PlanCapabilities::c_tower) {
+  } else if (destination == kCTower) {
     event = "adjacentC";
   }
   return std::make_unique<DeliverPlan>(env, DeliverPlan::Config{type, destination, event, gate});
 }
-
-using P = PlanCapabilities;
 
 template <BlockType T>
 std::unique_ptr<Plan> findObject(const PlanEnv& env) {
   return makeFindPlan(env, T);
 }
 
-template <BlockType T, caps::StructureStatus* P::*Dest, bool Gate>
+template <BlockType T, caps::ZoneId Dest, bool Gate>
 std::unique_ptr<Plan> deliver(const PlanEnv& env) {
   return makeDeliverPlan(env, T, Dest, Gate);
 }
@@ -1638,16 +1635,16 @@ const plans::PlanRegistry& planRegistry() {
          "sweeps its sector of the search area, then the rest, until it identifies an unclaimed C",
          findParams(), &findObject<BlockType::C>});
     reg.add({"Push-object-A", "pushes an A to the next free building cell", blockAt(),
-             &deliver<BlockType::A, &P::building, false>});
+             &deliver<BlockType::A, kBuilding, false>});
     reg.add({"Push-object-B", "pushes a B to the B tower; raises adjacentB", blockAt(),
-             &deliver<BlockType::B, &P::b_tower, false>});
+             &deliver<BlockType::B, kBTower, false>});
     reg.add({"Push-object-C", "pushes a C to the C tower; raises adjacentC", blockAt(),
-             &deliver<BlockType::C, &P::c_tower, false>});
+             &deliver<BlockType::C, kCTower, false>});
     reg.add({"Add-object-B", "moves a B from its tower onto the building once every A is placed",
-             blockAt(), &deliver<BlockType::B, &P::building, true>});
+             blockAt(), &deliver<BlockType::B, kBuilding, true>});
     reg.add({"Add-object-C",
              "moves a C from its tower onto the building once every A and B is placed", blockAt(),
-             &deliver<BlockType::C, &P::building, true>});
+             &deliver<BlockType::C, kBuilding, true>});
     return reg;
   }();
   return r;

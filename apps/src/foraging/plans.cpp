@@ -227,7 +227,7 @@ class CarryPlan final : public Plan {
   }
   PlanStatus tick() override {
     caps::Prod* prod = env_.caps.prod;
-    const caps::StructureStatus* nest = env_.caps.zones.empty() ? nullptr : env_.caps.zones[0];
+    const caps::StructureStatus* nest = env_.caps.zone(kNest);
     if (!valid_ || prod == nullptr || nest == nullptr || !prod->allows(physics::ObjectKind{K})) {
       return PlanStatus::kUnachievable;
     }

@@ -1,7 +1,7 @@
 // The foraging application's plans: Survey (raises loadFood(n) / loadOre(n)), Find-food and
 // Find-ore (sweep a strip of the search area and raise foundX(object, x, y)), Carry-food and
 // Carry-ore (fetch the item with the prod, carry it into the nest, let go). They see the robot
-// only through its capability interfaces; the nest is zone status 0 (PlanCapabilities::zones).
+// only through its capability interfaces; the nest is zone status kNest (PlanCapabilities::zone).
 #pragma once
 
 #include "collbing/physics/ids.h"

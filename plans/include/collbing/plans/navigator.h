@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cassert>
 #include <optional>
 #include <set>
 #include <vector>
@@ -47,22 +48,28 @@ class Navigator {
   bool stalled_ = false;
 };
 
-/// At most three structures, iterable like a vector of pointers; no allocation (the navigator
-/// asks for them several times per robot and turn).
+/// At most kMaxStructures structures, iterable like a vector of pointers; no allocation (the
+/// navigator asks for them several times per robot and turn).
 class Structures {
  public:
-  void push_back(caps::StructureStatus* s) { items_[size_++] = s; }
+  static constexpr std::size_t kMaxStructures = 8;
+  /// REQUIRES (asserted): fewer than kMaxStructures so far.
+  void push_back(caps::StructureStatus* s) {
+    assert(size_ < kMaxStructures);
+    items_[size_++] = s;
+  }
   caps::StructureStatus* const* begin() const { return items_.data(); }
   caps::StructureStatus* const* end() const { return items_.data() + size_; }
   std::size_t size() const { return size_; }
   bool empty() const { return size_ == 0; }
 
  private:
-  std::array<caps::StructureStatus*, 3> items_{};
+  std::array<caps::StructureStatus*, kMaxStructures> items_{};
   std::size_t size_ = 0;
 };
 
-/// The structures a plan can see (building, B tower, C tower), skipping absent or empty ones.
+/// The structures a plan can see (PlanCapabilities::zones, in zone order), skipping absent or
+/// empty ones.
 Structures structures(const PlanCapabilities& caps);
 /// The point of `row`'s centre line, from cell 0's centre to the last cell's, closest to `p`.
 Vec2 closestOnRow(const caps::StructureStatus& row, Vec2 p);

@@ -41,14 +41,16 @@ struct PlanCapabilities {
   caps::Sonar* sonar = nullptr;
   caps::BlobFinder* blob_finder = nullptr;
   caps::Prod* prod = nullptr;
-  caps::StructureStatus* building = nullptr;
-  caps::StructureStatus* b_tower = nullptr;
-  caps::StructureStatus* c_tower = nullptr;
   caps::Clock* clock = nullptr;
-  /// Every zone status the robot has, in the application's order (CapabilityVocabulary::
-  /// zone_statuses); null where it lacks one. Construction's building, b_tower and c_tower are
-  /// zones[0..2].
+  /// Every zone status the robot has, indexed by zone (the application's order,
+  /// CapabilityVocabulary::zone_statuses); null where it lacks one. An application's plans name
+  /// their zones by index (construction::kBuilding, foraging::kNest).
   std::vector<caps::StructureStatus*> zones;
+
+  /// The status of `zone`, or null when the robot lacks it.
+  caps::StructureStatus* zone(caps::ZoneId zone) const {
+    return zone.value < zones.size() ? zones[zone.value] : nullptr;
+  }
 };
 
 /// What the robot knows about the mission, by object kind (the world's kind index; the
