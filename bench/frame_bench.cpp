@@ -20,6 +20,7 @@
 
 #include "collbing/render/frame_recorder.h"
 #include "collbing/render/frames.h"
+#include "collbing/render/palette.h"
 #include "collbing/render/renderer.h"
 
 namespace {
@@ -71,16 +72,25 @@ SceneStructure row(const char* name, double x, double y, int cells) {
 /// `blocks` blocks and, at `frame`, robots moved a little so frames differ.
 Scene makeScene(int robots, int blocks, int frame) {
   Scene s;
+  namespace palette = collbing::render::palette;
+  s.description = {{{"block A", 'A', palette::kOrange},
+                    {"block B", 'B', palette::kBlue},
+                    {"block C", 'C', palette::kBluishGreen}},
+                   {{"Searcher", palette::kYellow},
+                    {"AC agent", palette::kReddishPurple},
+                    {"B agent", palette::kSkyBlue}},
+                   "blocks placed",
+                   "site / tower cell"};
   s.structures = {row("Building site", 7.0, 17.5, 7), row("B tower", 12.5, 17.5, 2),
                   row("C tower", 4.0, 17.5, 2)};
   Rng rng{42};
-  const char types[] = {'A', 'A', 'A', 'B', 'B', 'C', 'C'};
+  const std::uint8_t types[] = {0, 0, 0, 1, 1, 2, 2};
   for (int i = 0; i < blocks; ++i) {
     SceneBlock b;
     b.position = {1.0 + 18.0 * rng.uniform(), 2.5 + 12.5 * rng.uniform()};
     b.angle = rng.uniform() * std::numbers::pi;
     b.size = 0.4;
-    b.type = types[i % 7];
+    b.kind = types[i % 7];
     b.identified = i % 2 == 0;
     s.blocks.push_back(b);
   }
@@ -88,7 +98,7 @@ Scene makeScene(int robots, int blocks, int frame) {
   for (int i = 0; i < robots; ++i) {
     SceneRobot r;
     r.name = (i % 3 == 0 ? "s" : i % 3 == 1 ? "ac" : "b") + std::to_string(i + 1);
-    r.kind = static_cast<collbing::render::RobotKind>(i % 3);
+    r.type = static_cast<std::uint8_t>(i % 3);
     const double a = rng.uniform() * 2.0 * std::numbers::pi + 0.05 * frame;
     r.position = {1.0 + 18.0 * rng.uniform() + 0.02 * frame * std::cos(a),
                   1.0 + 15.0 * rng.uniform() + 0.02 * frame * std::sin(a)};

@@ -111,6 +111,20 @@ class Application {
   };
   /// The structures of `environment`, in drawing order.
   virtual std::vector<Structure> structures(const physics::EnvironmentDef& environment) const = 0;
+  /// How frames show the application's object kinds and agent types, and what they call its
+  /// progress (MissionState::placed). Colours are 0xRRGGBB (the frames' palette: docs/render.md).
+  struct Appearance {
+    struct Named {
+      std::string name;   ///< The legend's word, e.g. "block A", "searcher".
+      char letter = '?';  ///< Drawn on an object of the kind (unused for agent types).
+      std::uint32_t rgb = 0;
+    };
+    std::vector<Named> kinds;        ///< By object kind.
+    std::vector<Named> agent_types;  ///< By caps::AgentType.
+    std::string progress;            ///< E.g. "blocks placed", "items delivered".
+    std::string cell;                ///< The legend's word for a structure's cell.
+  };
+  virtual Appearance appearance() const = 0;
 };
 
 /// The application a scenario names (Scenario::application; empty: the default). REQUIRES: the

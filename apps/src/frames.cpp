@@ -32,23 +32,35 @@ void addFrameOptions(CLI::App& run, FrameOptions& o) {
 
 namespace {
 
-render::RobotKind kindOf(caps::AgentType t) {
-  switch (t) {
-    case caps::AgentType::Searcher:
-      return render::RobotKind::Searcher;
-    case caps::AgentType::AC:
-      return render::RobotKind::ACAgent;
-    case caps::AgentType::B:
-      return render::RobotKind::BAgent;
+render::Colour colourOf(std::uint32_t rgb) {
+  return {static_cast<std::uint8_t>(rgb >> 16), static_cast<std::uint8_t>(rgb >> 8),
+          static_cast<std::uint8_t>(rgb)};
+}
+
+/// The application's Appearance as the renderer takes it.
+render::SceneDescription describe(const detail::Application& application) {
+  const auto a = application.appearance();
+  render::SceneDescription d;
+  for (const auto& k : a.kinds) {
+    d.kinds.push_back({k.name, k.letter, colourOf(k.rgb)});
   }
-  return render::RobotKind::Searcher;
+  for (const auto& t : a.agent_types) {
+    d.agent_types.push_back({t.name, colourOf(t.rgb)});
+  }
+  d.progress = a.progress;
+  d.cell = a.cell;
+  return d;
 }
 
 class OsMesaFrames final : public FrameRecorder {
  public:
   OsMesaFrames(const Scenario& scenario, const FrameOptions& options,
                std::unique_ptr<render::Renderer> renderer)
-      : scenario_(scenario), options_(options), recorder_(std::move(renderer), options.dir) {}
+      : scenario_(scenario),
+        options_(options),
+        application_(detail::makeApplication(scenario.application)),
+        description_(describe(*application_)),
+        recorder_(std::move(renderer), options.dir) {}
 
   /// The snapshot of `sim` as a renderer sees it.
   render::Scene snapshot(const Simulation& sim) const {
@@ -59,7 +71,7 @@ class OsMesaFrames final : public FrameRecorder {
     s.arena_height = env.arena_height;
     s.wall_thickness = env.wall_thickness;
     s.obstacles = env.obstacles;
-    for (const auto& st : detail::makeApplication(scenario_.application)->structures(env)) {
+    for (const auto& st : application_->structures(env)) {
       s.structures.push_back({st.label, st.def});
     }
     for (auto b : world.blocks()) {
@@ -67,7 +79,7 @@ class OsMesaFrames final : public FrameRecorder {
       sb.position = world.blockPosition(b);
       sb.angle = world.blockAngle(b);
       sb.size = env.block_settings.size;
-      sb.type = env.kindName(world.objectKind(b)).front();
+      sb.kind = world.objectKind(b).value;
       sb.identified = world.identified(b);
       sb.held = world.holder(b).has_value();
       s.blocks.push_back(sb);
@@ -75,7 +87,7 @@ class OsMesaFrames final : public FrameRecorder {
     for (const auto& r : sim.robots()) {
       render::SceneRobot sr;
       sr.name = r.name;
-      sr.kind = kindOf(r.type);
+      sr.type = static_cast<std::uint8_t>(r.type);
       sr.position = world.robotPosition(r.id);
       sr.heading = world.robotHeading(r.id);
       sr.radius = env.robots.radius;
@@ -99,8 +111,9 @@ class OsMesaFrames final : public FrameRecorder {
     s.caption.turn = sim.turn();
     s.caption.sim_seconds = static_cast<double>(sim.turn()) * env.physics.turn_seconds;
     s.caption.tasks_achieved = sim.tasksAchieved();
-    s.caption.blocks_placed = sim.blocksPlaced();
-    s.caption.blocks_total = static_cast<int>(world.blockCount());
+    s.caption.placed = sim.blocksPlaced();
+    s.caption.total = static_cast<int>(world.blockCount());
+    s.description = description_;
     return s;
   }
 
@@ -134,6 +147,8 @@ class OsMesaFrames final : public FrameRecorder {
  private:
   const Scenario& scenario_;
   FrameOptions options_;
+  std::unique_ptr<detail::Application> application_;
+  render::SceneDescription description_;  // the application's words and colours, every frame
   render::FrameRecorder recorder_;
   int frames_ = 0;
   bool failed_ = false;

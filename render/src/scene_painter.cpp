@@ -88,26 +88,14 @@ Colour textOn(Colour background) {
   return luminance(background) > 0.2 ? palette::kText : palette::kBlockLetter;
 }
 
-std::string formatCaption(const SceneCaption& c) {
+std::string formatCaption(const SceneCaption& c, const std::string& progress) {
   char buf[200];
   std::snprintf(buf, sizeof buf,
                 "Turn %lld   \u00b7   %.1f s simulated   \u00b7   tasks achieved %d   \u00b7   "
-                "blocks placed %d / %d",
-                static_cast<long long>(c.turn), c.sim_seconds, c.tasks_achieved, c.blocks_placed,
-                c.blocks_total);
+                "%s %d / %d",
+                static_cast<long long>(c.turn), c.sim_seconds, c.tasks_achieved, progress.c_str(),
+                c.placed, c.total);
   return buf;
-}
-
-const char* kindName(RobotKind kind) {
-  switch (kind) {
-    case RobotKind::Searcher:
-      return "Searcher";
-    case RobotKind::ACAgent:
-      return "AC agent";
-    case RobotKind::BAgent:
-      return "B agent";
-  }
-  return "robot";
 }
 
 /// An axis-aligned box in image pixels.
@@ -256,8 +244,10 @@ class ScenePainter {
 
   /// A block: a dark outline around its colour. An identified block also gets a white frame
   /// (with a dark edge) just outside its square, so its colour keeps its full size.
-  void blockShape(Vec2 c, double side, double angle, char type, bool identified) {
-    const Colour fill = palette::blockColour(type);
+  void blockShape(Vec2 c, double side, double angle, std::uint8_t kind, bool identified) {
+    const Colour fill = palette::kindColour(scene_.description, kind);
+    const auto& kinds = scene_.description.kinds;
+    const char type = kind < kinds.size() ? kinds[kind].letter : '?';
     if (identified) {
       const double ring = std::max(1.5, side * 0.12);
       pen_.square(c, side + 2.0 * (ring + hair_), angle, palette::kBlockOutline);
@@ -272,7 +262,7 @@ class ScenePainter {
   }
 
   void block(const SceneBlock& b) {
-    blockShape(px(b.position), b.size * ppm_, -b.angle, b.type, b.identified);
+    blockShape(px(b.position), b.size * ppm_, -b.angle, b.kind, b.identified);
   }
 
   void robotShape(Vec2 c, double r, double heading, Colour fill) {
@@ -283,7 +273,8 @@ class ScenePainter {
   }
 
   void robot(const SceneRobot& r) {
-    robotShape(px(r.position), r.radius * ppm_, -r.heading, palette::robotColour(r.kind, r.failed));
+    robotShape(px(r.position), r.radius * ppm_, -r.heading,
+               palette::robotColour(scene_.description, r.type, r.failed));
   }
 
   /// A label beside the robot: upper right if free, else the first free corner among lower
@@ -337,7 +328,8 @@ class ScenePainter {
     if (band.height <= 0) {
       return;
     }
-    text(formatCaption(scene_.caption), static_cast<int>(std::lround(layout_.font_px * 1.1)),
+    text(formatCaption(scene_.caption, scene_.description.progress),
+         static_cast<int>(std::lround(layout_.font_px * 1.1)),
          {static_cast<double>(layout_.margin), band.y + band.height / 2.0}, HAlign::Left,
          palette::kText, false);
   }
@@ -366,16 +358,18 @@ class ScenePainter {
     }
     double x = band.x + layout_.margin;
     double y = band.y + std::round(layout_.font_px * 1.7) / 2.0;
-    for (char t : {'A', 'B', 'C'}) {
-      legendEntry(x, y, std::string("block ") + t,
-                  [&, t](Vec2 c, double s) { blockShape(c, s, 0.0, t, false); });
+    const SceneDescription& d = scene_.description;
+    for (std::size_t k = 0; k < d.kinds.size(); ++k) {
+      const auto kind = static_cast<std::uint8_t>(k);
+      legendEntry(x, y, d.kinds[k].name,
+                  [&, kind](Vec2 c, double s) { blockShape(c, s, 0.0, kind, false); });
     }
     legendEntry(x, y, "identified",
-                [&](Vec2 c, double s) { blockShape(c, s * 0.72, 0.0, 'A', true); });
-    for (RobotKind k : {RobotKind::Searcher, RobotKind::ACAgent, RobotKind::BAgent}) {
-      legendEntry(x, y, kindName(k), [&, k](Vec2 c, double s) {
-        robotShape(c, s * 0.45, 0.0, palette::robotColour(k, false));
-      });
+                [&](Vec2 c, double s) { blockShape(c, s * 0.72, 0.0, 0, true); });
+    for (std::size_t t = 0; t < d.agent_types.size(); ++t) {
+      const Colour colour = d.agent_types[t].colour;
+      legendEntry(x, y, d.agent_types[t].name,
+                  [&, colour](Vec2 c, double s) { robotShape(c, s * 0.45, 0.0, colour); });
     }
     legendEntry(x, y, "failed",
                 [&](Vec2 c, double s) { robotShape(c, s * 0.45, 0.0, palette::kFailedRobot); });
@@ -391,7 +385,7 @@ class ScenePainter {
         pen_.line({c.x - s, c.y}, {c.x + s / 2, c.y}, hair_, palette::kSonar.withAlpha(200));
       });
     }
-    legendEntry(x, y, "site / tower cell", [&](Vec2 c, double s) {
+    legendEntry(x, y, d.cell, [&](Vec2 c, double s) {
       pen_.square(c, s + hair_, 0.0, palette::kStructureLine);
       pen_.square(c, s - hair_, 0.0, palette::kStructureFill);
     });

@@ -86,15 +86,15 @@ TEST_CASE("pixels at known world positions have the colours of the wall, site, b
   const Colour site = sample(img, scene, scene.structures[0].def.cellCentre(1));
   CHECK_MESSAGE(near(site, palette::kStructureFill), show(site));
   const Colour a = sample(img, scene, scene.blocks[0].position);
-  CHECK_MESSAGE(near(a, palette::kBlockA), show(a));
+  CHECK_MESSAGE(near(a, palette::kOrange), show(a));
   const Colour b = sample(img, scene, scene.blocks[1].position);
-  CHECK_MESSAGE(near(b, palette::kBlockB), show(b));
+  CHECK_MESSAGE(near(b, palette::kBlue), show(b));
   const Colour c = sample(img, scene, scene.blocks[2].position);
-  CHECK_MESSAGE(near(c, palette::kBlockC), show(c));
+  CHECK_MESSAGE(near(c, palette::kBluishGreen), show(c));
   // Behind the heading tick, so off the centre towards -x.
   const Vec2 robot = scene.robots[0].position;
   const Colour searcher = sample(img, scene, {robot.x - 0.1, robot.y});
-  CHECK_MESSAGE(near(searcher, palette::kSearcher), show(searcher));
+  CHECK_MESSAGE(near(searcher, palette::kYellow), show(searcher));
 }
 
 TEST_CASE("with text on, block and robot colours still show away from their letters") {
@@ -105,11 +105,11 @@ TEST_CASE("with text on, block and robot colours still show away from their lett
   // A quarter of the way from the centre to a corner: clear of the letter and the outline.
   const Vec2 off{-0.13, -0.13};
   const Colour a = sample(frame.image, scene, scene.blocks[0].position + off);
-  CHECK_MESSAGE(near(a, palette::kBlockA), show(a));
+  CHECK_MESSAGE(near(a, palette::kOrange), show(a));
   const Colour c = sample(frame.image, scene, scene.blocks[2].position + off);
-  CHECK_MESSAGE(near(c, palette::kBlockC), show(c));
+  CHECK_MESSAGE(near(c, palette::kBluishGreen), show(c));
   const Colour robot = sample(frame.image, scene, scene.robots[0].position + Vec2{-0.1, -0.1});
-  CHECK_MESSAGE(near(robot, palette::kSearcher), show(robot));
+  CHECK_MESSAGE(near(robot, palette::kYellow), show(robot));
 }
 
 TEST_CASE("a failed robot is grey whatever its kind") {
@@ -123,7 +123,7 @@ TEST_CASE("a failed robot is grey whatever its kind") {
   scene.robots[1].failed = false;
   frame = r->draw(scene);
   REQUIRE(frame.ok);
-  CHECK(near(sample(frame.image, scene, behind), palette::kACAgent));
+  CHECK(near(sample(frame.image, scene, behind), palette::kReddishPurple));
 }
 
 TEST_CASE("a held block is drawn on top of the robot that holds it") {
@@ -135,7 +135,7 @@ TEST_CASE("a held block is drawn on top of the robot that holds it") {
   const RenderResult frame = r->draw(scene);
   REQUIRE(frame.ok);
   CHECK(near(sample(frame.image, scene, scene.robots[0].position + Vec2{-0.05, 0.05}),
-             palette::kBlockA));
+             palette::kOrange));
 }
 
 TEST_CASE("rendering the same scene twice gives identical bytes") {

@@ -1,9 +1,23 @@
 // Small scenes shared by the render tests.
 #pragma once
 
+#include "collbing/render/palette.h"
 #include "collbing/render/scene.h"
 
 namespace collbing::render::testing {
+
+/// Three kinds (A orange, B blue, C bluish green) and three agent types (searcher yellow, AC
+/// reddish purple, B sky blue), as the construction application describes its frames.
+inline SceneDescription testDescription() {
+  return {{{"block A", 'A', palette::kOrange},
+           {"block B", 'B', palette::kBlue},
+           {"block C", 'C', palette::kBluishGreen}},
+          {{"Searcher", palette::kYellow},
+           {"AC agent", palette::kReddishPurple},
+           {"B agent", palette::kSkyBlue}},
+          "blocks placed",
+          "site / tower cell"};
+}
 
 /// A 6 x 4 m arena with a building row along the top, one block of each type and two robots
 /// (a searcher and a failed AC agent), big enough in a 400 x 400 frame to sample inside shapes.
@@ -20,12 +34,12 @@ inline Scene smallScene() {
   building.def.cell_count = 4;
   building.def.approach_normal = {0.0, -1.0};
   s.structures.push_back(building);
-  s.blocks.push_back({{1.5, 1.2}, 0.0, 0.6, 'A', false, false});
-  s.blocks.push_back({{3.0, 1.2}, 0.3, 0.6, 'B', true, false});
-  s.blocks.push_back({{4.5, 1.2}, 0.0, 0.6, 'C', false, false});
+  s.blocks.push_back({{1.5, 1.2}, 0.0, 0.6, 0, false, false});
+  s.blocks.push_back({{3.0, 1.2}, 0.3, 0.6, 1, true, false});
+  s.blocks.push_back({{4.5, 1.2}, 0.0, 0.6, 2, false, false});
   SceneRobot searcher;
   searcher.name = "s1";
-  searcher.kind = RobotKind::Searcher;
+  searcher.type = 0;
   searcher.position = {2.0, 2.3};
   searcher.heading = 0.0;
   searcher.radius = 0.3;
@@ -33,7 +47,7 @@ inline Scene smallScene() {
   s.robots.push_back(searcher);
   SceneRobot broken;
   broken.name = "ac2";
-  broken.kind = RobotKind::ACAgent;
+  broken.type = 1;
   broken.position = {4.5, 2.3};
   broken.heading = 1.0;
   broken.radius = 0.3;
@@ -41,6 +55,7 @@ inline Scene smallScene() {
   s.robots.push_back(broken);
   s.messages.push_back({searcher.position, broken.position, false});
   s.caption = {120, 12.0, 1, 0, 3};
+  s.description = testDescription();
   return s;
 }
 

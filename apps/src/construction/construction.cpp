@@ -181,6 +181,15 @@ class Construction final : public Application {
   /// A Find-object-X task: its plan sweeps the search area.
   bool isSearch(const core::Task& task) const override { return task.kind.rfind("Find-", 0) == 0; }
 
+  /// Blocks A, B, C in Okabe-Ito orange, blue and bluish green; searchers yellow, AC agents
+  /// reddish purple, B agents sky blue.
+  Appearance appearance() const override {
+    return {{{"block A", 'A', 0xE69F00}, {"block B", 'B', 0x0072B2}, {"block C", 'C', 0x009E73}},
+            {{"Searcher", '?', 0xF0E442}, {"AC agent", '?', 0xCC79A7}, {"B agent", '?', 0x56B4E9}},
+            "blocks placed",
+            "site / tower cell"};
+  }
+
   std::vector<Structure> structures(const physics::EnvironmentDef& env) const override {
     return {{"building", "building site", env.zone(construction::kBuilding)},
             {"B tower", "B tower", env.zone(construction::kBTower)},

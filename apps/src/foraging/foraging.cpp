@@ -201,6 +201,13 @@ class Foraging final : public Application {
   std::vector<Structure> structures(const physics::EnvironmentDef& env) const override {
     return {{"nest", "nest", env.zone(kNest)}};
   }
+  /// Food in Okabe-Ito orange, ore in blue; the robots (SearcherAgent with grippers) yellow.
+  Appearance appearance() const override {
+    return {{{"food", 'f', 0xE69F00}, {"ore", 'o', 0x0072B2}},
+            {{"forager", '?', 0xF0E442}},
+            "items delivered",
+            "nest cell"};
+  }
 
  private:
   /// How many items are not in the nest, and what each robot does.

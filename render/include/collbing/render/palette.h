@@ -1,5 +1,6 @@
-// The colours of a frame. Block and robot colours come from the Okabe-Ito palette, which stays
-// distinguishable for the common forms of colour blindness. Tests sample pixels against these.
+// The colours of a frame. The Okabe-Ito palette (kOrange ... kVermillion) stays distinguishable
+// for the common forms of colour blindness; applications pick their kinds' and agent types'
+// colours from it (SceneDescription). Tests sample pixels against these.
 #pragma once
 
 #include <cstdint>
@@ -7,17 +8,6 @@
 #include "collbing/render/scene.h"
 
 namespace collbing::render {
-
-/// An 8-bit RGBA colour (a = 255 is opaque).
-struct Colour {
-  std::uint8_t r = 0;
-  std::uint8_t g = 0;
-  std::uint8_t b = 0;
-  std::uint8_t a = 255;
-  constexpr bool operator==(const Colour&) const = default;
-  /// The same colour with alpha `alpha`.
-  constexpr Colour withAlpha(std::uint8_t alpha) const { return {r, g, b, alpha}; }
-};
 
 namespace palette {
 
@@ -31,13 +21,14 @@ inline constexpr Colour kWall{64, 64, 64};
 inline constexpr Colour kStructureFill{214, 208, 192};
 /// Cell outlines and structure names.
 inline constexpr Colour kStructureLine{90, 84, 72};
-/// Block of type A (Okabe-Ito orange).
-inline constexpr Colour kBlockA{230, 159, 0};
-/// Block of type B (Okabe-Ito blue).
-inline constexpr Colour kBlockB{0, 114, 178};
-/// Block of type C (Okabe-Ito bluish green).
-inline constexpr Colour kBlockC{0, 158, 115};
-/// Block of any other type.
+/// Okabe-Ito orange, blue, bluish green, yellow, reddish purple, sky blue.
+inline constexpr Colour kOrange{230, 159, 0};
+inline constexpr Colour kBlue{0, 114, 178};
+inline constexpr Colour kBluishGreen{0, 158, 115};
+inline constexpr Colour kYellow{240, 228, 66};
+inline constexpr Colour kReddishPurple{204, 121, 167};
+inline constexpr Colour kSkyBlue{86, 180, 233};
+/// An object of a kind the scene's description does not name.
 inline constexpr Colour kBlockUnknown{150, 150, 150};
 /// Outline of a block nobody has identified yet.
 inline constexpr Colour kBlockOutline{40, 40, 40};
@@ -45,13 +36,9 @@ inline constexpr Colour kBlockOutline{40, 40, 40};
 inline constexpr Colour kIdentifiedOutline{255, 255, 255};
 /// Letter on a block.
 inline constexpr Colour kBlockLetter{255, 255, 255};
-/// Searcher robot (Okabe-Ito yellow).
-inline constexpr Colour kSearcher{240, 228, 66};
-/// AC agent robot (Okabe-Ito reddish purple).
-inline constexpr Colour kACAgent{204, 121, 167};
-/// B agent robot (Okabe-Ito sky blue).
-inline constexpr Colour kBAgent{86, 180, 233};
-/// A failed robot, whatever its kind.
+/// A robot of an agent type the scene's description does not name.
+inline constexpr Colour kRobotUnknown{200, 200, 200};
+/// A failed robot, whatever its type.
 inline constexpr Colour kFailedRobot{160, 160, 160};
 /// Robot outline and heading tick.
 inline constexpr Colour kRobotOutline{30, 30, 30};
@@ -66,34 +53,17 @@ inline constexpr Colour kText{25, 25, 25};
 /// Translucent plate behind robot labels so they read on any background.
 inline constexpr Colour kLabelPlate{255, 255, 255, 190};
 
-/// Fill colour of a block of `type` ('A', 'B', 'C'; anything else: kBlockUnknown).
-constexpr Colour blockColour(char type) {
-  switch (type) {
-    case 'A':
-      return kBlockA;
-    case 'B':
-      return kBlockB;
-    case 'C':
-      return kBlockC;
-    default:
-      return kBlockUnknown;
-  }
+/// Fill colour of an object of `kind` in `d` (kBlockUnknown for a kind it does not name).
+inline Colour kindColour(const SceneDescription& d, std::uint8_t kind) {
+  return kind < d.kinds.size() ? d.kinds[kind].colour : kBlockUnknown;
 }
 
-/// Fill colour of a robot: by kind, or kFailedRobot when it failed.
-constexpr Colour robotColour(RobotKind kind, bool failed) {
+/// Fill colour of a robot of agent type `type` in `d`, or kFailedRobot when it failed.
+inline Colour robotColour(const SceneDescription& d, std::uint8_t type, bool failed) {
   if (failed) {
     return kFailedRobot;
   }
-  switch (kind) {
-    case RobotKind::Searcher:
-      return kSearcher;
-    case RobotKind::ACAgent:
-      return kACAgent;
-    case RobotKind::BAgent:
-      return kBAgent;
-  }
-  return kFailedRobot;
+  return type < d.agent_types.size() ? d.agent_types[type].colour : kRobotUnknown;
 }
 
 }  // namespace palette
