@@ -36,7 +36,7 @@ add_library(collbing_app STATIC
   src/cost_functions.cpp
   src/failure_schedule.cpp
   src/option_values.cpp
-  src/generator.cpp
+  src/construction/generator.cpp
   src/plan_binding.cpp
   src/robot.cpp
   src/robot_stepper.cpp

@@ -36,7 +36,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child_process.h"
-#include "collbing/app/generator.h"
+#include "collbing/app/construction/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/agents_config.h"
@@ -129,7 +129,7 @@ Options parse(int argc, char** argv) {
 }
 
 /// The scaled scenario: see the file comment. Sizes above 6 come from the shared generator
-/// (collbing/app/generator.h: row layout, robots in rows).
+/// (collbing/app/construction/generator.h: row layout, robots in rows).
 Scenario scaledScenario(int robots, std::uint64_t seed) {
   const auto load = collbing::app::loadScenario({}, seed);
   if (!load.scenario) {

@@ -426,7 +426,7 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
 
 namespace {
 
-/// A <generate> child of <scenario>: the generator's options (collbing/app/generator.h).
+/// A <generate> child of <scenario>: the generator's options (collbing/app/construction/generator.h).
 void readGenerate(XmlReader& r, const pugi::xml_node& scenario, ScenarioSpec& s) {
   for (const pugi::xml_node g : scenario.children()) {
     if (g.type() != pugi::node_element) {

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "collbing/app/generator.h"
+#include "collbing/app/construction/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/capabilities/agents_config.h"

@@ -1,4 +1,4 @@
-// `collbing scenario`: writes a generated scenario (collbing/app/generator.h) as
+// `collbing scenario`: writes a generated scenario (collbing/app/construction/generator.h) as
 // DIR/environment.xml and DIR/agents.xml. Exit codes: 0 written, 2 bad or unsound request.
 #include <CLI/CLI.hpp>
 
@@ -7,7 +7,7 @@
 #include <iostream>
 #include <memory>
 
-#include "collbing/app/generator.h"
+#include "collbing/app/construction/generator.h"
 #include "collbing/app/construction/vocabulary.h"
 #include "commands.h"
 

@@ -4,7 +4,7 @@
 // table in docs/experiments.md lists those that do not.
 #include <doctest/doctest.h>
 
-#include "collbing/app/generator.h"
+#include "collbing/app/construction/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 

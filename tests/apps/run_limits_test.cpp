@@ -1,7 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "../physics/construction_env.h"
-#include "collbing/app/generator.h"
+#include "collbing/app/construction/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 #include "collbing/physics/environment.h"

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "collbing/app/generator.h"
+#include "collbing/app/construction/generator.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
 

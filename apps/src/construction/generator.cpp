@@ -1,4 +1,4 @@
-#include "collbing/app/generator.h"
+#include "collbing/app/construction/generator.h"
 
 #include <algorithm>
 #include <charconv>
