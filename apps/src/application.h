@@ -112,7 +112,8 @@ class Application {
   /// The structures of `environment`, in drawing order.
   virtual std::vector<Structure> structures(const physics::EnvironmentDef& environment) const = 0;
   /// How frames show the application's object kinds and agent types, and what they call its
-  /// progress (MissionState::placed). Colours are 0xRRGGBB (the frames' palette: docs/render.md).
+  /// progress (MissionState::placed) and the mission (the run summary). Colours are 0xRRGGBB (the
+  /// frames' palette: docs/render.md).
   struct Appearance {
     struct Named {
       std::string name;   ///< The legend's word, e.g. "block A", "searcher".
@@ -123,6 +124,8 @@ class Application {
     std::vector<Named> agent_types;  ///< By caps::AgentType.
     std::string progress;            ///< E.g. "blocks placed", "items delivered".
     std::string cell;                ///< The legend's word for a structure's cell.
+    /// What the run summary calls the mission: "<mission> complete", e.g. "Tower".
+    std::string mission;
   };
   virtual Appearance appearance() const = 0;
 };

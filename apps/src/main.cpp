@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "application.h"
 #include "collbing/app/allocators.h"
 #include "collbing/app/applications.h"
 #include "collbing/app/scenario.h"
@@ -25,14 +26,15 @@ int reportDiagnostics(const core::Diagnostics& d) {
   return 2;
 }
 
-void printSummary(const app::RunSummary& s) {
-  std::printf("%s after %lld turns (%.1f s simulated, %.2f s wall)\n",
-              s.completed ? "Tower complete" : "Tower NOT complete",
-              static_cast<long long>(s.turns), s.sim_seconds, s.wall_seconds);
+/// The summary in the words of the run's application (`words`: its Appearance).
+void printSummary(const app::RunSummary& s, const app::detail::Application::Appearance& words) {
+  std::printf("%s %s after %lld turns (%.1f s simulated, %.2f s wall)\n", words.mission.c_str(),
+              s.completed ? "complete" : "NOT complete", static_cast<long long>(s.turns),
+              s.sim_seconds, s.wall_seconds);
   if (!s.completed) {
     std::printf("  why:             %s\n", s.reason.c_str());
   }
-  std::printf("  blocks placed:   %d of %d\n", s.blocks_placed, s.blocks_total);
+  std::printf("  %-17s%d of %d\n", (words.progress + ":").c_str(), s.blocks_placed, s.blocks_total);
   std::printf("  tasks achieved:  %d\n", s.tasks_achieved);
   std::printf("  messages:        %llu sent, %llu copies lost\n",
               static_cast<unsigned long long>(s.messages_sent),
@@ -219,7 +221,7 @@ int main(int argc, char** argv) {
   if (json) {
     std::cout << app::summaryJson(summary).dump() << "\n";
   } else {
-    printSummary(summary);
+    printSummary(summary, app::detail::makeApplication(load.scenario->application)->appearance());
   }
   if (!summary.completed && !json) {
     std::cerr << "collbing: " << summary.reason << "\n";

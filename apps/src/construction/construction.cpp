@@ -187,7 +187,8 @@ class Construction final : public Application {
     return {{{"block A", 'A', 0xE69F00}, {"block B", 'B', 0x0072B2}, {"block C", 'C', 0x009E73}},
             {{"Searcher", '?', 0xF0E442}, {"AC agent", '?', 0xCC79A7}, {"B agent", '?', 0x56B4E9}},
             "blocks placed",
-            "site / tower cell"};
+            "site / tower cell",
+            "Tower"};
   }
 
   std::vector<Structure> structures(const physics::EnvironmentDef& env) const override {

@@ -206,7 +206,8 @@ class Foraging final : public Application {
     return {{{"food", 'f', 0xE69F00}, {"ore", 'o', 0x0072B2}},
             {{"forager", '?', 0xF0E442}},
             "items delivered",
-            "nest cell"};
+            "nest cell",
+            "Foraging"};
   }
 
  private:
