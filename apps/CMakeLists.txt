@@ -92,7 +92,7 @@ target_link_libraries(collbing_view PUBLIC Threads::Threads
                                     PRIVATE PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 collbing_target_defaults(collbing_view)
 add_executable(collbing src/main.cpp src/batch.cpp src/commands.cpp src/frames.cpp src/watch.cpp
-  src/scenario_command.cpp)
+  src/construction/scenario_command.cpp)
 target_include_directories(collbing PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collbing PRIVATE collbing_app collbing_batch collbing_view CLI11::CLI11)
 if(TARGET collbing_render)
