@@ -165,6 +165,15 @@ class Allocator {
     const org::GoalTree* tree = goalTree();
     return tree != nullptr && hasInstance(*tree, spec, param, value);
   }
+  /// Calls f(instance) for every instance goal of `spec` this robot's allocator knows, removed
+  /// ones included, in id order, until f returns false (e.g. which Carry-food goals are
+  /// achieved). By default, from goalTree().
+  virtual void forEachInstance(org::SpecId spec,
+                               const std::function<bool(const org::InstanceGoal&)>& f) const {
+    if (const org::GoalTree* tree = goalTree(); tree != nullptr) {
+      tree->forEachOfSpec(spec, f);
+    }
+  }
   /// Problems met so far (refused goal events, inconsistencies), one sentence each, in order.
   virtual std::span<const std::string> problems() const { return {}; }
 

@@ -10,6 +10,8 @@
 using namespace collbing;
 using namespace collbing::plans;
 using namespace collbing::plans::testing;
+using collbing::app::foraging::kFood;
+using collbing::app::foraging::kOre;
 
 namespace {
 
@@ -47,4 +49,72 @@ TEST_CASE("carry-ore is unachievable at once for a robot whose prod cannot hold 
   CHECK(plan->tick() == PlanStatus::kUnachievable);
   CHECK(rig.world.block(ore).pos.x == 7.0);
   CHECK(rig.world.block(ore).pos.y == 5.0);
+}
+
+namespace {
+
+/// Knowledge of a robot that believes `delivered` are in the nest.
+class DeliveredKnowledge final : public app::foraging::ForagingKnowledge {
+ public:
+  int total(BlockType) const override { return 0; }
+  int found(BlockType) const override { return 0; }
+  bool covered(BlockType, caps::BlockId) const override { return false; }
+  std::vector<Item> delivered() const override { return items; }
+  std::vector<Item> items;
+};
+
+}  // namespace
+
+TEST_CASE("carry-food backs out of the nest along its approach normal before it is achieved") {
+  Rig rig({6.0, 2.0});
+  rig.useProd({BlockType::A});
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {4.5, 8.0});
+  auto plan = startCarry(rig, "Carry-food", food, {4.5, 8.0});
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, food) == 0);
+  // Cell half (0.25) + robot radius (0.25) + 0.6 m of clearance south of the row at y 10.5.
+  CHECK(rig.world.robot(rig.ego).pos.y < 10.5 - 1.05);
+}
+
+TEST_CASE("carry-food is achieved at once when its item already lies in the nest") {
+  Rig rig({6.0, 2.0});
+  rig.useProd({BlockType::A});
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {4.5, 10.5});  // in cell 1
+  auto plan = startCarry(rig, "Carry-food", food, {7.0, 5.0});
+  CHECK(plan->tick() == PlanStatus::kAchieved);
+  CHECK_FALSE(rig.prod.held().has_value());
+}
+
+TEST_CASE("carry-food reports a food item it believes delivered lying outside the nest") {
+  Rig rig({6.0, 6.0});
+  rig.useProd({BlockType::A});
+  DeliveredKnowledge knowledge;
+  rig.env.knowledge = &knowledge;
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {8.0, 5.0});
+  const std::uint32_t shoved = rig.world.addBlock(BlockType::A, {6.0, 7.0});  // out of the nest
+  const std::uint32_t ore = rig.world.addBlock(BlockType::B, {5.0, 6.0});     // ore: not its kind
+  knowledge.items = {{shoved, kFood}, {ore, kOre}};
+  auto plan = startCarry(rig, "Carry-food", food, {8.0, 5.0});
+  CHECK(plan->tick() == PlanStatus::kRunning);
+  REQUIRE(rig.events.events.size() == 1);
+  CHECK(rig.events.events[0].name == "misplacedFood");
+  CHECK(rig.events.events[0].params.at("object") == std::to_string(shoved));
+  // Once per plan run.
+  CHECK(plan->tick() == PlanStatus::kRunning);
+  CHECK(rig.events.events.size() == 1);
+}
+
+TEST_CASE("carry-ore reports a delivered food item out of the nest as stray, for Return-food") {
+  Rig rig({6.0, 6.0});
+  rig.useProd({BlockType::B});
+  DeliveredKnowledge knowledge;
+  rig.env.knowledge = &knowledge;
+  const std::uint32_t ore = rig.world.addBlock(BlockType::B, {8.0, 5.0});
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {6.0, 7.0});  // out of the nest
+  knowledge.items = {{food, kFood}};
+  auto plan = startCarry(rig, "Carry-ore", ore, {8.0, 5.0});
+  CHECK(plan->tick() == PlanStatus::kRunning);
+  REQUIRE(rig.events.events.size() == 1);
+  CHECK(rig.events.events[0].name == "strayFood");
+  CHECK(rig.events.events[0].params.at("object") == std::to_string(food));
 }

@@ -41,6 +41,12 @@ class CentralPlanner final : public TeamAllocator {
   bool knowsInstance(org::SpecId spec, std::string_view param, std::string_view value) const {
     return hasInstance(tree_, spec, param, value);
   }
+  /// Calls f for every instance of `spec` in the planner's tree, in id order, until it returns
+  /// false.
+  void forEachInstance(org::SpecId spec,
+                       const std::function<bool(const org::InstanceGoal&)>& f) const {
+    tree_.forEachOfSpec(spec, f);
+  }
 
  private:
   struct Member {
@@ -81,6 +87,10 @@ class CentralMember final : public Allocator {
   bool knowsInstance(org::SpecId spec, std::string_view param,
                      std::string_view value) const override {
     return planner_.knowsInstance(spec, param, value);
+  }
+  void forEachInstance(org::SpecId spec,
+                       const std::function<bool(const org::InstanceGoal&)>& f) const override {
+    planner_.forEachInstance(spec, f);
   }
 
  private:

@@ -58,6 +58,7 @@ constexpr std::string_view kCosts = R"xml(<?xml version="1.0" encoding="UTF-8"?>
   <cost-function type="DistanceViaNestCost">
     <task name="Carry-food"/>
     <task name="Carry-ore"/>
+    <task name="Return-food"/>
   </cost-function>
   <cost-function type="RandomCost">
     <task name="Find-food"/>
@@ -70,7 +71,10 @@ constexpr std::string_view kGoals = R"xml(<?xml version="1.0" encoding="UTF-8"?>
 <!-- GMoDS goal model of foraging. Survey (every robot, not auctioned) raises loadFood(n) and
      loadOre(n) once per item, creating one Find goal per item; finders raise foundX(object, x,
      y), creating a Carry goal. Collect-food precedes Carry-ore: ore is carried only once all
-     food is in the nest. -->
+     food is in the nest. A carrier that sees an item it believes delivered lying outside the nest
+     raises an event that makes a new goal to carry it back: misplacedFood (Carry-food) while
+     food is carried, misplacedOre (Carry-ore) or strayFood (Return-food, under Collect-ore:
+     Collect-food is achieved by then) while ore is. -->
 <goalModel name="Foraging" root="Forage">
   <goal name="Forage" type="and">
     <goal name="Survey" auctioned="false">
@@ -91,6 +95,10 @@ constexpr std::string_view kGoals = R"xml(<?xml version="1.0" encoding="UTF-8"?>
       <goal name="Carry-food">
         <parameter name="object" type="integer"/>
         <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        <trigger event="misplacedFood" target="Carry-food">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
       </goal>
     </goal>
     <goal name="Collect-ore" type="and">
@@ -104,6 +112,26 @@ constexpr std::string_view kGoals = R"xml(<?xml version="1.0" encoding="UTF-8"?>
       <goal name="Carry-ore">
         <parameter name="object" type="integer"/>
         <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        <trigger event="misplacedOre" target="Carry-ore">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
+        <trigger event="strayFood" target="Return-food">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
+      </goal>
+      <goal name="Return-food">
+        <parameter name="object" type="integer"/>
+        <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        <trigger event="strayFood" target="Return-food">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
+        <trigger event="misplacedOre" target="Carry-ore">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
       </goal>
     </goal>
   </goal>
@@ -137,6 +165,7 @@ constexpr std::string_view kRoles = R"xml(<?xml version="1.0" encoding="UTF-8"?>
   <role name="Carrier" extends="Forager">
     <requires capability="Gripper"/>
     <achieves goal="Carry-food"/>
+    <achieves goal="Return-food"/>
   </role>
   <role name="HeavyCarrier" extends="Forager">
     <requires capability="HeavyGripper"/>

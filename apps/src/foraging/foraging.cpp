@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <optional>
 
 #include "application.h"
 #include "collbing/app/simulation.h"
@@ -29,13 +31,14 @@ using foraging::kOre;
 /// found (the Carry-X goals its allocator knows) and which items its goals are about (Carry-X by
 /// its object parameter). MissionKnowledge's type is construction's BlockType; here it is only
 /// the kind's index (food 0, ore 1).
-class ForagingKnowledge final : public plans::MissionKnowledge {
+class ForagingKnowledge final : public foraging::ForagingKnowledge {
  public:
   ForagingKnowledge(const Scenario& scenario, std::function<const Allocator&()> allocator)
       : allocator_(std::move(allocator)) {
     for (const char* g : {"Carry-food", "Carry-ore"}) {
       carry_specs_.push_back(scenario.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
     }
+    return_food_ = scenario.goals.find("Return-food");
     totals_ = {scenario.environment.count(kFood), scenario.environment.count(kOre)};
   }
   int total(plans::BlockType kind) const override {
@@ -48,10 +51,41 @@ class ForagingKnowledge final : public plans::MissionKnowledge {
     return kind.value < 2 && allocator_().knowsInstance(carry_specs_[kind.value], "object",
                                                         std::to_string(item.value));
   }
+  std::vector<Item> delivered() const override {
+    // object -> (kind, whether every Carry goal for it is achieved)
+    std::map<std::uint32_t, std::pair<physics::ObjectKind, bool>> items;
+    // Carry-food, Carry-ore, then Return-food (food).
+    std::vector<std::pair<org::SpecId, physics::ObjectKind>> specs = {{carry_specs_[0], kFood},
+                                                                      {carry_specs_[1], kOre}};
+    if (return_food_) {
+      specs.emplace_back(*return_food_, kFood);
+    }
+    for (const auto& [spec, kind] : specs) {
+      allocator_().forEachInstance(spec, [&](const org::InstanceGoal& g) {
+        const auto it = g.params.find("object");
+        const auto object =
+            it == g.params.end() ? std::nullopt : configio::parseInteger(it->second);
+        if (!object || *object < 0 || g.state == org::GoalState::kRemoved) {
+          return true;
+        }
+        auto [at, fresh] = items.try_emplace(static_cast<std::uint32_t>(*object), kind, true);
+        at->second.second = at->second.second && g.state == org::GoalState::kAchieved;
+        return true;
+      });
+    }
+    std::vector<Item> out;
+    for (const auto& [object, v] : items) {
+      if (v.second) {
+        out.push_back({object, v.first});
+      }
+    }
+    return out;
+  }
 
  private:
   std::function<const Allocator&()> allocator_;
   std::vector<org::SpecId> carry_specs_;
+  std::optional<org::SpecId> return_food_;  ///< A user's goal model may have none.
   std::array<int, 2> totals_{};
 };
 

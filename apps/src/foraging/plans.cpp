@@ -45,9 +45,11 @@ class Driver {
   /// Returns the distance left.
   double drive(Vec2 point, Vec2 goal, double speed, std::optional<std::uint32_t> ignore = {}) {
     const Vec2 me = env_.caps.location->position();
-    const Vec2 to = sub(goal, point);
-    const double d = norm(to);
-    Vec2 v = d > 1e-9 ? scale(to, std::min(speed, d / env_.settings.turn_seconds) / d) : Vec2{};
+    const double d = norm(sub(goal, point));
+    const Vec2 to = sub(aroundNest(point, goal), point);
+    const double n_to = norm(to);
+    Vec2 v =
+        n_to > 1e-9 ? scale(to, std::min(speed, d / env_.settings.turn_seconds) / n_to) : Vec2{};
     if (env_.caps.sonar != nullptr) {
       const double reach = env_.settings.robot_radius + env_.settings.avoid_radius;
       for (const auto& r : env_.caps.sonar->scan()) {
@@ -94,6 +96,68 @@ class Driver {
   }
 
  private:
+  /// Where to head for so as to go round the nest instead of through it: when the straight way
+  /// from `from` to `goal` crosses the nest's cells (widened by the robot's radius and a
+  /// margin, so that a robot passing by does not shove a delivered item out) and neither end
+  /// lies among them, a point beside the nearer end of the row; `goal` otherwise.
+  Vec2 aroundNest(Vec2 from, Vec2 goal) const {
+    if (env_.caps.zones.empty() || env_.caps.zones[0] == nullptr) {
+      return goal;
+    }
+    const physics::StructureDef& g = env_.caps.zones[0]->geometry();
+    const double margin = env_.settings.robot_radius + 0.1;
+    const double u0 = -0.5 * g.cell_size - margin;
+    const double u1 = (g.cell_count - 0.5) * g.cell_size + margin;
+    const double hw = 0.5 * g.cell_size + margin;
+    auto local = [&](Vec2 p) {
+      const Vec2 r = sub(p, g.origin);
+      return Vec2{r.x * g.direction.x + r.y * g.direction.y,
+                  r.x * g.approach_normal.x + r.y * g.approach_normal.y};
+    };
+    auto inside = [&](Vec2 q) { return q.x > u0 && q.x < u1 && q.y > -hw && q.y < hw; };
+    const Vec2 a = local(from), b = local(goal);
+    if (inside(a) || inside(b) || !crosses(a, b, u0, u1, hw)) {
+      return goal;
+    }
+    const double out = 0.15;  // waypoints this far outside the widened row clear its corners
+    Vec2 w;
+    if (a.x >= u0 && a.x <= u1) {
+      // Beside the row: to the end that makes the shorter way, on this side.
+      const bool low =
+          std::abs(a.x - u0) + std::abs(b.x - u0) <= std::abs(a.x - u1) + std::abs(b.x - u1);
+      w = {low ? u0 - out : u1 + out, a.y < 0.0 ? -(hw + out) : hw + out};
+    } else {
+      // Past an end: round the corner to the goal's side.
+      w = {a.x < u0 ? u0 - out : u1 + out, b.y < 0.0 ? -(hw + out) : hw + out};
+    }
+    return add(add(g.origin, scale(g.direction, w.x)), scale(g.approach_normal, w.y));
+  }
+  /// Whether the segment a-b (row coordinates) passes through the box u0..u1 x -hw..hw.
+  static bool crosses(Vec2 a, Vec2 b, double u0, double u1, double hw) {
+    double t0 = 0.0, t1 = 1.0;
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double p[4] = {-dx, dx, -dy, dy};
+    const double q[4] = {a.x - u0, u1 - a.x, a.y + hw, hw - a.y};
+    for (int i = 0; i < 4; ++i) {
+      if (std::abs(p[i]) < 1e-12) {
+        if (q[i] < 0.0) {
+          return false;
+        }
+        continue;
+      }
+      const double t = q[i] / p[i];
+      if (p[i] < 0.0) {
+        t0 = std::max(t0, t);
+      } else {
+        t1 = std::min(t1, t);
+      }
+      if (t0 > t1) {
+        return false;
+      }
+    }
+    return true;
+  }
+
   const PlanEnv& env_;
   Vec2 last_{-1e9, -1e9};
   int stuck_turns_ = 0;
@@ -210,7 +274,10 @@ class FindPlan final : public Plan {
 /// Carry-X(object, x, y): drives to the item, grips it with the prod (a weld joint), carries it
 /// into its cell of the nest (cell object mod cells) and lets go. Unachievable when the robot's
 /// prod cannot hold kind X, or after settings.give_up_turns turns without getting it there.
-template <std::uint8_t K>
+/// kOrePhase: the plan runs once Collect-food is achieved (Carry-ore, Return-food), so a food
+/// item found out of the nest is carried back by a Return-food goal (strayFood) instead of a
+/// Carry-food one.
+template <std::uint8_t K, bool kOrePhase>
 class CarryPlan final : public Plan {
  public:
   explicit CarryPlan(const PlanEnv& env) : env_(env), drive_(env) {}
@@ -223,6 +290,13 @@ class CarryPlan final : public Plan {
     item_ = valid_ ? Vec2{*x, *y} : Vec2{};
     turns_ = 0;
     phase_ = "fetch";
+    released_ = false;
+    lined_up_ = false;
+    unseen_turns_ = 0;
+    searching_ = false;
+    leave_turns_ = 0;
+    patrol_.clear();
+    reported_.clear();
     drive_.reset();
   }
   PlanStatus tick() override {
@@ -236,19 +310,53 @@ class CarryPlan final : public Plan {
       return PlanStatus::kUnachievable;
     }
     const Vec2 me = env_.caps.location->position();
+    lookForMisplaced(*nest);
+    if (released_) {
+      return afterRelease(*nest, me);
+    }
     const auto held = prod->held();
+    if (!held && inNest(*nest)) {
+      // Already there (delivered by a robot whose goal was taken from it after it let go, or
+      // by this robot before a cancellation): nothing left to do.
+      env_.caps.movement->stop();
+      return PlanStatus::kAchieved;
+    }
     if (held && held->value != object_) {
       prod->drop();  // not ours
       return PlanStatus::kRunning;
     }
     if (!held) {
       phase_ = "fetch";
-      relocate();
+      const bool seen = relocate();
       // Stand almost touching the item (where the sonar put it; its estimate of the centre may
       // be off by a few cm), and try to grip it from close by every turn.
       const double stand = env_.settings.robot_radius + 0.5 * env_.settings.block_size + 0.02;
       const Vec2 from_item = sub(me, item_);
       const double d = norm(from_item);
+      // Not where it was seen: shoved away by someone. Look for it along the nest's open side,
+      // where the traffic is (it may lie among the nest's items in a cell not its own, or just
+      // outside), then give up so that the goal is auctioned again.
+      unseen_turns_ = seen || d > stand + 0.6 ? 0 : unseen_turns_ + 1;
+      if (searching_ && seen) {
+        searching_ = false;
+        patrol_.clear();
+      }
+      if (!searching_ && unseen_turns_ > kUnseenTurns) {
+        searching_ = true;
+        patrol_ = frontPass(*nest, me);
+      }
+      if (searching_) {
+        phase_ = "look";
+        while (!patrol_.empty() && norm(sub(patrol_.front(), me)) < 0.3) {
+          patrol_.erase(patrol_.begin());
+        }
+        if (patrol_.empty()) {
+          halt();
+          return PlanStatus::kUnachievable;
+        }
+        drive_.drive(me, patrol_.front(), env_.settings.cruise_speed);
+        return PlanStatus::kRunning;
+      }
       if (d < stand + 0.4 && prod->grabAt(item_)) {
         drive_.reset();
         return PlanStatus::kRunning;
@@ -265,11 +373,23 @@ class CarryPlan final : public Plan {
     if (nest->geometry().cellOf(at) && norm(sub(target, at)) < 0.3) {
       env_.caps.movement->stop();
       prod->drop();
-      return PlanStatus::kAchieved;
+      released_ = true;
+      phase_ = "leave";
+      drive_.reset();
+      return PlanStatus::kRunning;
     }
+    // Into the cell straight along the approach normal, from a point in front of it: an item
+    // carried in at a slant would sweep the neighbouring cells' items out of the nest.
+    const physics::StructureDef& g = nest->geometry();
+    const double u_cell = cell * g.cell_size;
+    const Vec2 a = rowCoordinates(g, at);
+    const double front = 0.5 * g.cell_size + env_.settings.block_size + 0.15;
+    const double off_lane = std::abs(a.x - u_cell);
+    lined_up_ = a.y > 0.0 && a.y < front + 0.5 && off_lane < (lined_up_ ? 0.45 : 0.2);
+    const Vec2 goal = lined_up_ ? target : fromRow(g, u_cell, front);
     const double speed =
         norm(sub(target, at)) < 1.0 ? env_.settings.dock_speed : env_.settings.cruise_speed;
-    drive_.drive(at, target, speed, object_);
+    drive_.drive(at, goal, speed, object_);
     return PlanStatus::kRunning;
   }
   void halt() override {
@@ -288,19 +408,150 @@ class CarryPlan final : public Plan {
   }
 
  private:
-  /// Follows the item if the sonar sees it somewhere else (pushed by someone).
-  void relocate() {
-    if (env_.caps.sonar == nullptr) {
+  /// Row coordinates of `p`: along the nest's row from cell 0's centre, and out of it along
+  /// the approach normal.
+  static Vec2 rowCoordinates(const physics::StructureDef& g, Vec2 p) {
+    const Vec2 r = sub(p, g.origin);
+    return {r.x * g.direction.x + r.y * g.direction.y,
+            r.x * g.approach_normal.x + r.y * g.approach_normal.y};
+  }
+  static Vec2 fromRow(const physics::StructureDef& g, double u, double w) {
+    return add(add(g.origin, scale(g.direction, u)), scale(g.approach_normal, w));
+  }
+  /// After letting go: back out of the nest along its approach normal (so that turning away
+  /// does not sweep the item out), then, when the nest holds fewer of the items this robot
+  /// believes delivered than it should, drive once along the nest's open side looking for
+  /// them (lookForMisplaced), and only then report the goal achieved. The check runs before the
+  /// goal is achieved because once the last Carry goal is, the robots' goal model is achieved
+  /// and no new goal can be made.
+  PlanStatus afterRelease(const caps::StructureStatus& nest, Vec2 me) {
+    const physics::StructureDef& g = nest.geometry();
+    const double front = 0.5 * g.cell_size + env_.settings.robot_radius + kFrontClearance;
+    const Vec2 at = rowCoordinates(g, me);
+    if (phase_ == "leave") {
+      if (at.y < front - 0.05 && ++leave_turns_ < kLeaveTurns) {
+        drive_.drive(me, fromRow(g, at.x, front), env_.settings.dock_speed);
+        return PlanStatus::kRunning;
+      }
+      if (missingFromNest(nest).empty()) {
+        env_.caps.movement->stop();
+        return PlanStatus::kAchieved;
+      }
+      patrol_ = frontPass(nest, me);
+      phase_ = "patrol";
+      drive_.reset();
+    }
+    while (!patrol_.empty() && norm(sub(patrol_.front(), me)) < 0.3) {
+      patrol_.erase(patrol_.begin());
+    }
+    if (patrol_.empty()) {
+      env_.caps.movement->stop();
+      return PlanStatus::kAchieved;
+    }
+    drive_.drive(me, patrol_.front(), env_.settings.cruise_speed);
+    return PlanStatus::kRunning;
+  }
+  /// A pass along the nest's open side, kFrontClearance from its edge: first to the end nearer
+  /// to `me`, then to the other.
+  std::vector<Vec2> frontPass(const caps::StructureStatus& nest, Vec2 me) const {
+    const physics::StructureDef& g = nest.geometry();
+    const double front = 0.5 * g.cell_size + env_.settings.robot_radius + kFrontClearance;
+    const double u_end = (g.cell_count - 1) * g.cell_size;
+    const bool low_first = rowCoordinates(g, me).x < 0.5 * u_end;
+    return {fromRow(g, low_first ? 0.0 : u_end, front), fromRow(g, low_first ? u_end : 0.0, front)};
+  }
+  /// The event that makes a goal to carry an item of `kind` back into the nest, or null when
+  /// this plan's goal has none (food while food is carried: misplacedFood; once ore is:
+  /// misplacedOre, or strayFood for food).
+  static const char* carryBackEvent(physics::ObjectKind kind) {
+    if (kind == kFood) {
+      return kOrePhase ? "strayFood" : "misplacedFood";
+    }
+    return kOrePhase && kind == kOre ? "misplacedOre" : nullptr;
+  }
+  /// Whether the nest status shows the item in a cell.
+  bool inNest(const caps::StructureStatus& nest) const {
+    for (const auto& cell : nest.occupancy()) {
+      if (cell && cell->block.value == object_) {
+        return true;
+      }
+    }
+    return false;
+  }
+  /// Items this robot believes delivered, of a kind it can have carried back, that the nest
+  /// status shows in no cell.
+  std::vector<ForagingKnowledge::Item> missingFromNest(const caps::StructureStatus& nest) const {
+    const auto* knowledge = dynamic_cast<const ForagingKnowledge*>(env_.knowledge);
+    if (knowledge == nullptr) {
+      return {};
+    }
+    std::vector<std::uint32_t> in;
+    for (const auto& cell : nest.occupancy()) {
+      if (cell) {
+        in.push_back(cell->block.value);
+      }
+    }
+    std::vector<ForagingKnowledge::Item> out;
+    for (const ForagingKnowledge::Item& item : knowledge->delivered()) {
+      if (carryBackEvent(item.kind) != nullptr &&
+          std::find(in.begin(), in.end(), item.object) == in.end()) {
+        out.push_back(item);
+      }
+    }
+    return out;
+  }
+  /// Raises carryBackEvent(kind)(object, x, y) (a new goal to carry it back) once per plan run
+  /// for every item the sonar shows outside the nest that this robot believes delivered:
+  /// shoved out of the nest by a robot passing by, it would otherwise never be carried back.
+  void lookForMisplaced(const caps::StructureStatus& nest) {
+    const auto* knowledge = dynamic_cast<const ForagingKnowledge*>(env_.knowledge);
+    if (env_.caps.sonar == nullptr || knowledge == nullptr) {
       return;
+    }
+    const double half = 0.5 * env_.settings.block_size;
+    std::optional<std::vector<ForagingKnowledge::Item>> delivered;
+    for (const auto& r : env_.caps.sonar->scan()) {
+      if (r.kind != physics::HitKind::Block || r.id == object_ ||
+          std::find(reported_.begin(), reported_.end(), r.id) != reported_.end()) {
+        continue;
+      }
+      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+      const Vec2 centre = add(r.point, scale(dir, half));
+      if (nest.geometry().cellOf(centre)) {
+        continue;
+      }
+      if (!delivered) {
+        delivered = knowledge->delivered();
+      }
+      const auto it =
+          std::find_if(delivered->begin(), delivered->end(),
+                       [&](const ForagingKnowledge::Item& i) { return i.object == r.id; });
+      const char* event = it == delivered->end() ? nullptr : carryBackEvent(it->kind);
+      if (event == nullptr) {
+        continue;
+      }
+      reported_.push_back(r.id);
+      env_.events->raise(event, {{"object", std::to_string(r.id)},
+                                 {"x", configio::formatNumber(centre.x)},
+                                 {"y", configio::formatNumber(centre.y)}});
+    }
+  }
+
+  /// Follows the item if the sonar sees it somewhere else (pushed by someone).
+  /// Returns whether it saw the item this turn.
+  bool relocate() {
+    if (env_.caps.sonar == nullptr) {
+      return false;
     }
     const double half = 0.5 * env_.settings.block_size;
     for (const auto& r : env_.caps.sonar->scan()) {
       if (r.kind == physics::HitKind::Block && r.id == object_) {
         const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
         item_ = add(r.point, scale(dir, half));
-        return;
+        return true;
       }
     }
+    return false;
   }
 
   const PlanEnv& env_;
@@ -310,6 +561,18 @@ class CarryPlan final : public Plan {
   Vec2 item_;
   int turns_ = 0;
   std::string_view phase_ = "fetch";
+  bool released_ = false;  ///< Let go in its cell: leaving, maybe patrolling.
+  bool lined_up_ = false;  ///< The held item is in front of its cell: straight in.
+  int leave_turns_ = 0;
+  std::vector<Vec2> patrol_;
+  std::vector<std::uint32_t> reported_;  ///< Items this run raised misplacedX for.
+  /// Distance kept from the nest's open edge by a robot leaving or patrolling it, m.
+  static constexpr double kFrontClearance = 0.6;
+  static constexpr int kLeaveTurns = 40;
+  /// Turns next to where the item should be without the sonar seeing it before looking for it.
+  static constexpr int kUnseenTurns = 20;
+  int unseen_turns_ = 0;
+  bool searching_ = false;  ///< The item was not where it was seen: looking along the nest.
 };
 
 template <class P>
@@ -342,9 +605,12 @@ const plans::PlanRegistry& planRegistry() {
     reg.add({"Find-ore", "sweeps its strip of the search area, raises foundOre", strip(),
              &make<FindPlan<1>>});
     reg.add({"Carry-food", "grips the food item and carries it into the nest", itemAt(),
-             &make<CarryPlan<0>>});
+             &make<CarryPlan<0, false>>});
     reg.add({"Carry-ore", "grips the ore item (HeavyGripper) and carries it into the nest",
-             itemAt(), &make<CarryPlan<1>>});
+             itemAt(), &make<CarryPlan<1, true>>});
+    reg.add({"Return-food",
+             "carries a food item found out of the nest after Collect-food back into it", itemAt(),
+             &make<CarryPlan<0, true>>});
     return reg;
   }();
   return r;
