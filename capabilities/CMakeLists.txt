@@ -13,6 +13,7 @@ configure_file(src/default_configs.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_co
 
 add_library(collbing_capabilities STATIC
   src/agents_config.cpp
+  src/registry.cpp
   src/simulated.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_configs.cpp)
 add_library(collbing::capabilities ALIAS collbing_capabilities)

@@ -18,7 +18,7 @@
 #include "collbing/app/applications.h"
 #include "collbing/app/cost_functions.h"
 #include "collbing/app/scenario.h"
-#include "collbing/capabilities/simulated.h"
+#include "collbing/capabilities/registry.h"
 #include "collbing/core/task.h"
 #include "collbing/physics/world.h"
 #include "collbing/plans/plan.h"
@@ -61,9 +61,9 @@ class Application {
   virtual CostSettings costSettings(const Scenario& scenario, std::uint64_t seed) const = 0;
   /// What the environment file calls the application's object kinds and zones.
   virtual physics::EnvironmentVocabulary environmentVocabulary() const = 0;
-  /// What its capability names mean in the world: which prod holds which kinds, which status
-  /// capability reports which zone (caps::makeRobotCapabilities).
-  virtual caps::CapabilityVocabulary capabilityVocabulary() const = 0;
+  /// The capabilities its agents file may name and how each is built for a robot: the base
+  /// ones (caps::CapabilityRegistry::base()) and its own (prods, zone statuses, ...).
+  virtual const caps::CapabilityRegistry& capabilities() const = 0;
   /// The run's turn limit when RunOptions::max_turns is not given.
   virtual core::Turn defaultMaxTurns(const Scenario& scenario) const = 0;
 
@@ -112,6 +112,16 @@ class Application {
   /// The structures of `environment`, in drawing order.
   virtual std::vector<Structure> structures(const physics::EnvironmentDef& environment) const = 0;
 };
+
+/// The agent types any agents file of `application` may name without declaring them: those its
+/// built-in agents file declares (construction: the seed's SearcherAgent, ACAgent, BAgent).
+std::vector<caps::AgentType> builtinAgentTypes(const Application& application);
+
+/// Parses an agents file of `application` (text or, for `path`, the file): its capabilities
+/// checked against application.capabilities(), its types declared or builtinAgentTypes().
+caps::AgentsLoad parseAgentsOf(const Application& application, std::string_view xml,
+                               std::string_view filename);
+caps::AgentsLoad loadAgentsOf(const Application& application, const std::string& path);
 
 /// The application a scenario names (Scenario::application; empty: the default). REQUIRES: the
 /// name is registered (the scenario loader checks it).

@@ -4,6 +4,7 @@
 #include "collbing/app/applications.h"
 
 #include <cassert>
+#include <utility>
 
 #include "application.h"
 
@@ -21,6 +22,24 @@ std::unique_ptr<Application> makeApplication(std::string_view name) {
   assert(e != nullptr && "the scenario loader checks the application's name");
   return e->make();
 }
+std::vector<caps::AgentType> builtinAgentTypes(const Application& application) {
+  const Application::BuiltinConfig file =
+      application.builtinConfig(Application::ConfigFile::kAgents);
+  caps::AgentsLoad load = caps::parseAgents(file.text, file.name, application.capabilities());
+  assert(load.agents && "an application's built-in agents file loads");
+  return load.agents ? std::move(load.agents->types) : std::vector<caps::AgentType>{};
+}
+
+caps::AgentsLoad parseAgentsOf(const Application& application, std::string_view xml,
+                               std::string_view filename) {
+  return caps::parseAgents(xml, filename, application.capabilities(),
+                           builtinAgentTypes(application));
+}
+
+caps::AgentsLoad loadAgentsOf(const Application& application, const std::string& path) {
+  return caps::loadAgents(path, application.capabilities(), builtinAgentTypes(application));
+}
+
 }  // namespace detail
 
 const ApplicationRegistry& ApplicationRegistry::builtin() {

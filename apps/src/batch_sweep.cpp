@@ -234,7 +234,7 @@ namespace {
 
 /// Agents still alive, by index, whose type has another living agent.
 std::vector<std::size_t> eligible(const caps::AgentsConfig& agents, const std::vector<bool>& dead) {
-  std::map<caps::AgentType, int> alive;
+  std::map<std::string, int> alive;
   for (std::size_t i = 0; i < agents.agents.size(); ++i) {
     if (!dead[i]) {
       ++alive[agents.agents[i].type];
@@ -252,7 +252,7 @@ std::vector<std::size_t> eligible(const caps::AgentsConfig& agents, const std::v
 }  // namespace
 
 int maxFailures(const caps::AgentsConfig& agents) {
-  std::map<caps::AgentType, int> per_type;
+  std::map<std::string, int> per_type;
   for (const auto& a : agents.agents) {
     ++per_type[a.type];
   }

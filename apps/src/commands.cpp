@@ -58,6 +58,22 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
     for (const auto& c : CostFunctionRegistry::builtin().entries()) {
       std::cout << "  " << c.name << ": " << c.description << "\n";
     }
+    const auto application = detail::makeApplication(files.application);
+    const std::string app_name = files.application.empty()
+                                     ? ApplicationRegistry::builtin().entries().front().name
+                                     : files.application;
+    std::cout << "Capabilities of " << app_name << " (agents file <agentType>, <capability>):\n";
+    for (const auto& c : application->capabilities().entries()) {
+      std::cout << "  " << c.name << ": " << c.description << "\n";
+    }
+    std::cout << "Agent types of " << app_name << " (its built-in agents file):\n";
+    for (const auto& t : detail::builtinAgentTypes(*application)) {
+      std::cout << "  " << t.name << ":";
+      for (const auto& c : t.capabilities) {
+        std::cout << ' ' << c.name;
+      }
+      std::cout << "\n";
+    }
     std::cout << "Allocators (--allocator, <allocators>):\n";
     for (const auto& a : AllocatorRegistry::builtin().entries()) {
       std::cout << "  " << a.name << ": " << a.description << "\n";
@@ -105,7 +121,7 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
                   << " m\n";
       }
     } else if (root == "agents") {
-      auto agents = caps::parseAgents(*text, path);
+      auto agents = detail::parseAgentsOf(*detail::makeApplication(files.application), *text, path);
       d.append(agents.diagnostics);
       if (agents.agents) {
         std::cout << path << ": " << agents.agents->agents.size() << " agents\n";

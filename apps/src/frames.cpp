@@ -32,14 +32,13 @@ void addFrameOptions(CLI::App& run, FrameOptions& o) {
 
 namespace {
 
-render::RobotKind kindOf(caps::AgentType t) {
-  switch (t) {
-    case caps::AgentType::Searcher:
-      return render::RobotKind::Searcher;
-    case caps::AgentType::AC:
-      return render::RobotKind::ACAgent;
-    case caps::AgentType::B:
-      return render::RobotKind::BAgent;
+/// The seed's agent types have colours of their own; any other type is drawn as a searcher.
+render::RobotKind kindOf(std::string_view type) {
+  if (type == "ACAgent") {
+    return render::RobotKind::ACAgent;
+  }
+  if (type == "BAgent") {
+    return render::RobotKind::BAgent;
   }
   return render::RobotKind::Searcher;
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "application.h"
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/configio/numbers.h"
 #include "collbing/core/random.h"
@@ -17,9 +18,19 @@ namespace collbing::app {
 namespace {
 
 namespace ph = physics;
-using caps::AgentType;
 using ph::Rect;
 using ph::Vec2;
+
+/// The type `name` of `agents` (one the file declares); an empty type when there is none.
+const caps::AgentType& typeNamed(const caps::AgentsConfig& agents, std::string_view name) {
+  static const caps::AgentType kNone;
+  for (const caps::AgentType& t : agents.types) {
+    if (t.name == name) {
+      return t;
+    }
+  }
+  return kNone;
+}
 
 constexpr int kAttempts = 20000;  // draws per block, robot or structure before giving up
 constexpr double kPi = 3.14159265358979323846;
@@ -246,12 +257,12 @@ struct Builder {
 
   caps::AgentDef agent(int k, int i) const {
     static const char* kinds[3] = {"searcher", "ac", "b"};
-    static const AgentType types[3] = {AgentType::Searcher, AgentType::AC, AgentType::B};
+    static const char* types[3] = {"SearcherAgent", "ACAgent", "BAgent"};
     caps::AgentDef a;
     a.name = std::string(kinds[k]) + std::to_string(i + 1);
     a.type = types[k];
     a.heading = 1.5708;
-    a.capabilities = caps::defaultCapabilities(a.type);
+    a.capabilities = typeNamed(agents, a.type).capabilities;
     return a;
   }
 
@@ -471,7 +482,8 @@ struct Builder {
   bool build() {
     const auto base_env = ph::parseEnvironment(caps::defaultEnvironmentXml(), "<built-in>",
                                                construction::environmentVocabulary());
-    const auto base_agents = caps::parseAgents(caps::defaultAgentsXml(), "<built-in>");
+    const auto base_agents = detail::parseAgentsOf(*detail::makeApplication("construction"),
+                                                   caps::defaultAgentsXml(), "<built-in>");
     if (!base_env.environment || !base_agents.agents) {
       return fail("the built-in scenario does not load");
     }
@@ -623,12 +635,19 @@ std::string agentsXml(const caps::AgentsConfig& a, std::string_view comment) {
   attr(out, "locationNoise", a.sensors.location_noise);
   attr(out, "headingNoise", a.sensors.heading_noise);
   out << "/>\n";
+  for (const auto& t : a.types) {
+    out << "  <agentType name=\"" << t.name << "\" capabilities=\"";
+    for (std::size_t i = 0; i < t.capabilities.size(); ++i) {
+      out << (i > 0 ? " " : "") << t.capabilities[i].name;
+    }
+    out << "\"/>\n";
+  }
   for (const auto& g : a.agents) {
-    out << "  <agent name=\"" << g.name << "\" type=\"" << caps::agentTypeName(g.type) << '"';
+    out << "  <agent name=\"" << g.name << "\" type=\"" << g.type << '"';
     attr(out, "x", g.position.x);
     attr(out, "y", g.position.y);
     attr(out, "heading", g.heading);
-    const auto defaults = caps::defaultCapabilities(g.type);
+    const auto& defaults = typeNamed(a, g.type).capabilities;
     std::vector<std::string> extra;
     for (const auto& c : g.capabilities) {
       const bool is_default = std::find(defaults.begin(), defaults.end(), c) != defaults.end();

@@ -100,7 +100,7 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
       def_(def),
       id_(world_.addRobot(def.position, def.heading)),
       caps_(caps::makeRobotCapabilities(world_, id_, def, shared.scenario.agents.sensors,
-                                        shared.seed, shared.application.capabilityVocabulary())),
+                                        shared.seed, shared.application.capabilities())),
       rng_(core::Rng::deriveSeed(shared.seed, "plan", id_.value)),
       application_(shared.application),
       knowledge_(

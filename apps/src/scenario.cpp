@@ -30,8 +30,9 @@ ScenarioLoad loadScenario(const ScenarioFiles& files, std::optional<std::uint64_
           : physics::loadEnvironment(files.environment, application->environmentVocabulary(), seed);
   d.append(env.diagnostics);
   const std::string agents_name = files.agents.empty() ? builtin(File::kAgents).name : files.agents;
-  auto agents = files.agents.empty() ? caps::parseAgents(builtin(File::kAgents).text, agents_name)
-                                     : caps::loadAgents(files.agents);
+  auto agents = files.agents.empty()
+                    ? detail::parseAgentsOf(*application, builtin(File::kAgents).text, agents_name)
+                    : detail::loadAgentsOf(*application, files.agents);
   d.append(agents.diagnostics);
   const std::string costs_name = files.costs.empty() ? builtin(File::kCosts).name : files.costs;
   auto costs = files.costs.empty() ? parseCostMapping(builtin(File::kCosts).text, costs_name,

@@ -65,9 +65,7 @@ void ViewRecorder::scene(Trace& trace, const Scenario& scenario,
     for (const auto& c : r->def().capabilities) {
       caps.push_back(c.name);
     }
-    rs.push_back({{"name", r->name()},
-                  {"type", std::string(caps::agentTypeName(r->def().type))},
-                  {"capabilities", caps}});
+    rs.push_back({{"name", r->name()}, {"type", r->def().type}, {"capabilities", caps}});
   }
   j["robots"] = rs;
   trace.writeJson(0, j);

@@ -1,10 +1,11 @@
 #include "collbing/capabilities/agents_config.h"
 
 #include <algorithm>
-#include <array>
 #include <map>
 
+#include "collbing/capabilities/registry.h"
 #include "collbing/configio/files.h"
+#include "collbing/configio/text.h"
 #include "collbing/configio/xml_reader.h"
 
 namespace collbing::caps {
@@ -12,25 +13,6 @@ namespace {
 
 using configio::Bounds;
 using configio::XmlReader;
-
-/// The ten base capabilities, the construction prods, then the foraging grippers and nest
-/// status (an agent lists these in <capability> children).
-constexpr std::array<std::string_view, 15> kCapabilities = {"Sonar",
-                                                            "BlobFinder",
-                                                            "CBMovement",
-                                                            "CBCommunication",
-                                                            "AgentStatus",
-                                                            "CBLocation",
-                                                            "BuildingStatus",
-                                                            "ObjectBTowerStatus",
-                                                            "ObjectCTowerStatus",
-                                                            "Clock",
-                                                            "ACProd",
-                                                            "BProd",
-                                                            "Gripper",
-                                                            "HeavyGripper",
-                                                            "NestStatus"};
-constexpr std::size_t kBaseCapabilityCount = 10;
 
 constexpr core::Turn kMaxTurns = 1'000'000;
 /// Agents in one file (the start-pose check compares every pair).
@@ -41,9 +23,87 @@ constexpr double kMaxReach = 10.0;  ///< blob-finder tolerance, prod reach, nois
 
 namespace limits = physics::limits;
 
-bool isKnownCapability(std::string_view name) {
-  return std::find(kCapabilities.begin(), kCapabilities.end(), name) != kCapabilities.end();
+/// `unknown capability 'X' (known: ...)` unless `registry` has `name`.
+bool checkCapability(XmlReader& r, const pugi::xml_node& node, const CapabilityRegistry& registry,
+                     const std::string& name) {
+  if (registry.find(name) != nullptr) {
+    return true;
+  }
+  r.error(node, "unknown capability '" + name + "' (known: " + registry.namesText(", ") + ")");
+  return false;
 }
+
+/// <agentType name="NAME" capabilities="A B ..."/>.
+std::optional<AgentType> readAgentType(XmlReader& r, const pugi::xml_node& node,
+                                       const CapabilityRegistry& registry) {
+  r.onlyAttributes(node, {"name", "capabilities"});
+  AgentType t;
+  t.line = r.line(node);
+  const std::optional<std::string> name = r.text(node, "name");
+  const std::optional<std::string> list = r.text(node, "capabilities");
+  bool ok = name && list;
+  if (list) {
+    for (const std::string& cap : configio::splitList(*list)) {
+      if (!checkCapability(r, node, registry, cap)) {
+        ok = false;
+      } else if (std::any_of(t.capabilities.begin(), t.capabilities.end(),
+                             [&](const CapabilityScore& c) { return c.name == cap; })) {
+        r.error(node, "capability '" + cap + "' listed twice");
+        ok = false;
+      } else {
+        t.capabilities.push_back({cap, 1.0});
+      }
+    }
+  }
+  for (const pugi::xml_node child : node.children()) {
+    if (child.type() == pugi::node_element) {
+      r.error(child, "unknown element inside <agentType> (its capabilities are an attribute)");
+      ok = false;
+    }
+  }
+  if (!ok) {
+    return std::nullopt;
+  }
+  t.name = *name;
+  return t;
+}
+
+/// The agent types an <agent> may name: the file's, then the defaults it does not redeclare.
+struct TypeTable {
+  const std::vector<AgentType>& declared;
+  std::span<const AgentType> defaults;
+
+  const AgentType* find(std::string_view name) const {
+    for (const AgentType& t : declared) {
+      if (t.name == name) {
+        return &t;
+      }
+    }
+    for (const AgentType& t : defaults) {
+      if (t.name == name) {
+        return &t;
+      }
+    }
+    return nullptr;
+  }
+  std::string namesText() const {
+    std::vector<std::string_view> names;
+    for (const AgentType& t : declared) {
+      names.push_back(t.name);
+    }
+    for (const AgentType& t : defaults) {
+      if (std::find(names.begin(), names.end(), t.name) == names.end()) {
+        names.push_back(t.name);
+      }
+    }
+    std::string out;
+    for (const std::string_view n : names) {
+      out += out.empty() ? "" : ", ";
+      out += n;
+    }
+    return out.empty() ? std::string("none") : out;
+  }
+};
 
 void readTiming(XmlReader& r, const pugi::xml_node& node, core::TimingConfig& t) {
   r.onlyAttributes(node, {"auctionTimeout", "bidTimeout", "confirmTimeout", "achievedTaskCycle",
@@ -80,28 +140,28 @@ void readSensors(XmlReader& r, const pugi::xml_node& node, SensorSettings& s) {
   s.heading_noise = r.real(node, "headingNoise", s.heading_noise, reach);
 }
 
-std::optional<AgentDef> readAgent(XmlReader& r, const pugi::xml_node& node) {
+std::optional<AgentDef> readAgent(XmlReader& r, const pugi::xml_node& node,
+                                  const CapabilityRegistry& registry, const TypeTable& types) {
   r.onlyAttributes(node, {"name", "type", "x", "y", "heading"});
   AgentDef a;
   a.line = r.line(node);
   const std::optional<std::string> name = r.text(node, "name");
   const std::optional<std::string> type_name = r.text(node, "type");
-  std::optional<AgentType> type;
+  const AgentType* type = nullptr;
   if (type_name) {
-    type = parseAgentType(*type_name);
-    if (!type) {
-      r.error(node, "unknown agent type '" + *type_name +
-                        "' (expected SearcherAgent, ACAgent or BAgent)");
+    type = types.find(*type_name);
+    if (type == nullptr) {
+      r.error(node, "unknown agent type '" + *type_name + "' (known: " + types.namesText() + ")");
     }
   }
   const Bounds coordinate = Bounds::symmetric(limits::kMaxCoordinate);
   const std::optional<double> x = r.real(node, "x", coordinate);
   const std::optional<double> y = r.real(node, "y", coordinate);
   a.heading = r.real(node, "heading", 0.0, Bounds::symmetric(limits::kMaxAngle));
-  if (type) {
-    a.capabilities = defaultCapabilities(*type);
+  if (type != nullptr) {
+    a.capabilities = type->capabilities;
   }
-  bool ok = name && type && x && y;
+  bool ok = name && type != nullptr && x && y;
   for (const pugi::xml_node child : node.children()) {
     if (child.type() != pugi::node_element) {
       continue;
@@ -123,8 +183,7 @@ std::optional<AgentDef> readAgent(XmlReader& r, const pugi::xml_node& node) {
       ok = false;
       continue;
     }
-    if (!isKnownCapability(*cap)) {
-      r.error(child, "unknown capability '" + *cap + "'");
+    if (!checkCapability(r, child, registry, *cap)) {
       ok = false;
       continue;
     }
@@ -140,50 +199,12 @@ std::optional<AgentDef> readAgent(XmlReader& r, const pugi::xml_node& node) {
     return std::nullopt;
   }
   a.name = *name;
-  a.type = *type;
+  a.type = type->name;
   a.position = {*x, *y};
   return a;
 }
 
 }  // namespace
-
-std::string_view agentTypeName(AgentType type) {
-  switch (type) {
-    case AgentType::AC:
-      return "ACAgent";
-    case AgentType::B:
-      return "BAgent";
-    case AgentType::Searcher:
-      break;
-  }
-  return "SearcherAgent";
-}
-
-std::optional<AgentType> parseAgentType(std::string_view name) {
-  for (const AgentType t : {AgentType::Searcher, AgentType::AC, AgentType::B}) {
-    if (name == agentTypeName(t)) {
-      return t;
-    }
-  }
-  return std::nullopt;
-}
-
-std::span<const std::string_view> knownCapabilities() {
-  return kCapabilities;
-}
-
-std::vector<CapabilityScore> defaultCapabilities(AgentType type) {
-  std::vector<CapabilityScore> out;
-  for (std::size_t i = 0; i < kBaseCapabilityCount; ++i) {
-    out.push_back({std::string(kCapabilities[i]), 1.0});
-  }
-  if (type == AgentType::AC) {
-    out.push_back({"ACProd", 1.0});
-  } else if (type == AgentType::B) {
-    out.push_back({"BProd", 1.0});
-  }
-  return out;
-}
 
 bool AgentDef::has(std::string_view capability) const {
   return score(capability).has_value();
@@ -198,7 +219,9 @@ std::optional<double> AgentDef::score(std::string_view capability) const {
   return std::nullopt;
 }
 
-AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
+AgentsLoad parseAgents(std::string_view xml, std::string_view filename,
+                       const CapabilityRegistry& capabilities,
+                       std::span<const AgentType> default_types) {
   AgentsLoad out;
   XmlReader r(xml, filename, out.diagnostics);
   pugi::xml_document doc;
@@ -212,6 +235,22 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
   }
   r.onlyAttributes(root, {});
   AgentsConfig config;
+  // The types first: an <agent> may name one declared further down.
+  for (const pugi::xml_node child : root.children("agentType")) {
+    std::optional<AgentType> type = readAgentType(r, child, capabilities);
+    if (!type) {
+      continue;
+    }
+    const auto first = std::find_if(config.types.begin(), config.types.end(),
+                                    [&](const AgentType& t) { return t.name == type->name; });
+    if (first != config.types.end()) {
+      r.error(child, "agent type '" + type->name + "' declared twice (first at line " +
+                         std::to_string(first->line) + ")");
+      continue;
+    }
+    config.types.push_back(std::move(*type));
+  }
+  const TypeTable types{config.types, default_types};
   std::map<std::string, int> names;  // name -> line of first use
   bool seen_timing = false;
   for (const pugi::xml_node child : root.children()) {
@@ -219,6 +258,9 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
       continue;
     }
     const std::string_view name = child.name();
+    if (name == "agentType") {
+      continue;  // read above
+    }
     if (name == "timing") {
       if (seen_timing) {
         r.error(child, "duplicate element");
@@ -253,7 +295,7 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
         r.error(child, "more than " + std::to_string(kMaxAgents) + " agents");
         break;
       }
-      std::optional<AgentDef> agent = readAgent(r, child);
+      std::optional<AgentDef> agent = readAgent(r, child, capabilities, types);
       if (!agent) {
         continue;
       }
@@ -277,14 +319,15 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename) {
   return out;
 }
 
-AgentsLoad loadAgents(const std::string& path) {
+AgentsLoad loadAgents(const std::string& path, const CapabilityRegistry& capabilities,
+                      std::span<const AgentType> default_types) {
   AgentsLoad out;
   const std::optional<std::string> text =
       configio::readTextFile(path, out.diagnostics, "agents file");
   if (!text) {
     return out;
   }
-  return parseAgents(*text, path);
+  return parseAgents(*text, path, capabilities, default_types);
 }
 
 core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,

@@ -303,42 +303,4 @@ std::unique_ptr<AgentStatus> makeAgentStatus(const World& world, RobotId robot) 
   return std::make_unique<WorldAgentStatus>(world, robot);
 }
 
-RobotCapabilities makeRobotCapabilities(World& world, RobotId robot, const AgentDef& agent,
-                                        const SensorSettings& sensors, std::uint64_t seed,
-                                        const CapabilityVocabulary& vocabulary) {
-  RobotCapabilities c;
-  if (agent.has("CBMovement")) {
-    c.movement = makeMovement(world, robot);
-  }
-  if (agent.has("CBLocation")) {
-    c.location = makeLocation(world, robot, sensors.location_noise, sensors.heading_noise,
-                              core::Rng::deriveSeed(seed, "location", robot.value));
-  }
-  if (agent.has("Sonar")) {
-    c.sonar = makeSonar(world, robot, sensors.sonar_rays, sensors.sonar_range);
-  }
-  if (agent.has("BlobFinder")) {
-    c.blob_finder = makeBlobFinder(world, robot, sensors.blob_range, sensors.blob_tolerance);
-  }
-  std::vector<ObjectKind> allowed;
-  for (const CapabilityVocabulary::ProdSpec& p : vocabulary.prods) {
-    if (agent.has(p.name)) {
-      allowed.insert(allowed.end(), p.kinds.begin(), p.kinds.end());
-    }
-  }
-  if (!allowed.empty()) {
-    c.prod = makeProd(world, robot, std::move(allowed), sensors.prod_reach);
-  }
-  for (const CapabilityVocabulary::ZoneStatusSpec& z : vocabulary.zone_statuses) {
-    c.zones.push_back(agent.has(z.name) ? makeStructureStatus(world, z.zone, z.name) : nullptr);
-  }
-  if (agent.has("Clock")) {
-    c.clock = makeClock(world);
-  }
-  if (agent.has("AgentStatus")) {
-    c.status = makeAgentStatus(world, robot);
-  }
-  return c;
-}
-
 }  // namespace collbing::caps

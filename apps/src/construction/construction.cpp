@@ -89,14 +89,22 @@ class Construction final : public Application {
   physics::EnvironmentVocabulary environmentVocabulary() const override {
     return construction::environmentVocabulary();
   }
-  /// ACProd holds A and C, BProd holds B; the three status capabilities report the building
-  /// site and the B and C towers.
-  caps::CapabilityVocabulary capabilityVocabulary() const override {
+  /// The base capabilities, the two prods and the three status capabilities.
+  const caps::CapabilityRegistry& capabilities() const override {
     using construction::BlockType;
-    return {{{"ACProd", {BlockType::A, BlockType::C}}, {"BProd", {BlockType::B}}},
-            {{"BuildingStatus", construction::kBuilding},
-             {"ObjectBTowerStatus", construction::kBTower},
-             {"ObjectCTowerStatus", construction::kCTower}}};
+    static const caps::CapabilityRegistry r = [] {
+      caps::CapabilityRegistry reg = caps::CapabilityRegistry::base();
+      reg.addProd("ACProd", "a prod holding blocks A and C", {BlockType::A, BlockType::C});
+      reg.addProd("BProd", "a prod holding blocks B", {BlockType::B});
+      reg.addZoneStatus("BuildingStatus", "the building site's cells and blocks",
+                        construction::kBuilding);
+      reg.addZoneStatus("ObjectBTowerStatus", "the B tower's cells and blocks",
+                        construction::kBTower);
+      reg.addZoneStatus("ObjectCTowerStatus", "the C tower's cells and blocks",
+                        construction::kCTower);
+      return reg;
+    }();
+    return r;
   }
   /// An A block: its distance to the building's row; a B or C block: to its tower's row, then
   /// from the tower to the building (from its tower on, the distance to the building).

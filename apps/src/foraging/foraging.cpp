@@ -120,10 +120,17 @@ class Foraging final : public Application {
   physics::EnvironmentVocabulary environmentVocabulary() const override {
     return {{"food", "ore"}, {{"nest", {}}}};
   }
-  /// Gripper holds food, HeavyGripper holds ore (a robot with both holds either); NestStatus
-  /// reports the nest.
-  caps::CapabilityVocabulary capabilityVocabulary() const override {
-    return {{{"Gripper", {kFood}}, {"HeavyGripper", {kOre}}}, {{"NestStatus", kNest}}};
+  /// The base capabilities, the two grippers (a robot with both holds either) and the nest's
+  /// status.
+  const caps::CapabilityRegistry& capabilities() const override {
+    static const caps::CapabilityRegistry r = [] {
+      caps::CapabilityRegistry reg = caps::CapabilityRegistry::base();
+      reg.addProd("Gripper", "a gripper holding food", {kFood});
+      reg.addProd("HeavyGripper", "a gripper holding ore", {kOre});
+      reg.addZoneStatus("NestStatus", "the nest's cells and items", kNest);
+      return reg;
+    }();
+    return r;
   }
   double objectPotential(const physics::World& world, physics::BlockId block) const override {
     return inNest(world, block) ? 0.0 : world.zone(kNest).distanceToRow(world.blockPosition(block));

@@ -1,7 +1,7 @@
 // One run of an application (the scenario's; default: object construction): the Box2D world,
 // the robots (each with its capabilities, plans and allocator), the run's allocation method, the
-// radio, the failure schedule, the application's oracle and the trace. The turn order is written once, in
-// Simulation::step().
+// radio, the failure schedule, the application's oracle and the trace. The turn order is written
+// once, in Simulation::step().
 #pragma once
 
 #include <cstdint>
@@ -105,7 +105,7 @@ struct RunSummary {
 /// What a frame needs to know about a robot (for renderers and tests).
 struct RobotState {
   std::string name;
-  caps::AgentType type;
+  std::string type;  ///< Its agent type's name.
   physics::RobotId id;
   bool failed = false;
   std::string task;   ///< Goal name of the executed task, or empty.

@@ -1,5 +1,6 @@
-// The agents file: the team (names, types, start poses, capabilities with scores), the six
-// DEMiR-CF timing parameters, and radio and sensor settings. Format: docs/configs.md.
+// The agents file: agent types (named capability lists), the team (names, types, start poses,
+// capabilities with scores), the six DEMiR-CF timing parameters, and radio and sensor settings.
+// Format: docs/configs.md.
 #pragma once
 
 #include <cstdint>
@@ -17,15 +18,7 @@
 
 namespace collbing::caps {
 
-/// The seed's agent classes.
-enum class AgentType : std::uint8_t { Searcher, AC, B };
-
-/// "SearcherAgent", "ACAgent" or "BAgent".
-std::string_view agentTypeName(AgentType type);
-std::optional<AgentType> parseAgentType(std::string_view name);
-
-/// Every capability name an agents file may use (the seed's role-model names).
-std::span<const std::string_view> knownCapabilities();
+class CapabilityRegistry;
 
 struct CapabilityScore {
   std::string name;
@@ -33,17 +26,22 @@ struct CapabilityScore {
   bool operator==(const CapabilityScore&) const = default;
 };
 
-/// The capabilities an agent type has by default, each with score 1: the ten base capabilities
-/// for every type, plus ACProd (ACAgent) or BProd (BAgent).
-std::vector<CapabilityScore> defaultCapabilities(AgentType type);
+/// <agentType name="NAME" capabilities="A B ..."/>: a named list of capabilities, each with
+/// score 1 (an agent's <capability> children change scores and add capabilities).
+struct AgentType {
+  std::string name;
+  std::vector<CapabilityScore> capabilities;  ///< In the order the file lists them.
+  int line = 0;  ///< Line of the <agentType> element (0: not from a file).
+  bool operator==(const AgentType&) const = default;
+};
 
 struct AgentDef {
   std::string name;
-  AgentType type = AgentType::Searcher;
+  std::string type;      ///< The name of its AgentType.
   core::Vec2 position;   ///< Start position, m.
   double heading = 0.0;  ///< Start heading, rad.
-  /// Type defaults first (in defaultCapabilities order), then added ones in file order; a
-  /// <capability> naming a default overrides its score in place.
+  /// The type's capabilities first (in the type's order), then added ones in file order; a
+  /// <capability> naming one of the type's overrides its score in place.
   std::vector<CapabilityScore> capabilities;
   int line = 0;  ///< Line of the <agent> element (for later diagnostics).
 
@@ -83,6 +81,8 @@ struct AgentsConfig {
   SensorSettings sensors;
   /// In file order, at most one per name.
   std::vector<AllocatorSettings> allocators;
+  /// The agent types the file declares, in file order.
+  std::vector<AgentType> types;
   /// In file order; robot i of the run is agents[i].
   std::vector<AgentDef> agents;
 };
@@ -94,9 +94,15 @@ struct AgentsLoad {
 };
 
 /// Parses an agents file; `filename` is used in diagnostics only. Never throws on bad input.
-AgentsLoad parseAgents(std::string_view xml, std::string_view filename);
+/// Every capability named must be in `capabilities` (else `unknown capability 'X' (known:
+/// ...)` at its line). An agent's type is one the file declares or, failing that, one of
+/// `default_types` (an application's: the types its built-in agents file declares).
+AgentsLoad parseAgents(std::string_view xml, std::string_view filename,
+                       const CapabilityRegistry& capabilities,
+                       std::span<const AgentType> default_types = {});
 /// Reads and parses the file at `path`; a missing file is a diagnostic.
-AgentsLoad loadAgents(const std::string& path);
+AgentsLoad loadAgents(const std::string& path, const CapabilityRegistry& capabilities,
+                      std::span<const AgentType> default_types = {});
 
 /// Checks the start poses against an environment: each robot's disc must lie inside the arena
 /// and overlap no block and no other robot. Diagnostics carry `filename` and the agent's line.

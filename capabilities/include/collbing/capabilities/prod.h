@@ -11,7 +11,7 @@ class Prod {
  public:
   virtual ~Prod() = default;
   /// Whether this prod may hold blocks of `kind` (the application says which prod capability
-  /// holds which kinds: CapabilityVocabulary::prods).
+  /// holds which kinds: CapabilityRegistry::addProd).
   virtual bool allows(ObjectKind kind) const = 0;
   /// Grabs the allowed, unheld block nearest to the robot whose edge is within reach() of the
   /// robot's edge. Returns it, or nullopt (nothing changes) when none qualifies, the robot

@@ -41,43 +41,21 @@ std::unique_ptr<StructureStatus> makeStructureStatus(const physics::World& world
 std::unique_ptr<Clock> makeClock(const physics::World& world);
 std::unique_ptr<AgentStatus> makeAgentStatus(const physics::World& world, RobotId robot);
 
-/// What an application's capability names mean in its world: which kinds a prod capability
-/// holds and which zone a status capability reports.
-struct CapabilityVocabulary {
-  struct ProdSpec {
-    std::string name;               ///< e.g. "ACProd"
-    std::vector<ObjectKind> kinds;  ///< the kinds it may hold
-  };
-  /// An agent with several of them gets one prod allowing all their kinds (in this order).
-  std::vector<ProdSpec> prods;
-  struct ZoneStatusSpec {
-    std::string name;  ///< e.g. "BuildingStatus"
-    ZoneId zone;
-  };
-  /// RobotCapabilities::zones[i] is zone_statuses[i] (null when the agent lacks it).
-  std::vector<ZoneStatusSpec> zone_statuses;
-};
-
-/// One robot's capabilities. A member is null when the agent lacks that capability (only the
-/// prod differs between the default agent types).
+/// One robot's capabilities, as the factories of a CapabilityRegistry fill them
+/// (makeRobotCapabilities, collbing/capabilities/registry.h). A member is null when the agent
+/// lacks that capability.
 struct RobotCapabilities {
   std::unique_ptr<Movement> movement;
   std::unique_ptr<Location> location;
   std::unique_ptr<Sonar> sonar;
   std::unique_ptr<BlobFinder> blob_finder;
   std::unique_ptr<Prod> prod;
-  /// One per CapabilityVocabulary::zone_statuses entry, in its order.
+  /// The kinds `prod` allows: each prod capability of the agent adds its own.
+  std::vector<ObjectKind> prod_kinds;
+  /// One per zone status of the registry, in its order (CapabilityRegistry::addZoneStatus).
   std::vector<std::unique_ptr<StructureStatus>> zones;
   std::unique_ptr<Clock> clock;
   std::unique_ptr<AgentStatus> status;
 };
-
-/// Builds what `agent` lists (CBMovement, CBLocation, Sonar, BlobFinder, Clock, AgentStatus,
-/// and the prods and zone statuses `vocabulary` names) with `sensors`' settings. An agent with
-/// several prod capabilities gets one prod allowing all their kinds. CBCommunication is the
-/// shared Radio, not built here. Location noise uses Rng::deriveSeed(seed, "location", robot).
-RobotCapabilities makeRobotCapabilities(physics::World& world, RobotId robot, const AgentDef& agent,
-                                        const SensorSettings& sensors, std::uint64_t seed,
-                                        const CapabilityVocabulary& vocabulary);
 
 }  // namespace collbing::caps
