@@ -635,10 +635,10 @@ std::string agentsXml(const caps::AgentsConfig& a, std::string_view comment) {
   attr(out, "locationNoise", a.sensors.location_noise);
   attr(out, "headingNoise", a.sensors.heading_noise);
   out << "/>\n";
-  for (const auto& t : a.types) {
-    out << "  <agentType name=\"" << t.name << "\" capabilities=\"";
-    for (std::size_t i = 0; i < t.capabilities.size(); ++i) {
-      out << (i > 0 ? " " : "") << t.capabilities[i].name;
+  for (const auto& type : a.types) {
+    out << "  <agentType name=\"" << type.name << "\" capabilities=\"";
+    for (std::size_t i = 0; i < type.capabilities.size(); ++i) {
+      out << (i > 0 ? " " : "") << type.capabilities[i].name;
     }
     out << "\"/>\n";
   }
