@@ -25,6 +25,7 @@ endforeach()
 # whole runs through the library.
 collbing_add_test_suite(app_tests
   allocators_test.cpp
+  application_capabilities_test.cpp
   applications_test.cpp
   cost_functions_test.cpp
   generated_runs_test.cpp
@@ -83,6 +84,11 @@ collbing_cli_test("malformed environment XML exits 2 with file and line" 2
 collbing_cli_test("an unknown cost function exits 2 with file and line" 2
                   "tests/apps/data/unknown-cost.xml:3: unknown cost function 'TeleportCost'"
                   run --costs tests/apps/data/unknown-cost.xml)
+collbing_cli_test("an agents file naming another application's capability exits 2 with its line" 2
+                  "tests/apps/data/unknown-capability-agents.xml:7: <capability>: unknown capability 'Gripper' \\(known: Sonar, "
+                  run --agents tests/apps/data/unknown-capability-agents.xml)
+collbing_cli_test("validate --list shows the application's capabilities with descriptions" 0
+                  "^  HeavyGripper: a gripper holding ore$" validate --app foraging --list)
 collbing_cli_test("an unknown agent in --fail exits 2 naming the agents file" 2
                   "--fail: no agent called 'ghost' in <built-in CollBing-Agents.xml>"
                   run --fail ghost@10)

@@ -89,7 +89,7 @@ TEST_CASE("per-seed failures are reproducible, inside the window, and spare ever
     REQUIRE(b);
     CHECK(formatSchedule(*a) == formatSchedule(*b));
     REQUIRE(a->size() == 3);
-    std::map<caps::AgentType, int> dead;
+    std::map<std::string, int> dead;
     for (const auto& f : *a) {
       CHECK(f.turn >= 100);
       CHECK(f.turn <= 1500);

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "../physics/construction_env.h"
+#include "application.h"
 #include "collbing/app/scenario.h"
 
 using namespace collbing;
@@ -62,7 +64,10 @@ TEST_CASE(
           CHECK(e.zone(construction::kBuilding).cell_count == 7 * s);
           // Read back through the loaders: no diagnostics, the same blocks and robots.
           const auto env = physics::parseEnvironment(environmentXml(e, "test"), "env.xml");
-          const auto agents = caps::parseAgents(agentsXml(g.agents, "test"), "agents.xml");
+          // The written file declares its agent types: the capabilities alone read it back.
+          const auto agents =
+              caps::parseAgents(agentsXml(g.agents, "test"), "agents.xml",
+                                app::detail::makeApplication("construction")->capabilities());
           REQUIRE(env.diagnostics.str() == "");
           REQUIRE(agents.diagnostics.str() == "");
           CHECK(caps::checkAgainstEnvironment(*agents.agents, *env.environment, "a").ok());
@@ -75,6 +80,7 @@ TEST_CASE(
           for (std::size_t i = 0; i < g.agents.agents.size(); ++i) {
             CHECK(agents.agents->agents[i].position == g.agents.agents[i].position);
             CHECK(agents.agents->agents[i].type == g.agents.agents[i].type);
+            CHECK(agents.agents->agents[i].capabilities == g.agents.agents[i].capabilities);
           }
           CHECK(env.environment->zone(construction::kBuilding).origin ==
                 e.zone(construction::kBuilding).origin);
@@ -145,13 +151,11 @@ TEST_CASE("the team splits evenly and explicit block counts and arenas are kept"
   o.blocks = std::array<int, 3>{5, 0, 1};
   o.arena = std::array<double, 2>{30.0, 20.0};
   const auto g = generate(o);
-  int types[3] = {0, 0, 0};
+  std::map<std::string, int> types;
   for (const auto& a : g.agents.agents) {
-    ++types[static_cast<int>(a.type)];
+    ++types[a.type];
   }
-  CHECK(types[0] == 2);
-  CHECK(types[1] == 3);
-  CHECK(types[2] == 3);
+  CHECK(types == std::map<std::string, int>{{"SearcherAgent", 2}, {"ACAgent", 3}, {"BAgent", 3}});
   CHECK(g.environment.count(construction::BlockType::A) == 5);
   CHECK(g.environment.count(construction::BlockType::B) == 0);
   CHECK(g.environment.count(construction::BlockType::C) == 1);

@@ -8,6 +8,7 @@ collbing_add_test_suite(capabilities_tests
   test_radio.cpp
   test_radio_grid.cpp
   test_agents_config.cpp
+  test_capability_registry.cpp
   test_default_configs.cpp)
 target_link_libraries(capabilities_tests PRIVATE collbing::capabilities)
 target_include_directories(capabilities_tests PRIVATE ${PROJECT_SOURCE_DIR}/plans/include)

@@ -6,9 +6,12 @@
 
 #include "../physics/construction_env.h"
 #include "collbing/capabilities/agents_config.h"
+#include "seed_registry.h"
 
 using namespace collbing;
 using namespace collbing::caps;
+using collbing::caps::testing::seedRegistry;
+using collbing::caps::testing::seedTypes;
 
 namespace {
 
@@ -33,14 +36,14 @@ std::string agentsFile(
 }  // namespace
 
 TEST_CASE("the shipped agents file loads without diagnostics") {
-  const AgentsLoad load = loadAgents("configs/CollBing-Agents.xml");
+  const AgentsLoad load = loadAgents("configs/CollBing-Agents.xml", seedRegistry());
   INFO(load.diagnostics.str());
   REQUIRE(load.agents.has_value());
   const AgentsConfig& c = *load.agents;
   REQUIRE(c.agents.size() == 6);
   const char* names[] = {"searcher1", "searcher2", "ac1", "ac2", "b1", "b2"};
-  const AgentType types[] = {AgentType::Searcher, AgentType::Searcher, AgentType::AC,
-                             AgentType::AC,       AgentType::B,        AgentType::B};
+  const char* types[] = {"SearcherAgent", "SearcherAgent", "ACAgent",
+                         "ACAgent",       "BAgent",        "BAgent"};
   for (int i = 0; i < 6; ++i) {
     CHECK(c.agents[i].name == names[i]);
     CHECK(c.agents[i].type == types[i]);
@@ -56,6 +59,10 @@ TEST_CASE("the shipped agents file loads without diagnostics") {
   CHECK(c.agents[4].has("BProd"));
   CHECK_FALSE(c.agents[0].has("ACProd"));
   CHECK(c.agents[0].capabilities.size() == 10);
+  REQUIRE(c.types.size() == 3);
+  CHECK(c.types[1].name == "ACAgent");
+  CHECK(c.types[1].capabilities.size() == 11);
+  CHECK(c.types[1].capabilities.back().name == "ACProd");
 
   const auto env = physics::loadEnvironment("configs/CollBingEnvironment.xml");
   REQUIRE(env.environment.has_value());
@@ -66,7 +73,7 @@ TEST_CASE("the shipped agents file loads without diagnostics") {
 }
 
 TEST_CASE("agent types give default capabilities and capability elements override scores") {
-  const AgentsLoad load = parseAgents(agentsFile(), "a.xml");
+  const AgentsLoad load = testing::parseSeedAgents(agentsFile(), "a.xml");
   INFO(load.diagnostics.str());
   REQUIRE(load.agents.has_value());
   const AgentDef& ac = load.agents->agents[1];
@@ -79,7 +86,7 @@ TEST_CASE("agent types give default capabilities and capability elements overrid
 }
 
 TEST_CASE("a capability can be added to an agent type") {
-  const AgentsLoad load = parseAgents(
+  const AgentsLoad load = testing::parseSeedAgents(
       agentsFile(
           R"(<timing/>)",
           R"(<agent name="s1" type="SearcherAgent" x="1" y="1"><capability name="BProd" score="0.25"/></agent>)"),
@@ -89,7 +96,7 @@ TEST_CASE("a capability can be added to an agent type") {
 }
 
 TEST_CASE("a missing agent attribute is reported at the agent's line") {
-  const AgentsLoad load = parseAgents(
+  const AgentsLoad load = testing::parseSeedAgents(
       agentsFile(R"(<timing/>)", R"(<agent name="s1" type="SearcherAgent" x="1"/>)"), "a.xml");
   CHECK_FALSE(load.agents.has_value());
   CHECK(load.diagnostics.size() == 1);
@@ -97,28 +104,33 @@ TEST_CASE("a missing agent attribute is reported at the agent's line") {
 }
 
 TEST_CASE("a bad number in the agents file is reported") {
-  const AgentsLoad load =
-      parseAgents(agentsFile(R"(<timing bidTimeout="ten"/>)",
-                             R"(<agent name="s1" type="SearcherAgent" x="1" y="inf"/>)"),
-                  "a.xml");
+  const AgentsLoad load = testing::parseSeedAgents(
+      agentsFile(R"(<timing bidTimeout="ten"/>)",
+                 R"(<agent name="s1" type="SearcherAgent" x="1" y="inf"/>)"),
+      "a.xml");
   CHECK_FALSE(load.agents.has_value());
   CHECK(load.diagnostics.mentions("a.xml:2: <timing>: attribute 'bidTimeout' = \"ten\" is not an"));
   CHECK(load.diagnostics.mentions("a.xml:3: <agent>: attribute 'y' = \"inf\" is not a finite"));
 }
 
 TEST_CASE("an unknown agent type or capability is reported") {
-  const AgentsLoad load = parseAgents(
+  const AgentsLoad load = testing::parseSeedAgents(
       agentsFile(
           R"(<timing/>)", R"(<agent name="s1" type="FlyingAgent" x="1" y="1"/>)",
           R"(<agent name="s2" type="BAgent" x="2" y="1"><capability name="Laser"/></agent>)"),
       "a.xml");
   CHECK_FALSE(load.agents.has_value());
-  CHECK(load.diagnostics.mentions("a.xml:3: <agent>: unknown agent type 'FlyingAgent'"));
-  CHECK(load.diagnostics.mentions("a.xml:4: <capability>: unknown capability 'Laser'"));
+  CHECK(
+      load.diagnostics.mentions("a.xml:3: <agent>: unknown agent type 'FlyingAgent' (known: "
+                                "SearcherAgent, ACAgent, BAgent)"));
+  CHECK(load.diagnostics.mentions(
+      "a.xml:4: <capability>: unknown capability 'Laser' (known: Sonar, BlobFinder, CBMovement, "
+      "CBCommunication, AgentStatus, CBLocation, Clock, ACProd, BProd, BuildingStatus, "
+      "ObjectBTowerStatus, ObjectCTowerStatus)"));
 }
 
 TEST_CASE("a capability score outside 0 to 1 is reported") {
-  const AgentsLoad load = parseAgents(
+  const AgentsLoad load = testing::parseSeedAgents(
       agentsFile(
           R"(<timing/>)",
           R"(<agent name="s1" type="SearcherAgent" x="1" y="1"><capability name="Sonar" score="1.5"/></agent>)"),
@@ -129,7 +141,7 @@ TEST_CASE("a capability score outside 0 to 1 is reported") {
 }
 
 TEST_CASE("duplicate agent names are reported") {
-  const AgentsLoad load = parseAgents(
+  const AgentsLoad load = testing::parseSeedAgents(
       agentsFile(R"(<timing/>)", R"(<agent name="x" type="SearcherAgent" x="1" y="1"/>)",
                  R"(<agent name="x" type="BAgent" x="2" y="1"/>)"),
       "a.xml");
@@ -139,8 +151,8 @@ TEST_CASE("duplicate agent names are reported") {
 }
 
 TEST_CASE("a timing constraint violation is reported at the timing line") {
-  const AgentsLoad load =
-      parseAgents(agentsFile(R"(<timing execMsgCycle="5" commsTimeout="5"/>)"), "a.xml");
+  const AgentsLoad load = testing::parseSeedAgents(
+      agentsFile(R"(<timing execMsgCycle="5" commsTimeout="5"/>)"), "a.xml");
   CHECK_FALSE(load.agents.has_value());
   REQUIRE(load.diagnostics.size() == 1);
   CHECK(load.diagnostics.items()[0].line == 2);
@@ -149,14 +161,15 @@ TEST_CASE("a timing constraint violation is reported at the timing line") {
 }
 
 TEST_CASE("a non-positive timing value is reported") {
-  const AgentsLoad load = parseAgents(agentsFile(R"(<timing confirmTimeout="-1"/>)"), "a.xml");
+  const AgentsLoad load =
+      testing::parseSeedAgents(agentsFile(R"(<timing confirmTimeout="-1"/>)"), "a.xml");
   CHECK(load.diagnostics.mentions(
       "a.xml:2: <timing>: attribute 'confirmTimeout' = -1 must be in [1,"));
 }
 
 TEST_CASE("malformed agents XML is reported with its line") {
   const AgentsLoad load =
-      parseAgents("<agents>\n  <agent name=\"a\" type=\"BAgent\n</agents>\n", "a.xml");
+      testing::parseSeedAgents("<agents>\n  <agent name=\"a\" type=\"BAgent\n</agents>\n", "a.xml");
   CHECK_FALSE(load.agents.has_value());
   REQUIRE(load.diagnostics.size() == 1);
   CHECK(load.diagnostics.mentions("a.xml:"));
@@ -165,13 +178,13 @@ TEST_CASE("malformed agents XML is reported with its line") {
 }
 
 TEST_CASE("a missing agents file is a diagnostic") {
-  const AgentsLoad load = loadAgents("no/such/agents.xml");
+  const AgentsLoad load = loadAgents("no/such/agents.xml", seedRegistry());
   CHECK_FALSE(load.agents.has_value());
   CHECK(load.diagnostics.mentions("no/such/agents.xml: cannot open"));
 }
 
 TEST_CASE("robots starting outside the arena or on a block are reported") {
-  const AgentsLoad load = parseAgents(
+  const AgentsLoad load = testing::parseSeedAgents(
       agentsFile(R"(<timing/>)", R"(<agent name="s1" type="SearcherAgent" x="0.1" y="1"/>)",
                  R"(<agent name="s2" type="BAgent" x="3.1" y="6"/>)"),
       "a.xml");
@@ -193,7 +206,7 @@ TEST_CASE("agent positions, headings and sensor reaches beyond the limits are re
       R"(  <agent name="s1" type="SearcherAgent" x="1e308" y="1" heading="1e300"/>)",
       "</agents>",
   });
-  const AgentsLoad load = parseAgents(xml, "a.xml");
+  const AgentsLoad load = testing::parseSeedAgents(xml, "a.xml");
   INFO(load.diagnostics.str());
   CHECK_FALSE(load.agents.has_value());
   CHECK(load.diagnostics.size() == 7);
@@ -220,7 +233,7 @@ TEST_CASE("more than 1000 agents are refused at the first one too many") {
         R"(<agent name="s)" + std::to_string(i) + R"(" type="SearcherAgent" x="1" y="1"/>)" + "\n";
   }
   xml += "</agents>\n";
-  const AgentsLoad load = parseAgents(xml, "many.xml");
+  const AgentsLoad load = testing::parseSeedAgents(xml, "many.xml");
   CHECK_FALSE(load.agents.has_value());
   CHECK(load.diagnostics.size() == 1);
   CHECK(load.diagnostics.mentions("many.xml:1002: <agent>: more than 1000 agents"));
@@ -230,7 +243,7 @@ TEST_CASE("allocator settings are kept as text per allocator, with their line") 
   const std::string xml = join({"<agents>", R"(  <allocator name="cbba" bundleSize="3" x="y"/>)",
                                 R"(  <agent name="s1" type="SearcherAgent" x="1" y="1"/>)",
                                 R"(  <allocator name="other"/>)", "</agents>"});
-  const AgentsLoad load = parseAgents(xml, "a.xml");
+  const AgentsLoad load = testing::parseSeedAgents(xml, "a.xml");
   REQUIRE_MESSAGE(load.agents.has_value(), load.diagnostics.str());
   const auto& a = load.agents->allocators;
   REQUIRE(a.size() == 2);
@@ -246,7 +259,7 @@ TEST_CASE("an allocator element without a name or given twice is an error at its
       join({"<agents>", R"(  <allocator bundleSize="3"/>)", R"(  <allocator name="cbba"/>)",
             R"(  <allocator name="cbba"/>)",
             R"(  <agent name="s1" type="SearcherAgent" x="1" y="1"/>)", "</agents>"});
-  const AgentsLoad load = parseAgents(xml, "a.xml");
+  const AgentsLoad load = testing::parseSeedAgents(xml, "a.xml");
   CHECK_FALSE(load.agents.has_value());
   CHECK(load.diagnostics.str() ==
         "a.xml:2: <allocator>: missing attribute 'name'\n"

@@ -7,6 +7,7 @@
 #include "../physics/construction_env.h"
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/capabilities/default_configs.h"
+#include "seed_registry.h"
 
 namespace {
 
@@ -31,6 +32,7 @@ TEST_CASE("the compiled-in default agents equal the shipped file") {
   const std::string file = readFile("configs/CollBing-Agents.xml");
   REQUIRE_FALSE(file.empty());
   CHECK(collbing::caps::defaultAgentsXml() == file);
-  CHECK(
-      collbing::caps::parseAgents(collbing::caps::defaultAgentsXml(), "default").diagnostics.ok());
+  CHECK(collbing::caps::parseAgents(collbing::caps::defaultAgentsXml(), "default",
+                                    collbing::caps::testing::seedRegistry())
+            .diagnostics.ok());
 }
