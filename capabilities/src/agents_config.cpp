@@ -17,6 +17,8 @@ using configio::XmlReader;
 constexpr core::Turn kMaxTurns = 1'000'000;
 /// Agents in one file (the start-pose check compares every pair).
 constexpr std::size_t kMaxAgents = 1000;
+/// Agent types in one file (each is compared with the ones before it).
+constexpr std::size_t kMaxAgentTypes = 1000;
 /// Sensor reaches, m: rays longer than this cost Box2D's float ray casts their precision.
 constexpr double kMaxSensorRange = 100.0;
 constexpr double kMaxReach = 10.0;  ///< blob-finder tolerance, prod reach, noise
@@ -237,6 +239,10 @@ AgentsLoad parseAgents(std::string_view xml, std::string_view filename,
   AgentsConfig config;
   // The types first: an <agent> may name one declared further down.
   for (const pugi::xml_node child : root.children("agentType")) {
+    if (config.types.size() == kMaxAgentTypes) {
+      r.error(child, "more than " + std::to_string(kMaxAgentTypes) + " agent types");
+      break;
+    }
     std::optional<AgentType> type = readAgentType(r, child, capabilities);
     if (!type) {
       continue;

@@ -207,3 +207,14 @@ TEST_CASE("a robot's prods make one prod and its zone statuses fill their slots"
   CHECK(w.movement == nullptr);
   CHECK(w.prod == nullptr);
 }
+
+TEST_CASE("more than 1000 agent types are refused at the first one too many") {
+  std::string xml = "<agents>\n";
+  for (int i = 0; i < 1001; ++i) {
+    xml += "<agentType name=\"t" + std::to_string(i) + "\" capabilities=\"Clock\"/>\n";
+  }
+  xml += "<agent name=\"a\" type=\"t0\" x=\"1\" y=\"1\"/>\n</agents>\n";
+  const AgentsLoad load = parseAgents(xml, "many.xml", CapabilityRegistry::base());
+  CHECK_FALSE(load.agents.has_value());
+  CHECK(load.diagnostics.str() == "many.xml:1002: <agentType>: more than 1000 agent types\n");
+}
