@@ -424,7 +424,9 @@ function draw() {
   ctx.strokeStyle = COLOURS.outline;
   ctx.lineWidth = 1;
   for (const [key, path] of groups) {
-    ctx.fillStyle = COLOURS[key] || COLOURS.unknown;
+    // An agent type without a colour of its own (foraging's Forager) is drawn as a searcher,
+    // as the frames draw it.
+    ctx.fillStyle = COLOURS[key] || COLOURS.SearcherAgent;
     ctx.fill(path);
     if (r > 3) ctx.stroke(path);
   }
