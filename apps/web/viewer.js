@@ -424,7 +424,7 @@ function draw() {
   ctx.strokeStyle = COLOURS.outline;
   ctx.lineWidth = 1;
   for (const [key, path] of groups) {
-    // An agent type without a colour of its own (foraging's Forager) is drawn as a searcher,
+    // An agent type without a colour of its own (foraging's Collector) is drawn as a searcher,
     // as the frames draw it.
     ctx.fillStyle = COLOURS[key] || COLOURS.SearcherAgent;
     ctx.fill(path);

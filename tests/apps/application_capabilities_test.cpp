@@ -60,7 +60,7 @@ TEST_CASE("an application's agent types are those its built-in agents file decla
   CHECK(construction[1].capabilities.back().name == "ACProd");
   CHECK(construction[2].capabilities.back().name == "BProd");
   const auto foraging = builtinAgentTypes(*makeApplication("foraging"));
-  REQUIRE(typeNames(foraging) == std::vector<std::string>{"Forager"});
+  REQUIRE(typeNames(foraging) == std::vector<std::string>{"Collector"});
   CHECK(foraging[0].capabilities.size() == 9);
 }
 

@@ -29,22 +29,22 @@ constexpr std::string_view kEnvironment = R"xml(<?xml version="1.0" encoding="UT
 )xml";
 
 constexpr std::string_view kAgents = R"xml(<?xml version="1.0" encoding="UTF-8"?>
-<!-- Foraging team: six Foragers along the south wall; all have a Gripper (food), two also a
+<!-- Foraging team: six Collectors along the south wall; all have a Gripper (food), two also a
      HeavyGripper (ore). -->
 <agents>
   <timing auctionTimeout="25" bidTimeout="10" confirmTimeout="5" achievedTaskCycle="15"
           execMsgCycle="5" commsTimeout="10"/>
   <communication range="0" loss="0"/>
   <sensors sonarRays="16" sonarRange="3" blobFinderRange="3" prodReach="0.35"/>
-  <agentType name="Forager" capabilities="Sonar BlobFinder CBMovement CBCommunication AgentStatus
-                                          CBLocation Clock Gripper NestStatus"/>
-  <agent name="f1" type="Forager" x="1.5" y="1.0" heading="1.5708"/>
-  <agent name="f2" type="Forager" x="2.5" y="1.0" heading="1.5708"/>
-  <agent name="f3" type="Forager" x="3.5" y="1.0" heading="1.5708"/>
-  <agent name="f4" type="Forager" x="10.5" y="1.0" heading="1.5708"/>
-  <agent name="h1" type="Forager" x="11.5" y="1.0" heading="1.5708">
+  <agentType name="Collector" capabilities="Sonar BlobFinder CBMovement CBCommunication
+                                            AgentStatus CBLocation Clock Gripper NestStatus"/>
+  <agent name="f1" type="Collector" x="1.5" y="1.0" heading="1.5708"/>
+  <agent name="f2" type="Collector" x="2.5" y="1.0" heading="1.5708"/>
+  <agent name="f3" type="Collector" x="3.5" y="1.0" heading="1.5708"/>
+  <agent name="f4" type="Collector" x="10.5" y="1.0" heading="1.5708"/>
+  <agent name="h1" type="Collector" x="11.5" y="1.0" heading="1.5708">
     <capability name="HeavyGripper"/></agent>
-  <agent name="h2" type="Forager" x="12.5" y="1.0" heading="1.5708">
+  <agent name="h2" type="Collector" x="12.5" y="1.0" heading="1.5708">
     <capability name="HeavyGripper"/></agent>
 </agents>
 )xml";
