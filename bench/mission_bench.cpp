@@ -9,6 +9,8 @@
 //                        size that does not fit is reported with how far it got.
 //   mission_bench --robots 60 --range 5 --json   one size and range, one JSON line
 //   --threads N                  the robots' decide and act phases on N threads (same hashes)
+//   --schedule-tasks K --schedule-agents M   DEMiR-CF's DPTSS bounds (the agents file's
+//                        <allocator name="demircf" scheduleTasks scheduleAgents>; 0: none)
 //
 // Scaling (robots = 6s, s = 1, 10, 100, 1000): 2s searchers, 2s A/C and 2s B constructors; 7s
 // blocks (3s A, 2s B, 2s C) placed uniformly in the search area; arena area 400s m^2 (the default's
@@ -59,6 +61,8 @@ struct Options {
   bool robots_given = false;
   double mem_limit_gib = 4.0;  // each child's address-space limit (0: none)
   int threads = 1;             // RunOptions::threads: the robots' decide and act phases
+  int schedule_tasks = 0;      // DEMiR-CF's scheduleTasks setting (0: the seed's schedule)
+  int schedule_agents = 0;     // DEMiR-CF's scheduleAgents setting (0: the seed's schedule)
 };
 
 // Without a range bound every robot knows every other, and DPTSS's rough schedule costs
@@ -71,7 +75,7 @@ constexpr int kUnlimitedUpTo = 60;
   std::fprintf(stderr,
                "mission_bench: %s\nusage: mission_bench [--robots N]... [--range M]... "
                "[--turns T] [--runs R] [--seed S] [--threads N] [--mem-limit-gib G] "
-               "[--json [--trace FILE]]\n",
+               "[--schedule-tasks K] [--schedule-agents M] [--json [--trace FILE]]\n",
                why);
   std::exit(2);
 }
@@ -101,6 +105,12 @@ Options parse(int argc, char** argv) {
       if (o.threads < 1) {
         usage("--threads takes a count of at least 1");
       }
+    } else if (a == "--schedule-tasks" || a == "--schedule-agents") {
+      const int v = std::stoi(value());
+      if (v < 0 || v > 1000000) {
+        usage((a + " takes a count in [0, 1000000]").c_str());
+      }
+      (a == "--schedule-tasks" ? o.schedule_tasks : o.schedule_agents) = v;
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--stretch") {
@@ -200,7 +210,15 @@ int runHere(const Options& o) {
   const double range = o.ranges.front();
   const int runs = o.runs > 0 ? o.runs : std::max(2, defaultRuns(robots));
   const auto t_setup = Clock::now();
-  const Scenario sc = scaledScenario(robots, o.seed);
+  Scenario sc = scaledScenario(robots, o.seed);
+  // The agents file's <allocator name="demircf" scheduleTasks=".." scheduleAgents=".."/>.
+  if (o.schedule_tasks != 0 || o.schedule_agents != 0) {
+    std::erase_if(sc.agents.allocators, [](const auto& a) { return a.name == "demircf"; });
+    sc.agents.allocators.push_back({"demircf",
+                                    {{"scheduleTasks", std::to_string(o.schedule_tasks)},
+                                     {"scheduleAgents", std::to_string(o.schedule_agents)}},
+                                    0});
+  }
   const double scenario_s = std::chrono::duration<double>(Clock::now() - t_setup).count();
 
   collbing::app::RunOptions ro;
@@ -295,6 +313,8 @@ int runHere(const Options& o) {
   j["runs"] = runs;
   j["seed"] = o.seed;
   j["threads"] = o.threads;
+  j["schedule_tasks"] = o.schedule_tasks;
+  j["schedule_agents"] = o.schedule_agents;
   j["wall_s"] = wall_s;
   j["wall_s_all"] = wall;
   // The process's CPU time over the run: on a loaded machine closer to a quiet machine's wall
@@ -403,7 +423,9 @@ void runRow(Row& row, const Options& o, const std::string& self) {
   cmd += "exec ";
   cmd += "'" + self + "' --json --robots " + std::to_string(row.robots) + " --range " +
          std::to_string(row.range) + " --turns " + std::to_string(o.turns) + " --seed " +
-         std::to_string(o.seed) + " --threads " + std::to_string(o.threads);
+         std::to_string(o.seed) + " --threads " + std::to_string(o.threads) + " --schedule-tasks " +
+         std::to_string(o.schedule_tasks) + " --schedule-agents " +
+         std::to_string(o.schedule_agents);
   if (row.runs > 0) {
     cmd += " --runs " + std::to_string(row.runs);
   }

@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <spdlog/sinks/sink.h>
 
@@ -46,7 +47,7 @@ using namespace detail;
 
 struct DEMiRCF::Impl {
   Impl(AgentId self, CapabilitySet caps, TimingConfig timing, Dependencies deps,
-       const LogConfig& log)
+       const LogConfig& log, DptssConfig dptss_config)
       : ctx(std::move(self), std::move(caps), timing, deps, log),
         models(ctx, events),
         auctions(ctx, events, models, [this] { return canAcceptMore(); }),
@@ -54,7 +55,7 @@ struct DEMiRCF::Impl {
         update(
             ctx, models, auctions, consistency,
             {[this](const TaskId& id) { stopExecution(id); }, [this] { return canAcceptMore(); }}),
-        dptss(ctx, models, auctions) {
+        dptss(ctx, models, auctions, dptss_config) {
     models.setChangeHook([this](const TaskModel&, TaskState) { selection_needed = true; });
     startCycles();
   }
@@ -298,7 +299,7 @@ struct DEMiRCF::Impl {
 };
 
 DEMiRCF::DEMiRCF(AgentId self, CapabilitySet capabilities, TimingConfig timing, Dependencies deps,
-                 LogConfig log) {
+                 LogConfig log, DptssConfig dptss) {
   const auto problems = validate(timing);
   if (!problems.empty()) {
     std::string what = "invalid DEMiR-CF timing configuration";
@@ -307,7 +308,8 @@ DEMiRCF::DEMiRCF(AgentId self, CapabilitySet capabilities, TimingConfig timing, 
     }
     throw std::invalid_argument(what);
   }
-  impl_ = std::make_unique<Impl>(std::move(self), std::move(capabilities), timing, deps, log);
+  impl_ =
+      std::make_unique<Impl>(std::move(self), std::move(capabilities), timing, deps, log, dptss);
 }
 
 DEMiRCF::~DEMiRCF() = default;
@@ -456,8 +458,9 @@ std::optional<TaskId> DEMiRCF::currentTask() const {
   return impl_->models.current;
 }
 
+// The const lookup (std::as_const): the non-const one copies a shared task model out on read.
 std::optional<TaskState> DEMiRCF::taskState(const TaskId& id) const {
-  const TaskModel* t = impl_->models.find(id);
+  const TaskModel* t = std::as_const(impl_->models).find(id);
   return t == nullptr ? std::nullopt : std::optional(t->state);
 }
 
@@ -466,7 +469,7 @@ static TaskView viewOf(const TaskModel& t) {
 }
 
 std::optional<TaskView> DEMiRCF::task(const TaskId& id) const {
-  const TaskModel* t = impl_->models.find(id);
+  const TaskModel* t = std::as_const(impl_->models).find(id);
   return t == nullptr ? std::nullopt : std::optional(viewOf(*t));
 }
 

@@ -8,8 +8,9 @@
 
 namespace collbing::core::detail {
 
-Dptss::Dptss(const Context& ctx, const ModelManager& models, const AuctionManager& auctions)
-    : ctx_(ctx), models_(models), auctions_(auctions) {}
+Dptss::Dptss(const Context& ctx, const ModelManager& models, const AuctionManager& auctions,
+             DptssConfig config)
+    : ctx_(ctx), models_(models), auctions_(auctions), config_(config) {}
 
 std::vector<EligibleTask> Dptss::getEligibleTasks() const {
   std::vector<EligibleTask> out;
@@ -89,13 +90,33 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   std::vector<const AgentView*> idle;
   std::vector<CostContext> contexts;
   for (const auto& v : views) {
-    if (v.state != AgentState::kIdle) {
-      continue;
+    if (v.state == AgentState::kIdle) {
+      idle.push_back(&v);
     }
-    idle.push_back(&v);
+  }
+  // The agent bound: the m idle agents nearest to this one (by their reported locations, ties
+  // by id), kept in view order.
+  if (config_.schedule_agents != 0 && idle.size() > config_.schedule_agents) {
+    const auto d2 = [&](const AgentView* v) {
+      const double dx = v->location.x - ctx_.location.x;
+      const double dy = v->location.y - ctx_.location.y;
+      return dx * dx + dy * dy;
+    };
+    const auto nearer = [&](const AgentView* a, const AgentView* b) {
+      const double da = d2(a);
+      const double db = d2(b);
+      return da != db ? da < db : a->id < b->id;
+    };
+    std::vector<const AgentView*> nearest = idle;
+    const auto cut = nearest.begin() + static_cast<std::ptrdiff_t>(config_.schedule_agents);
+    std::nth_element(nearest.begin(), cut - 1, nearest.end(), nearer);
+    const AgentView* last = *(cut - 1);  // the m-th nearest: the order is total
+    std::erase_if(idle, [&](const AgentView* v) { return nearer(last, v); });
+  }
+  for (const AgentView* v : idle) {
     CostContext c;
-    c.agent = v.id;
-    c.location = v.location;
+    c.agent = v->id;
+    c.location = v->location;
     c.others = &views;
     c.now = now;
     contexts.push_back(std::move(c));
@@ -122,10 +143,24 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     capable.push_back(std::move(c));
     return capable.back().by_agent;
   };
+  // The free tasks the schedule pairs: with the task bound, this agent's k cheapest (by its
+  // own cost, ties by id; the order is total, so the cut does not depend on eligible's order).
+  std::vector<const EligibleTask*> free;
   for (const auto& e : eligible) {
-    if (!isFree(e.model->state) || taken.count(&e.model->task.id) != 0) {
-      continue;
+    if (isFree(e.model->state) && taken.count(&e.model->task.id) == 0) {
+      free.push_back(&e);
     }
+  }
+  if (config_.schedule_tasks != 0 && free.size() > config_.schedule_tasks) {
+    const auto cheaper = [](const EligibleTask* a, const EligibleTask* b) {
+      return std::tie(a->cost, a->model->task.id) < std::tie(b->cost, b->model->task.id);
+    };
+    const auto cut = free.begin() + static_cast<std::ptrdiff_t>(config_.schedule_tasks);
+    std::nth_element(free.begin(), cut - 1, free.end(), cheaper);
+    free.erase(cut, free.end());
+  }
+  for (const EligibleTask* f : free) {
+    const EligibleTask& e = *f;
     if (!self_busy) {
       pairs.push_back({e.cost, &e.model->task.id, &ctx_.self, e.model});
     }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "allocation.h"
+#include "collbing/core/config.h"
 #include "context.h"
 #include "model.h"
 
@@ -42,7 +43,8 @@ struct Selection {
 
 class Dptss {
  public:
-  Dptss(const Context& ctx, const ModelManager& models, const AuctionManager& auctions);
+  Dptss(const Context& ctx, const ModelManager& models, const AuctionManager& auctions,
+        DptssConfig config = {});
 
   /// Tasks this agent may take: not achieved, not local, not excluded, capable, enough
   /// resource capacity, and free (Available/Uncertain), awarded to it, or under its auction.
@@ -54,6 +56,9 @@ class Dptss {
   /// the idle agents it knows, by estimated cost (cost functions see each agent's reported
   /// location), critical tasks first.
   /// `until_self`: stop once this agent has its task (all that selectTask needs).
+  /// With config.schedule_tasks (k) only this agent's k cheapest free tasks, and with
+  /// config.schedule_agents (m) only the m nearest idle agents, are paired (critical tasks are
+  /// not cut).
   std::vector<ScheduledTask> generateRoughSchedule(const std::vector<EligibleTask>& e,
                                                    const std::vector<CriticalTask>& c,
                                                    bool until_self = false) const;
@@ -77,6 +82,7 @@ class Dptss {
   const Context& ctx_;
   const ModelManager& models_;
   const AuctionManager& auctions_;
+  DptssConfig config_;
 };
 
 }  // namespace collbing::core::detail

@@ -71,6 +71,33 @@ TEST_CASE("the agents file's allocator settings are checked against the registry
         "a.xml:8: <allocator name=\"central\">: unknown setting 'x' (expected none)\n");
 }
 
+TEST_CASE(
+    "DEMiR-CF's rough-schedule bounds are read from the agents file and checked at their line") {
+  const std::string xml =
+      "<agents>\n"
+      "  <allocator name=\"demircf\" scheduleTasks=\"8\" scheduleAgents=\"4\"/>\n"
+      "  <agent name=\"s1\" type=\"SearcherAgent\" x=\"1\" y=\"1\"/>\n"
+      "</agents>\n";
+  const auto good = caps::parseAgents(xml, "a.xml");
+  REQUIRE(good.agents.has_value());
+  CHECK(AllocatorRegistry::builtin().check(*good.agents, "a.xml").str().empty());
+  const auto& entry = *AllocatorRegistry::builtin().find("demircf");
+  CHECK(AllocatorRegistry::value(entry, *good.agents, "scheduleTasks") == 8.0);
+  CHECK(AllocatorRegistry::value(entry, *good.agents, "scheduleAgents") == 4.0);
+  CHECK(AllocatorRegistry::value(entry, caps::AgentsConfig{}, "scheduleTasks") == 0.0);
+  CHECK(AllocatorRegistry::value(entry, caps::AgentsConfig{}, "scheduleAgents") == 0.0);
+  const std::string bad_xml =
+      "<agents>\n"
+      "  <agent name=\"s1\" type=\"SearcherAgent\" x=\"1\" y=\"1\"/>\n"
+      "  <allocator name=\"demircf\" scheduleTasks=\"-1\" scheduleAgents=\"2.5\"/>\n"
+      "</agents>\n";
+  const auto bad = caps::parseAgents(bad_xml, "b.xml");
+  REQUIRE(bad.agents.has_value());
+  CHECK(AllocatorRegistry::builtin().check(*bad.agents, "b.xml").str() ==
+        "b.xml:3: <allocator name=\"demircf\">: scheduleAgents=\"2.5\" must be a whole number\n"
+        "b.xml:3: <allocator name=\"demircf\">: scheduleTasks=\"-1\" is outside [0, 1e+06]\n");
+}
+
 TEST_CASE("an allocator setting takes the agents file's value, else its default") {
   const auto& entry = *AllocatorRegistry::builtin().find("cbba");
   caps::AgentsConfig agents;

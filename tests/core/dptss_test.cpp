@@ -12,6 +12,8 @@ using namespace collbing::core::testing;
 namespace {
 
 struct DptssHarness {
+  DptssHarness() = default;
+  explicit DptssHarness(DptssConfig bounds) : dptss{ctx, models, auctions, bounds} {}
   ManualClock clock;
   RecordingOutput out;
   FakeAgent agent;
@@ -145,4 +147,68 @@ TEST_CASE("resource capacity limits eligibility only when a task needs some") {
   CHECK(h.dptss.getEligibleTasks().size() == 1);
   h.ctx.resource_capacity = 5.0;
   CHECK(h.dptss.getEligibleTasks().size() == 2);
+}
+
+TEST_CASE("with scheduleTasks 1 an agent selects its nearest task though an idle agent is nearer") {
+  // The seed's schedule gives "near" to r2 (0.5 away) and "far" to this agent, which then
+  // auctions "far". With the bound, only this agent's cheapest task ("near") is paired: r2
+  // takes it in the schedule, this agent gets none, and the cheapest free task leads.
+  DptssHarness seed;
+  DptssHarness bounded{DptssConfig{.schedule_tasks = 1}};
+  for (DptssHarness* h : {&seed, &bounded}) {
+    h->ctx.location = Vec2{0, 0};
+    h->other("r2", 1.5, 0, {"Move"});
+    h->add("near", 1, 0);
+    h->add("far", 5, 0);
+  }
+  const Selection full = seed.dptss.selectTask();
+  CHECK(full.kind == Selection::Kind::kAuction);
+  CHECK(full.task->task.id == TaskId{"far"});
+  const auto eligible = bounded.dptss.getEligibleTasks();
+  const auto schedule = bounded.dptss.generateRoughSchedule(eligible, {});
+  REQUIRE(schedule.size() == 1);
+  CHECK(schedule[0].model->task.id == TaskId{"near"});
+  CHECK(schedule[0].agent == AgentId{"r2"});
+  const Selection s = bounded.dptss.selectTask();
+  CHECK(s.kind == Selection::Kind::kAuction);
+  CHECK(s.task->task.id == TaskId{"near"});
+  CHECK(s.cost == doctest::Approx(1.0));
+}
+
+TEST_CASE("with scheduleAgents 1 only the nearest idle agent takes part in the rough schedule") {
+  DptssHarness h{DptssConfig{.schedule_agents = 1}};
+  h.ctx.location = Vec2{0, 0};
+  h.other("r2", 2, 0, {"Move"});
+  h.other("r3", 50, 0, {"Move"});
+  h.add("t1", 2, 0);   // r2's
+  h.add("t2", 50, 0);  // r3's, were r3 in the schedule
+  h.add("t3", -1, 0);  // this agent's
+  const auto schedule = h.dptss.generateRoughSchedule(h.dptss.getEligibleTasks(), {});
+  REQUIRE(schedule.size() == 2);
+  CHECK(schedule[0].model->task.id == TaskId{"t1"});
+  CHECK(schedule[0].agent == AgentId{"r2"});
+  CHECK(schedule[1].model->task.id == TaskId{"t3"});
+  CHECK(schedule[1].agent == AgentId{"me"});
+}
+
+TEST_CASE("bounds at least as large as the tasks and agents leave the rough schedule unchanged") {
+  DptssHarness seed;
+  DptssHarness bounded{DptssConfig{.schedule_tasks = 3, .schedule_agents = 2}};
+  for (DptssHarness* h : {&seed, &bounded}) {
+    h->ctx.location = Vec2{0, 0};
+    h->other("r2", 2, 0, {"Move"});
+    h->other("r3", 50, 0, {"Move"});
+    h->add("t1", 2, 0);
+    h->add("t2", 50, 0);
+    h->add("t3", -1, 0);
+  }
+  const auto a = seed.dptss.generateRoughSchedule(seed.dptss.getEligibleTasks(), {});
+  const auto b = bounded.dptss.generateRoughSchedule(bounded.dptss.getEligibleTasks(), {});
+  REQUIRE(a.size() == 3);
+  REQUIRE(b.size() == 3);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].model->task.id == b[i].model->task.id);
+    CHECK(a[i].agent == b[i].agent);
+    CHECK(a[i].cost == b[i].cost);
+  }
 }

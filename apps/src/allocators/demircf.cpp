@@ -12,15 +12,18 @@ namespace collbing::app::detail {
 
 namespace {
 
+constexpr const char* kName = "demircf";
+
 class DemircfAllocator final : public Allocator {
  public:
   DemircfAllocator(Robot& robot, const Scenario& scenario, const core::LogConfig& log,
-                   core::Observer* observer, std::shared_ptr<org::SharedLoads> loads)
+                   core::Observer* observer, std::shared_ptr<org::SharedLoads> loads,
+                   core::DptssConfig dptss)
       : robot_(robot),
         control_(core::AgentId{robot.name()}, scenario.goals, scenario.roles, robot.scores(), robot,
                  org::ControlConfig{.loads = std::move(loads)}),
         demircf_(core::AgentId{robot.name()}, control_.capabilities(), scenario.agents.timing,
-                 core::DEMiRCF::Dependencies{control_, robot, robot, robot, observer}, log) {
+                 core::DEMiRCF::Dependencies{control_, robot, robot, robot, observer}, log, dptss) {
     control_.attach(demircf_);
   }
 
@@ -85,14 +88,23 @@ class DemircfAllocator final : public Allocator {
 
 class DemircfTeam final : public TeamAllocator {
  public:
-  explicit DemircfTeam(const Scenario& scenario) : scenario_(scenario) {}
+  explicit DemircfTeam(const Scenario& scenario) : scenario_(scenario), dptss_(dptssOf(scenario)) {}
   std::unique_ptr<Allocator> join(Robot& robot, const core::LogConfig& log,
                                   core::Observer* observer) override {
-    return std::make_unique<DemircfAllocator>(robot, scenario_, log, observer, loads_);
+    return std::make_unique<DemircfAllocator>(robot, scenario_, log, observer, loads_, dptss_);
   }
 
  private:
+  /// The agents file's <allocator name="demircf" scheduleTasks=".." scheduleAgents=".."/>.
+  static core::DptssConfig dptssOf(const Scenario& scenario) {
+    const auto& entry = *AllocatorRegistry::builtin().find(kName);
+    const auto value = [&](const char* s) {
+      return static_cast<std::size_t>(AllocatorRegistry::value(entry, scenario.agents, s));
+    };
+    return {.schedule_tasks = value("scheduleTasks"), .schedule_agents = value("scheduleAgents")};
+  }
   const Scenario& scenario_;
+  core::DptssConfig dptss_;
   /// The team's shared initial snapshot (every replica loads the same scenario).
   std::shared_ptr<org::SharedLoads> loads_ = std::make_shared<org::SharedLoads>();
 };
@@ -100,12 +112,17 @@ class DemircfTeam final : public TeamAllocator {
 }  // namespace
 
 AllocatorRegistry::Entry demircfAllocator() {
-  return {"demircf",
-          "every robot allocates with its own DEMiR-CF instance and organization replica",
-          [](const AllocatorSetup& s) -> std::unique_ptr<TeamAllocator> {
-            return std::make_unique<DemircfTeam>(s.scenario);
-          },
-          {}};
+  return {
+      kName,
+      "every robot allocates with its own DEMiR-CF instance and organization replica",
+      [](const AllocatorSetup& s) -> std::unique_ptr<TeamAllocator> {
+        return std::make_unique<DemircfTeam>(s.scenario);
+      },
+      {{"scheduleTasks",
+        "DPTSS's rough schedule pairs only the robot's k cheapest free tasks (0: all)", 0, 0, 1e6,
+        true},
+       {"scheduleAgents", "DPTSS's rough schedule pairs only the m nearest idle robots (0: all)", 0,
+        0, 1e6, true}}};
 }
 
 }  // namespace collbing::app::detail

@@ -1,6 +1,7 @@
 // The six DEMiR-CF timing parameters (seed report 3.2.3), in turns.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,20 @@ struct TimingConfig {
   Turn exec_msg_cycle = 5;
   /// Turns of silence after which another agent is taken as failed. Must exceed exec_msg_cycle.
   Turn comms_timeout = 10;
+};
+
+/// Bounds on DPTSS's rough schedule (docs/performance.md, "Bounding DPTSS's rough schedule").
+/// The seed's schedule pairs every free eligible task with this agent and every idle agent it
+/// knows: O(free tasks x idle agents) cost evaluations per selection. 0 = no bound (the seed's
+/// schedule, the default); with a bound the schedule is an approximation and the selected task
+/// may differ.
+struct DptssConfig {
+  /// Only this agent's `schedule_tasks` cheapest free eligible tasks (by its own cost, ties by
+  /// task id) enter the rough schedule; the others still rank, after them (group "other free").
+  std::size_t schedule_tasks = 0;
+  /// Only the `schedule_agents` idle agents nearest to this agent (by their reported location,
+  /// ties by agent id) compete with it in the rough schedule.
+  std::size_t schedule_agents = 0;
 };
 
 /// Every violated constraint, one sentence each ("commsTimeout (5) must be greater than

@@ -90,9 +90,10 @@ class DEMiRCF {
   };
 
   /// Refuses an invalid timing configuration in every build: throws std::invalid_argument
-  /// naming every violated constraint of validate(timing) (seed 3.2.3).
+  /// naming every violated constraint of validate(timing) (seed 3.2.3). `dptss`: bounds on the
+  /// rough schedule (none by default: the seed's).
   DEMiRCF(AgentId self, CapabilitySet capabilities, TimingConfig timing, Dependencies deps,
-          LogConfig log = {});
+          LogConfig log = {}, DptssConfig dptss = {});
   ~DEMiRCF();
   DEMiRCF(const DEMiRCF&) = delete;
   DEMiRCF& operator=(const DEMiRCF&) = delete;
