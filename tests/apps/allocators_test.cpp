@@ -1,6 +1,7 @@
 // The allocator registry: names, descriptions, the baseline, and runs by name.
 #include <doctest/doctest.h>
 
+#include "application.h"
 #include "collbing/app/allocators.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
@@ -78,7 +79,8 @@ TEST_CASE(
       "  <allocator name=\"demircf\" scheduleTasks=\"8\" scheduleAgents=\"4\"/>\n"
       "  <agent name=\"s1\" type=\"SearcherAgent\" x=\"1\" y=\"1\"/>\n"
       "</agents>\n";
-  const auto good = caps::parseAgents(xml, "a.xml");
+  const auto good =
+      app::detail::parseAgentsOf(*app::detail::makeApplication("construction"), xml, "a.xml");
   REQUIRE(good.agents.has_value());
   CHECK(AllocatorRegistry::builtin().check(*good.agents, "a.xml").str().empty());
   const auto& entry = *AllocatorRegistry::builtin().find("demircf");
@@ -91,7 +93,8 @@ TEST_CASE(
       "  <agent name=\"s1\" type=\"SearcherAgent\" x=\"1\" y=\"1\"/>\n"
       "  <allocator name=\"demircf\" scheduleTasks=\"-1\" scheduleAgents=\"2.5\"/>\n"
       "</agents>\n";
-  const auto bad = caps::parseAgents(bad_xml, "b.xml");
+  const auto bad =
+      app::detail::parseAgentsOf(*app::detail::makeApplication("construction"), bad_xml, "b.xml");
   REQUIRE(bad.agents.has_value());
   CHECK(AllocatorRegistry::builtin().check(*bad.agents, "b.xml").str() ==
         "b.xml:3: <allocator name=\"demircf\">: scheduleAgents=\"2.5\" must be a whole number\n"
