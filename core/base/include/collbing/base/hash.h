@@ -24,17 +24,23 @@ class Fnv1a {
   }
   /// The bytes of `s`, in order.
   constexpr Fnv1a& text(std::string_view s) {
+    // A local accumulator: stores to the member could alias the bytes being read, which would
+    // keep the compiler from holding the hash in a register across the loop.
+    std::uint64_t h = hash_;
     for (const char c : s) {
-      byte(static_cast<unsigned char>(c));
+      h = (h ^ static_cast<unsigned char>(c)) * kPrime;
     }
+    hash_ = h;
     return *this;
   }
   /// `n` raw bytes from `data`.
   Fnv1a& bytes(const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
+    std::uint64_t h = hash_;  // local, as in text()
     for (std::size_t i = 0; i < n; ++i) {
-      byte(p[i]);
+      h = (h ^ p[i]) * kPrime;
     }
+    hash_ = h;
     return *this;
   }
   /// The 8 bytes of `v` in memory order (host byte order).
