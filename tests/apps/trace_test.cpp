@@ -97,11 +97,24 @@ TEST_CASE("a trace without a file hashes what it would have written") {
   Trace none;
   const auto path = scratch("collbing_trace_nofile.jsonl");
   Trace file(path.string());
+  // Without a file or a listener the bytes are hashed as they are made, never put in a line:
+  // every kind of field, strings that need escaping (at the start, inside, at the end) included.
+  const Trace::StringMap params{{"y", "2.5"}, {"object", "7"}, {"q\"", "a\\b"}};
+  const Trace::IntList poses = {1500, -2, 0};
   for (Trace* t : {&none, &file}) {
     t->write(3, {{"type", "fail"}, {"robot", "b1"}});
+    t->write(-4, {{"type", "send"},
+                  {"cost", 12.345678901234567},
+                  {"seed", std::uint64_t{10376293541461622785ull}},
+                  {"n", std::int64_t{-9000000000}},
+                  {"params", params},
+                  {"poses", poses}});
+    for (const char* text : {"\"start", "mid\tdle", "end\\", "caf\xc3\xa9", "", "plain"}) {
+      t->write(7, {{"type", "probe"}, {"text", text}});
+    }
   }
   CHECK(none.ok());
-  CHECK(none.records() == 1);
+  CHECK(none.records() == 8);
   CHECK(none.hash() == file.hash());
   std::filesystem::remove(path);
 }
