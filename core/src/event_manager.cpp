@@ -37,16 +37,34 @@ void EventManager::schedule(Turn at, EventType type, const std::string& key, Cal
   if (it != by_id_.end()) {
     // Rescheduling (e.g. a comms timeout moved on every message heard): the same as cancel
     // and schedule, reusing the queue's node instead of freeing and allocating one.
-    auto node = queue_.extract(it->second);
+    auto node = queue_.extract(it->second.queued);
     node.key() = slot;
     node.mapped().fn = std::move(fn);
     queue_.insert(std::move(node));
-    it->second = slot;
+    it->second = Pending{slot, slot};
     return;
   }
   Name name{type, key};
   queue_.emplace(slot, Entry{name, std::move(fn)});
-  by_id_.emplace(std::move(name), slot);
+  by_id_.emplace(std::move(name), Pending{slot, slot});
+}
+
+bool EventManager::postpone(Turn at, EventType type, std::string_view key) {
+  auto it = by_id_.find(NameView{type, key});
+  if (it == by_id_.end()) {
+    return false;
+  }
+  const Slot slot{at, next_seq_++};
+  Pending& p = it->second;
+  if (slot < p.queued) {
+    // Earlier than the queue entry: move it now, or it would run late.
+    auto node = queue_.extract(p.queued);
+    node.key() = slot;
+    queue_.insert(std::move(node));
+    p.queued = slot;
+  }
+  p.due = slot;
+  return true;
 }
 
 void EventManager::scheduleCyclic(Turn first, Turn period, EventType type, const std::string& key,
@@ -68,7 +86,7 @@ bool EventManager::cancel(EventType type, const std::string& key) {
   if (it == by_id_.end()) {
     return false;
   }
-  queue_.erase(it->second);
+  queue_.erase(it->second.queued);
   by_id_.erase(it);
   return true;
 }
@@ -87,14 +105,23 @@ std::optional<Turn> EventManager::dueAt(EventType type, const std::string& key) 
   if (it == by_id_.end()) {
     return std::nullopt;
   }
-  return it->second.first;
+  return it->second.due.first;
 }
 
 int EventManager::runDue(Turn now) {
   int ran = 0;
   while (!queue_.empty() && queue_.begin()->first.first <= now) {
     auto node = queue_.extract(queue_.begin());
-    by_id_.erase(node.mapped().name);
+    const auto it = by_id_.find(node.mapped().name);
+    assert(it != by_id_.end());
+    if (it->second.due != node.key()) {
+      // Postponed: the entry moves to where it runs, among the events scheduled since.
+      node.key() = it->second.due;
+      it->second.queued = it->second.due;
+      queue_.insert(std::move(node));
+      continue;
+    }
+    by_id_.erase(it);
     node.mapped().fn();
     ++ran;
   }

@@ -42,6 +42,13 @@ class EventManager {
   /// Cancels the pending event (type, key). Returns whether there was one.
   bool cancel(EventType type, const std::string& key);
   void cancelAll();
+  /// Moves the pending event (type, key) to turn `at`, keeping its callback: the same as
+  /// scheduling that callback again (it takes the next sequence number, so it runs where a
+  /// schedule() would have put it), but a move to a later slot leaves the queue entry where
+  /// it is until it comes due and moves it only then. For a timeout that most calls push back
+  /// (the comms timeout, moved for every sender heard). Returns false, and takes no sequence
+  /// number, if no such event is pending.
+  bool postpone(Turn at, EventType type, std::string_view key);
   bool isScheduled(EventType type, const std::string& key) const;
   std::optional<Turn> dueAt(EventType type, const std::string& key) const;
   std::size_t size() const { return by_id_.size(); }
@@ -76,8 +83,14 @@ class EventManager {
     Name name;
     Callback fn;
   };
+  /// Where a pending event's queue entry is, and where it runs: later than `queued` after a
+  /// postpone(), until runDue() reaches `queued` and moves the entry.
+  struct Pending {
+    Slot queued;
+    Slot due;
+  };
   std::map<Slot, Entry> queue_;
-  std::unordered_map<Name, Slot, NameHash, NameEqual> by_id_;
+  std::unordered_map<Name, Pending, NameHash, NameEqual> by_id_;
   std::uint64_t next_seq_ = 0;
 };
 

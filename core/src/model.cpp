@@ -411,9 +411,16 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
   }
   a.location = location;
   // A sender heard several times in one turn needs its timeout moved only once.
-  if (inserted || a.last_heard != ctx_.now() ||
-      !events_.isScheduled(EventType::kCommsTimeout, id.value)) {
-    a.last_heard = ctx_.now();
+  // Moving it is a postpone(): the same order as scheduling it again, without moving the
+  // queue entry on every message heard.
+  const Turn now = ctx_.now();
+  if (inserted || a.last_heard != now) {
+    a.last_heard = now;
+    if (inserted ||
+        !events_.postpone(now + ctx_.timing.comms_timeout, EventType::kCommsTimeout, id.value)) {
+      scheduleCommsTimeout(a);
+    }
+  } else if (!events_.isScheduled(EventType::kCommsTimeout, id.value)) {
     scheduleCommsTimeout(a);
   }
   return a;

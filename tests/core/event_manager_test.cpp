@@ -2,6 +2,7 @@
 
 #include <doctest/doctest.h>
 
+#include <string>
 #include <vector>
 
 using namespace collbing::core;
@@ -41,6 +42,49 @@ TEST_CASE("scheduling the same type and key again replaces the pending event") {
   events.runDue(10);
   CHECK(first == 0);
   CHECK(second == 1);
+}
+
+TEST_CASE("a postponed event runs where scheduling it again would have put it") {
+  // The same events in two managers: one reschedules the comms timeout, the other postpones it.
+  std::vector<std::string> ran_again, ran_postponed;
+  EventManager again, postponed;
+  for (auto* run : {&ran_again, &ran_postponed}) {
+    EventManager& events = run == &ran_again ? again : postponed;
+    events.schedule(5, EventType::kCommsTimeout, "r2", [run] { run->push_back("r2"); });
+    events.schedule(8, EventType::kAward, "b", [run] { run->push_back("b"); });
+  }
+  again.schedule(8, EventType::kCommsTimeout, "r2", [&] { ran_again.push_back("r2"); });
+  CHECK(postponed.postpone(8, EventType::kCommsTimeout, "r2"));
+  for (auto* run : {&ran_again, &ran_postponed}) {
+    EventManager& events = run == &ran_again ? again : postponed;
+    events.schedule(8, EventType::kConfirmTimeout, "c", [run] { run->push_back("c"); });
+  }
+  CHECK(postponed.dueAt(EventType::kCommsTimeout, "r2") == 8);
+  CHECK(postponed.runDue(5) == 0);
+  CHECK(postponed.isScheduled(EventType::kCommsTimeout, "r2"));
+  CHECK(again.runDue(8) == 3);
+  CHECK(postponed.runDue(8) == 3);
+  CHECK(ran_again == std::vector<std::string>{"b", "r2", "c"});
+  CHECK(ran_postponed == ran_again);
+  CHECK(postponed.size() == 0);
+}
+
+TEST_CASE("postponing to an earlier turn moves the event at once, and a cancel still holds") {
+  EventManager events;
+  std::vector<Turn> at;
+  Turn now = 0;
+  events.schedule(9, EventType::kCommsTimeout, "r2", [&] { at.push_back(now); });
+  events.schedule(6, EventType::kCommsTimeout, "r3", [&] { at.push_back(-now); });
+  CHECK(events.postpone(3, EventType::kCommsTimeout, "r2"));
+  CHECK(events.postpone(12, EventType::kCommsTimeout, "r3"));
+  CHECK(events.cancel(EventType::kCommsTimeout, "r3"));
+  CHECK_FALSE(events.postpone(20, EventType::kCommsTimeout, "r3"));
+  CHECK_FALSE(events.postpone(20, EventType::kAward, "r2"));
+  for (now = 0; now <= 30; ++now) {
+    events.runDue(now);
+  }
+  CHECK(at == std::vector<Turn>{3});
+  CHECK(events.size() == 0);
 }
 
 TEST_CASE("a cyclic event repeats every period until it is cancelled") {
