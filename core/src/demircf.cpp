@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <spdlog/sinks/sink.h>
 
@@ -456,8 +457,10 @@ std::optional<TaskId> DEMiRCF::currentTask() const {
   return impl_->models.current;
 }
 
+// Queries read the models through the const look-up: the other one copies a task model out of
+// the shared initial snapshot, for a caller that may change it.
 std::optional<TaskState> DEMiRCF::taskState(const TaskId& id) const {
-  const TaskModel* t = impl_->models.find(id);
+  const TaskModel* t = std::as_const(impl_->models).find(id);
   return t == nullptr ? std::nullopt : std::optional(t->state);
 }
 
@@ -466,8 +469,13 @@ static TaskView viewOf(const TaskModel& t) {
 }
 
 std::optional<TaskView> DEMiRCF::task(const TaskId& id) const {
-  const TaskModel* t = impl_->models.find(id);
+  const TaskModel* t = std::as_const(impl_->models).find(id);
   return t == nullptr ? std::nullopt : std::optional(viewOf(*t));
+}
+
+AgentId DEMiRCF::executorOf(const TaskId& id) const {
+  const TaskModel* t = std::as_const(impl_->models).find(id);
+  return t == nullptr ? AgentId{} : t->executor;
 }
 
 std::vector<TaskView> DEMiRCF::tasks() const {

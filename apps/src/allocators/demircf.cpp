@@ -71,8 +71,7 @@ class DemircfAllocator final : public Allocator {
     return true;
   }
   std::string holderOf(const core::TaskId& task) const override {
-    const auto model = demircf_.task(task);
-    return model ? model->executor.value : std::string();
+    return demircf_.executorOf(task).value;
   }
 
  private:

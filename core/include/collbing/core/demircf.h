@@ -163,6 +163,9 @@ class DEMiRCF {
   std::optional<TaskId> currentTask() const;
   std::optional<TaskState> taskState(const TaskId& id) const;
   std::optional<TaskView> task(const TaskId& id) const;
+  /// task(id)->executor without copying the task: the executor or auctioneer this agent's
+  /// model names (empty if none, or if the task is unknown).
+  AgentId executorOf(const TaskId& id) const;
   /// Every task this agent knows, in id order.
   std::vector<TaskView> tasks() const;
   /// Every other agent this agent knows, in id order.
