@@ -68,6 +68,14 @@ Verdict SystemConsistencyMgr::check(const Message& m) {
   if (t == nullptr) {
     return Verdict::kConsistent;
   }
+  return check(m, *t);
+}
+
+Verdict SystemConsistencyMgr::check(const Message& m, TaskModel& model) {
+  if (m.type == MessageType::kMyLocation) {
+    return Verdict::kConsistent;
+  }
+  TaskModel* t = &model;
   // References, not copies: task models are never erased, and `m` outlives the check.
   const TaskId& id = t->task.id;
   const bool for_me = m.recipient.empty() || m.recipient == ctx_.self;

@@ -23,6 +23,8 @@ class SystemConsistencyMgr {
                        std::function<void(const TaskId&)> stop_execution);
 
   Verdict check(const Message& m);
+  /// The same, given the model of m.task that this agent holds (learn(m.task)'s).
+  Verdict check(const Message& m, TaskModel& t);
 
   /// True when this agent keeps a task it executes at `own_cost` against `other` at `cost`.
   bool ownExecutionWins(double own_cost, const AgentId& other, double cost) const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 namespace collbing::core::detail {
 
@@ -251,10 +252,17 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
 }
 
 bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) {
-  const AgentId& who = claim.who;
-  const double cost = claim.cost;
   TaskModel* t = find(id);
   assert(t != nullptr);
+  return apply(*t, event, claim);
+}
+
+bool ModelManager::apply(TaskModel& model, TaskEvent event, const Claim& claim) {
+  TaskModel* t = &model;
+  assert(std::as_const(*this).find(model.task.id) == t && "apply: not this agent's own model");
+  const TaskId& id = t->task.id;  // never changes: task models are never erased nor renamed
+  const AgentId& who = claim.who;
+  const double cost = claim.cost;
   const TaskState from = t->state;
   const auto to = transition(from, event);
   if (!to) {

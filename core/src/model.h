@@ -120,6 +120,9 @@ class ModelManager {
   /// `who` and `cost` record the executor or auctioneer for the Others* states.
   bool apply(const TaskId& id, TaskEvent event, const AgentId& who = {}, double cost = 0.0);
   bool apply(const TaskId& id, TaskEvent event, const Claim& claim);
+  /// The same for a model this agent holds (what the non-const find() or learn() returned, e.g.
+  /// the one a message was learned into), without looking its id up again.
+  bool apply(TaskModel& t, TaskEvent event, const Claim& claim = {});
   /// Calls f(const TaskModel&) for every task model, in id order: the shared ones this agent
   /// has not changed and its own. Read-only: states change through apply(), which keeps the
   /// indexes below.

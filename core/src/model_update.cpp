@@ -33,12 +33,12 @@ void ModelUpdateMgr::receive(const Message& m) {
   if (achieved_news && learned.created.empty() && !m.created.empty()) {
     learned.created = m.created;  // so this agent's bucket brigade relays them too
   }
-  if (consistency_.check(m) == Verdict::kInconsistent) {
+  if (consistency_.check(m, learned) == Verdict::kInconsistent) {
     CB_DEBUG(ctx_.log.modelupdate, "{} from '{}' about '{}' inconsistent: not applied",
              nameOf(m.type), m.sender.value, m.task.id.value);
     return;
   }
-  TaskModel& t = *models_.find(m.task.id);
+  TaskModel& t = learned;  // find(m.task.id): task models stay where they are
   switch (m.type) {
     case MessageType::kAuction:
       onAuction(m, t);
@@ -63,7 +63,7 @@ void ModelUpdateMgr::receive(const Message& m) {
       onAchieved(t);
       break;
     case MessageType::kCancelExec:
-      models_.apply(t.task.id, TaskEvent::kCancelExecReceived);
+      models_.apply(t, TaskEvent::kCancelExecReceived);
       break;
     case MessageType::kWarning:
       switch (m.warning) {
@@ -74,8 +74,7 @@ void ModelUpdateMgr::receive(const Message& m) {
           onExecution(m, t, m.subject);
           break;
         case WarningKind::kAuctionedBy:
-          if (models_.apply(t.task.id, TaskEvent::kAuctionReceived,
-                            Claim{m.subject, 0.0, m.claim_at})) {
+          if (models_.apply(t, TaskEvent::kAuctionReceived, Claim{m.subject, 0.0, m.claim_at})) {
             bidIfCapable(t);
           }
           break;
@@ -100,7 +99,7 @@ void ModelUpdateMgr::bidIfCapable(const TaskModel& t) {
 }
 
 void ModelUpdateMgr::onAuction(const Message& m, TaskModel& t) {
-  if (models_.apply(t.task.id, TaskEvent::kAuctionReceived, Claim{m.sender, m.cost, m.sent_at})) {
+  if (models_.apply(t, TaskEvent::kAuctionReceived, Claim{m.sender, m.cost, m.sent_at})) {
     bidIfCapable(t);
   }
 }
@@ -109,7 +108,7 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
   if (m.recipient != ctx_.self) {
     // Someone else won: the auction is still settling; keep the task off the free list.
     if (isFree(t.state)) {
-      models_.apply(t.task.id, TaskEvent::kAuctionReceived, Claim{m.sender, m.cost, m.sent_at});
+      models_.apply(t, TaskEvent::kAuctionReceived, Claim{m.sender, m.cost, m.sent_at});
     }
     return;
   }
@@ -123,7 +122,7 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
     // Won in another agent's auction while this agent's own auction for it is open: the own
     // auction ends (its bystanders free the task; this agent's Execution follows).
     auctions_.abandon(t.task.id, /*free_task=*/false);
-    models_.apply(t.task.id, TaskEvent::kAwardedToSelf);
+    models_.apply(t, TaskEvent::kAwardedToSelf);
   }
   Message confirm = ctx_.makeMessage(MessageType::kConfirm, &t.task);
   confirm.recipient = m.sender;
@@ -142,7 +141,7 @@ void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& 
     return;
   }
   const Turn claim_at = m.type == MessageType::kWarning ? m.claim_at : m.sent_at;
-  models_.apply(t.task.id, TaskEvent::kExecutionReceived,
+  models_.apply(t, TaskEvent::kExecutionReceived,
                 Claim{executor, m.cost, claim_at, m.estimated_achievement,
                       /*relayed=*/executor != m.sender});
 }
