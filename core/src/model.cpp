@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 namespace collbing::core::detail {
 
@@ -251,10 +252,17 @@ bool ModelManager::apply(const TaskId& id, TaskEvent event, const AgentId& who, 
 }
 
 bool ModelManager::apply(const TaskId& id, TaskEvent event, const Claim& claim) {
-  const AgentId& who = claim.who;
-  const double cost = claim.cost;
   TaskModel* t = find(id);
   assert(t != nullptr);
+  return apply(*t, event, claim);
+}
+
+bool ModelManager::apply(TaskModel& model, TaskEvent event, const Claim& claim) {
+  TaskModel* t = &model;
+  assert(std::as_const(*this).find(model.task.id) == t && "apply: not this agent's own model");
+  const TaskId& id = t->task.id;  // never changes: task models are never erased nor renamed
+  const AgentId& who = claim.who;
+  const double cost = claim.cost;
   const TaskState from = t->state;
   const auto to = transition(from, event);
   if (!to) {
@@ -411,9 +419,16 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
   }
   a.location = location;
   // A sender heard several times in one turn needs its timeout moved only once.
-  if (inserted || a.last_heard != ctx_.now() ||
-      !events_.isScheduled(EventType::kCommsTimeout, id.value)) {
-    a.last_heard = ctx_.now();
+  // Moving it is a postpone(): the same order as scheduling it again, without moving the
+  // queue entry on every message heard.
+  const Turn now = ctx_.now();
+  if (inserted || a.last_heard != now) {
+    a.last_heard = now;
+    if (inserted ||
+        !events_.postpone(now + ctx_.timing.comms_timeout, EventType::kCommsTimeout, id.value)) {
+      scheduleCommsTimeout(a);
+    }
+  } else if (!events_.isScheduled(EventType::kCommsTimeout, id.value)) {
     scheduleCommsTimeout(a);
   }
   return a;
