@@ -45,7 +45,7 @@ render::SceneDescription describe(const detail::Application& application) {
     d.kinds.push_back({k.name, k.letter, colourOf(k.rgb)});
   }
   for (const auto& t : a.agent_types) {
-    d.agent_types.push_back({t.name, colourOf(t.rgb)});
+    d.agent_types.push_back({t.legend, colourOf(t.rgb)});
   }
   d.progress = a.progress;
   d.cell = a.cell;
@@ -60,7 +60,22 @@ class OsMesaFrames final : public FrameRecorder {
         options_(options),
         application_(detail::makeApplication(scenario.application)),
         description_(describe(*application_)),
-        recorder_(std::move(renderer), options.dir) {}
+        recorder_(std::move(renderer), options.dir) {
+    for (const auto& t : application_->appearance().agent_types) {
+      type_names_.push_back(t.type);
+    }
+  }
+
+  /// The index in description_.agent_types of the agent type named `type` (0 for a type the
+  /// application's appearance does not list: drawn as its first).
+  std::uint8_t typeIndex(const std::string& type) const {
+    for (std::size_t i = 0; i < type_names_.size(); ++i) {
+      if (type_names_[i] == type) {
+        return static_cast<std::uint8_t>(i);
+      }
+    }
+    return 0;
+  }
 
   /// The snapshot of `sim` as a renderer sees it.
   render::Scene snapshot(const Simulation& sim) const {
@@ -87,7 +102,7 @@ class OsMesaFrames final : public FrameRecorder {
     for (const auto& r : sim.robots()) {
       render::SceneRobot sr;
       sr.name = r.name;
-      sr.type = static_cast<std::uint8_t>(r.type);
+      sr.type = typeIndex(r.type);
       sr.position = world.robotPosition(r.id);
       sr.heading = world.robotHeading(r.id);
       sr.radius = env.robots.radius;
@@ -149,6 +164,7 @@ class OsMesaFrames final : public FrameRecorder {
   FrameOptions options_;
   std::unique_ptr<detail::Application> application_;
   render::SceneDescription description_;  // the application's words and colours, every frame
+  std::vector<std::string> type_names_;   // by index of description_.agent_types
   render::FrameRecorder recorder_;
   int frames_ = 0;
   bool failed_ = false;

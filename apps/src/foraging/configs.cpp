@@ -29,27 +29,23 @@ constexpr std::string_view kEnvironment = R"xml(<?xml version="1.0" encoding="UT
 )xml";
 
 constexpr std::string_view kAgents = R"xml(<?xml version="1.0" encoding="UTF-8"?>
-<!-- Foraging team: six robots along the south wall; all have a Gripper (food), two also a
+<!-- Foraging team: six Collectors along the south wall; all have a Gripper (food), two also a
      HeavyGripper (ore). -->
 <agents>
   <timing auctionTimeout="25" bidTimeout="10" confirmTimeout="5" achievedTaskCycle="15"
           execMsgCycle="5" commsTimeout="10"/>
   <communication range="0" loss="0"/>
   <sensors sonarRays="16" sonarRange="3" blobFinderRange="3" prodReach="0.35"/>
-  <agent name="f1" type="SearcherAgent" x="1.5" y="1.0" heading="1.5708">
-    <capability name="Gripper"/><capability name="NestStatus"/></agent>
-  <agent name="f2" type="SearcherAgent" x="2.5" y="1.0" heading="1.5708">
-    <capability name="Gripper"/><capability name="NestStatus"/></agent>
-  <agent name="f3" type="SearcherAgent" x="3.5" y="1.0" heading="1.5708">
-    <capability name="Gripper"/><capability name="NestStatus"/></agent>
-  <agent name="f4" type="SearcherAgent" x="10.5" y="1.0" heading="1.5708">
-    <capability name="Gripper"/><capability name="NestStatus"/></agent>
-  <agent name="h1" type="SearcherAgent" x="11.5" y="1.0" heading="1.5708">
-    <capability name="Gripper"/><capability name="HeavyGripper"/>
-    <capability name="NestStatus"/></agent>
-  <agent name="h2" type="SearcherAgent" x="12.5" y="1.0" heading="1.5708">
-    <capability name="Gripper"/><capability name="HeavyGripper"/>
-    <capability name="NestStatus"/></agent>
+  <agentType name="Collector" capabilities="Sonar BlobFinder CBMovement CBCommunication
+                                            AgentStatus CBLocation Clock Gripper NestStatus"/>
+  <agent name="f1" type="Collector" x="1.5" y="1.0" heading="1.5708"/>
+  <agent name="f2" type="Collector" x="2.5" y="1.0" heading="1.5708"/>
+  <agent name="f3" type="Collector" x="3.5" y="1.0" heading="1.5708"/>
+  <agent name="f4" type="Collector" x="10.5" y="1.0" heading="1.5708"/>
+  <agent name="h1" type="Collector" x="11.5" y="1.0" heading="1.5708">
+    <capability name="HeavyGripper"/></agent>
+  <agent name="h2" type="Collector" x="12.5" y="1.0" heading="1.5708">
+    <capability name="HeavyGripper"/></agent>
 </agents>
 )xml";
 
@@ -58,6 +54,7 @@ constexpr std::string_view kCosts = R"xml(<?xml version="1.0" encoding="UTF-8"?>
   <cost-function type="DistanceViaNestCost">
     <task name="Carry-food"/>
     <task name="Carry-ore"/>
+    <task name="Return-food"/>
   </cost-function>
   <cost-function type="RandomCost">
     <task name="Find-food"/>
@@ -70,7 +67,10 @@ constexpr std::string_view kGoals = R"xml(<?xml version="1.0" encoding="UTF-8"?>
 <!-- GMoDS goal model of foraging. Survey (every robot, not auctioned) raises loadFood(n) and
      loadOre(n) once per item, creating one Find goal per item; finders raise foundX(object, x,
      y), creating a Carry goal. Collect-food precedes Carry-ore: ore is carried only once all
-     food is in the nest. -->
+     food is in the nest. A carrier that sees an item it believes delivered lying outside the nest
+     raises an event that makes a new goal to carry it back: misplacedFood (Carry-food) while
+     food is carried, misplacedOre (Carry-ore) or strayFood (Return-food, under Collect-ore:
+     Collect-food is achieved by then) while ore is. -->
 <goalModel name="Foraging" root="Forage">
   <goal name="Forage" type="and">
     <goal name="Survey" auctioned="false">
@@ -91,6 +91,10 @@ constexpr std::string_view kGoals = R"xml(<?xml version="1.0" encoding="UTF-8"?>
       <goal name="Carry-food">
         <parameter name="object" type="integer"/>
         <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        <trigger event="misplacedFood" target="Carry-food">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
       </goal>
     </goal>
     <goal name="Collect-ore" type="and">
@@ -104,6 +108,26 @@ constexpr std::string_view kGoals = R"xml(<?xml version="1.0" encoding="UTF-8"?>
       <goal name="Carry-ore">
         <parameter name="object" type="integer"/>
         <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        <trigger event="misplacedOre" target="Carry-ore">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
+        <trigger event="strayFood" target="Return-food">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
+      </goal>
+      <goal name="Return-food">
+        <parameter name="object" type="integer"/>
+        <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        <trigger event="strayFood" target="Return-food">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
+        <trigger event="misplacedOre" target="Carry-ore">
+          <parameter name="object" type="integer"/>
+          <parameter name="x" type="number"/><parameter name="y" type="number"/>
+        </trigger>
       </goal>
     </goal>
   </goal>
@@ -137,6 +161,7 @@ constexpr std::string_view kRoles = R"xml(<?xml version="1.0" encoding="UTF-8"?>
   <role name="Carrier" extends="Forager">
     <requires capability="Gripper"/>
     <achieves goal="Carry-food"/>
+    <achieves goal="Return-food"/>
   </role>
   <role name="HeavyCarrier" extends="Forager">
     <requires capability="HeavyGripper"/>

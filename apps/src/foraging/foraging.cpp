@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <optional>
 
 #include "application.h"
 #include "collbing/app/simulation.h"
@@ -28,13 +30,14 @@ using foraging::kOre;
 /// What a robot knows: the items of each kind in the scenario, how many of a kind the team has
 /// found (the Carry-X goals its allocator knows) and which items its goals are about (Carry-X by
 /// its object parameter), by kind (food 0, ore 1).
-class ForagingKnowledge final : public plans::MissionKnowledge {
+class ForagingKnowledge final : public foraging::ForagingKnowledge {
  public:
   ForagingKnowledge(const Scenario& scenario, std::function<const Allocator&()> allocator)
       : allocator_(std::move(allocator)) {
     for (const char* g : {"Carry-food", "Carry-ore"}) {
       carry_specs_.push_back(scenario.goals.find(g).value_or(static_cast<org::SpecId>(-1)));
     }
+    return_food_ = scenario.goals.find("Return-food");
     totals_ = {scenario.environment.count(kFood), scenario.environment.count(kOre)};
   }
   int total(physics::ObjectKind kind) const override {
@@ -47,10 +50,41 @@ class ForagingKnowledge final : public plans::MissionKnowledge {
     return kind.value < 2 && allocator_().knowsInstance(carry_specs_[kind.value], "object",
                                                         std::to_string(item.value));
   }
+  std::vector<Item> delivered() const override {
+    // object -> (kind, whether every Carry goal for it is achieved)
+    std::map<std::uint32_t, std::pair<physics::ObjectKind, bool>> items;
+    // Carry-food, Carry-ore, then Return-food (food).
+    std::vector<std::pair<org::SpecId, physics::ObjectKind>> specs = {{carry_specs_[0], kFood},
+                                                                      {carry_specs_[1], kOre}};
+    if (return_food_) {
+      specs.emplace_back(*return_food_, kFood);
+    }
+    for (const auto& [spec, kind] : specs) {
+      allocator_().forEachInstance(spec, [&](const org::InstanceGoal& g) {
+        const auto it = g.params.find("object");
+        const auto object =
+            it == g.params.end() ? std::nullopt : configio::parseInteger(it->second);
+        if (!object || *object < 0 || g.state == org::GoalState::kRemoved) {
+          return true;
+        }
+        auto [at, fresh] = items.try_emplace(static_cast<std::uint32_t>(*object), kind, true);
+        at->second.second = at->second.second && g.state == org::GoalState::kAchieved;
+        return true;
+      });
+    }
+    std::vector<Item> out;
+    for (const auto& [object, v] : items) {
+      if (v.second) {
+        out.push_back({object, v.first});
+      }
+    }
+    return out;
+  }
 
  private:
   std::function<const Allocator&()> allocator_;
   std::vector<org::SpecId> carry_specs_;
+  std::optional<org::SpecId> return_food_;  ///< A user's goal model may have none.
   std::array<int, 2> totals_{};
 };
 
@@ -119,10 +153,17 @@ class Foraging final : public Application {
   physics::EnvironmentVocabulary environmentVocabulary() const override {
     return {{"food", "ore"}, {{"nest", {}}}};
   }
-  /// Gripper holds food, HeavyGripper holds ore (a robot with both holds either); NestStatus
-  /// reports the nest.
-  caps::CapabilityVocabulary capabilityVocabulary() const override {
-    return {{{"Gripper", {kFood}}, {"HeavyGripper", {kOre}}}, {{"NestStatus", kNest}}};
+  /// The base capabilities, the two grippers (a robot with both holds either) and the nest's
+  /// status.
+  const caps::CapabilityRegistry& capabilities() const override {
+    static const caps::CapabilityRegistry r = [] {
+      caps::CapabilityRegistry reg = caps::CapabilityRegistry::base();
+      reg.addProd("Gripper", "a gripper holding food", {kFood});
+      reg.addProd("HeavyGripper", "a gripper holding ore", {kOre});
+      reg.addZoneStatus("NestStatus", "the nest's cells and items", kNest);
+      return reg;
+    }();
+    return r;
   }
   double objectPotential(const physics::World& world, physics::BlockId block) const override {
     return inNest(world, block) ? 0.0 : world.zone(kNest).distanceToRow(world.blockPosition(block));
@@ -204,7 +245,7 @@ class Foraging final : public Application {
   /// Food in Okabe-Ito orange, ore in blue; the robots (SearcherAgent with grippers) yellow.
   Appearance appearance() const override {
     return {{{"food", 'f', 0xE69F00}, {"ore", 'o', 0x0072B2}},
-            {{"forager", '?', 0xF0E442}},
+            {{"Collector", "collector", 0xF0E442}},
             "items delivered",
             "nest cell",
             "Foraging"};

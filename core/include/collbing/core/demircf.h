@@ -90,9 +90,10 @@ class DEMiRCF {
   };
 
   /// Refuses an invalid timing configuration in every build: throws std::invalid_argument
-  /// naming every violated constraint of validate(timing) (seed 3.2.3).
+  /// naming every violated constraint of validate(timing) (seed 3.2.3). `dptss`: bounds on the
+  /// rough schedule (none by default: the seed's).
   DEMiRCF(AgentId self, CapabilitySet capabilities, TimingConfig timing, Dependencies deps,
-          LogConfig log = {});
+          LogConfig log = {}, DptssConfig dptss = {});
   ~DEMiRCF();
   DEMiRCF(const DEMiRCF&) = delete;
   DEMiRCF& operator=(const DEMiRCF&) = delete;
@@ -163,6 +164,9 @@ class DEMiRCF {
   std::optional<TaskId> currentTask() const;
   std::optional<TaskState> taskState(const TaskId& id) const;
   std::optional<TaskView> task(const TaskId& id) const;
+  /// task(id)->executor without copying the task: the executor or auctioneer this agent's
+  /// model names (empty if none, or if the task is unknown).
+  AgentId executorOf(const TaskId& id) const;
   /// Every task this agent knows, in id order.
   std::vector<TaskView> tasks() const;
   /// Every other agent this agent knows, in id order.

@@ -43,7 +43,7 @@ struct PlanCapabilities {
   caps::Prod* prod = nullptr;
   caps::Clock* clock = nullptr;
   /// Every zone status the robot has, indexed by zone (the application's order,
-  /// CapabilityVocabulary::zone_statuses); null where it lacks one. An application's plans name
+  /// its capability registry's zone statuses); null where it lacks one. An application's plans name
   /// their zones by index (construction::kBuilding, foraging::kNest).
   std::vector<caps::StructureStatus*> zones;
 
