@@ -382,6 +382,7 @@ class DeliverPlan final : public Plan {
     pushes_ = 0;
     side_ = 0;
     cell_.reset();
+    gate_cell_taken_ = false;
     progress_turn_ = started_;
     best_stage_ = -1;
     best_remaining_ = 1e18;
@@ -1134,6 +1135,9 @@ class DeliverPlan final : public Plan {
   /// offset (the id modulo the layer's size: distinct for the blocks of a type when their ids
   /// run on, as in every generated scenario and the default one), the even offsets in a first
   /// row and the odd ones in a second row behind it, so that neighbours stand a metre apart.
+  /// The cell is taken once per carry: when carry() then switches lanes (a dead robot or a loose
+  /// block in front of that cell), the carrier waits in front of the new cell, instead of being
+  /// sent back to the blocked one the next turn and switching again, turn after turn.
   void waitAtGate() {
     waiting_ = true;
     const auto [first, end] = layer();
@@ -1141,9 +1145,11 @@ class DeliverPlan final : public Plan {
       nav_.drive(staging() + normal() * 1.7, env_.settings.cruise_speed, true);
       return;
     }
-    const int offset = static_cast<int>(block_id_ % static_cast<std::uint32_t>(end - first));
-    cell_ = first + offset;
-    nav_.drive(gateSpotOf(*cell_, offset % 2), env_.settings.cruise_speed, true);
+    if (!gate_cell_taken_ || *cell_ < first || *cell_ >= end) {
+      cell_ = first + static_cast<int>(block_id_ % static_cast<std::uint32_t>(end - first));
+      gate_cell_taken_ = true;
+    }
+    nav_.drive(gateSpotOf(*cell_, (*cell_ - first) % 2), env_.settings.cruise_speed, true);
   }
   /// The spacing (m) of the rows of gate spots: a robot holding its block is about a metre deep.
   static constexpr double kGateRowSpacing = 1.2;
@@ -1540,6 +1546,7 @@ class DeliverPlan final : public Plan {
   bool seen_ = false;
   int grab_attempts_ = 0;
   std::optional<int> cell_;
+  bool gate_cell_taken_ = false;  ///< waitAtGate() chose cell_ in this carry (see there).
   Vec2 lift_from_;
   Vec2 lift_dir_;
   Vec2 regrip_spot_;

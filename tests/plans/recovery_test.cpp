@@ -178,6 +178,28 @@ TEST_CASE("waiting for the gate does not count as no progress") {
   CHECK(rig.world.cellOfBlock(StructureKind::Building, b) == 2);
 }
 
+TEST_CASE("a carrier whose gate cell's lane is blocked waits in front of the lane it switched to") {
+  // Building cells at x = 4.0 .. 5.5; one A below three B's, so the B layer is cells 1 to 3.
+  // Block 0's offset picks cell 1, whose staging point a dead robot holds; cell 2's staging
+  // point is half a metre from it, so cell 3 is the clear lane. Until the gate opens the
+  // carrier waits 3 m in front of cell 3, not sent back to cell 1 every other turn.
+  Rig rig({7.0, 6.0});
+  rig.useProd({BlockType::B});
+  rig.knowledge.totals = {1, 3, 0};
+  const std::uint32_t b = rig.world.addBlock(BlockType::B, {8.5, 10.5});  // id 0, in its tower
+  const std::uint32_t dead = rig.world.addRobot({4.5, 9.2});
+  auto plan = startDeliver(rig, "Add-object-B", b, {8.5, 10.5});
+  CHECK(rig.run(*plan, 1500) == PlanStatus::kRunning);  // gate shut all along
+  CHECK(rig.prod.held() == physics::BlockId{b});
+  CHECK(std::abs(rig.pos().x - 5.5) < 0.1);
+  CHECK(std::abs(rig.pos().y - 7.5) < 0.35);
+
+  rig.world.addBlock(BlockType::A, {4.0, 10.5});  // the A layer is complete
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, b) == 3);
+  CHECK(dist(rig.world.robot(dead).pos, {4.5, 9.2}) < 1e-9);
+}
+
 TEST_CASE("four robots delivering to the building at once place all four blocks") {
   Rig rig({2.0, 2.0}, 31);
   rig.knowledge.totals = {4, 0, 0};
