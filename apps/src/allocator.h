@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
 #include <string_view>
@@ -44,6 +45,24 @@ inline bool hasInstance(const org::GoalTree& tree, org::SpecId spec, std::string
     return !found;
   });
   return found;
+}
+
+/// How many distinct values parameter `param` has among the instances of `spec` that `tree` ever
+/// created, whatever their state now (e.g. Push-object-A by object: the distinct A blocks found;
+/// two Push tasks for one block, made by searchers that did not hear of each other's, count
+/// once).
+inline std::size_t distinctValues(const org::GoalTree& tree, org::SpecId spec,
+                                  std::string_view param) {
+  std::set<std::string_view> values;
+  const std::string key(param);
+  tree.forEachOfSpec(spec, [&](const org::InstanceGoal& g) {
+    const auto it = g.params.find(key);
+    if (it != g.params.end()) {
+      values.insert(it->second);
+    }
+    return true;
+  });
+  return values.size();
 }
 
 /// Turns after which a robot may take again a task its plan reported unachievable. The world
@@ -157,6 +176,13 @@ class Allocator {
   /// How many instance goals of `spec` this robot's allocator knows (e.g. Push-object-A:
   /// blocks of type A found so far).
   virtual std::size_t instances(org::SpecId spec) const = 0;
+  /// How many distinct values `param` has among the instance goals of `spec` this robot's
+  /// allocator ever knew (e.g. Push-object-A by object: distinct A blocks found). By default,
+  /// from goalTree().
+  virtual std::size_t distinctInstances(org::SpecId spec, std::string_view param) const {
+    const org::GoalTree* tree = goalTree();
+    return tree != nullptr ? distinctValues(*tree, spec, param) : 0;
+  }
   /// Whether an instance goal of `spec` this robot's allocator knows (in any state but removed)
   /// has parameter `param` equal to `value` (e.g. Push-object-B with object 4: the team has a
   /// task for block 4, as far as this robot heard). By default, from goalTree().

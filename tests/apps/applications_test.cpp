@@ -2,11 +2,14 @@
 // the name, and the construction application's answers.
 #include <doctest/doctest.h>
 
+#include "allocator.h"
 #include "application.h"
 #include "collbing/app/applications.h"
 #include "collbing/app/construction/oracle.h"
 #include "collbing/app/scenario.h"
 #include "collbing/app/simulation.h"
+#include "collbing/organization/goal_tree.h"
+#include "collbing/plans/construction.h"
 
 using namespace collbing;
 using app::ApplicationRegistry;
@@ -119,4 +122,54 @@ TEST_CASE("the construction turn limit scales with blocks, arena and constructor
   REQUIRE(load.scenario);
   CHECK(app::detail::makeApplication("")->defaultMaxTurns(*load.scenario) == 20000);
   CHECK(app::defaultMaxTurns(*load.scenario) == 20000);
+}
+
+namespace {
+
+/// An allocator that is only a goal tree: what construction's knowledge reads.
+class TreeOnly final : public app::detail::Allocator {
+ public:
+  explicit TreeOnly(const org::GoalTree& tree) : tree_(tree) {}
+  void decide(core::Vec2, std::span<const app::detail::RadioMessage* const>) override {}
+  void raised(const core::TaskId&, const std::string&, const core::TaskParams&) override {}
+  void achieved(const core::TaskId&) override {}
+  void unachievable(const core::TaskId&) override {}
+  void failed(const std::optional<core::Task>&) override {}
+  void recovered() override {}
+  std::size_t instances(org::SpecId spec) const override { return tree_.count(spec); }
+  const org::GoalTree* goalTree() const override { return &tree_; }
+
+ private:
+  const org::GoalTree& tree_;
+};
+
+}  // namespace
+
+TEST_CASE(
+    "construction's found counts the distinct blocks of the Push tasks, not two tasks for one "
+    "block") {
+  // With a bounded radio range a searcher that never heard of block 3's Push task reports it
+  // again (kReportAgainTurns) with its own estimate: a second Push-object-A for block 3. Two
+  // A blocks are found, not three, so the searches go on for the default's third A.
+  const auto load = app::loadScenario(app::ScenarioFiles{});
+  REQUIRE(load.scenario);
+  org::GoalTree tree(load.scenario->goals, org::GoalTree::Options{true});
+  REQUIRE(tree.initialize().ok());
+  const auto setup = tree.findLabel("Load-scenario[1]");
+  REQUIRE(setup);
+  REQUIRE(tree.raise(*setup, "loadA", {{"n", "1"}}).ok());
+  REQUIRE(tree.achieve(*setup).ok());
+  const auto find = tree.findLabel("Find-object-A[1]");
+  REQUIRE(find);
+  for (const auto& [object, x] : {std::pair{"3", "1.000"}, {"3", "1.400"}, {"5", "7.000"}}) {
+    REQUIRE(tree.raise(*find, "foundA", {{"object", object}, {"x", x}, {"y", "2.000"}}).ok());
+  }
+  const TreeOnly allocator(tree);
+  const auto knowledge =
+      app::detail::makeApplication("construction")
+          ->knowledge(*load.scenario, [&]() -> const app::detail::Allocator& { return allocator; });
+  CHECK(allocator.instances(*load.scenario->goals.find("Push-object-A")) == 3);
+  CHECK(knowledge->found(construction::BlockType::A) == 2);
+  CHECK(knowledge->found(construction::BlockType::B) == 0);
+  CHECK(knowledge->total(construction::BlockType::A) == 3);
 }

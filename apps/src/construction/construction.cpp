@@ -44,8 +44,20 @@ class ConstructionKnowledge final : public plans::MissionKnowledge {
   int total(construction::BlockType type) const override {
     return totals_[static_cast<std::size_t>(type)];
   }
+  /// The distinct blocks of `type` that Push tasks are about, not the Push tasks: with a bounded
+  /// radio range a searcher that never heard of a block's Push task reports the block again
+  /// (FindObjectPlan, kReportAgainTurns), and the second task for it is no second block. Counted
+  /// again only when a Push task was created since (instances are never deleted and keep their
+  /// parameters), so the searchers' per-turn question stays cheap.
   int found(construction::BlockType type) const override {
-    return static_cast<int>(allocator_().instances(push_specs_[static_cast<std::size_t>(type)]));
+    const auto i = static_cast<std::size_t>(type);
+    const Allocator& a = allocator_();
+    const std::size_t n = a.instances(push_specs_[i]);
+    if (n != counted_[i]) {
+      counted_[i] = n;
+      distinct_[i] = static_cast<int>(a.distinctInstances(push_specs_[i], "object"));
+    }
+    return distinct_[i];
   }
   bool covered(construction::BlockType type, physics::BlockId block) const override {
     const auto i = static_cast<std::size_t>(type);
@@ -60,6 +72,8 @@ class ConstructionKnowledge final : public plans::MissionKnowledge {
   std::array<org::SpecId, 3> push_specs_{};  // Push-object-A/B/C spec ids (found(), covered())
   std::array<org::SpecId, 3> add_specs_{};   // Add-object-A/B/C spec ids (covered()); none for A
   std::array<int, 3> totals_{};              // blocks of each type in the scenario (total())
+  mutable std::array<std::size_t, 3> counted_{};  // Push instances when distinct_ was counted
+  mutable std::array<int, 3> distinct_{};         // distinct Push objects then (found())
 };
 
 class Construction final : public Application {

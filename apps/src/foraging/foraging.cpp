@@ -41,8 +41,21 @@ class ForagingKnowledge final : public plans::MissionKnowledge {
   int total(plans::BlockType kind) const override {
     return kind.value < 2 ? totals_[kind.value] : 0;
   }
+  /// The distinct items of `kind` Carry tasks are about (a searcher that never heard of an
+  /// item's task reports it again: construction's found()), counted again only when a Carry task
+  /// was created since.
   int found(plans::BlockType kind) const override {
-    return kind.value < 2 ? static_cast<int>(allocator_().instances(carry_specs_[kind.value])) : 0;
+    if (kind.value >= 2) {
+      return 0;
+    }
+    const Allocator& a = allocator_();
+    const std::size_t n = a.instances(carry_specs_[kind.value]);
+    if (n != counted_[kind.value]) {
+      counted_[kind.value] = n;
+      distinct_[kind.value] =
+          static_cast<int>(a.distinctInstances(carry_specs_[kind.value], "object"));
+    }
+    return distinct_[kind.value];
   }
   bool covered(plans::BlockType kind, physics::BlockId item) const override {
     return kind.value < 2 && allocator_().knowsInstance(carry_specs_[kind.value], "object",
@@ -53,6 +66,8 @@ class ForagingKnowledge final : public plans::MissionKnowledge {
   std::function<const Allocator&()> allocator_;
   std::vector<org::SpecId> carry_specs_;
   std::array<int, 2> totals_{};
+  mutable std::array<std::size_t, 2> counted_{};  // Carry instances when distinct_ was counted
+  mutable std::array<int, 2> distinct_{};         // distinct Carry objects then (found())
 };
 
 /// The item to the nest's cell 0, m: the foraging cost of Carry-X is the way to the item and
