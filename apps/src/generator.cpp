@@ -116,7 +116,7 @@ struct Builder {
 
   int totalBlocks() const { return blocks[0] + blocks[1] + blocks[2]; }
 
-  /// From the first B tower cell's centre to the last C tower cell's centre, along the row.
+  /// From the first C cell's centre to the last B cell's centre, along the row.
   double rowSpan() const {
     const double cell = env.zone(construction::kBuilding).cell_size;
     return cell * (std::max(1, blocks[2]) - 1) + 2.75 + cell * (totalBlocks() - 1) + 2.75 +
@@ -185,11 +185,6 @@ struct Builder {
     return true;
   }
 
-  /// B tower, building and C tower from x0 along +x, 2.75 m apart. The building's cells run
-  /// A's, then B's, then C's, so the C tower stands beside the C cells and the B tower beside
-  /// the A cells, the B cells a layer further on (docs/configs.md, "Row layout": with the C
-  /// tower at the A end every C block crossed the whole building from its tower; 60 robots,
-  /// central, seeds 1-3: 5490/8475/5536 turns that way, 5591/5582/5662 this way).
   void rowAt(double x0, double y) {
     const double cell = env.zone(construction::kBuilding).cell_size;
     const auto row = [&](ph::StructureDef& st, double x, int cells) {
@@ -199,9 +194,9 @@ struct Builder {
       st.cell_count = cells;
       return x + cell * (cells - 1);
     };
-    double x = row(env.zone(construction::kBTower), x0, std::max(1, blocks[1]));
+    double x = row(env.zone(construction::kCTower), x0, std::max(1, blocks[2]));
     x = row(env.zone(construction::kBuilding), x + 2.25 + 0.5, totalBlocks());
-    row(env.zone(construction::kCTower), x + 2.25 + 0.5, std::max(1, blocks[2]));
+    row(env.zone(construction::kBTower), x + 2.25 + 0.5, std::max(1, blocks[1]));
   }
 
   bool structures(core::Rng& rng) {

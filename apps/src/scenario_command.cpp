@@ -121,9 +121,8 @@ ExtraCommand addScenarioCommand(CLI::App& cli) {
                 "WIDTHxHEIGHT in m (default: 400 m² per 6 robots, square unless the row of "
                 "structures needs more width)");
   c->add_option("--layout", args->layout,
-                "row (B tower, building, C tower, 2.5 m from the north wall), middle (across the "
-                "arena's middle) or scattered (each structure at a random place, facing a random "
-                "side)");
+                "row (2.5 m from the north wall, the default's), middle (across the arena's "
+                "middle) or scattered (each structure at a random place, facing a random side)");
   c->add_option("--placement", args->placement,
                 "rows (robots in rows along the south wall, blocks above them) or random "
                 "(robots and blocks anywhere, with clearances)");

@@ -16,8 +16,7 @@ namespace collbing::app {
 
 /// Where the three structures (building, B tower, C tower) stand.
 enum class StructureLayout {
-  kRow,        ///< One row 2.5 m from the north wall: B tower, building, C tower (C tower by the C
-               ///< cells).
+  kRow,        ///< One row 2.5 m from the north wall, C tower, building, B tower (the default's).
   kMiddle,     ///< The same row across the middle of the arena: blocks lie on both sides of it.
   kScattered,  ///< Each structure on its own, at a random place, facing a random side.
 };
