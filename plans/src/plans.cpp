@@ -1368,6 +1368,7 @@ class DeliverPlan final : public Plan {
     }
     nav_.stop();
     cell_.reset();
+    gate_cell_taken_ = false;  // a new carry once it takes the block again
     side_ = 0;
     to(Phase::kSeek);  // the block where it was put down
     return PlanStatus::kRunning;
@@ -1481,6 +1482,7 @@ class DeliverPlan final : public Plan {
     last_held_ = *held;
     if (destination().occupant(*cell_)) {
       cell_.reset();  // taken meanwhile: back to staging for the next free cell
+      gate_cell_taken_ = false;
       to(Phase::kCarry);
       return PlanStatus::kRunning;
     }

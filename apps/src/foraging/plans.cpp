@@ -291,6 +291,7 @@ class CarryPlan final : public Plan {
     turns_ = 0;
     phase_ = "fetch";
     released_ = false;
+    patrol_turns_ = 0;
     lined_up_ = false;
     unseen_turns_ = 0;
     searching_ = false;
@@ -305,14 +306,15 @@ class CarryPlan final : public Plan {
     if (!valid_ || prod == nullptr || nest == nullptr || !prod->allows(physics::ObjectKind{K})) {
       return PlanStatus::kUnachievable;
     }
-    if (++turns_ > env_.settings.give_up_turns) {
-      halt();
-      return PlanStatus::kUnachievable;
-    }
     const Vec2 me = env_.caps.location->position();
     lookForMisplaced(*nest);
     if (released_) {
+      // Delivered: backing out and checking the nest never make the goal unachievable.
       return afterRelease(*nest, me);
+    }
+    if (++turns_ > env_.settings.give_up_turns) {
+      halt();
+      return PlanStatus::kUnachievable;
     }
     const auto held = prod->held();
     if (!held && inNest(*nest)) {
@@ -444,7 +446,7 @@ class CarryPlan final : public Plan {
     while (!patrol_.empty() && norm(sub(patrol_.front(), me)) < 0.3) {
       patrol_.erase(patrol_.begin());
     }
-    if (patrol_.empty()) {
+    if (patrol_.empty() || ++patrol_turns_ > kPatrolTurns) {
       env_.caps.movement->stop();
       return PlanStatus::kAchieved;
     }
@@ -569,6 +571,10 @@ class CarryPlan final : public Plan {
   /// Distance kept from the nest's open edge by a robot leaving or patrolling it, m.
   static constexpr double kFrontClearance = 0.6;
   static constexpr int kLeaveTurns = 40;
+  /// The pass along the nest after a delivery ends after this many turns (blocked by a crowd
+  /// or a failed robot): the item is delivered either way.
+  static constexpr int kPatrolTurns = 400;
+  int patrol_turns_ = 0;
   /// Turns next to where the item should be without the sonar seeing it before looking for it.
   static constexpr int kUnseenTurns = 20;
   int unseen_turns_ = 0;
