@@ -72,8 +72,9 @@ class ForagingKnowledge final : public foraging::ForagingKnowledge {
     if (return_food_) {
       specs.emplace_back(*return_food_, kFood);
     }
-    for (const auto& [spec, kind] : specs) {
-      allocator_().forEachInstance(spec, [&](const org::InstanceGoal& g) {
+    for (const auto& spec_kind : specs) {
+      const physics::ObjectKind kind = spec_kind.second;  // a lambda may not capture a binding
+      allocator_().forEachInstance(spec_kind.first, [&](const org::InstanceGoal& g) {
         const auto it = g.params.find("object");
         const auto object =
             it == g.params.end() ? std::nullopt : configio::parseInteger(it->second);
