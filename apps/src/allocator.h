@@ -155,14 +155,17 @@ class Allocator {
   /// The robot's plan raised `event(params)` while executing `task`.
   virtual void raised(const core::TaskId& task, const std::string& event,
                       const core::TaskParams& params) = 0;
-  /// The robot's plan raised `events`, in order, in one go. `record(k)` writes the trace record
-  /// of event k; it is called for each event before the allocator acts on that event (by
-  /// default: record(k), then raised() for each k in turn).
-  virtual void raisedAll(const core::TaskId& task, const org::EventList& events,
-                         const std::function<void(std::size_t)>& record) {
-    for (std::size_t k = 0; k < events.size(); ++k) {
+  /// The robot's plan raised the events of `runs`, in order, in one go. `record(k)` writes the
+  /// trace record of run k; it is called for each run before the allocator acts on its events
+  /// (by default: record(k), then raised() for each event of run k, for each k in turn).
+  virtual void raisedRuns(const core::TaskId& task, const org::EventRuns& runs,
+                          const std::function<void(std::size_t)>& record) {
+    for (std::size_t k = 0; k < runs.size(); ++k) {
       record(k);
-      raised(task, events[k].first, events[k].second);
+      const org::EventRun& r = runs[k];
+      for (int v = r.first; v <= r.last; ++v) {
+        raised(task, r.event, {{r.param, std::to_string(v)}});
+      }
     }
   }
   /// The robot's plan achieved `task` (its plan has ended).

@@ -267,13 +267,19 @@ void Robot::raise(std::string_view event, const core::TaskParams& params) {
   allocator_->raised(task_->id, std::string(event), params);
 }
 
-void Robot::raiseAll(const plans::GoalEventList& events) {
+void Robot::raiseRuns(const plans::GoalEventRuns& runs) {
   if (!task_) {
     return;
   }
-  // The trace records each event as raise() does, before the allocator acts on it.
-  allocator_->raisedAll(task_->id, events, [&](std::size_t k) {
-    events_.goalEvent(def_.name, *task_, events[k].first, events[k].second);
+  org::EventRuns list;
+  list.reserve(runs.size());
+  for (const plans::GoalEventRun& r : runs) {
+    list.push_back({r.event, r.param, r.first, r.last});
+  }
+  // The trace records each run (one record), before the allocator acts on its events.
+  allocator_->raisedRuns(task_->id, list, [&](std::size_t k) {
+    events_.goalEvents(def_.name, *task_, list[k].event, list[k].param, list[k].first,
+                       list[k].last);
   });
 }
 

@@ -40,6 +40,9 @@ class RobotEvents {
                           physics::BlockId block) = 0;
   virtual void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
                          const core::TaskParams& params) = 0;
+  /// A plan raised the run of events event(param = first..last) in one go (one record).
+  virtual void goalEvents(const std::string& robot, const core::Task& task, std::string_view event,
+                          std::string_view param, int first, int last) = 0;
   /// `robot` (world id `from`) broadcasts `m` (a core::Message or an allocator's own).
   virtual void send(const std::string& robot, physics::RobotId from, SharedMessage m) = 0;
   /// Called before the robot's capabilities read or change world state that another robot's
@@ -101,7 +104,7 @@ class Robot final : public org::ExecutionComponent,
   core::Turn estimate(const core::Task& task) override;
   // plans::GoalEvents
   void raise(std::string_view event, const core::TaskParams& params) override;
-  void raiseAll(const plans::GoalEventList& events) override;
+  void raiseRuns(const plans::GoalEventRuns& runs) override;
   // core::MessageOutput
   void broadcast(core::Message m) override;
   /// Sends an allocator's own message (one that is no core::Message).

@@ -51,6 +51,17 @@ void RobotChannel::goalEvent(const std::string& robot, const core::Task& task,
   });
 }
 
+void RobotChannel::goalEvents(const std::string& robot, const core::Task& task,
+                              std::string_view event, std::string_view param, int first, int last) {
+  if (!buffering()) {
+    sink_.goalEvents(robot, task, event, param, first, last);
+    return;
+  }
+  pending_.emplace_back(
+      [&robot, task, event = std::string(event), param = std::string(param), first,
+       last](ReportSink& s) { s.goalEvents(robot, task, event, param, first, last); });
+}
+
 void RobotChannel::send(const std::string& robot, physics::RobotId from, SharedMessage m) {
   if (!buffering()) {
     sink_.send(robot, from, std::move(m));

@@ -57,6 +57,8 @@ class RobotChannel final : public RobotEvents, public core::Observer {
   void blockEvent(const std::string& robot, std::string_view what, physics::BlockId block) override;
   void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
                  const core::TaskParams& params) override;
+  void goalEvents(const std::string& robot, const core::Task& task, std::string_view event,
+                  std::string_view param, int first, int last) override;
   void send(const std::string& robot, physics::RobotId from, SharedMessage m) override;
   void awaitWorld() override;
   // core::Observer (the simulation wants task-state changes only)

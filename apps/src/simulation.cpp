@@ -113,6 +113,10 @@ struct Simulation::Impl final : detail::ReportSink {
                  const core::TaskParams& params) override {
     record.goalEvent(robot, task, event, params);
   }
+  void goalEvents(const std::string& robot, const core::Task& task, std::string_view event,
+                  std::string_view param, int first, int last) override {
+    record.goalEvents(robot, task, event, param, first, last);
+  }
   void send(const std::string& robot, physics::RobotId from, detail::SharedMessage m) override {
     record.sent(robot, *m);
     radio.broadcast(from, std::move(m));

@@ -44,6 +44,18 @@ void TraceRecorder::goalEvent(const std::string& robot, const core::Task& task,
                                {"params", params}});
 }
 
+void TraceRecorder::goalEvents(const std::string& robot, const core::Task& task,
+                               std::string_view event, std::string_view param, int first,
+                               int last) {
+  trace_.write(world_.turn(), {{"type", "goal_events"},
+                               {"robot", robot},
+                               {"task", task.id.value},
+                               {"event", event},
+                               {"param", param},
+                               {"first", first},
+                               {"last", last}});
+}
+
 void TraceRecorder::sent(const std::string& robot, const core::Message& m) {
   std::array<Trace::Field, 6> fields = {
       Trace::Field{"type", "send"}, {"from", robot}, {"message", core::nameOf(m.type)},

@@ -36,6 +36,8 @@ class TraceRecorder {
   void blockEvent(const std::string& robot, std::string_view what, physics::BlockId block);
   void goalEvent(const std::string& robot, const core::Task& task, std::string_view event,
                  const core::TaskParams& params);
+  void goalEvents(const std::string& robot, const core::Task& task, std::string_view event,
+                  std::string_view param, int first, int last);
   void sent(const std::string& robot, const core::Message& m);
   void sent(const std::string& robot, const RadioMessage& m);
 

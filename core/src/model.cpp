@@ -212,8 +212,8 @@ bool ModelManager::shareCommon(std::shared_ptr<const CommonTasks> common) {
   }
   if (on_change_) {
     // learn() tells the hook of every task, in the order the tasks are given.
-    for (const Task& task : common_->tasks()) {
-      on_change_(*common_->base().find(task.id.value), TaskState::kAvailable);
+    for (std::size_t k : common_->base().given) {  // tasks() order, without a look-up each
+      on_change_(common_->base().models[k], TaskState::kAvailable);
     }
   }
   return true;
@@ -595,6 +595,10 @@ CommonTasks::CommonTasks(std::vector<Task> tasks) : tasks_(std::move(tasks)) {
     const bool fresh = base->index.emplace(base->models[k].task.id.value, k).second;
     assert(fresh && "CommonTasks: duplicate task id");
     (void)fresh;
+  }
+  base->given.reserve(tasks_.size());
+  for (const Task& task : tasks_) {
+    base->given.push_back(base->index.at(task.id.value));
   }
   base_ = std::move(base);
 }

@@ -85,6 +85,7 @@ struct TaskModel {
 struct TaskBase {
   std::vector<TaskModel> models;                            ///< In id order, all Available.
   std::unordered_map<std::string_view, std::size_t> index;  ///< Id -> position in models.
+  std::vector<std::size_t> given;  ///< Position in models of CommonTasks::tasks()[k].
   const TaskModel* find(std::string_view id) const {
     auto it = index.find(id);
     return it == index.end() ? nullptr : &models[it->second];

@@ -330,22 +330,56 @@ void ControlComponent::flush() {
 
 // --- Shared loads ----------------------------------------------------------------------------
 
+EventList expand(const EventRuns& runs) {
+  EventList out;
+  std::size_t n = 0;
+  for (const EventRun& r : runs) {
+    n += r.last >= r.first ? static_cast<std::size_t>(r.last - r.first) + 1 : 0;
+  }
+  out.reserve(n);
+  for (const EventRun& r : runs) {
+    for (int v = r.first; v <= r.last; ++v) {
+      out.push_back({r.event, {{r.param, std::to_string(v)}}});
+    }
+  }
+  return out;
+}
+
 std::shared_ptr<const SharedLoads::Load> SharedLoads::get(const GoalTree& origin, InstanceId from,
                                                           const EventList& events,
                                                           const RoleModel& roles) {
+  return find(
+      origin, from, [&](const Load& l) { return l.events == events; },
+      [&]() -> const EventList& { return events; }, std::nullopt, roles);
+}
+
+std::shared_ptr<const SharedLoads::Load> SharedLoads::get(const GoalTree& origin, InstanceId from,
+                                                          const EventRuns& runs,
+                                                          const RoleModel& roles) {
+  return find(
+      origin, from, [&](const Load& l) { return l.runs && *l.runs == runs; },
+      [&]() { return expand(runs); }, runs, roles);
+}
+
+template <class Matches, class Events>
+std::shared_ptr<const SharedLoads::Load> SharedLoads::find(const GoalTree& origin, InstanceId from,
+                                                           Matches&& matches, Events&& events,
+                                                           std::optional<EventRuns> runs,
+                                                           const RoleModel& roles) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& l : loads_) {
     if (l->from == from && l->origin.changes() == origin.changes() &&
-        l->origin.model().size() == origin.model().size() && l->events == events &&
+        l->origin.model().size() == origin.model().size() && matches(*l) &&
         GoalTree::sameState(l->origin, origin)) {
       return l->tasks ? l : nullptr;
     }
   }
-  auto l = std::make_shared<Load>(Load{origin, from, events, {}, {}, {}, {}, {}, {}});
+  auto l =
+      std::make_shared<Load>(Load{origin, from, events(), std::move(runs), {}, {}, {}, {}, {}, {}});
   loads_.push_back(l);  // also when it cannot be shared: not built again
   GoalTree t = origin;
   // The events, as ControlComponent::raiseEvent applies them (index() for the leaf index).
-  for (const auto& [event, params] : events) {
+  for (const auto& [event, params] : l->events) {
     const TreeChanges ch = t.raise(from, event, params);
     if (!ch.ok() || !ch.added.empty() || !ch.removed.empty()) {
       return nullptr;
@@ -430,30 +464,46 @@ bool ControlComponent::raiseEvent(const core::TaskId& from, const std::string& e
   return true;
 }
 
+std::optional<InstanceId> ControlComponent::mayShare(const core::TaskId& from,
+                                                     bool nonempty) const {
+  if (!loads_ || load_ || !nonempty || !pending_.empty() || !holds_.empty() || !notices_.empty() ||
+      in_callback_ != 0 || flushing_) {
+    return std::nullopt;
+  }
+  const auto i = instanceOf(from);
+  if (!i || tree_.model().goal(tree_.instance(*i).spec).auctioned) {
+    return std::nullopt;
+  }
+  return i;
+}
+
+bool ControlComponent::adoptLoad(std::shared_ptr<const SharedLoads::Load> load) {
+  if (!load) {
+    return false;
+  }
+  const bool clash = std::any_of(by_task_.begin(), by_task_.end(), [&](const auto& kv) {
+    return load->by_task.count(kv.first) != 0;
+  });
+  if (clash) {
+    return false;
+  }
+  // What raising them here would do: the same instances (all held back by precedes, so
+  // nothing for DEMiR-CF yet), indexed and common alike.
+  tree_.adopt(load->raised);
+  load_ = std::move(load);
+  return true;
+}
+
 bool ControlComponent::raiseEvents(const core::TaskId& from, const EventList& events,
                                    const std::function<void(std::size_t)>& before) {
-  if (loads_ && !load_ && !events.empty() && pending_.empty() && holds_.empty() &&
-      notices_.empty() && in_callback_ == 0 && !flushing_) {
-    const auto i = instanceOf(from);
-    if (i && !tree_.model().goal(tree_.instance(*i).spec).auctioned) {
-      if (auto load = loads_->get(tree_, *i, events, org_.roleModel())) {
-        const bool clash = std::any_of(by_task_.begin(), by_task_.end(), [&](const auto& kv) {
-          return load->by_task.count(kv.first) != 0;
-        });
-        if (!clash) {
-          // What raising them here would do: the same instances (all held back by precedes,
-          // so nothing for DEMiR-CF yet), indexed and common alike.
-          if (before) {
-            for (std::size_t k = 0; k < events.size(); ++k) {
-              before(k);
-            }
-          }
-          tree_.adopt(load->raised);
-          load_ = std::move(load);
-          return true;
-        }
+  if (const auto i = mayShare(from, !events.empty());
+      i && adoptLoad(loads_->get(tree_, *i, events, org_.roleModel()))) {
+    if (before) {
+      for (std::size_t k = 0; k < events.size(); ++k) {
+        before(k);
       }
     }
+    return true;
   }
   bool ok = true;
   for (std::size_t k = 0; k < events.size(); ++k) {
@@ -461,6 +511,32 @@ bool ControlComponent::raiseEvents(const core::TaskId& from, const EventList& ev
       before(k);
     }
     ok = raiseEvent(from, events[k].first, events[k].second) && ok;
+  }
+  return ok;
+}
+
+bool ControlComponent::raiseEvents(const core::TaskId& from, const EventRuns& runs,
+                                   const std::function<void(std::size_t)>& before) {
+  const bool any =
+      std::any_of(runs.begin(), runs.end(), [](const EventRun& r) { return r.last >= r.first; });
+  if (const auto i = mayShare(from, any);
+      i && adoptLoad(loads_->get(tree_, *i, runs, org_.roleModel()))) {
+    if (before) {
+      for (std::size_t k = 0; k < runs.size(); ++k) {
+        before(k);
+      }
+    }
+    return true;
+  }
+  bool ok = true;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    if (before) {
+      before(k);
+    }
+    const EventRun& r = runs[k];
+    for (int v = r.first; v <= r.last; ++v) {
+      ok = raiseEvent(from, r.event, {{r.param, std::to_string(v)}}) && ok;
+    }
   }
   return ok;
 }

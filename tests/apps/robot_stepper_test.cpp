@@ -22,6 +22,8 @@ class OrderSink final : public ReportSink {
   void blockEvent(const std::string&, std::string_view, physics::BlockId) override {}
   void goalEvent(const std::string&, const core::Task&, std::string_view,
                  const core::TaskParams&) override {}
+  void goalEvents(const std::string&, const core::Task&, std::string_view, std::string_view, int,
+                  int) override {}
   void send(const std::string&, physics::RobotId, SharedMessage) override {}
   void taskState(const core::AgentId&, const core::Task&, core::TaskState, core::TaskState,
                  core::Turn, std::string_view) override {}

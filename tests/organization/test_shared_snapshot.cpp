@@ -58,6 +58,11 @@ GoalTree loadedEagerly(const GoalModel& model) {
   return t;
 }
 
+/// loadEvents() as runs.
+EventRuns loadRuns() {
+  return {{"loadA", "n", 1, 3}, {"loadB", "n", 1, 1}, {"loadC", "n", 1, 1}};
+}
+
 bool sameChanges(const TreeChanges& a, const TreeChanges& b) {
   return a.added == b.added && a.removed == b.removed && a.created == b.created &&
          a.error == b.error;
@@ -193,6 +198,15 @@ struct Replica {
     CHECK(control.raiseEvents(id, loadEvents()));
     CHECK(control.achieved(id));
   }
+  /// The same by runs; returns the run indexes `before` was called with, in order.
+  std::vector<std::size_t> loadByRuns(const EventRuns& runs) {
+    REQUIRE(runner.started.size() == 1);
+    const core::TaskId id = runner.started.front().id;
+    std::vector<std::size_t> before;
+    CHECK(control.raiseEvents(id, runs, [&](std::size_t k) { before.push_back(k); }));
+    CHECK(control.achieved(id));
+    return before;
+  }
   std::vector<std::string> tasks() const {
     std::vector<std::string> out;
     for (const auto& v : demircf.tasks()) {
@@ -258,4 +272,58 @@ TEST_CASE("a replica whose tree is not the fresh one loads eagerly, not from the
   CHECK(loads->built() == 2);  // the second origin gets its own entry
   CHECK(GoalTree::sameState(other.control.goalTree(), eager.control.goalTree()));
   CHECK(other.tasks() == eager.tasks());
+}
+
+TEST_CASE("event runs expand to their events in order, an empty run to none") {
+  CHECK(expand(loadRuns()) == loadEvents());
+  CHECK(expand({{"loadA", "n", 1, 0}}).empty());
+  CHECK(expand({{"loadB", "n", 4, 5}}) ==
+        EventList{{"loadB", {{"n", "4"}}}, {"loadB", {{"n", "5"}}}});
+}
+
+TEST_CASE("replicas that load by runs share one snapshot and end where eager loading ends") {
+  const GoalModel g = goals();
+  const RoleModel r = roles();
+  auto loads = std::make_shared<SharedLoads>();
+  Replica eager("eager", g, r, nullptr);
+  Replica one("one", g, r, loads);
+  Replica two("two", g, r, loads);
+  eager.load();
+  CHECK(one.loadByRuns(loadRuns()) == std::vector<std::size_t>{0, 1, 2});
+  CHECK(two.loadByRuns(loadRuns()) == std::vector<std::size_t>{0, 1, 2});
+  CHECK(loads->built() == 1);
+  CHECK(GoalTree::sameState(one.control.goalTree(), eager.control.goalTree()));
+  CHECK(GoalTree::sameState(two.control.goalTree(), eager.control.goalTree()));
+  CHECK(one.control.goalTree().ownInstances() == 0);
+  CHECK(one.tasks() == eager.tasks());
+  CHECK(two.tasks() == eager.tasks());
+  CHECK(one.control.problems().empty());
+}
+
+TEST_CASE("a replica without shared loads raises the events of runs one by one, as a list") {
+  const GoalModel g = goals();
+  const RoleModel r = roles();
+  Replica by_list("list", g, r, nullptr);
+  Replica by_runs("runs", g, r, nullptr);
+  by_list.load();
+  CHECK(by_runs.loadByRuns(loadRuns()) == std::vector<std::size_t>{0, 1, 2});
+  CHECK(GoalTree::sameState(by_runs.control.goalTree(), by_list.control.goalTree()));
+  CHECK(by_runs.control.goalTree().ownInstances() == by_list.control.goalTree().ownInstances());
+  CHECK(by_runs.tasks() == by_list.tasks());
+}
+
+TEST_CASE("a load asked for by runs is not taken for other runs") {
+  const GoalModel g = goals();
+  const RoleModel r = roles();
+  auto loads = std::make_shared<SharedLoads>();
+  Replica one("one", g, r, loads);
+  Replica fewer("fewer", g, r, loads);
+  Replica eager("eager", g, r, nullptr);
+  one.loadByRuns(loadRuns());
+  const EventRuns two_a{{"loadA", "n", 1, 2}, {"loadB", "n", 1, 1}, {"loadC", "n", 1, 1}};
+  fewer.loadByRuns(two_a);
+  eager.loadByRuns(two_a);
+  CHECK(loads->built() == 2);
+  CHECK(GoalTree::sameState(fewer.control.goalTree(), eager.control.goalTree()));
+  CHECK(fewer.tasks() == eager.tasks());
 }

@@ -44,9 +44,9 @@ class DemircfAllocator final : public Allocator {
               const core::TaskParams& params) override {
     control_.raiseEvent(task, event, params);
   }
-  void raisedAll(const core::TaskId& task, const org::EventList& events,
-                 const std::function<void(std::size_t)>& record) override {
-    control_.raiseEvents(task, events, record);
+  void raisedRuns(const core::TaskId& task, const org::EventRuns& runs,
+                  const std::function<void(std::size_t)>& record) override {
+    control_.raiseEvents(task, runs, record);
   }
   void achieved(const core::TaskId& task) override { control_.achieved(task); }
   void unachievable(const core::TaskId& task) override {

@@ -40,14 +40,11 @@ class LoadScenarioPlan final : public Plan {
   void start(const core::Task&, const PlanArgs&) override { done_ = false; }
   PlanStatus tick() override {
     if (!done_) {
-      GoalEventList events;
+      GoalEventRuns runs;
       for (BlockType t : {BlockType::A, BlockType::B, BlockType::C}) {
-        const std::string event = std::string("load") + letter(t);
-        for (int n = 1; n <= env_.knowledge->total(t); ++n) {
-          events.push_back({event, {{"n", std::to_string(n)}}});
-        }
+        runs.push_back({std::string("load") + letter(t), "n", 1, env_.knowledge->total(t)});
       }
-      env_.events->raiseAll(events);  // in one go: every replica raises the same list
+      env_.events->raiseRuns(runs);  // in one go: every replica raises the same runs
       done_ = true;
     }
     return PlanStatus::kAchieved;

@@ -53,6 +53,21 @@ class ExecutionComponent {
 /// Goal events raised in one go: (event, parameters), in order.
 using EventList = std::vector<std::pair<std::string, Params>>;
 
+/// A run of goal events with one parameter counting up: event(param = first),
+/// event(param = first + 1), ..., event(param = last); none when last < first. Load-scenario's
+/// loadA(n = 1..N) is one run: a replica hands on three runs instead of one event per block.
+struct EventRun {
+  std::string event;
+  std::string param;
+  int first = 1;
+  int last = 0;
+  bool operator==(const EventRun&) const = default;
+};
+using EventRuns = std::vector<EventRun>;
+
+/// The events of `runs`, one by one, in order.
+EventList expand(const EventRuns& runs);
+
 /// The initial snapshots the replicas of one run share (docs/performance.md, "Loading and
 /// memory per robot"). A goal every robot executes (Load-scenario) raises the same events in
 /// every replica's initial tree, so every replica computes the same instances: the first to
@@ -69,10 +84,19 @@ class SharedLoads {
   /// change more than they do in a fresh tree): the replica then raises them itself.
   std::shared_ptr<const Load> get(const GoalTree& origin, InstanceId from, const EventList& events,
                                   const RoleModel& roles);
+  /// The same for the events of `runs` (matched by the runs: O(runs), not O(events), per call).
+  std::shared_ptr<const Load> get(const GoalTree& origin, InstanceId from, const EventRuns& runs,
+                                  const RoleModel& roles);
   /// How many loads were built (for tests).
   std::size_t built() const;
 
  private:
+  /// Under the mutex: the load whose origin and events `matches` accepts, else a new one built
+  /// from `events` (made only then).
+  template <class Matches, class Events>
+  std::shared_ptr<const Load> find(const GoalTree& origin, InstanceId from, Matches&& matches,
+                                   Events&& events, std::optional<EventRuns> runs,
+                                   const RoleModel& roles);
   mutable std::mutex mutex_;
   std::vector<std::shared_ptr<const Load>> loads_;
 };
@@ -81,6 +105,7 @@ struct SharedLoads::Load {
   GoalTree origin;  ///< The tree the events were raised in.
   InstanceId from = 0;
   EventList events;
+  std::optional<EventRuns> runs;                   ///< When it was asked for by runs.
   GoalTree::Snapshot raised;                       ///< After the events.
   GoalTree::Snapshot achieved;                     ///< After the events and `from`'s achievement.
   std::map<core::TaskId, InstanceId> by_task;      ///< The leaves the events created, by task id.
@@ -130,6 +155,11 @@ class ControlComponent final : public core::Agent {
   /// `before(k)`, when given, is called before event k is raised (for a shared load: for
   /// every k first, since the shared events change nothing DEMiR-CF sees).
   bool raiseEvents(const core::TaskId& from, const EventList& events,
+                   const std::function<void(std::size_t)>& before = {});
+  /// raiseEvents for the events of `runs`, in order; `before(k)` is called before the events of
+  /// run k (for a shared load: for every k first). A shared load is found by the runs, so a
+  /// replica's cost does not grow with the events.
+  bool raiseEvents(const core::TaskId& from, const EventRuns& runs,
                    const std::function<void(std::size_t)>& before = {});
   /// A plan achieved `id`: ACHIEVED in the local tree, then DEMiRCF::taskAchieved.
   bool achieved(const core::TaskId& id);
@@ -210,6 +240,11 @@ class ControlComponent final : public core::Agent {
   /// The shared achievement of the load's goal, when this replica still holds the load's tree
   /// exactly and nothing waits: true when done.
   bool achieveShared(const core::TaskId& id);
+  /// Whether this replica may take a shared load for events raised by `from` now (a fresh
+  /// tree, nothing waiting); its instance when it may.
+  std::optional<InstanceId> mayShare(const core::TaskId& from, bool nonempty) const;
+  /// Takes `load` unless it is null or clashes with a task this replica indexed already.
+  bool adoptLoad(std::shared_ptr<const SharedLoads::Load> load);
 
   core::AgentId self_;
   GoalTree tree_;

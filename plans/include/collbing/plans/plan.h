@@ -70,19 +70,29 @@ class MissionKnowledge {
   virtual bool covered(caps::ObjectKind kind, caps::BlockId object) const = 0;
 };
 
-/// Goal events raised in one go: (event, parameters), in order.
-using GoalEventList = std::vector<std::pair<std::string, core::TaskParams>>;
+/// A run of goal events with one parameter counting up, raised in one go: event(param = first),
+/// event(param = first + 1), ..., event(param = last); none when last < first.
+struct GoalEventRun {
+  std::string event;
+  std::string param;
+  int first = 1;
+  int last = 0;
+};
+using GoalEventRuns = std::vector<GoalEventRun>;
 
 /// Where plans raise goal events (foundA, adjacentB, loadA, ...) for the task they execute.
 class GoalEvents {
  public:
   virtual ~GoalEvents() = default;
   virtual void raise(std::string_view event, const core::TaskParams& params) = 0;
-  /// raise() for each of `events`, in order; a robot may hand them on in one go (every
-  /// replica that raises the same list shares what it creates: docs/performance.md).
-  virtual void raiseAll(const GoalEventList& events) {
-    for (const auto& [event, params] : events) {
-      raise(event, params);
+  /// raise() for each event of `runs`, in order; a robot may hand them on in one go, without
+  /// making each event (every replica that raises the same runs shares what they create, and
+  /// the trace holds one record per run: docs/performance.md).
+  virtual void raiseRuns(const GoalEventRuns& runs) {
+    for (const GoalEventRun& r : runs) {
+      for (int v = r.first; v <= r.last; ++v) {
+        raise(r.event, {{r.param, std::to_string(v)}});
+      }
     }
   }
 };
