@@ -6,7 +6,7 @@ bin=$1 dir=$2
 rm -rf "$dir" && mkdir -p "$dir"
 "$bin" run --max-turns 1200 --loss 0.3 --fail b1@300 --trace "$dir/trace.jsonl" \
   --log-dir "$dir/logs" >/dev/null || true
-for type in start send lost task_state plan_start plan_stop grab drop goal_event fail incomplete; do
+for type in start send lost task_state plan_start plan_stop grab drop goal_event goal_events fail incomplete; do
   grep -q "\"type\":\"$type\"" "$dir/trace.jsonl" || { echo "no '$type' record in the trace"; exit 1; }
 done
 head -1 "$dir/trace.jsonl" | grep -q '^{"turn":0,' || { echo "records must start with the turn"; exit 1; }
