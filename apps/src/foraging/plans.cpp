@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -195,8 +196,12 @@ class SurveyPlan final : public Plan {
 // -------------------------------------------------------------------------------------------
 /// Find-X(n): sweeps strip n of N of the search area (N the items of kind X) in lanes, looks at
 /// every item its sonar sees with the blob finder, and raises foundX(object, x, y) for an item
-/// of kind X nobody has identified yet. Achieved once its strip is swept (every strip swept, every
-/// item has been in sight), or earlier once the team has found every item of kind X.
+/// of kind X nobody has identified yet. An item of kind X someone identified before but that no
+/// Carry goal this robot knows of is about (MissionKnowledge::covered) was reported by a robot
+/// that failed at once, or the report was lost: still uncovered kReportAgainTurns after this
+/// plan first saw it, it is reported again, where it was last seen. Achieved once its strip is
+/// swept (every strip swept, every item has been in sight) and no such report is pending, or
+/// earlier once the team has found every item of kind X.
 template <std::uint8_t K>
 class FindPlan final : public Plan {
  public:
@@ -216,6 +221,7 @@ class FindPlan final : public Plan {
       waypoints_.push_back({x, up ? y_high : y_low});
     }
     next_ = 0;
+    unreported_.clear();
     drive_.reset();
   }
   PlanStatus tick() override {
@@ -225,11 +231,14 @@ class FindPlan final : public Plan {
     }
     look();
     const Vec2 me = env_.caps.location->position();
-    if (norm(sub(waypoints_[next_], me)) < 0.3) {
-      if (++next_ == waypoints_.size()) {
-        env_.caps.movement->stop();
-        return PlanStatus::kAchieved;  // the strip is swept: what lies in it has been seen
-      }
+    if (next_ < waypoints_.size() && norm(sub(waypoints_[next_], me)) < 0.3) {
+      ++next_;
+    }
+    if (next_ == waypoints_.size()) {
+      // The strip is swept: what lies in it has been seen. An item waiting to be reported
+      // again keeps the plan (standing still) until it is reported or heard of.
+      env_.caps.movement->stop();
+      return unreported_.empty() ? PlanStatus::kAchieved : PlanStatus::kRunning;
     }
     drive_.drive(me, waypoints_[next_], env_.settings.cruise_speed);
     return PlanStatus::kRunning;
@@ -246,6 +255,7 @@ class FindPlan final : public Plan {
     if (env_.caps.sonar == nullptr || env_.caps.blob_finder == nullptr) {
       return;
     }
+    const core::Turn now = env_.caps.clock != nullptr ? env_.caps.clock->turns() : 0;
     const double half = 0.5 * env_.settings.block_size;
     for (const auto& r : env_.caps.sonar->scan()) {
       if (r.kind != physics::HitKind::Block) {
@@ -255,19 +265,48 @@ class FindPlan final : public Plan {
       const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
       const Vec2 centre = add(r.point, scale(dir, half));
       const auto seen = env_.caps.blob_finder->identify(centre, kind());
-      if (seen && seen->newly_identified) {
-        env_.events->raise(std::string("found") + eventName(kind()),
-                           {{"object", std::to_string(seen->block.value)},
-                            {"x", configio::formatNumber(centre.x)},
-                            {"y", configio::formatNumber(centre.y)}});
+      if (!seen || seen->type != kind()) {
+        continue;
+      }
+      if (seen->newly_identified) {
+        report(seen->block.value, centre);
+      } else if (!env_.knowledge->covered(kind(), seen->block)) {
+        // Identified before, and no Carry goal this robot knows of is about it: watched.
+        const auto [it, fresh] = unreported_.try_emplace(seen->block.value, Sighting{centre, now});
+        it->second.at = centre;
+      }
+    }
+    for (auto it = unreported_.begin(); it != unreported_.end();) {
+      if (env_.knowledge->covered(kind(), caps::BlockId{it->first})) {
+        it = unreported_.erase(it);
+      } else if (now - it->second.since >= kReportAgainTurns) {
+        report(it->first, it->second.at);
+        it = unreported_.erase(it);
+      } else {
+        ++it;
       }
     }
   }
+  void report(std::uint32_t object, Vec2 at) {
+    env_.events->raise(std::string("found") + eventName(kind()),
+                       {{"object", std::to_string(object)},
+                        {"x", configio::formatNumber(at.x)},
+                        {"y", configio::formatNumber(at.y)}});
+  }
+  struct Sighting {
+    Vec2 at;           ///< Where it was last seen.
+    core::Turn since;  ///< When this plan first saw it uncovered.
+  };
+  /// Turns an item identified before stays uncovered, as far as this robot heard, before it
+  /// reports it again: long enough for a Carry goal raised elsewhere to reach it through a lossy
+  /// radio, short enough for a strip's sweep.
+  static constexpr core::Turn kReportAgainTurns = 200;
 
   const PlanEnv& env_;
   Driver drive_;
   std::vector<Vec2> waypoints_;
   std::size_t next_ = 0;
+  std::map<std::uint32_t, Sighting> unreported_;  ///< Identified before, uncovered: watched.
 };
 
 // -------------------------------------------------------------------------------------------
