@@ -118,3 +118,88 @@ TEST_CASE("carry-ore reports a delivered food item out of the nest as stray, for
   CHECK(rig.events.events[0].name == "strayFood");
   CHECK(rig.events.events[0].params.at("object") == std::to_string(food));
 }
+
+namespace {
+
+std::unique_ptr<Plan> startFind(Rig& rig, const std::string& goal) {
+  auto plan = app::foraging::planRegistry().make(goal, rig.env);
+  REQUIRE(plan != nullptr);
+  plan->start(task(goal, {{"n", "1"}}));
+  return plan;
+}
+
+}  // namespace
+
+TEST_CASE("find-food reports again, 200 turns on, an item identified before that no goal covers") {
+  Rig rig({2.0, 2.0});
+  rig.knowledge.totals = {1, 0, 0};
+  rig.world.addBlock(BlockType::B, {10.0, 7.0});  // ore, so that the food's id is not 0
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {3.5, 4.0});
+  rig.world.block(food).identified = true;  // its finder failed, or its report was lost
+  auto plan = startFind(rig, "Find-food");
+  core::Turn first_seen = -1;
+  rig.run(*plan, kLongEnough, [&] {
+    if (first_seen < 0 && rig.blob_finder.calls > 0) {
+      first_seen = rig.world.turn();
+    }
+    return !rig.events.events.empty();
+  });
+  REQUIRE(rig.events.events.size() == 1);
+  const RaisedEvent& e = rig.events.events[0];
+  CHECK(e.name == "foundFood");
+  CHECK(e.params.at("object") == std::to_string(food));
+  CHECK(e.turn - first_seen >= 200);
+  CHECK(std::abs(std::stod(e.params.at("x")) - 3.5) < 0.3);
+  CHECK(std::abs(std::stod(e.params.at("y")) - 4.0) < 0.3);
+  // Reported once: the rest of the sweep raises nothing more.
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.events.events.size() == 1);
+}
+
+TEST_CASE("find-food does not report again an identified item a goal it knows of covers") {
+  Rig rig({2.0, 2.0});
+  rig.knowledge.totals = {1, 0, 0};
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {3.5, 4.0});
+  rig.world.block(food).identified = true;
+  rig.knowledge.covered_blocks = {food};
+  auto plan = startFind(rig, "Find-food");
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.events.events.empty());
+}
+
+TEST_CASE(
+    "carry-food looks round where its item was seen and fetches it from where it was shoved") {
+  Rig rig({6.0, 2.0});
+  rig.useProd({BlockType::A});
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {8.5, 6.5});
+  // Seen at (3, 3), 6.8 m away: out of sonar range there and on a pass along the nest.
+  auto plan = startCarry(rig, "Carry-food", food, {3.0, 3.0});
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, food) == 0);
+  CHECK(rig.events.events.empty());
+}
+
+TEST_CASE("carry-food finds an item shoved far from both the nest and where it was seen") {
+  Rig rig({2.0, 6.0});
+  rig.useProd({BlockType::A});
+  // 7.6 m from where it was seen and 9 m from the nest's open side: only the sweep of the
+  // arena's lanes passes within sonar range of it.
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {10.5, 1.5});
+  auto plan = startCarry(rig, "Carry-food", food, {3.0, 3.0});
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kAchieved);
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, food) == 0);
+}
+
+TEST_CASE("carry-food whose item is nowhere to be found is unachievable once its search ends") {
+  Rig rig({6.0, 2.0});
+  rig.useProd({BlockType::A});
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {100.0, 100.0});  // gone
+  auto plan = startCarry(rig, "Carry-food", food, {3.0, 3.0});
+  CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kUnachievable);
+  // Bounded: the search runs at most 2,500 turns (the give-up clock stops during it).
+  CHECK(rig.turns_run < 2500 + 400);
+  CHECK(rig.turns_run > 600);  // it did look: rings, the nest's side and the lanes
+  CHECK_FALSE(rig.prod.held().has_value());
+  CHECK(rig.me().vel.x == 0.0);
+  CHECK(rig.me().vel.y == 0.0);
+}

@@ -334,6 +334,8 @@ class CarryPlan final : public Plan {
     lined_up_ = false;
     unseen_turns_ = 0;
     searching_ = false;
+    search_turns_ = 0;
+    waypoint_turns_ = 0;
     leave_turns_ = 0;
     patrol_.clear();
     reported_.clear();
@@ -351,7 +353,9 @@ class CarryPlan final : public Plan {
       // Delivered: backing out and checking the nest never make the goal unachievable.
       return afterRelease(*nest, me);
     }
-    if (++turns_ > env_.settings.give_up_turns) {
+    // The give-up clock stops while the plan looks for its item (that search is bounded by
+    // kSearchTurns of its own).
+    if (!searching_ && ++turns_ > env_.settings.give_up_turns) {
       halt();
       return PlanStatus::kUnachievable;
     }
@@ -374,27 +378,34 @@ class CarryPlan final : public Plan {
       const double stand = env_.settings.robot_radius + 0.5 * env_.settings.block_size + 0.02;
       const Vec2 from_item = sub(me, item_);
       const double d = norm(from_item);
-      // Not where it was seen: shoved away by someone. Look for it along the nest's open side,
-      // where the traffic is (it may lie among the nest's items in a cell not its own, or just
-      // outside), then give up so that the goal is auctioned again.
+      // Not where it was seen: shoved away by someone. Look for it by sonar (searchRoute: round
+      // where it was last seen, along the nest's open side, then over the arena); once the sonar
+      // sees it again, fetch it from there. A search that ends (or runs kSearchTurns in all)
+      // without finding it makes the goal unachievable, so that it is auctioned again.
       unseen_turns_ = seen || d > stand + 0.6 ? 0 : unseen_turns_ + 1;
       if (searching_ && seen) {
         searching_ = false;
         patrol_.clear();
+        drive_.reset();
       }
       if (!searching_ && unseen_turns_ > kUnseenTurns) {
         searching_ = true;
-        patrol_ = frontPass(*nest, me);
+        patrol_ = searchRoute(*nest, me);
+        waypoint_turns_ = 0;
+        drive_.reset();
       }
       if (searching_) {
         phase_ = "look";
-        while (!patrol_.empty() && norm(sub(patrol_.front(), me)) < 0.3) {
+        while (!patrol_.empty() &&
+               (norm(sub(patrol_.front(), me)) < 0.3 || waypoint_turns_ > kWaypointTurns)) {
           patrol_.erase(patrol_.begin());
+          waypoint_turns_ = 0;
         }
-        if (patrol_.empty()) {
+        if (patrol_.empty() || ++search_turns_ > kSearchTurns) {
           halt();
           return PlanStatus::kUnachievable;
         }
+        ++waypoint_turns_;
         drive_.drive(me, patrol_.front(), env_.settings.cruise_speed);
         return PlanStatus::kRunning;
       }
@@ -500,6 +511,61 @@ class CarryPlan final : public Plan {
     const double u_end = (g.cell_count - 1) * g.cell_size;
     const bool low_first = rowCoordinates(g, me).x < 0.5 * u_end;
     return {fromRow(g, low_first ? 0.0 : u_end, front), fromRow(g, low_first ? u_end : 0.0, front)};
+  }
+  /// Where to look for an item that is not where it was seen (item_; the robot stood there, so
+  /// its sonar has seen 3 m round it), in order: a pass along the nest's open side (where the
+  /// traffic shoves items, and where a carrier whose goal was taken from it on the way let go;
+  /// first because DEMiR-CF under heavy loss often cancels a Carry within a hundred turns), a
+  /// ring 4 m round the place (everything within 7 m of it), then lanes 5 m apart over the
+  /// arena, from its side nearer to the robot by then. Points are kept kWallClearance
+  /// inside the arena; points in or next to the nest are left out (driving there would shove the
+  /// delivered items).
+  std::vector<Vec2> searchRoute(const caps::StructureStatus& nest, Vec2 me) const {
+    const physics::StructureDef& g = nest.geometry();
+    const physics::Rect& a = env_.settings.arena;
+    const double m = kWallClearance;
+    const auto clampIn = [&](Vec2 p) {
+      return Vec2{std::clamp(p.x, a.min.x + m, std::max(a.min.x + m, a.max.x - m)),
+                  std::clamp(p.y, a.min.y + m, std::max(a.min.y + m, a.max.y - m))};
+    };
+    const double clear = 0.5 * g.cell_size + env_.settings.robot_radius + 0.1;
+    const auto nearNest = [&](Vec2 p) {
+      const Vec2 r = rowCoordinates(g, p);
+      return r.x > -0.5 * g.cell_size - clear && r.x < (g.cell_count - 0.5) * g.cell_size + clear &&
+             std::abs(r.y) < clear;
+    };
+    std::vector<Vec2> route;
+    const auto add_point = [&](Vec2 p) {
+      p = clampIn(p);
+      if (!nearNest(p)) {
+        route.push_back(p);
+      }
+    };
+    for (const Vec2 p : frontPass(nest, me)) {
+      add_point(p);
+    }
+    const Vec2 away = sub(route.empty() ? me : route.back(), item_);
+    const double start = norm(away) > 1e-9 ? std::atan2(away.y, away.x) : 0.0;
+    const auto ring = [&](double radius, int points) {
+      for (int i = 0; i <= points; ++i) {
+        const double t = start + 2.0 * 3.141592653589793 * i / points;
+        add_point(add(item_, {radius * std::cos(t), radius * std::sin(t)}));
+      }
+    };
+    ring(4.0, 10);
+    const double x0 = a.min.x + m, x1 = std::max(x0, a.max.x - m);
+    const double y0 = a.min.y + m, y1 = std::max(y0, a.max.y - m);
+    const int lanes = 1 + static_cast<int>(std::ceil((x1 - x0) / kLaneSpacing));
+    const Vec2 last = route.empty() ? me : route.back();
+    const bool from_left = std::abs(last.x - x0) <= std::abs(last.x - x1);
+    bool up = std::abs(last.y - y0) <= std::abs(last.y - y1);
+    for (int i = 0; i < lanes; ++i, up = !up) {
+      const double f = lanes > 1 ? static_cast<double>(i) / (lanes - 1) : 0.5;
+      const double x = from_left ? x0 + f * (x1 - x0) : x1 - f * (x1 - x0);
+      add_point({x, up ? y0 : y1});
+      add_point({x, up ? y1 : y0});
+    }
+    return route;
   }
   /// The event that makes a goal to carry an item of `kind` back into the nest, or null when
   /// this plan's goal has none (food while food is carried: misplacedFood; once ore is:
@@ -617,7 +683,16 @@ class CarryPlan final : public Plan {
   /// Turns next to where the item should be without the sonar seeing it before looking for it.
   static constexpr int kUnseenTurns = 20;
   int unseen_turns_ = 0;
-  bool searching_ = false;  ///< The item was not where it was seen: looking along the nest.
+  bool searching_ = false;  ///< The item was not where it was seen: looking for it.
+  /// A search for the item ends unsuccessfully after this many turns in all (one run of
+  /// searchRoute in the default arena takes about 1,500).
+  static constexpr int kSearchTurns = 2500;
+  /// A search point not reached in this many turns (blocked) is passed over.
+  static constexpr int kWaypointTurns = 250;
+  static constexpr double kWallClearance = 1.0;  ///< Search points keep this far from walls, m.
+  static constexpr double kLaneSpacing = 5.0;    ///< The sonar reaches 3 m to either side.
+  int search_turns_ = 0;
+  int waypoint_turns_ = 0;
 };
 
 template <class P>
