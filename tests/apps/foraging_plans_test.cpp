@@ -198,8 +198,30 @@ TEST_CASE("carry-food whose item is nowhere to be found is unachievable once its
   CHECK(rig.run(*plan, kLongEnough) == PlanStatus::kUnachievable);
   // Bounded: the search runs at most 2,500 turns (the give-up clock stops during it).
   CHECK(rig.turns_run < 2500 + 400);
-  CHECK(rig.turns_run > 600);  // it did look: rings, the nest's side and the lanes
+  CHECK(rig.turns_run > 600);  // it looked (nest side, ring, lanes): 934 turns in this arena
   CHECK_FALSE(rig.prod.held().has_value());
   CHECK(rig.me().vel.x == 0.0);
   CHECK(rig.me().vel.y == 0.0);
+}
+
+TEST_CASE("carry-ore reports a stray food item again once it was back in the nest and out again") {
+  Rig rig({6.0, 6.0});
+  rig.useProd({BlockType::B});
+  DeliveredKnowledge knowledge;
+  rig.env.knowledge = &knowledge;
+  const std::uint32_t ore = rig.world.addBlock(BlockType::B, {8.0, 5.0});
+  const std::uint32_t food = rig.world.addBlock(BlockType::A, {6.0, 7.0});  // out of the nest
+  knowledge.items = {{food, kFood}};
+  auto plan = startCarry(rig, "Carry-ore", ore, {8.0, 5.0});
+  CHECK(plan->tick() == PlanStatus::kRunning);
+  CHECK(rig.events.count("strayFood") == 1);
+  CHECK(plan->tick() == PlanStatus::kRunning);
+  CHECK(rig.events.count("strayFood") == 1);  // still out: not again
+  rig.world.block(food).pos = {4.5, 10.5};    // carried back into cell 1
+  CHECK(plan->tick() == PlanStatus::kRunning);
+  CHECK(rig.events.count("strayFood") == 1);
+  rig.world.block(food).pos = {6.0, 7.2};  // shoved out once more
+  CHECK(plan->tick() == PlanStatus::kRunning);
+  REQUIRE(rig.events.count("strayFood") == 2);
+  CHECK(rig.events.events[1].params.at("object") == std::to_string(food));
 }

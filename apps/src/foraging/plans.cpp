@@ -607,13 +607,23 @@ class CarryPlan final : public Plan {
     }
     return out;
   }
-  /// Raises carryBackEvent(kind)(object, x, y) (a new goal to carry it back) once per plan run
-  /// for every item the sonar shows outside the nest that this robot believes delivered:
-  /// shoved out of the nest by a robot passing by, it would otherwise never be carried back.
+  /// Raises carryBackEvent(kind)(object, x, y) (a new goal to carry it back) for every item the
+  /// sonar shows outside the nest that this robot believes delivered, once per plan run and
+  /// time out of the nest: shoved out of the nest by a robot passing by, it would otherwise
+  /// never be carried back.
   void lookForMisplaced(const caps::StructureStatus& nest) {
     const auto* knowledge = dynamic_cast<const ForagingKnowledge*>(env_.knowledge);
     if (env_.caps.sonar == nullptr || knowledge == nullptr) {
       return;
+    }
+    // An item reported before that the nest status shows in a cell again was carried back:
+    // shoved out once more, it is reported again.
+    if (!reported_.empty()) {
+      for (const auto& cell : nest.occupancy()) {
+        if (cell) {
+          std::erase(reported_, cell->block.value);
+        }
+      }
     }
     const double half = 0.5 * env_.settings.block_size;
     std::optional<std::vector<ForagingKnowledge::Item>> delivered;
@@ -672,7 +682,8 @@ class CarryPlan final : public Plan {
   bool lined_up_ = false;  ///< The held item is in front of its cell: straight in.
   int leave_turns_ = 0;
   std::vector<Vec2> patrol_;
-  std::vector<std::uint32_t> reported_;  ///< Items this run raised misplacedX for.
+  /// Items this run raised misplacedX for since the nest status last showed them in a cell.
+  std::vector<std::uint32_t> reported_;
   /// Distance kept from the nest's open edge by a robot leaving or patrolling it, m.
   static constexpr double kFrontClearance = 0.6;
   static constexpr int kLeaveTurns = 40;
