@@ -32,7 +32,9 @@ constexpr std::string_view kSmallNest = R"(<environment>
 
 }  // namespace
 
-TEST_CASE("the built-in foraging scenario has four food and three ore items and one nest of seven cells") {
+TEST_CASE(
+    "the built-in foraging scenario has four food and three ore items and one nest of seven "
+    "cells") {
   const Scenario s = foragingScenario();
   CHECK(s.environment.kinds == std::vector<std::string>{"food", "ore"});
   CHECK(s.environment.count(physics::ObjectKind{0}) == 4);
@@ -79,4 +81,31 @@ TEST_CASE("a foraging team that loses both HeavyGrippers cannot finish, and says
   const RunSummary s = Simulation(foragingScenario(), o).run();
   CHECK_FALSE(s.completed);
   CHECK(s.reason == "3 ore items left and no living robot has a HeavyGripper");
+}
+
+TEST_CASE("the foraging scenarios under configs/foraging load with the foraging application") {
+  struct Case {
+    const char* environment;
+    const char* agents;
+    int food, ore, cells, robots;
+  };
+  for (const Case& c : {Case{"configs/foraging/scattered-environment.xml", "", 4, 3, 7, 6},
+                        Case{"configs/foraging/big-scattered-environment.xml",
+                             "configs/foraging/team12-agents.xml", 8, 4, 12, 12},
+                        Case{"configs/foraging/big-clusters-environment.xml",
+                             "configs/foraging/team12-agents.xml", 8, 4, 12, 12}}) {
+    CAPTURE(c.environment);
+    ScenarioFiles files;
+    files.application = "foraging";
+    files.environment = c.environment;
+    files.agents = c.agents;
+    const auto load = loadScenario(files);
+    REQUIRE_MESSAGE(load.scenario.has_value(), load.diagnostics.str());
+    const Scenario& s = *load.scenario;
+    CHECK(s.environment.count(physics::ObjectKind{0}) == c.food);
+    CHECK(s.environment.count(physics::ObjectKind{1}) == c.ore);
+    REQUIRE(s.environment.zones.size() == 1);
+    CHECK(s.environment.zones[0].def.cell_count == c.cells);
+    CHECK(static_cast<int>(s.agents.agents.size()) == c.robots);
+  }
 }
