@@ -33,38 +33,6 @@ namespace collbing::app::detail {
 
 class Robot;
 
-/// Whether `tree` holds an instance of `spec`, not removed, whose parameter `param` is `value`.
-inline bool hasInstance(const org::GoalTree& tree, org::SpecId spec, std::string_view param,
-                        std::string_view value) {
-  bool found = false;
-  tree.forEachOfSpec(spec, [&](const org::InstanceGoal& g) {
-    if (g.state != org::GoalState::kRemoved) {
-      const auto it = g.params.find(std::string(param));
-      found = it != g.params.end() && it->second == value;
-    }
-    return !found;
-  });
-  return found;
-}
-
-/// How many distinct values parameter `param` has among the instances of `spec` that `tree` ever
-/// created, whatever their state now (e.g. Push-object-A by object: the distinct A blocks found;
-/// two Push tasks for one block, made by searchers that did not hear of each other's, count
-/// once).
-inline std::size_t distinctValues(const org::GoalTree& tree, org::SpecId spec,
-                                  std::string_view param) {
-  std::set<std::string_view> values;
-  const std::string key(param);
-  tree.forEachOfSpec(spec, [&](const org::InstanceGoal& g) {
-    const auto it = g.params.find(key);
-    if (it != g.params.end()) {
-      values.insert(it->second);
-    }
-    return true;
-  });
-  return values.size();
-}
-
 /// Turns after which a robot may take again a task its plan reported unachievable. The world
 /// changes meanwhile (a block is pushed back into reach, a blocker aside, a crowd leaves), and
 /// when every capable robot has refused a task once, nobody else would ever do it. A plan gives
@@ -176,29 +144,47 @@ class Allocator {
   /// How many instance goals of `spec` this robot's allocator knows (e.g. Push-object-A:
   /// blocks of type A found so far).
   virtual std::size_t instances(org::SpecId spec) const = 0;
-  /// How many distinct values `param` has among the instance goals of `spec` this robot's
-  /// allocator ever knew (e.g. Push-object-A by object: distinct A blocks found). By default,
-  /// from goalTree().
-  virtual std::size_t distinctInstances(org::SpecId spec, std::string_view param) const {
-    const org::GoalTree* tree = goalTree();
-    return tree != nullptr ? distinctValues(*tree, spec, param) : 0;
-  }
-  /// Whether an instance goal of `spec` this robot's allocator knows (in any state but removed)
-  /// has parameter `param` equal to `value` (e.g. Push-object-B with object 4: the team has a
-  /// task for block 4, as far as this robot heard). By default, from goalTree().
-  virtual bool knowsInstance(org::SpecId spec, std::string_view param,
-                             std::string_view value) const {
-    const org::GoalTree* tree = goalTree();
-    return tree != nullptr && hasInstance(*tree, spec, param, value);
-  }
   /// Calls f(instance) for every instance goal of `spec` this robot's allocator knows, removed
   /// ones included, in id order, until f returns false (e.g. which Carry-food goals are
-  /// achieved). By default, from goalTree().
+  /// achieved). By default, from goalTree(); an allocator without a tree of its own (a member of
+  /// a team-wide planner) answers from the tree it asks. distinctInstances and knowsInstance are
+  /// built on it.
   virtual void forEachInstance(org::SpecId spec,
                                const std::function<bool(const org::InstanceGoal&)>& f) const {
     if (const org::GoalTree* tree = goalTree(); tree != nullptr) {
       tree->forEachOfSpec(spec, f);
     }
+  }
+  /// How many distinct values `param` has among the instance goals of `spec` this robot's
+  /// allocator ever knew, whatever their state now (e.g. Push-object-A by object: the distinct A
+  /// blocks found; two Push tasks for one block, made by searchers that did not hear of each
+  /// other's, count once).
+  std::size_t distinctInstances(org::SpecId spec, std::string_view param) const {
+    std::set<std::string_view> values;
+    const std::string key(param);
+    forEachInstance(spec, [&](const org::InstanceGoal& g) {
+      const auto it = g.params.find(key);
+      if (it != g.params.end()) {
+        values.insert(it->second);
+      }
+      return true;
+    });
+    return values.size();
+  }
+  /// Whether an instance goal of `spec` this robot's allocator knows, not removed, has parameter
+  /// `param` equal to `value` (e.g. Push-object-B with object 4: the team has a task for block
+  /// 4, as far as this robot heard).
+  bool knowsInstance(org::SpecId spec, std::string_view param, std::string_view value) const {
+    bool found = false;
+    const std::string key(param);
+    forEachInstance(spec, [&](const org::InstanceGoal& g) {
+      if (g.state != org::GoalState::kRemoved) {
+        const auto it = g.params.find(key);
+        found = it != g.params.end() && it->second == value;
+      }
+      return !found;
+    });
+    return found;
   }
   /// Problems met so far (refused goal events, inconsistencies), one sentence each, in order.
   virtual std::span<const std::string> problems() const { return {}; }

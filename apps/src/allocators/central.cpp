@@ -37,14 +37,6 @@ class CentralPlanner final : public TeamAllocator {
   void released(const std::string& robot, const core::TaskId& task, bool unachievable);
   /// How many instances of `spec` the planner's tree holds (e.g. Push-object-A: blocks found).
   std::size_t instances(org::SpecId spec) const;
-  /// How many distinct values `param` has among the planner's instances of `spec`.
-  std::size_t distinctInstances(org::SpecId spec, std::string_view param) const {
-    return distinctValues(tree_, spec, param);
-  }
-  /// Whether the planner's tree has an instance of `spec` whose `param` is `value`.
-  bool knowsInstance(org::SpecId spec, std::string_view param, std::string_view value) const {
-    return hasInstance(tree_, spec, param, value);
-  }
   /// Calls f for every instance of `spec` in the planner's tree, in id order, until it returns
   /// false.
   void forEachInstance(org::SpecId spec,
@@ -88,13 +80,6 @@ class CentralMember final : public Allocator {
   }
   void recovered() override {}
   std::size_t instances(org::SpecId spec) const override { return planner_.instances(spec); }
-  std::size_t distinctInstances(org::SpecId spec, std::string_view param) const override {
-    return planner_.distinctInstances(spec, param);
-  }
-  bool knowsInstance(org::SpecId spec, std::string_view param,
-                     std::string_view value) const override {
-    return planner_.knowsInstance(spec, param, value);
-  }
   void forEachInstance(org::SpecId spec,
                        const std::function<bool(const org::InstanceGoal&)>& f) const override {
     planner_.forEachInstance(spec, f);
