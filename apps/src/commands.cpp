@@ -51,7 +51,7 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
     }
     std::cout << "Plans (one per leaf goal, with the goal parameters they read):\n";
     for (const auto& p : detail::makeApplication(files.application)->plans().entries()) {
-      std::cout << "  " << p.goal << "(" << plans::describe(p.params) << "): " << p.description
+      std::cout << "  " << p.name << "(" << plans::describe(p.params) << "): " << p.description
                 << "\n";
     }
     std::cout << "Cost functions:\n";

@@ -18,10 +18,11 @@ void checkPlanBindings(const org::GoalModel& goals, const plans::PlanRegistry& p
                        core::Diagnostics& diags) {
   for (const auto leaf : goals.leaves()) {
     const org::GoalSpec& spec = goals.goal(leaf);
-    const plans::PlanInfo* plan = plans.find(spec.name);
+    const plans::PlanEntry* plan = plans.find(spec.name);
     if (plan == nullptr) {
       diags.add(spec.where.file, spec.where.line,
-                "no plan achieves leaf goal " + quoted(spec.name));
+                "no plan achieves leaf goal " + quoted(spec.name) + " (plans: " +
+                    (plans.entries().empty() ? std::string("none") : plans.namesText(", ")) + ")");
       continue;
     }
     for (const plans::ParamDecl& want : plan->params) {

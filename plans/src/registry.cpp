@@ -1,30 +1,23 @@
 #include "collbing/plans/registry.h"
 
 #include <cassert>
+#include <utility>
 
 namespace collbing::plans {
 
-void PlanRegistry::add(PlanInfo info) {
-  assert(info.make != nullptr && find(info.goal) == nullptr);
-  entries_.push_back(std::move(info));
-}
-
-const PlanInfo* PlanRegistry::find(std::string_view goal) const {
-  for (const auto& e : entries_) {
-    if (e.goal == goal) {
-      return &e;
-    }
-  }
-  return nullptr;
+void PlanRegistry::add(Entry e) {
+  assert(e.make != nullptr && find(e.name) == nullptr &&
+         "a plan is registered once, with a factory");
+  NamedList::add(std::move(e));
 }
 
 std::unique_ptr<Plan> PlanRegistry::make(std::string_view goal, const PlanEnv& env) const {
-  const PlanInfo* info = find(goal);
-  if (info == nullptr) {
+  const Entry* entry = find(goal);
+  if (entry == nullptr) {
     return nullptr;
   }
-  std::unique_ptr<Plan> plan = info->make(env);
-  plan->declared_ = info->params;
+  std::unique_ptr<Plan> plan = entry->make(env);
+  plan->declared_ = entry->params;
   return plan;
 }
 

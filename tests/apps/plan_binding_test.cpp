@@ -69,9 +69,16 @@ TEST_CASE(
             .empty());
 }
 
-TEST_CASE("a leaf goal no plan achieves is refused at the goal's line") {
+TEST_CASE("a leaf goal no plan achieves is refused at the goal's line, naming the plans") {
   CHECK(bind(carryGoal(""), plans::PlanRegistry()) ==
-        "g.xml:3: no plan achieves leaf goal 'Carry'\n");
+        "g.xml:3: no plan achieves leaf goal 'Carry' (plans: none)\n");
+  plans::PlanRegistry two;
+  two.add(
+      {"Fetch", "fetches", {}, [](const plans::PlanEnv& env) { return plans::makeIdlePlan(env); }});
+  two.add(
+      {"Drop", "drops", {}, [](const plans::PlanEnv& env) { return plans::makeIdlePlan(env); }});
+  CHECK(bind(carryGoal(""), two) ==
+        "g.xml:3: no plan achieves leaf goal 'Carry' (plans: Fetch, Drop)\n");
 }
 
 TEST_CASE("a goal lacking a parameter its plan requires is refused at the goal's line") {

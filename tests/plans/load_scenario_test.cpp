@@ -14,9 +14,9 @@ TEST_CASE("the plan registry knows every leaf goal of the object construction ap
        {"Load-scenario", "Find-object-A", "Find-object-B", "Find-object-C", "Push-object-A",
         "Push-object-B", "Push-object-C", "Add-object-B", "Add-object-C"}) {
     CAPTURE(goal);
-    const PlanInfo* info = construction::planRegistry().find(goal);
+    const PlanEntry* info = construction::planRegistry().find(goal);
     REQUIRE(info != nullptr);
-    CHECK(info->goal == goal);
+    CHECK(info->name == goal);
     CHECK_FALSE(info->description.empty());
   }
   CHECK(construction::planRegistry().entries().size() == 9);

@@ -135,7 +135,7 @@ class Plan {
  public:
   virtual ~Plan() = default;
   /// Begins work on `task` (its parameters are the instance goal's): converts the parameters
-  /// the plan declared (PlanInfo::params) to their types and calls start(task, args).
+  /// the plan declared (PlanEntry::params) to their types and calls start(task, args).
   void start(const core::Task& task) { start(task, PlanArgs(declared_, task.params)); }
   /// Begins work on `task` with its declared parameters typed.
   virtual void start(const core::Task& task, const PlanArgs& args) = 0;
