@@ -127,7 +127,8 @@ Robot::Robot(const Shared& shared, const caps::AgentDef& def)
                blob_finder_.get(),
                traced_prod_.get(),
                caps_.clock.get(),
-               zones};
+               zones,
+               caps_.by_type.table()};
   env_.knowledge = knowledge_.get();
   env_.events = this;
   env_.rng = &rng_;

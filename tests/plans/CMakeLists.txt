@@ -9,7 +9,8 @@ collbing_add_test_suite(plans_tests
   deliver_test.cpp
   recovery_test.cpp
   idle_test.cpp
-  navigator_test.cpp)
+  navigator_test.cpp
+  plan_capabilities_test.cpp)
 target_link_libraries(plans_tests PRIVATE collbing_construction)
 target_include_directories(plans_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src
                                                ${CMAKE_CURRENT_SOURCE_DIR})

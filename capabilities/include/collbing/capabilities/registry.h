@@ -28,8 +28,9 @@ struct CapabilitySite {
 };
 
 /// One capability: the name the agents file uses, what it is, and how to build it. The factory
-/// puts what it makes into its slot of RobotCapabilities; an empty factory builds nothing (the
-/// radio is shared by the team, not built per robot).
+/// puts what it makes into its slot of RobotCapabilities, or, for an interface of the
+/// application's own, into RobotCapabilities::by_type (by_type.put<Interface>(...)); an empty
+/// factory builds nothing (the radio is shared by the team, not built per robot).
 struct CapabilityEntry {
   std::string name;
   std::string description;

@@ -11,6 +11,7 @@
 #include "collbing/capabilities/agents_config.h"
 #include "collbing/capabilities/blob_finder.h"
 #include "collbing/capabilities/clock.h"
+#include "collbing/capabilities/interfaces_by_type.h"
 #include "collbing/capabilities/location.h"
 #include "collbing/capabilities/movement.h"
 #include "collbing/capabilities/prod.h"
@@ -56,6 +57,9 @@ struct RobotCapabilities {
   std::vector<std::unique_ptr<StructureStatus>> zones;
   std::unique_ptr<Clock> clock;
   std::unique_ptr<AgentStatus> status;
+  /// Capabilities of interfaces beyond these, by interface type: an application's own
+  /// (collbing/capabilities/interfaces_by_type.h). A factory adds one with by_type.put<I>(...).
+  OwnedInterfaces by_type;
 };
 
 }  // namespace collbing::caps

@@ -8,10 +8,12 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "collbing/capabilities/blob_finder.h"
 #include "collbing/capabilities/clock.h"
+#include "collbing/capabilities/interfaces_by_type.h"
 #include "collbing/capabilities/location.h"
 #include "collbing/capabilities/movement.h"
 #include "collbing/capabilities/prod.h"
@@ -47,9 +49,33 @@ struct PlanCapabilities {
   /// their zones by index (construction::kBuilding, foraging::kNest).
   std::vector<caps::StructureStatus*> zones;
 
+  /// Capabilities of interfaces beyond these, by interface type (an application's own:
+  /// RobotCapabilities::by_type, collbing/capabilities/interfaces_by_type.h).
+  caps::InterfaceTable by_type;
+
   /// The status of `zone`, or null when the robot lacks it.
   caps::StructureStatus* zone(caps::ZoneId zone) const {
     return zone.value < zones.size() ? zones[zone.value] : nullptr;
+  }
+  /// The robot's capability of interface `I`, or null when it lacks it: a base interface's own
+  /// member (no look-up), any other from by_type.
+  template <class I>
+  I* get() const {
+    if constexpr (std::is_same_v<I, caps::Movement>) {
+      return movement;
+    } else if constexpr (std::is_same_v<I, caps::Location>) {
+      return location;
+    } else if constexpr (std::is_same_v<I, caps::Sonar>) {
+      return sonar;
+    } else if constexpr (std::is_same_v<I, caps::BlobFinder>) {
+      return blob_finder;
+    } else if constexpr (std::is_same_v<I, caps::Prod>) {
+      return prod;
+    } else if constexpr (std::is_same_v<I, caps::Clock>) {
+      return clock;
+    } else {
+      return by_type.find<I>();
+    }
   }
 };
 
