@@ -335,7 +335,7 @@ int runHere(const Options& o) {
   j["overhead_ratio"] = wall_s / bare_s;
   j["messages_sent"] = first.messages_sent;
   j["tasks_achieved"] = first.tasks_achieved;
-  j["blocks_placed"] = first.blocks_placed;
+  j["items_done"] = first.items_done;
   j["world_hash"] = hex(first.world_hash);
   j["trace_hash"] = hex(first.trace_hash);
   j["bare_world_hash"] = hex(bare_hash);

@@ -34,7 +34,8 @@ class Robot;
 struct MissionState {
   bool complete = false;
   /// Units of the mission's work done and in place (construction: the finished part of the
-  /// tower); the summary's blocks_placed and part of the no-progress watch.
+  /// tower; foraging: the items in a nest); the summary's items_done and part of the
+  /// no-progress watch.
   int placed = 0;
   /// Why the mission is not complete (empty when it is); the turn limit's reason quotes it.
   std::string missing;

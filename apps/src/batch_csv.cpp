@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "collbing/configio/files.h"
 #include "collbing/configio/numbers.h"
@@ -124,6 +125,22 @@ bool readInt(const std::string& s, Int& out) {
   return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
 }
 
+/// The index in csvColumns() of the column a header calls `name`: its name or, for a renamed
+/// summary column, its former name (SummaryColumn::former).
+std::optional<std::size_t> columnNamed(const std::string& name) {
+  const auto& columns = csvColumns();
+  if (const auto it = std::find(columns.begin(), columns.end(), name); it != columns.end()) {
+    return static_cast<std::size_t>(it - columns.begin());
+  }
+  const auto summary = summaryColumns();
+  for (std::size_t i = 0; i < summary.size(); ++i) {
+    if (!summary[i].former.empty() && summary[i].former == name) {
+      return kParameterCount + i;
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 const std::vector<std::string>& csvColumns() {
@@ -185,13 +202,13 @@ CsvLoad parseCsv(std::string_view text, std::string_view filename) {
   const Record& header = records.front();
   std::vector<int> position(columns.size(), -1);
   for (std::size_t i = 0; i < header.fields.size(); ++i) {
-    const auto it = std::find(columns.begin(), columns.end(), header.fields[i]);
-    if (it == columns.end()) {
+    const std::optional<std::size_t> found = columnNamed(header.fields[i]);
+    if (!found) {
       out.diagnostics.add(file, header.line,
                           "unknown column '" + header.fields[i] + "' in the header");
       continue;
     }
-    const auto c = static_cast<std::size_t>(it - columns.begin());
+    const std::size_t c = *found;
     if (position[c] >= 0) {
       out.diagnostics.add(file, header.line, "column '" + header.fields[i] + "' appears twice");
     }

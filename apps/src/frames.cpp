@@ -126,7 +126,7 @@ class OsMesaFrames final : public FrameRecorder {
     s.caption.turn = sim.turn();
     s.caption.sim_seconds = static_cast<double>(sim.turn()) * env.physics.turn_seconds;
     s.caption.tasks_achieved = sim.tasksAchieved();
-    s.caption.placed = sim.blocksPlaced();
+    s.caption.placed = sim.itemsDone();
     s.caption.total = static_cast<int>(world.blockCount());
     s.description = description_;
     return s;

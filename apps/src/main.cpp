@@ -34,7 +34,7 @@ void printSummary(const app::RunSummary& s, const app::detail::Application::Appe
   if (!s.completed) {
     std::printf("  why:             %s\n", s.reason.c_str());
   }
-  std::printf("  %-17s%d of %d\n", (words.progress + ":").c_str(), s.blocks_placed, s.blocks_total);
+  std::printf("  %-17s%d of %d\n", (words.progress + ":").c_str(), s.items_done, s.items_total);
   std::printf("  tasks achieved:  %d\n", s.tasks_achieved);
   std::printf("  messages:        %llu sent, %llu copies lost\n",
               static_cast<unsigned long long>(s.messages_sent),

@@ -50,7 +50,7 @@ struct Simulation::Impl final : detail::ReportSink {
     trace.setListener(o.trace_listener);
     for (const auto& b : world.blocks()) {
       (void)b;
-      ++blocks_total;
+      ++items_total;
     }
     radio.setObserver([this](physics::RobotId from, physics::RobotId to,
                              const detail::SharedMessage& shared, bool lost) {
@@ -83,7 +83,7 @@ struct Simulation::Impl final : detail::ReportSink {
       robots.push_back(std::make_unique<Robot>(shared, def));
       by_name[def.name] = robots.back().get();
     }
-    record.start(seed, blocks_total, detail::ViewRecorder::kSchema);
+    record.start(seed, items_total, detail::ViewRecorder::kSchema);
     view.scene(trace, scenario, robots);
     for (auto& r : robots) {
       r->allocator().start();
@@ -265,8 +265,8 @@ struct Simulation::Impl final : detail::ReportSink {
     s.messages_sent = radio.sent();
     s.messages_lost = radio.lost();
     metrics.fill(s, robots);
-    s.blocks_placed = check.placed;
-    s.blocks_total = blocks_total;
+    s.items_done = check.placed;
+    s.items_total = items_total;
     s.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     s.seed = seed;
@@ -300,7 +300,7 @@ struct Simulation::Impl final : detail::ReportSink {
   std::vector<DeliveryRecord> deliveries;
   std::vector<detail::SharedMessage> delivered;                 // this turn's messages
   std::vector<std::vector<const detail::RadioMessage*>> inbox;  // per robot, into `delivered`
-  int blocks_total = 0;
+  int items_total = 0;                                          // the world's objects
   detail::MissionState check;
   bool over = false;
   std::string reason;
@@ -361,8 +361,11 @@ core::Turn Simulation::turn() const {
 int Simulation::tasksAchieved() const {
   return impl_->metrics.tasksAchieved();
 }
-int Simulation::blocksPlaced() const {
+int Simulation::itemsDone() const {
   return impl_->check.placed;
+}
+int Simulation::itemsTotal() const {
+  return impl_->items_total;
 }
 
 std::vector<RobotState> Simulation::robots() const {

@@ -27,6 +27,9 @@ struct SummaryColumn {
   /// Part of the run's outcome: two runs of one key with different values conflict in a merge.
   /// wall_seconds is not (it depends on the machine).
   bool outcome = true;
+  /// The column's name in results files written before it was renamed (read, never written;
+  /// empty: none): items_done was blocks_placed, items_total blocks_total.
+  std::string_view former;
 };
 
 /// Every summary column, in CSV order. The seed and the allocator are not among them: the CSV

@@ -10,8 +10,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <string>
 #include <thread>
+#include <utility>
 
+#include "application.h"
 #include "view_server.h"
 
 namespace collbing::app {
@@ -30,10 +33,13 @@ void catchInterrupts() {
   std::signal(SIGTERM, onSignal);
 }
 
-/// "turn 1200  blocks 3/7  2400 turns/s", rewritten in place on a terminal.
+/// "turn 1200  blocks placed 3/7  2400 turns/s", rewritten in place on a terminal; `words`
+/// says what the application's progress counts (Application::Appearance::progress: "blocks
+/// placed", "items delivered").
 class ProgressLine {
  public:
-  explicit ProgressLine(bool on) : on_(on), tty_(::isatty(STDERR_FILENO) == 1) {}
+  ProgressLine(bool on, std::string words)
+      : on_(on), tty_(::isatty(STDERR_FILENO) == 1), words_(std::move(words)) {}
   void update(const Simulation& sim, bool force = false) {
     if (!on_) {
       return;
@@ -46,10 +52,9 @@ class ProgressLine {
     const double rate = dt > 0 ? static_cast<double>(sim.turn() - last_turn_) / dt : 0.0;
     last_ = now;
     last_turn_ = sim.turn();
-    const auto& w = sim.world();
-    std::fprintf(stderr, "%sturn %lld  blocks %d/%zu  %.0f turns/s%s", tty_ ? "\r\033[K" : "",
-                 static_cast<long long>(sim.turn()), sim.blocksPlaced(), w.blockCount(), rate,
-                 tty_ ? "" : "\n");
+    std::fprintf(stderr, "%sturn %lld  %s %d/%d  %.0f turns/s%s", tty_ ? "\r\033[K" : "",
+                 static_cast<long long>(sim.turn()), words_.c_str(), sim.itemsDone(),
+                 sim.itemsTotal(), rate, tty_ ? "" : "\n");
     std::fflush(stderr);
     shown_ = true;
   }
@@ -63,6 +68,7 @@ class ProgressLine {
  private:
   bool on_;
   bool tty_;
+  std::string words_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
   core::Turn last_turn_ = 0;
@@ -85,12 +91,14 @@ void addWatchOptions(CLI::App& run, WatchOptions& o) {
       ->check(CLI::NonNegativeNumber);
   run.add_option("--linger", o.linger,
                  "with --serve: keep serving S seconds after the run ends (default: until Ctrl-C)");
-  run.add_flag("--progress", o.progress,
-               "print a progress line (turn, blocks placed, rate) even when stderr is no terminal");
+  run.add_flag(
+      "--progress", o.progress,
+      "print a progress line (turn, the mission's progress, rate) even when stderr is no terminal");
 }
 
 struct RunWatcher::Impl {
   WatchOptions watch;
+  std::string progress_words;  ///< The application's Appearance::progress.
   std::unique_ptr<LiveFeed> feed;
   std::unique_ptr<ViewServer> server;
 };
@@ -102,6 +110,7 @@ std::unique_ptr<RunWatcher> RunWatcher::make(const WatchOptions& watch, const Sc
                                              RunOptions& options, std::string* error) {
   auto impl = std::make_unique<Impl>();
   impl->watch = watch;
+  impl->progress_words = detail::makeApplication(scenario.application)->appearance().progress;
   if (watch.serve_port) {
     // --serve with no number gives the default_str; CLI11 stores it as given.
     impl->feed = std::make_unique<LiveFeed>(scenario.environment.physics.turn_seconds, watch.speed,
@@ -124,7 +133,8 @@ std::unique_ptr<RunWatcher> RunWatcher::make(const WatchOptions& watch, const Sc
 RunSummary RunWatcher::run(Simulation& sim) {
   Impl& m = *impl_;
   const bool tty = ::isatty(STDERR_FILENO) == 1;
-  ProgressLine progress(!m.watch.quiet_progress && (m.watch.progress || (tty && !m.server)));
+  ProgressLine progress(!m.watch.quiet_progress && (m.watch.progress || (tty && !m.server)),
+                        m.progress_words);
   if (!m.server) {
     while (sim.step()) {
       progress.update(sim);

@@ -162,7 +162,11 @@ add_test(NAME "collbing_cli: the trace holds the viewer's records (schema 2)"
 collbing_cli_test("view of a missing trace exits 2 naming it" 2
                   "nope.jsonl: cannot read the trace" view nope.jsonl --port 0)
 collbing_cli_test("--progress prints the turn, blocks placed and rate" 0
-                  "turn [0-9]+  blocks 7/7  [0-9]+ turns/s" run --progress)
+                  "turn [0-9]+  blocks placed 7/7  [0-9]+ turns/s" run --progress)
+collbing_cli_test("summarize reads a results file written with the former blocks_placed columns" 0
+                  "^1080 runs in 36 cells" summarize docs/experiments/seed-design/results.csv)
+collbing_cli_test("--progress of a foraging run counts the items delivered" 0
+                  "turn [0-9]+  items delivered 7/7  [0-9]+ turns/s" run --app foraging --progress)
 add_test(NAME "collbing_cli: serving a run to the browser does not change it"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_same.sh $<TARGET_FILE:collbing>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

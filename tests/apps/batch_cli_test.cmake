@@ -112,7 +112,7 @@ elseif(STEP STREQUAL "bad-csv")
       "loss,failures,seed,allocator,scenario,schedule,completed,turns,sim_seconds,"
       "tasks_achieved,messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,")
   file(WRITE ${WORK}/bad.csv
-       ${header} "distance_m,blocks_placed,blocks_total,wall_seconds,trace_hash,world_hash,"
+       ${header} "distance_m,items_done,items_total,wall_seconds,trace_hash,world_hash,"
        "reason\n"
        "0,0,1,demircf,default,,1,3059,305.9,18,18302,0,0,0,0,1234.5,7,7,0.5,166728f383fbc70c,"
        "abf3d9452c191928,\n"
@@ -121,7 +121,7 @@ elseif(STEP STREQUAL "bad-csv")
   expect_in("${out}" "bad.csv:3: expected 22 fields, found 8")
   # A file written before distance_m existed.
   file(WRITE ${WORK}/old.csv
-       ${header} "blocks_placed,blocks_total,wall_seconds,trace_hash,world_hash,reason\n"
+       ${header} "items_done,items_total,wall_seconds,trace_hash,world_hash,reason\n"
        "0,0,1,demircf,default,,1,3059,305.9,18,18302,0,0,0,0,7,7,0.5,166728f383fbc70c,"
        "abf3d9452c191928,\n")
   run(2 out merge ${WORK}/old.csv)

@@ -22,8 +22,8 @@ ResultRow makeRow(std::string failures, double loss, std::uint64_t seed,
   r.summary.overlaps = 2;
   r.summary.overlap_turns = 30;
   r.summary.distance_m = 412.75 + static_cast<double>(seed);
-  r.summary.blocks_placed = 7;
-  r.summary.blocks_total = 7;
+  r.summary.items_done = 7;
+  r.summary.items_total = 7;
   r.summary.wall_seconds = 0.123456789;
   r.summary.seed = seed;
   r.summary.trace_hash = 0x0123456789abcdefull + seed;
@@ -33,8 +33,8 @@ ResultRow makeRow(std::string failures, double loss, std::uint64_t seed,
 
 const std::string kHeader =
     "loss,failures,seed,allocator,scenario,schedule,completed,turns,sim_seconds,tasks_achieved,"
-    "messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,distance_m,blocks_placed,"
-    "blocks_total,wall_seconds,trace_hash,world_hash,reason\n";
+    "messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,distance_m,items_done,"
+    "items_total,wall_seconds,trace_hash,world_hash,reason\n";
 
 }  // namespace
 
@@ -72,7 +72,7 @@ TEST_CASE("hashes are written as 16 hex digits and reasons with commas are quote
   CHECK(line.find(",00000000000000ab,") != std::string::npos);
   CHECK(line.find(",\"a, b\"\n") != std::string::npos);
   CHECK(line.rfind("0,0,1,demircf,default,,1,1001,100.10000000000001,", 0) == 0);
-  CHECK(line.find(",2,30,413.75,7,7,") != std::string::npos);  // overlaps, distance, blocks
+  CHECK(line.find(",2,30,413.75,7,7,") != std::string::npos);  // overlaps, distance, items
 }
 
 TEST_CASE("columns may come in any order but must all be present, once") {
@@ -91,6 +91,26 @@ TEST_CASE("columns may come in any order but must all be present, once") {
   CHECK(parseCsv(missing, "m.csv").diagnostics.mentions("m.csv:1: missing column 'reason'"));
   CHECK(parseCsv("wat," + kHeader, "u.csv").diagnostics.mentions("u.csv:1: unknown column 'wat'"));
   CHECK(parseCsv("seed," + kHeader, "d.csv").diagnostics.mentions("column 'seed' appears twice"));
+}
+
+TEST_CASE("a results file with the former names blocks_placed and blocks_total still reads") {
+  std::string header = kHeader;
+  header.replace(header.find("items_done,items_total"), 22, "blocks_placed,blocks_total");
+  ResultRow r = makeRow("0", 0.0, 1);
+  r.summary.items_done = 5;
+  const CsvLoad load = parseCsv(header + formatCsvRow(r), "old.csv");
+  INFO(load.diagnostics.str());
+  REQUIRE(load.rows.size() == 1);
+  CHECK(load.rows[0].summary.items_done == 5);
+  CHECK(load.rows[0].summary.items_total == 7);
+  CHECK(sameOutcome(load.rows[0], r));
+}
+
+TEST_CASE("a header naming a column and its former name is refused as naming it twice") {
+  std::string header = kHeader;
+  header.replace(header.find(",reason"), 0, ",blocks_placed");
+  const CsvLoad load = parseCsv(header, "both.csv");
+  CHECK(load.diagnostics.mentions("both.csv:1: column 'blocks_placed' appears twice"));
 }
 
 TEST_CASE("a results file from before distance_m was recorded is refused with a reason") {

@@ -65,7 +65,7 @@ TEST_CASE("a small sweep writes one row per run in canonical order") {
     CHECK(rows[i].key == expected[i]);
     CHECK(rows[i].summary.seed == rows[i].key.seed);
     CHECK(rows[i].summary.turns <= 120);
-    CHECK(rows[i].summary.blocks_total == 7);
+    CHECK(rows[i].summary.items_total == 7);
     if (rows[i].key.failures == "0") {
       CHECK(rows[i].schedule.empty());
       CHECK(rows[i].summary.robots_failed == 0);
@@ -252,6 +252,6 @@ TEST_CASE(
                       << ": " << row.summary.turns << " turns; " << row.summary.reason);
     CHECK(row.schedule == r.schedule);
     CHECK(row.summary.completed);
-    CHECK(row.summary.blocks_placed == r.blocks);
+    CHECK(row.summary.items_done == r.blocks);
   }
 }

@@ -18,8 +18,8 @@ namespace {
 // Cell demircf/1/0.5: two runs, none completed.
 const char* kFixture =
     "loss,failures,seed,allocator,scenario,schedule,completed,turns,sim_seconds,tasks_achieved,"
-    "messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,distance_m,blocks_placed,"
-    "blocks_total,wall_seconds,trace_hash,world_hash,reason\n"
+    "messages_sent,messages_lost,robots_failed,overlaps,overlap_turns,distance_m,items_done,"
+    "items_total,wall_seconds,trace_hash,world_hash,reason\n"
     "0,0,1,demircf,default,,1,3000,300,18,1000,0,0,0,0,500,7,7,0.5,0000000000000001,"
     "0000000000000001,\n"
     "0,0,2,demircf,default,,1,3100,310,18,2000,0,0,1,10,520,7,7,0.5,0000000000000002,"

@@ -70,7 +70,7 @@ TEST_CASE("the default foraging run carries every item into the nest") {
   const RunSummary s = Simulation(foragingScenario(), RunOptions{}).run();
   CHECK(s.completed);
   CHECK(s.turns == 1145);
-  CHECK(s.blocks_placed == 7);
+  CHECK(s.items_done == 7);
 }
 
 TEST_CASE("a foraging team that loses both HeavyGrippers cannot finish, and says why") {

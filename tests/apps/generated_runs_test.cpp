@@ -41,7 +41,7 @@ void checkCompletes(int robots, std::uint64_t seed, const std::string& allocator
   INFO(robots << " robots, seed " << seed << ", " << allocator << ", loss " << loss << ": "
               << s.turns << " turns; " << s.reason);
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 7 * robots / 6);
+  CHECK(s.items_done == 7 * robots / 6);
 }
 
 }  // namespace
@@ -92,7 +92,7 @@ TEST_CASE("generated 6-robot seed 4 with ac1 dead beside the last A block comple
         runGenerated(6, 4, allocator, loss, 0, {{"ac1", 1358, {}}, {"b2", 1473, {}}});
     INFO(allocator << ", loss " << loss << ": " << s.turns << " turns; " << s.reason);
     CHECK(s.completed);
-    CHECK(s.blocks_placed == 7);
+    CHECK(s.items_done == 7);
   }
 }
 
@@ -104,10 +104,10 @@ TEST_CASE("generated 12-robot runs with a block lost at a tower or loose in its 
       runGenerated(12, 6, "demircf", 0.75, 0, {{"searcher3", 886, {}}, {"ac4", 1355, {}}});
   INFO("seed 6: " << six.turns << " turns; " << six.reason);
   CHECK(six.completed);
-  CHECK(six.blocks_placed == 14);
+  CHECK(six.items_done == 14);
   const RunSummary four =
       runGenerated(12, 4, "demircf", 0.75, 0, {{"ac2", 1358, {}}, {"b2", 1473, {}}});
   INFO("seed 4: " << four.turns << " turns; " << four.reason);
   CHECK(four.completed);
-  CHECK(four.blocks_placed == 14);
+  CHECK(four.items_done == 14);
 }

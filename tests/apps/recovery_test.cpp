@@ -85,7 +85,7 @@ TEST_CASE("a block against the south wall is pulled out and placed") {
                                    agentsFile(kTwoRobots), within(2500));
   INFO(s.reason);
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 1);
+  CHECK(s.items_done == 1);
 }
 
 TEST_CASE("a block in the south-west corner is pulled out and placed") {
@@ -94,7 +94,7 @@ TEST_CASE("a block in the south-west corner is pulled out and placed") {
                                    agentsFile(kTwoRobots), within(2500));
   INFO(s.reason);
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 1);
+  CHECK(s.items_done == 1);
 }
 
 TEST_CASE("a block in the gap behind the building row is fetched and placed") {
@@ -104,7 +104,7 @@ TEST_CASE("a block in the gap behind the building row is fetched and placed") {
                                    agentsFile(kTwoRobots), within(4000));
   INFO(s.reason);
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 2);
+  CHECK(s.items_done == 2);
 }
 
 TEST_CASE("a robot dead on the staging point of cell 0 costs a lane, not the tower") {
@@ -123,7 +123,7 @@ TEST_CASE("a robot dead on the staging point of cell 0 costs a lane, not the tow
       }());
   INFO(s.reason);
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 3);
+  CHECK(s.items_done == 3);
   CHECK(s.robots_failed == 1);
 }
 
@@ -143,7 +143,7 @@ TEST_CASE("a robot dead on the only lane is pushed aside and the block placed") 
       }());
   INFO(s.reason);
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 1);
+  CHECK(s.items_done == 1);
   CHECK(s.robots_failed == 1);
 }
 
@@ -183,7 +183,7 @@ TEST_CASE("four constructors at one building place four blocks") {
                   within(3000));
   INFO(s.reason);
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 4);
+  CHECK(s.items_done == 4);
   CHECK(s.overlaps == 0);
 }
 
@@ -228,7 +228,7 @@ TEST_CASE("runs of the seed's design that stalled near dead robots complete") {
     INFO(std::string(r.allocator) << " seed " << r.seed << " loss " << r.loss << ": " << s.turns
                                   << " turns; " << s.reason);
     CHECK(s.completed);
-    CHECK(s.blocks_placed == 7);
+    CHECK(s.items_done == 7);
   }
 }
 
@@ -241,5 +241,5 @@ TEST_CASE(
   const RunSummary s = runDefault("demircf", 22, 0.5, fails);
   INFO(s.turns << " turns; " << s.reason);
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 7);
+  CHECK(s.items_done == 7);
 }

@@ -82,7 +82,7 @@ TEST_CASE("the default scenario builds the whole tower") {
   Simulation sim(*load.scenario, RunOptions{});
   const RunSummary s = sim.run();
   CHECK(s.completed);
-  CHECK(s.blocks_placed == 7);
+  CHECK(s.items_done == 7);
   CHECK(s.tasks_achieved >= 17);  // 7 finds, 7 pushes, 4 adds (some finds end with nothing left)
   CHECK(s.overlaps == 0);
 }

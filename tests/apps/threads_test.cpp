@@ -59,7 +59,7 @@ void checkSameOnEveryThreadCount(const Scenario& scenario, const RunOptions& opt
     CHECK(many.summary.tasks_achieved == one.summary.tasks_achieved);
     CHECK(many.summary.robots_failed == one.summary.robots_failed);
     CHECK(many.summary.overlaps == one.summary.overlaps);
-    CHECK(many.summary.blocks_placed == one.summary.blocks_placed);
+    CHECK(many.summary.items_done == one.summary.items_done);
     CHECK(many.summary.distance_m == one.summary.distance_m);
     CHECK(many.trace == one.trace);
   }

@@ -89,8 +89,12 @@ struct RunSummary {
   int robots_failed = 0;
   int overlaps = 0;       ///< Episodes of one task executed by two or more robots at once.
   int overlap_turns = 0;  ///< Robot-turns spent in such episodes beyond the first executor.
-  int blocks_placed = 0;
-  int blocks_total = 0;
+  /// Units of the mission's work done and in place at the end (the application's oracle:
+  /// construction, blocks in the tower; foraging, items in a nest), of `items_total`, the
+  /// world's objects. Results files written before these names call them blocks_placed and
+  /// blocks_total (still read).
+  int items_done = 0;
+  int items_total = 0;
   double wall_seconds = 0.0;
   /// Metres travelled by all robots together.
   double distance_m = 0.0;
@@ -159,7 +163,9 @@ class Simulation {
   const std::vector<DeliveryRecord>& deliveries() const;
   core::Turn turn() const;
   int tasksAchieved() const;
-  int blocksPlaced() const;
+  /// RunSummary::items_done and items_total so far.
+  int itemsDone() const;
+  int itemsTotal() const;
 
   /// Called after every step(), e.g. to write frames. Must not change the simulation.
   void setAfterTurn(std::function<void(const Simulation&)> hook);
