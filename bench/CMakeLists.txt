@@ -7,7 +7,10 @@
 if(TARGET collbing_render AND NOT TARGET frame_bench)
   # Frame cost of the OSMesa renderer: draw, PNG write, first frame, context creation.
   add_executable(frame_bench ${CMAKE_CURRENT_LIST_DIR}/frame_bench.cpp)
-  target_link_libraries(frame_bench PRIVATE collbing::render)
+  # The legend is the construction application's (apps/src/scene_description.h). collbing::app
+  # is defined after this folder; link names resolve at generation time.
+  target_link_libraries(frame_bench PRIVATE collbing::render collbing::app)
+  target_include_directories(frame_bench PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
   collbing_target_defaults(frame_bench)
 endif()
 

@@ -20,8 +20,8 @@
 
 #include "collbing/render/frame_recorder.h"
 #include "collbing/render/frames.h"
-#include "collbing/render/palette.h"
 #include "collbing/render/renderer.h"
+#include "scene_description.h"
 
 namespace {
 
@@ -72,15 +72,7 @@ SceneStructure row(const char* name, double x, double y, int cells) {
 /// `blocks` blocks and, at `frame`, robots moved a little so frames differ.
 Scene makeScene(int robots, int blocks, int frame) {
   Scene s;
-  namespace palette = collbing::render::palette;
-  s.description = {{{"block A", 'A', palette::kOrange},
-                    {"block B", 'B', palette::kBlue},
-                    {"block C", 'C', palette::kBluishGreen}},
-                   {{"Searcher", palette::kYellow},
-                    {"AC agent", palette::kReddishPurple},
-                    {"B agent", palette::kSkyBlue}},
-                   "blocks placed",
-                   "site / tower cell"};
+  s.description = collbing::app::describeApplication("construction");
   s.structures = {row("Building site", 7.0, 17.5, 7), row("B tower", 12.5, 17.5, 2),
                   row("C tower", 4.0, 17.5, 2)};
   Rng rng{42};

@@ -15,6 +15,7 @@
 #include "collbing/render/frames.h"
 #include "collbing/render/renderer.h"
 #include "collbing/render/scene.h"
+#include "scene_description.h"
 #endif
 
 namespace collbing::app {
@@ -32,26 +33,6 @@ void addFrameOptions(CLI::App& run, FrameOptions& o) {
 
 namespace {
 
-render::Colour colourOf(std::uint32_t rgb) {
-  return {static_cast<std::uint8_t>(rgb >> 16), static_cast<std::uint8_t>(rgb >> 8),
-          static_cast<std::uint8_t>(rgb)};
-}
-
-/// The application's Appearance as the renderer takes it.
-render::SceneDescription describe(const detail::Application& application) {
-  const auto a = application.appearance();
-  render::SceneDescription d;
-  for (const auto& k : a.kinds) {
-    d.kinds.push_back({k.name, k.letter, colourOf(k.rgb)});
-  }
-  for (const auto& t : a.agent_types) {
-    d.agent_types.push_back({t.legend, colourOf(t.rgb)});
-  }
-  d.progress = a.progress;
-  d.cell = a.cell;
-  return d;
-}
-
 class OsMesaFrames final : public FrameRecorder {
  public:
   OsMesaFrames(const Scenario& scenario, const FrameOptions& options,
@@ -59,7 +40,7 @@ class OsMesaFrames final : public FrameRecorder {
       : scenario_(scenario),
         options_(options),
         application_(detail::makeApplication(scenario.application)),
-        description_(describe(*application_)),
+        description_(describe(application_->appearance())),
         recorder_(std::move(renderer), options.dir) {
     for (const auto& t : application_->appearance().agent_types) {
       type_names_.push_back(t.type);

@@ -7,4 +7,6 @@ collbing_add_test_suite(render_tests
   test_png.cpp
   test_renderer.cpp
   test_world_to_pixel.cpp)
-target_link_libraries(render_tests PRIVATE collbing::render PNG::PNG)
+# The scenes' legend is the construction application's (apps/src/scene_description.h).
+target_link_libraries(render_tests PRIVATE collbing::render collbing::app PNG::PNG)
+target_include_directories(render_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)

@@ -3,20 +3,14 @@
 
 #include "collbing/render/palette.h"
 #include "collbing/render/scene.h"
+#include "scene_description.h"
 
 namespace collbing::render::testing {
 
-/// Three kinds (A orange, B blue, C bluish green) and three agent types (searcher yellow, AC
-/// reddish purple, B sky blue), as the construction application describes its frames.
+/// The construction application's legend (its Appearance): three kinds (A orange, B blue, C
+/// bluish green) and three agent types (searcher yellow, AC reddish purple, B sky blue).
 inline SceneDescription testDescription() {
-  return {{{"block A", 'A', palette::kOrange},
-           {"block B", 'B', palette::kBlue},
-           {"block C", 'C', palette::kBluishGreen}},
-          {{"Searcher", palette::kYellow},
-           {"AC agent", palette::kReddishPurple},
-           {"B agent", palette::kSkyBlue}},
-          "blocks placed",
-          "site / tower cell"};
+  return app::describeApplication("construction");
 }
 
 /// A 6 x 4 m arena with a building row along the top, one block of each type and two robots
