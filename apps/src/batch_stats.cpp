@@ -571,7 +571,7 @@ std::string gnuplotScript(const std::vector<CellStats>& cells, const std::string
   meanPlot("completion-time.png", "Completion time of completed runs (mean, 95% t interval)",
            "simulated seconds", "2:3");
   g << "\nset output 'completion-rate.png'\n";
-  g << "set title 'Runs that completed the tower (95% Wilson interval)'\n";
+  g << "set title 'Runs that completed the mission (95% Wilson interval)'\n";
   g << "set ylabel 'completed runs (%)'\n";
   g << "set yrange [0:105]\n";
   g << "plot ";

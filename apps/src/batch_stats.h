@@ -41,7 +41,7 @@ struct CellStats {
   double overlaps = 0.0;       ///< Mean overlap episodes per run (all runs).
   double overlap_turns = 0.0;  ///< Mean extra robot-turns in overlaps per run (all runs).
   /// Metres travelled by the whole team, mean over the completed runs (the distance it took to
-  /// build the tower; none completed: nullopt), with the 95% t half-width (n < 2: nullopt).
+  /// complete the mission; none completed: nullopt), with the 95% t half-width (n < 2: nullopt).
   std::optional<double> mean_distance;
   std::optional<double> distance_ci;
   /// mean_time / mean_time of the baseline allocator's cell (AllocatorRegistry::baseline())

@@ -49,16 +49,16 @@ int validateCommand(const ScenarioFiles& files, const std::vector<std::string>& 
       const bool first = &a == &ApplicationRegistry::builtin().entries().front();
       std::cout << "  " << a.name << (first ? " (default)" : "") << ": " << a.description << "\n";
     }
+    const auto application = detail::makeApplication(files.application);
     std::cout << "Plans (one per leaf goal, with the goal parameters they read):\n";
-    for (const auto& p : detail::makeApplication(files.application)->plans().entries()) {
+    for (const auto& p : application->plans().entries()) {
       std::cout << "  " << p.name << "(" << plans::describe(p.params) << "): " << p.description
                 << "\n";
     }
     std::cout << "Cost functions:\n";
-    for (const auto& c : CostFunctionRegistry::builtin().entries()) {
+    for (const auto& c : application->costFunctions().entries()) {
       std::cout << "  " << c.name << ": " << c.description << "\n";
     }
-    const auto application = detail::makeApplication(files.application);
     const std::string app_name = files.application.empty()
                                      ? ApplicationRegistry::builtin().entries().front().name
                                      : files.application;

@@ -96,9 +96,9 @@ int main(int argc, char** argv) {
       ->check(checked(app::checkRangeOption, "[0, 1e6]"));
   run->add_option("--fail", fails, "fail NAME at TURN, optionally recovering: NAME@TURN[-TURN]");
   run->add_option("--max-turns", options.max_turns,
-                  "turn limit (default: 20000 x (blocks / 7) x (sqrt(arena area) / 20 m) x "
-                  "(4 / robots with ACProd or BProd), rounded up to a thousand, at least 20000; "
-                  "the default scenario gets 20000)")
+                  "turn limit (default: the application's; construction: 20000 x (blocks / 7) x "
+                  "(sqrt(arena area) / 20 m) x (4 / robots with ACProd or BProd), rounded up to a "
+                  "thousand, at least 20000; its default scenario gets 20000)")
       ->check(checked(app::checkMaxTurnsOption, "[1, 1e8]"));
   run->add_option(
          "--stall-turns", options.stall_turns,

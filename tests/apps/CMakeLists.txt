@@ -89,6 +89,8 @@ collbing_cli_test("an agents file naming another application's capability exits 
                   run --agents tests/apps/data/unknown-capability-agents.xml)
 collbing_cli_test("validate --list shows the application's capabilities with descriptions" 0
                   "^  HeavyGripper: a gripper holding ore$" validate --app foraging --list)
+collbing_cli_test("validate --list shows the application's own cost functions" 0
+                  "^  DistanceViaNestCost: " validate --app foraging --list)
 collbing_cli_test("an unknown agent in --fail exits 2 naming the agents file" 2
                   "--fail: no agent called 'ghost' in <built-in CollBing-Agents.xml>"
                   run --fail ghost@10)
