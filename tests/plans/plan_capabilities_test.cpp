@@ -78,26 +78,43 @@ plans::PlanCapabilities planCapabilities(const caps::RobotCapabilities& c) {
   return p;
 }
 
+/// Two robots of the thermometer registry in an empty world: t1 with `sensing` capabilities,
+/// p1 with `plain` ones.
+struct Team {
+  Team(const std::string& sensing_caps, const std::string& plain_caps)
+      : registry(withThermometer()), world(physics::EnvironmentDef{}) {
+    const caps::AgentsLoad load = caps::parseAgents(
+        "<agents>\n"
+        "  <agentType name=\"Sensing\" capabilities=\"" +
+            sensing_caps +
+            "\"/>\n"
+            "  <agentType name=\"Plain\" capabilities=\"" +
+            plain_caps +
+            "\"/>\n"
+            "  <agent name=\"t1\" type=\"Sensing\" x=\"1\" y=\"1\"/>\n"
+            "  <agent name=\"p1\" type=\"Plain\" x=\"3\" y=\"1\"/>\n"
+            "</agents>\n",
+        "a.xml", registry);
+    REQUIRE_MESSAGE(load.agents.has_value(), load.diagnostics.str());
+    const auto build = [&](const caps::AgentDef& def) {
+      return caps::makeRobotCapabilities(world, world.addRobot(def.position), def,
+                                         load.agents->sensors, 1, registry);
+    };
+    sensing = build(load.agents->agents[0]);
+    plain = build(load.agents->agents[1]);
+  }
+  caps::CapabilityRegistry registry;
+  physics::World world;
+  caps::RobotCapabilities sensing;
+  caps::RobotCapabilities plain;
+};
+
 }  // namespace
 
 TEST_CASE("a capability of a new interface is built by its factory and found by type") {
-  const caps::CapabilityRegistry registry = withThermometer();
-  const caps::AgentsLoad load = caps::parseAgents(
-      "<agents>\n"
-      "  <agentType name=\"Sensing\" capabilities=\"CBMovement Thermometer\"/>\n"
-      "  <agentType name=\"Plain\" capabilities=\"CBMovement\"/>\n"
-      "  <agent name=\"t1\" type=\"Sensing\" x=\"1\" y=\"1\"/>\n"
-      "  <agent name=\"p1\" type=\"Plain\" x=\"3\" y=\"1\"/>\n"
-      "</agents>\n",
-      "a.xml", registry);
-  REQUIRE_MESSAGE(load.agents.has_value(), load.diagnostics.str());
-  physics::World world(physics::EnvironmentDef{});
-  const auto build = [&](const caps::AgentDef& def) {
-    return caps::makeRobotCapabilities(world, world.addRobot(def.position), def,
-                                       load.agents->sensors, 1, registry);
-  };
-  const caps::RobotCapabilities sensing = build(load.agents->agents[0]);
-  const caps::RobotCapabilities plain = build(load.agents->agents[1]);
+  Team team("CBMovement Thermometer", "CBMovement");
+  const caps::RobotCapabilities& sensing = team.sensing;
+  const caps::RobotCapabilities& plain = team.plain;
   REQUIRE(sensing.by_type.find<Thermometer>() != nullptr);
   CHECK(sensing.by_type.table().size() == 1);
   CHECK(sensing.by_type.find<Barometer>() == nullptr);
@@ -112,31 +129,16 @@ TEST_CASE("a capability of a new interface is built by its factory and found by 
 }
 
 TEST_CASE("a plan reads a capability of a new interface through PlanCapabilities::get") {
-  const caps::CapabilityRegistry registry = withThermometer();
-  const caps::AgentsLoad load = caps::parseAgents(
-      "<agents>\n"
-      "  <agentType name=\"Sensing\" capabilities=\"Thermometer\"/>\n"
-      "  <agentType name=\"Plain\" capabilities=\"Clock\"/>\n"
-      "  <agent name=\"t1\" type=\"Sensing\" x=\"1\" y=\"1\"/>\n"
-      "  <agent name=\"p1\" type=\"Plain\" x=\"3\" y=\"1\"/>\n"
-      "</agents>\n",
-      "a.xml", registry);
-  REQUIRE_MESSAGE(load.agents.has_value(), load.diagnostics.str());
-  physics::World world(physics::EnvironmentDef{});
+  Team team("Thermometer", "Clock");
+  physics::World& world = team.world;
   plans::PlanRegistry plans;
   plans.add({"Wait-until-warm", "waits for 3 degrees", {}, [](const plans::PlanEnv& env) {
                return std::unique_ptr<plans::Plan>(std::make_unique<WaitUntilWarm>(env));
              }});
-  const caps::AgentDef& t1 = load.agents->agents[0];
-  const caps::AgentDef& p1 = load.agents->agents[1];
-  const caps::RobotCapabilities sensing = caps::makeRobotCapabilities(
-      world, world.addRobot(t1.position), t1, load.agents->sensors, 1, registry);
-  const caps::RobotCapabilities plain = caps::makeRobotCapabilities(
-      world, world.addRobot(p1.position), p1, load.agents->sensors, 1, registry);
   plans::PlanEnv env;
-  env.caps = planCapabilities(sensing);
+  env.caps = planCapabilities(team.sensing);
   auto warm = plans.make("Wait-until-warm", env);
-  env.caps = planCapabilities(plain);
+  env.caps = planCapabilities(team.plain);
   auto cold = plans.make("Wait-until-warm", env);
   REQUIRE(warm != nullptr);
   REQUIRE(cold != nullptr);
