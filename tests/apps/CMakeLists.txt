@@ -89,6 +89,8 @@ collbing_cli_test("an agents file naming another application's capability exits 
                   run --agents tests/apps/data/unknown-capability-agents.xml)
 collbing_cli_test("validate --list shows the application's capabilities with descriptions" 0
                   "^  HeavyGripper: a gripper holding ore$" validate --app foraging --list)
+collbing_cli_test("validate --list shows the application's own cost functions" 0
+                  "^  DistanceViaNestCost: " validate --app foraging --list)
 collbing_cli_test("an unknown agent in --fail exits 2 naming the agents file" 2
                   "--fail: no agent called 'ghost' in <built-in CollBing-Agents.xml>"
                   run --fail ghost@10)
@@ -126,7 +128,7 @@ collbing_cli_test("run refuses a goal parameter whose type cannot feed its plan"
                   "tests/apps/data/goals-text-coordinate.xml:40: parameter 'x' of goal 'Push-object-B' has type 'text', but its plan reads a number"
                   run --goals tests/apps/data/goals-text-coordinate.xml)
 collbing_cli_test("run refuses a leaf goal no plan achieves" 2
-                  "tests/apps/data/goals-leaf-without-plan.xml:55: no plan achieves leaf goal 'Spot-object-C'"
+                  "tests/apps/data/goals-leaf-without-plan.xml:55: no plan achieves leaf goal 'Spot-object-C' \\(plans: Load-scenario, Find-object-A, .*, Add-object-C\\)"
                   run --goals tests/apps/data/goals-leaf-without-plan.xml)
 collbing_cli_test("validate summarizes goal and role model files" 0 "goal model"
                   validate configs/CollBingGoals.xml configs/CollBingRoles.xml)
@@ -162,7 +164,11 @@ add_test(NAME "collbing_cli: the trace holds the viewer's records (schema 2)"
 collbing_cli_test("view of a missing trace exits 2 naming it" 2
                   "nope.jsonl: cannot read the trace" view nope.jsonl --port 0)
 collbing_cli_test("--progress prints the turn, blocks placed and rate" 0
-                  "turn [0-9]+  blocks 7/7  [0-9]+ turns/s" run --progress)
+                  "turn [0-9]+  blocks placed 7/7  [0-9]+ turns/s" run --progress)
+collbing_cli_test("summarize reads a results file written with the former blocks_placed columns" 0
+                  "^1080 runs in 36 cells" summarize docs/experiments/seed-design/results.csv)
+collbing_cli_test("--progress of a foraging run counts the items delivered" 0
+                  "turn [0-9]+  items delivered 7/7  [0-9]+ turns/s" run --app foraging --progress)
 add_test(NAME "collbing_cli: serving a run to the browser does not change it"
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_same.sh $<TARGET_FILE:collbing>
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
