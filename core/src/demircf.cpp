@@ -111,7 +111,7 @@ struct DEMiRCF::Impl {
   void stopExecution(const TaskId& id) {
     if (models.current == id) {
       models.current.reset();
-      const TaskModel* t = models.find(id);
+      const TaskModel* t = std::as_const(models).find(id);
       assert(t != nullptr);
       CB_INFO(ctx.log.root, "stopping execution of '{}'", id.value);
       ctx.agent.cancelTaskExecution(t->task);
@@ -132,7 +132,8 @@ struct DEMiRCF::Impl {
 
   void repeatReleases() {
     for (auto it = releases.begin(); it != releases.end();) {
-      const TaskModel* t = models.find(it->first);
+      // Read-only: the non-const look-up would copy a shared model out of the snapshot.
+      const TaskModel* t = std::as_const(models).find(it->first);
       const bool retaken = t == nullptr || t->state == TaskState::kAchieved ||
                            t->state == TaskState::kSelfAuctioned ||
                            t->state == TaskState::kAwarded || t->state == TaskState::kSelfInexec;
@@ -148,7 +149,7 @@ struct DEMiRCF::Impl {
   /// Rule C2 lost: another agent executes `id` at a lower cost.
   void yieldTask(const TaskId& id) {
     stopExecution(id);
-    if (const TaskModel* t = models.find(id)) {
+    if (const TaskModel* t = std::as_const(models).find(id)) {
       release(*t);
     }
   }

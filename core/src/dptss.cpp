@@ -1,12 +1,25 @@
 #include "dptss.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <set>
 #include <tuple>
 
 namespace collbing::core::detail {
+
+namespace {
+
+/// A cost as the orderings below compare it: NaN (a cost function's bug, or a distance from an
+/// unknown location) ranks as +infinity, so that every ordering stays a strict weak ordering
+/// (std::nth_element, std::sort and the heap are undefined on NaN) and a NaN pair comes last,
+/// ties broken by id as for any equal cost. Any other value is itself: no order changes.
+double orderKey(double cost) {
+  return std::isnan(cost) ? std::numeric_limits<double>::infinity() : cost;
+}
+
+}  // namespace
 
 Dptss::Dptss(const Context& ctx, const ModelManager& models, const AuctionManager& auctions,
              DptssConfig config)
@@ -63,7 +76,9 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   bool self_busy = false;
   if (!critical.empty()) {
     const auto best = std::min_element(critical.begin(), critical.end(), [](auto& a, auto& b) {
-      return std::tie(a.cost, a.model->task.id) < std::tie(b.cost, b.model->task.id);
+      const double ka = orderKey(a.cost);
+      const double kb = orderKey(b.cost);
+      return std::tie(ka, a.model->task.id) < std::tie(kb, b.model->task.id);
     });
     schedule.push_back({best->model, ctx_.self, best->cost, true});
     if (until_self) {
@@ -79,7 +94,9 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     const AgentId* agent;
     const TaskModel* model;
     bool operator<(const Pair& o) const {
-      return std::tie(cost, *task, *agent) < std::tie(o.cost, *o.task, *o.agent);
+      const double k = orderKey(cost);
+      const double ko = orderKey(o.cost);
+      return std::tie(k, *task, *agent) < std::tie(ko, *o.task, *o.agent);
     }
   };
   std::vector<Pair> pairs;
@@ -100,7 +117,7 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     const auto d2 = [&](const AgentView* v) {
       const double dx = v->location.x - ctx_.location.x;
       const double dy = v->location.y - ctx_.location.y;
-      return dx * dx + dy * dy;
+      return orderKey(dx * dx + dy * dy);
     };
     const auto nearer = [&](const AgentView* a, const AgentView* b) {
       const double da = d2(a);
@@ -153,7 +170,9 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   }
   if (config_.schedule_tasks != 0 && free.size() > config_.schedule_tasks) {
     const auto cheaper = [](const EligibleTask* a, const EligibleTask* b) {
-      return std::tie(a->cost, a->model->task.id) < std::tie(b->cost, b->model->task.id);
+      const double ka = orderKey(a->cost);
+      const double kb = orderKey(b->cost);
+      return std::tie(ka, a->model->task.id) < std::tie(kb, b->model->task.id);
     };
     const auto cut = free.begin() + static_cast<std::ptrdiff_t>(config_.schedule_tasks);
     std::nth_element(free.begin(), cut - 1, free.end(), cheaper);
@@ -203,8 +222,9 @@ struct Ranked {
   int group;  // 0 awarded, 1 under own auction, 2 scheduled for this agent, 3 other free
   ScheduledTask entry;
   bool operator<(const Ranked& b) const {
-    return std::tie(group, entry.cost, entry.model->task.id) <
-           std::tie(b.group, b.entry.cost, b.entry.model->task.id);
+    const double k = orderKey(entry.cost);
+    const double kb = orderKey(b.entry.cost);
+    return std::tie(group, k, entry.model->task.id) < std::tie(b.group, kb, b.entry.model->task.id);
   }
 };
 

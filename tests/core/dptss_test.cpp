@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <limits>
+
 #include "test_support.h"
 
 using namespace collbing::core;
@@ -210,5 +212,43 @@ TEST_CASE("bounds at least as large as the tasks and agents leave the rough sche
     CHECK(a[i].model->task.id == b[i].model->task.id);
     CHECK(a[i].agent == b[i].agent);
     CHECK(a[i].cost == b[i].cost);
+  }
+}
+
+TEST_CASE("tasks whose cost is NaN rank after every other and the bounded cut ignores them") {
+  // A NaN cost (here a task at an unknown location) ranks as +infinity, ties by id: the
+  // orderings stay strict weak orderings, as std::nth_element and std::sort require.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  DptssHarness full;
+  DptssHarness bounded{DptssConfig{.schedule_tasks = 2, .schedule_agents = 1}};
+  for (DptssHarness* h : {&full, &bounded}) {
+    h->ctx.location = Vec2{0, 0};
+    h->other("r2", nan, 0, {"Move"});
+    h->other("r3", 9, 0, {"Move"});
+    h->add("nan2", nan, 0);
+    h->add("a", 3, 0);
+    h->add("nan1", nan, 0);
+    h->add("b", 1, 0);
+    h->add("c", 2, 0);
+  }
+  const auto eligible = bounded.dptss.getEligibleTasks();
+  const auto schedule = bounded.dptss.generateRoughSchedule(eligible, {});
+  REQUIRE(schedule.size() == 2);
+  CHECK(schedule[0].model->task.id == TaskId{"b"});
+  CHECK(schedule[0].agent == AgentId{"me"});
+  CHECK(schedule[1].model->task.id == TaskId{"c"});
+  CHECK(schedule[1].agent == AgentId{"r3"});
+  const auto all = full.dptss.getEligibleTasks();
+  const auto list = full.dptss.generatePriorityList(all, full.dptss.generateRoughSchedule(all, {}));
+  REQUIRE(list.size() == 5);
+  const char* expected[] = {"b", "c", "a", "nan1", "nan2"};
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    CHECK(list[i].model->task.id == TaskId{expected[i]});
+  }
+  for (DptssHarness* h : {&full, &bounded}) {
+    const Selection s = h->dptss.selectTask();
+    CHECK(s.kind == Selection::Kind::kAuction);
+    CHECK(s.task->task.id == TaskId{"b"});
+    CHECK(s.cost == 1.0);
   }
 }
