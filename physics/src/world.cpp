@@ -694,6 +694,24 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
     m.world.QueryAABB(&cand, box);
   }
 
+  // A cheaper test first, when every ray starts at the centre (the sonar's ring): a candidate
+  // farther than its bound from a ray's line is farther from the ray's segment too, and one
+  // behind the centre is as far as the centre is. Its bounds are wider than the exact test's by
+  // kPad, so it only skips pairs that the exact test below skips as well: the same fixtures
+  // reach Box2D's ray cast, and the hits are the same.
+  const bool from_centre = start == 0.0;
+  double rel_x[Candidates::kCapacity];
+  double rel_y[Candidates::kCapacity];
+  double line_bound[Candidates::kCapacity];
+  bool far[Candidates::kCapacity];
+  if (from_centre) {
+    for (int c = 0; c < cand.count; ++c) {
+      rel_x[c] = cand.x[c] - centre.x;
+      rel_y[c] = cand.y[c] - centre.y;
+      line_bound[c] = cand.extent[c] + 2.0 * kPad;  // infinite for unknown extents
+      far[c] = rel_x[c] * rel_x[c] + rel_y[c] * rel_y[c] > line_bound[c] * line_bound[c];
+    }
+  }
   std::size_t hits = 0;
   for (std::size_t i = 0; i < directions.size(); ++i) {
     const Vec2 d = directions[i];
@@ -705,7 +723,8 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
       hits += out[i].kind != HitKind::None ? 1 : 0;
       continue;
     }
-    const Vec2 to = from + normalized(d) * range;
+    const Vec2 n = normalized(d);
+    const Vec2 to = from + n * range;
     RayHit& hit = out[i];
     if (cand.count > 0) {
       b2RayCastInput input;
@@ -720,6 +739,13 @@ std::size_t World::castRays(RobotId robot, std::span<const Vec2> directions, dou
         // A shape whose bounding circle (padded for float rounding) misses the segment cannot
         // be hit: skip Box2D's ray cast for it. The hits are the same.
         if (std::isfinite(cand.extent[c])) {
+          if (from_centre) {
+            const double across = n.x * rel_y[c] - n.y * rel_x[c];
+            if (across > line_bound[c] || across < -line_bound[c] ||
+                (far[c] && n.x * rel_x[c] + n.y * rel_y[c] < 0.0)) {
+              continue;
+            }
+          }
           const Vec2 rel{cand.x[c] - from.x, cand.y[c] - from.y};
           const double t = seg2 > 0.0 ? std::clamp(dot(rel, seg) / seg2, 0.0, 1.0) : 0.0;
           const Vec2 off = rel - seg * t;
