@@ -393,8 +393,17 @@ void ModelManager::scheduleCommsTimeout(AgentModel& a) {
 }
 
 AgentModel* ModelManager::findAgent(const AgentId& id) {
+  // A sender's messages arrive one after another: the agent found last is checked first, a
+  // compare of two short names instead of hashing one.
+  if (last_agent_ < agents_.size() && agents_[last_agent_].id.value == id.value) {
+    return &agents_[last_agent_];
+  }
   auto it = index_.find(id.value);
-  return it == index_.end() ? nullptr : &agents_[it->second];
+  if (it == index_.end()) {
+    return nullptr;
+  }
+  last_agent_ = it->second;
+  return &agents_[it->second];
 }
 
 AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps, Vec2 location) {
@@ -410,6 +419,7 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
       i += i >= at ? 1 : 0;
     }
     index_.emplace(id.value, at);  // existing keys keep their addresses (node-based map)
+    last_agent_ = at;              // the positions after it moved
     found = &*pos;
     CB_DEBUG(ctx_.log.model, "discovered agent '{}'", id.value);
   }
@@ -428,9 +438,17 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
         !events_.postpone(now + ctx_.timing.comms_timeout, EventType::kCommsTimeout, id.value)) {
       scheduleCommsTimeout(a);
     }
-  } else if (!events_.isScheduled(EventType::kCommsTimeout, id.value)) {
+  } else if (ctx_.timing.comms_timeout <= 0 &&
+             !events_.isScheduled(EventType::kCommsTimeout, id.value)) {
+    // Heard again in the turn that last_heard names: its timeout was scheduled or postponed
+    // to now + commsTimeout then (or by restartCommsTimeouts, which schedules every agent
+    // that is not failed, and an agent heard this turn is not), and only runs when due, after
+    // this turn, and nothing cancels it but cancelAll, which restartCommsTimeouts follows. So
+    // it is pending whenever commsTimeout is positive (the configuration requires it to exceed
+    // execMsgCycle): the look-up is needed only for a timeout of zero or less.
     scheduleCommsTimeout(a);
   }
+  assert(events_.isScheduled(EventType::kCommsTimeout, id.value));
   return a;
 }
 

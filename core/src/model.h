@@ -206,6 +206,8 @@ class ModelManager {
   AgentModel* findAgent(const AgentId& id);
   std::vector<AgentModel> agents_;                      ///< In id order.
   std::unordered_map<std::string, std::size_t> index_;  ///< Id -> position in agents_.
+  /// Position of the agent findAgent() found last (a cache; past the end: none).
+  std::size_t last_agent_ = static_cast<std::size_t>(-1);
   TaskChangeHook on_change_;
 };
 
