@@ -31,9 +31,11 @@ std::string_view nameOf(EventType t) {
   return "?";
 }
 
-void EventManager::schedule(Turn at, EventType type, const std::string& key, Callback fn) {
+template <class View>
+void EventManager::scheduleNamed(Turn at, const View& view, const std::string& key, Callback fn) {
+  const EventType type = view.first;
   const Slot slot{at, next_seq_++};
-  auto it = by_id_.find(NameView{type, key});
+  auto it = by_id_.find(view);
   if (it != by_id_.end()) {
     // Rescheduling (e.g. a comms timeout moved on every message heard): the same as cancel
     // and schedule, reusing the queue's node instead of freeing and allocating one.
@@ -47,6 +49,16 @@ void EventManager::schedule(Turn at, EventType type, const std::string& key, Cal
   Name name{type, key};
   queue_.emplace(slot, Entry{name, std::move(fn)});
   by_id_.emplace(std::move(name), Pending{slot, slot});
+}
+
+void EventManager::schedule(Turn at, EventType type, const std::string& key, Callback fn) {
+  scheduleNamed(at, NameView{type, key}, key, std::move(fn));
+}
+
+void EventManager::schedule(Turn at, EventType type, const std::string& key, std::size_t key_hash,
+                            Callback fn) {
+  assert(key_hash == std::hash<std::string_view>{}(key));
+  scheduleNamed(at, HashedView{type, key, key_hash}, key, std::move(fn));
 }
 
 bool EventManager::postpone(Turn at, EventType type, std::string_view key) {

@@ -37,6 +37,10 @@ class EventManager {
 
   /// Schedules `fn` at turn `at`, replacing a pending event of the same (type, key).
   void schedule(Turn at, EventType type, const std::string& key, Callback fn);
+  /// The same, for a caller that has the key's std::hash<std::string_view> already (a task
+  /// model keeps its id's): the name index is searched without hashing the key again.
+  /// REQUIRES: key_hash == std::hash<std::string_view>{}(key).
+  void schedule(Turn at, EventType type, const std::string& key, std::size_t key_hash, Callback fn);
   /// Schedules `fn` at `first`, then every `period` turns until cancelled. REQUIRES: period > 0.
   void scheduleCyclic(Turn first, Turn period, EventType type, const std::string& key, Callback fn);
   /// Cancels the pending event (type, key). Returns whether there was one.
@@ -62,13 +66,22 @@ class EventManager {
   /// Hashes and compares names as (type, string_view), so that a look-up does not copy its key
   /// (task ids are longer than the short-string buffer). The name index is never iterated:
   /// events run in queue_'s (turn, sequence) order, so a hash table changes no order.
+  /// A name whose key's hash the caller computed (see schedule()).
+  struct HashedView {
+    EventType first;
+    std::string_view second;
+    std::size_t key_hash;
+  };
+  static std::size_t mix(EventType type, std::size_t key_hash) {
+    return key_hash ^ (static_cast<std::size_t>(type) * 0x9e3779b97f4a7c15ull);
+  }
   struct NameHash {
     using is_transparent = void;
     template <class A>
     std::size_t operator()(const A& a) const {
-      return std::hash<std::string_view>{}(std::string_view(a.second)) ^
-             (static_cast<std::size_t>(a.first) * 0x9e3779b97f4a7c15ull);
+      return mix(a.first, std::hash<std::string_view>{}(std::string_view(a.second)));
     }
+    std::size_t operator()(const HashedView& a) const { return mix(a.first, a.key_hash); }
   };
   struct NameEqual {
     using is_transparent = void;
@@ -89,6 +102,8 @@ class EventManager {
     Slot queued;
     Slot due;
   };
+  template <class View>
+  void scheduleNamed(Turn at, const View& view, const std::string& key, Callback fn);
   std::map<Slot, Entry> queue_;
   std::unordered_map<Name, Pending, NameHash, NameEqual> by_id_;
   std::uint64_t next_seq_ = 0;

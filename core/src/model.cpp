@@ -182,6 +182,7 @@ TaskModel& ModelManager::materialize(const TaskModel& shared) {
   auto [it, inserted] = tasks_.try_emplace(shared.task.id, shared);
   assert(inserted);
   TaskModel& t = it->second;
+  t.id_hash = std::hash<std::string_view>{}(t.task.id.value);
   by_id_.emplace(std::string_view(it->first.value), &t);
   by_state_[static_cast<std::size_t>(t.state)].insert(&t);
   return t;
@@ -229,6 +230,7 @@ TaskModel& ModelManager::learn(const Task& task, bool discovered) {
   TaskModel& t = it->second;
   by_id_.emplace(std::string_view(it->first.value), &t);
   t.task = task;
+  t.id_hash = std::hash<std::string_view>{}(t.task.id.value);
   t.last_update = ctx_.now();
   by_state_[static_cast<std::size_t>(t.state)].insert(&t);
   CB_DEBUG(ctx_.log.model, "learned task '{}' ({})", task.id.value,
@@ -313,7 +315,7 @@ bool ModelManager::apply(TaskModel& model, TaskEvent event, const Claim& claim) 
   }
   if (*to == TaskState::kOthersAuctioned) {
     events_.schedule(ctx_.now() + ctx_.timing.auction_timeout, EventType::kAuctionTimeout, id.value,
-                     [this, id] { apply(id, TaskEvent::kAuctionTimeout); });
+                     t->id_hash, [this, id] { apply(id, TaskEvent::kAuctionTimeout); });
   } else if (from == TaskState::kOthersAuctioned) {
     events_.cancel(EventType::kAuctionTimeout, id.value);
   }
@@ -378,10 +380,15 @@ void ModelManager::scheduleExecutionTimeout(const TaskModel& t) {
   // The callback names the task by its model's id, which stays put (task models are never
   // erased): small enough for std::function to hold without an allocation.
   const TaskId* id = &t.task.id;
-  events_.schedule(at, EventType::kExecutionTimeout, id->value, [this, id] {
+  auto fire = [this, id] {
     CB_INFO(ctx_.log.model, "task '{}': its executor's claim timed out", id->value);
     apply(TaskId(*id), TaskEvent::kExecutionSilent);
-  });
+  };
+  if (t.id_hash != 0) {  // an own model: its id's hash is kept
+    events_.schedule(at, EventType::kExecutionTimeout, id->value, t.id_hash, fire);
+  } else {
+    events_.schedule(at, EventType::kExecutionTimeout, id->value, fire);
+  }
 }
 
 void ModelManager::scheduleCommsTimeout(AgentModel& a) {

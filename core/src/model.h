@@ -79,6 +79,9 @@ struct TaskModel {
   bool excluded = false;
   /// Tasks this task's achievement created; carried by every AchievedTask message about it.
   std::vector<Task> created;
+  /// std::hash<std::string_view> of task.id, for the event look-ups of this agent's own
+  /// models (set when learn() or materialize() makes one; 0 in the shared snapshot).
+  std::size_t id_hash = 0;
 };
 
 /// The models of tasks many agents share (CommonTasks): immutable, in id order.

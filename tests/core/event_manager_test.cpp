@@ -2,7 +2,10 @@
 
 #include <doctest/doctest.h>
 
+#include <functional>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 using namespace collbing::core;
@@ -110,4 +113,28 @@ TEST_CASE("an event scheduled by a running event for the same turn runs in the s
                   [&] { events.schedule(1, EventType::kConfirmTimeout, "x", [&] { ++chained; }); });
   CHECK(events.runDue(1) == 2);
   CHECK(chained == 1);
+}
+
+TEST_CASE("scheduling with the key's hash replaces and orders events as scheduling without it") {
+  const std::string key = "a-task-id-longer-than-the-short-string-buffer";
+  const std::size_t h = std::hash<std::string_view>{}(key);
+  EventManager plain;
+  EventManager hashed;
+  std::vector<int> ran_plain;
+  std::vector<int> ran_hashed;
+  plain.schedule(4, EventType::kExecutionTimeout, key, [&] { ran_plain.push_back(1); });
+  hashed.schedule(4, EventType::kExecutionTimeout, key, h, [&] { ran_hashed.push_back(1); });
+  plain.schedule(6, EventType::kAuctionTimeout, key, [&] { ran_plain.push_back(2); });
+  hashed.schedule(6, EventType::kAuctionTimeout, key, [&] { ran_hashed.push_back(2); });
+  // Rescheduled to the turn of the other event: the hashed one finds the plain one's entry.
+  plain.schedule(6, EventType::kExecutionTimeout, key, [&] { ran_plain.push_back(3); });
+  hashed.schedule(6, EventType::kExecutionTimeout, key, h, [&] { ran_hashed.push_back(3); });
+  CHECK(plain.size() == 2);
+  CHECK(hashed.size() == 2);
+  CHECK(hashed.isScheduled(EventType::kExecutionTimeout, key));
+  CHECK(hashed.dueAt(EventType::kExecutionTimeout, key) == std::optional<Turn>(6));
+  plain.runDue(10);
+  hashed.runDue(10);
+  CHECK(ran_plain == std::vector<int>{2, 3});
+  CHECK(ran_hashed == std::vector<int>{2, 3});
 }
