@@ -11,10 +11,12 @@ namespace collbing::core::detail {
 
 namespace {
 
-/// A cost as the orderings below compare it: NaN (a cost function's bug, or a distance from an
-/// unknown location) ranks as +infinity, so that every ordering stays a strict weak ordering
-/// (std::nth_element, std::sort and the heap are undefined on NaN) and a NaN pair comes last,
-/// ties broken by id as for any equal cost. Any other value is itself: no order changes.
+/// A cost as DPTSS keeps and compares it: NaN (a cost function's bug, or a distance from an
+/// unknown location) becomes +infinity where costs enter (eligible tasks, schedule pairs, the
+/// agent cut's distances), so that every ordering stays a strict weak ordering
+/// (std::nth_element, std::sort and the heap are undefined on NaN) and a NaN task or pair comes
+/// last, ties broken by id as for any equal cost. Any other value is itself: no order changes,
+/// and the comparisons themselves stay plain (the pair heap compares millions of times).
 double orderKey(double cost) {
   return std::isnan(cost) ? std::numeric_limits<double>::infinity() : cost;
 }
@@ -39,7 +41,7 @@ std::vector<EligibleTask> Dptss::getEligibleTasks() const {
     if (isFree(t.state) && models_.heldByRelay(t)) {
       return;  // a relayed claim on it may still stand (docs/demircf.md, relayed claims)
     }
-    out.push_back({&t, ctx_.ownCost(t.task, nullptr, &views)});
+    out.push_back({&t, orderKey(ctx_.ownCost(t.task, nullptr, &views))});
   });
   return out;
 }
@@ -76,9 +78,7 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   bool self_busy = false;
   if (!critical.empty()) {
     const auto best = std::min_element(critical.begin(), critical.end(), [](auto& a, auto& b) {
-      const double ka = orderKey(a.cost);
-      const double kb = orderKey(b.cost);
-      return std::tie(ka, a.model->task.id) < std::tie(kb, b.model->task.id);
+      return std::tie(a.cost, a.model->task.id) < std::tie(b.cost, b.model->task.id);
     });
     schedule.push_back({best->model, ctx_.self, best->cost, true});
     if (until_self) {
@@ -94,9 +94,7 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     const AgentId* agent;
     const TaskModel* model;
     bool operator<(const Pair& o) const {
-      const double k = orderKey(cost);
-      const double ko = orderKey(o.cost);
-      return std::tie(k, *task, *agent) < std::tie(ko, *o.task, *o.agent);
+      return std::tie(cost, *task, *agent) < std::tie(o.cost, *o.task, *o.agent);
     }
   };
   std::vector<Pair> pairs;
@@ -170,9 +168,7 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   }
   if (config_.schedule_tasks != 0 && free.size() > config_.schedule_tasks) {
     const auto cheaper = [](const EligibleTask* a, const EligibleTask* b) {
-      const double ka = orderKey(a->cost);
-      const double kb = orderKey(b->cost);
-      return std::tie(ka, a->model->task.id) < std::tie(kb, b->model->task.id);
+      return std::tie(a->cost, a->model->task.id) < std::tie(b->cost, b->model->task.id);
     };
     const auto cut = free.begin() + static_cast<std::ptrdiff_t>(config_.schedule_tasks);
     std::nth_element(free.begin(), cut - 1, free.end(), cheaper);
@@ -188,7 +184,7 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
       if (can[a] == 0) {
         continue;
       }
-      pairs.push_back({ctx_.costs.getCost(e.model->task, contexts[a]), &e.model->task.id,
+      pairs.push_back({orderKey(ctx_.costs.getCost(e.model->task, contexts[a])), &e.model->task.id,
                        &idle[a]->id, e.model});
     }
   }
@@ -222,9 +218,8 @@ struct Ranked {
   int group;  // 0 awarded, 1 under own auction, 2 scheduled for this agent, 3 other free
   ScheduledTask entry;
   bool operator<(const Ranked& b) const {
-    const double k = orderKey(entry.cost);
-    const double kb = orderKey(b.entry.cost);
-    return std::tie(group, k, entry.model->task.id) < std::tie(b.group, kb, b.entry.model->task.id);
+    return std::tie(group, entry.cost, entry.model->task.id) <
+           std::tie(b.group, b.entry.cost, b.entry.model->task.id);
   }
 };
 
@@ -253,7 +248,7 @@ std::vector<EligibleTask> Dptss::committedEligibleTasks() const {
           (s == TaskState::kSelfAuctioned && !auctions_.isOpen(t->task.id))) {
         continue;
       }
-      out.push_back({t, ctx_.ownCost(t->task, nullptr, &views)});
+      out.push_back({t, orderKey(ctx_.ownCost(t->task, nullptr, &views))});
     }
   }
   return out;
