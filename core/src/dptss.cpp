@@ -1,12 +1,27 @@
 #include "dptss.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <set>
 #include <tuple>
 
 namespace collbing::core::detail {
+
+namespace {
+
+/// A cost as DPTSS keeps and compares it: NaN (a cost function's bug, or a distance from an
+/// unknown location) becomes +infinity where costs enter (eligible tasks, schedule pairs, the
+/// agent cut's distances), so that every ordering stays a strict weak ordering
+/// (std::nth_element, std::sort and the heap are undefined on NaN) and a NaN task or pair comes
+/// last, ties broken by id as for any equal cost. Any other value is itself: no order changes,
+/// and the comparisons themselves stay plain (the pair heap compares millions of times).
+double orderKey(double cost) {
+  return std::isnan(cost) ? std::numeric_limits<double>::infinity() : cost;
+}
+
+}  // namespace
 
 Dptss::Dptss(const Context& ctx, const ModelManager& models, const AuctionManager& auctions,
              DptssConfig config)
@@ -26,7 +41,7 @@ std::vector<EligibleTask> Dptss::getEligibleTasks() const {
     if (isFree(t.state) && models_.heldByRelay(t)) {
       return;  // a relayed claim on it may still stand (docs/demircf.md, relayed claims)
     }
-    out.push_back({&t, ctx_.ownCost(t.task, nullptr, &views)});
+    out.push_back({&t, orderKey(ctx_.ownCost(t.task, nullptr, &views))});
   });
   return out;
 }
@@ -100,7 +115,7 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     const auto d2 = [&](const AgentView* v) {
       const double dx = v->location.x - ctx_.location.x;
       const double dy = v->location.y - ctx_.location.y;
-      return dx * dx + dy * dy;
+      return orderKey(dx * dx + dy * dy);
     };
     const auto nearer = [&](const AgentView* a, const AgentView* b) {
       const double da = d2(a);
@@ -169,7 +184,7 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
       if (can[a] == 0) {
         continue;
       }
-      pairs.push_back({ctx_.costs.getCost(e.model->task, contexts[a]), &e.model->task.id,
+      pairs.push_back({orderKey(ctx_.costs.getCost(e.model->task, contexts[a])), &e.model->task.id,
                        &idle[a]->id, e.model});
     }
   }
@@ -233,7 +248,7 @@ std::vector<EligibleTask> Dptss::committedEligibleTasks() const {
           (s == TaskState::kSelfAuctioned && !auctions_.isOpen(t->task.id))) {
         continue;
       }
-      out.push_back({t, ctx_.ownCost(t->task, nullptr, &views)});
+      out.push_back({t, orderKey(ctx_.ownCost(t->task, nullptr, &views))});
     }
   }
   return out;

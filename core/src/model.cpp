@@ -182,6 +182,7 @@ TaskModel& ModelManager::materialize(const TaskModel& shared) {
   auto [it, inserted] = tasks_.try_emplace(shared.task.id, shared);
   assert(inserted);
   TaskModel& t = it->second;
+  t.id_hash = std::hash<std::string_view>{}(t.task.id.value);
   by_id_.emplace(std::string_view(it->first.value), &t);
   by_state_[static_cast<std::size_t>(t.state)].insert(&t);
   return t;
@@ -229,6 +230,7 @@ TaskModel& ModelManager::learn(const Task& task, bool discovered) {
   TaskModel& t = it->second;
   by_id_.emplace(std::string_view(it->first.value), &t);
   t.task = task;
+  t.id_hash = std::hash<std::string_view>{}(t.task.id.value);
   t.last_update = ctx_.now();
   by_state_[static_cast<std::size_t>(t.state)].insert(&t);
   CB_DEBUG(ctx_.log.model, "learned task '{}' ({})", task.id.value,
@@ -313,7 +315,7 @@ bool ModelManager::apply(TaskModel& model, TaskEvent event, const Claim& claim) 
   }
   if (*to == TaskState::kOthersAuctioned) {
     events_.schedule(ctx_.now() + ctx_.timing.auction_timeout, EventType::kAuctionTimeout, id.value,
-                     [this, id] { apply(id, TaskEvent::kAuctionTimeout); });
+                     t->id_hash, [this, id] { apply(id, TaskEvent::kAuctionTimeout); });
   } else if (from == TaskState::kOthersAuctioned) {
     events_.cancel(EventType::kAuctionTimeout, id.value);
   }
@@ -378,10 +380,15 @@ void ModelManager::scheduleExecutionTimeout(const TaskModel& t) {
   // The callback names the task by its model's id, which stays put (task models are never
   // erased): small enough for std::function to hold without an allocation.
   const TaskId* id = &t.task.id;
-  events_.schedule(at, EventType::kExecutionTimeout, id->value, [this, id] {
+  auto fire = [this, id] {
     CB_INFO(ctx_.log.model, "task '{}': its executor's claim timed out", id->value);
     apply(TaskId(*id), TaskEvent::kExecutionSilent);
-  });
+  };
+  if (t.id_hash != 0) {  // an own model: its id's hash is kept
+    events_.schedule(at, EventType::kExecutionTimeout, id->value, t.id_hash, fire);
+  } else {
+    events_.schedule(at, EventType::kExecutionTimeout, id->value, fire);
+  }
 }
 
 void ModelManager::scheduleCommsTimeout(AgentModel& a) {
@@ -393,8 +400,17 @@ void ModelManager::scheduleCommsTimeout(AgentModel& a) {
 }
 
 AgentModel* ModelManager::findAgent(const AgentId& id) {
+  // A sender's messages arrive one after another: the agent found last is checked first, a
+  // compare of two short names instead of hashing one.
+  if (last_agent_ < agents_.size() && agents_[last_agent_].id.value == id.value) {
+    return &agents_[last_agent_];
+  }
   auto it = index_.find(id.value);
-  return it == index_.end() ? nullptr : &agents_[it->second];
+  if (it == index_.end()) {
+    return nullptr;
+  }
+  last_agent_ = it->second;
+  return &agents_[it->second];
 }
 
 AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps, Vec2 location) {
@@ -410,6 +426,7 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
       i += i >= at ? 1 : 0;
     }
     index_.emplace(id.value, at);  // existing keys keep their addresses (node-based map)
+    last_agent_ = at;              // the positions after it moved
     found = &*pos;
     CB_DEBUG(ctx_.log.model, "discovered agent '{}'", id.value);
   }
@@ -428,9 +445,17 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
         !events_.postpone(now + ctx_.timing.comms_timeout, EventType::kCommsTimeout, id.value)) {
       scheduleCommsTimeout(a);
     }
-  } else if (!events_.isScheduled(EventType::kCommsTimeout, id.value)) {
+  } else if (ctx_.timing.comms_timeout <= 0 &&
+             !events_.isScheduled(EventType::kCommsTimeout, id.value)) {
+    // Heard again in the turn that last_heard names: its timeout was scheduled or postponed
+    // to now + commsTimeout then (or by restartCommsTimeouts, which schedules every agent
+    // that is not failed, and an agent heard this turn is not), and only runs when due, after
+    // this turn, and nothing cancels it but cancelAll, which restartCommsTimeouts follows. So
+    // it is pending whenever commsTimeout is positive (the configuration requires it to exceed
+    // execMsgCycle): the look-up is needed only for a timeout of zero or less.
     scheduleCommsTimeout(a);
   }
+  assert(events_.isScheduled(EventType::kCommsTimeout, id.value));
   return a;
 }
 

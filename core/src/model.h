@@ -79,6 +79,9 @@ struct TaskModel {
   bool excluded = false;
   /// Tasks this task's achievement created; carried by every AchievedTask message about it.
   std::vector<Task> created;
+  /// std::hash<std::string_view> of task.id, for the event look-ups of this agent's own
+  /// models (set when learn() or materialize() makes one; 0 in the shared snapshot).
+  std::size_t id_hash = 0;
 };
 
 /// The models of tasks many agents share (CommonTasks): immutable, in id order.
@@ -207,6 +210,8 @@ class ModelManager {
   AgentModel* findAgent(const AgentId& id);
   std::vector<AgentModel> agents_;                      ///< In id order.
   std::unordered_map<std::string, std::size_t> index_;  ///< Id -> position in agents_.
+  /// Position of the agent findAgent() found last (a cache; past the end: none).
+  std::size_t last_agent_ = static_cast<std::size_t>(-1);
   TaskChangeHook on_change_;
 };
 
