@@ -307,3 +307,24 @@ TEST_CASE("find-object-A(n) passing an A of another sector on its way leaves it 
   CHECK(rig.events.events.empty());
   CHECK_FALSE(rig.world.block(passed).identified);
 }
+
+TEST_CASE(
+    "find-object-A(n) claims an A of the next sector that lies in a square of its own sweep") {
+  // The sweep's squares are 4 m from x 1: x 5..9 belongs to sector 2 (x 6..11), whose centre it
+  // holds, so sector 1 never drives through it. An A at x 5.2 lies in sector 1, 0.8 m from the
+  // border: sector 2's sweep passes it and reports it with its own A.
+  Rig rig({8.0, 4.0}, 5);
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t border = rig.world.addBlock(BlockType::A, {5.2, 4.0});
+  const std::uint32_t own = rig.world.addBlock(BlockType::A, {9.5, 2.0});
+  auto plan = rig.make("Find-object-A");
+  plan->start(task("Find-object-A", {{"n", "2"}}));
+  CHECK(rig.run(*plan, 1500) == PlanStatus::kAchieved);
+  REQUIRE(rig.events.events.size() == 2);
+  std::vector<std::string> objects;
+  for (const auto& e : rig.events.events) {
+    objects.push_back(e.params.at("object"));
+  }
+  std::sort(objects.begin(), objects.end());
+  CHECK(objects == std::vector<std::string>{std::to_string(border), std::to_string(own)});
+}

@@ -65,7 +65,8 @@ class LoadScenarioPlan final : public Plan {
 /// Find-object-X(n): sweep the search area, look at every block the sonar sees with the blob
 /// finder, and raise foundX(object, x, y) for blocks of type X that nobody has identified yet.
 /// Task n of the N objects of type X owns sector n of N of the search area (sectorOf): it sweeps
-/// its sector first, claiming only blocks there and reporting every one it sees, and is achieved
+/// its sector first, claiming only blocks there (or in the squares of the sweep it owns, see
+/// claims) and reporting every one it sees, and is achieved
 /// once the sector is swept if it reported any; otherwise it sweeps on over the whole area and is
 /// achieved at its first report. Also achieved as soon as this robot knows that every object of
 /// type X has been found (by anyone), since no more can be. The sweep covers the area in squares of
@@ -126,7 +127,7 @@ class FindObjectPlan final : public Plan {
         continue;
       }
       const Vec2 centre = centreOf(r);
-      if (sector_ && !inside(*sector_, centre, kSectorMargin)) {
+      if (sector_ && !claims(centre)) {
         continue;  // another searcher's sector: left to it while this one sweeps its own
       }
       const auto seen = env_.caps.blob_finder->identify(centre, type_);
@@ -235,6 +236,18 @@ class FindObjectPlan final : public Plan {
     const double y0 = a.min.y + h * row / rows;
     const double x0 = a.min.x + w * col / in_row;
     return physics::Rect{{x0, y0}, {x0 + w / in_row, y0 + h / rows}};
+  }
+  /// Whether a block whose centre is estimated at `p` is this sector task's to claim: it lies
+  /// in the sector (or within kSectorMargin of it), or in a square of the sweep that belongs to
+  /// the sector. Squares belong to the sector their centre lies in, so a square on a border
+  /// reaches up to half a square into the next sector; the blocks there are claimed by the
+  /// sweep that drives through that square (the sector they lie in does not sweep it).
+  bool claims(Vec2 p) const {
+    if (inside(*sector_, p, kSectorMargin)) {
+      return true;
+    }
+    const auto c = squareOf(p);
+    return c && inSector(*c);
   }
   static bool inside(const physics::Rect& r, Vec2 p, double margin) {
     return p.x >= r.min.x - margin && p.x <= r.max.x + margin && p.y >= r.min.y - margin &&
