@@ -62,7 +62,8 @@ class LoadScenarioPlan final : public Plan {
 /// Find-object-X(n): sweep the search area, look at every block the sonar sees with the blob
 /// finder, and raise foundX(object, x, y) for blocks of type X that nobody has identified yet.
 /// Task n of the N objects of type X owns sector n of N of the search area (sectorOf): it sweeps
-/// its sector first, claiming only blocks there and reporting every one it sees, and is achieved
+/// its sector first, claiming only blocks there (or in the squares of the sweep it owns, see
+/// claims) and reporting every one it sees, and is achieved
 /// once the sector is swept if it reported any; otherwise it sweeps on over the whole area and is
 /// achieved at its first report. Also achieved as soon as this robot knows that every object of
 /// type X has been found (by anyone), since no more can be. The sweep covers the area in squares of
@@ -123,7 +124,7 @@ class FindObjectPlan final : public Plan {
         continue;
       }
       const Vec2 centre = centreOf(r);
-      if (sector_ && !inside(*sector_, centre, kSectorMargin)) {
+      if (sector_ && !claims(centre)) {
         continue;  // another searcher's sector: left to it while this one sweeps its own
       }
       const auto seen = env_.caps.blob_finder->identify(centre, type_);
@@ -232,6 +233,18 @@ class FindObjectPlan final : public Plan {
     const double y0 = a.min.y + h * row / rows;
     const double x0 = a.min.x + w * col / in_row;
     return physics::Rect{{x0, y0}, {x0 + w / in_row, y0 + h / rows}};
+  }
+  /// Whether a block whose centre is estimated at `p` is this sector task's to claim: it lies
+  /// in the sector (or within kSectorMargin of it), or in a square of the sweep that belongs to
+  /// the sector. Squares belong to the sector their centre lies in, so a square on a border
+  /// reaches up to half a square into the next sector; the blocks there are claimed by the
+  /// sweep that drives through that square (the sector they lie in does not sweep it).
+  bool claims(Vec2 p) const {
+    if (inside(*sector_, p, kSectorMargin)) {
+      return true;
+    }
+    const auto c = squareOf(p);
+    return c && inSector(*c);
   }
   static bool inside(const physics::Rect& r, Vec2 p, double margin) {
     return p.x >= r.min.x - margin && p.x <= r.max.x + margin && p.y >= r.min.y - margin &&
@@ -1077,31 +1090,57 @@ class DeliverPlan final : public Plan {
     }
   }
 
-  /// The lowest free cell of the destination's layer for this block.
+  /// The free cell of the destination's layer for this block: for an Add task (onto the
+  /// building) the one whose staging point is nearest the carrier, for a Push task (onto a
+  /// tower) the lowest. (The lowest for Add tasks too sent every carrier of a layer to the far
+  /// end of the layer first, through the others: 60 robots, the B carriers drove from their
+  /// tower past the free B cells to the A end, crowded there and were sent back east cell by
+  /// cell as the lanes filled; the B layer took 1150 turns. Generated r60 central seeds 1-3:
+  /// 5231 / 5247 / 5463 -> 4883 / 5007 / 5453 turns.)
   void choose() {
     cell_.reset();
     const auto cells = destination().occupancy();
     const auto [first, end] = layer();
+    const Vec2 pos = env_.caps.location->position();
+    double best = 1e18;
     for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
       if (!cells[static_cast<std::size_t>(i)]) {
-        cell_ = i;
-        return;
+        if (!cfg_.gate) {
+          cell_ = i;
+          return;
+        }
+        const double d = dist(pos, stagingOf(i));
+        if (d < best - 1e-9) {
+          best = d;
+          cell_ = i;
+        }
       }
     }
   }
 
-  /// The lowest free cell of the layer, other than the chosen one, whose staging point no robot
-  /// stands near; nullopt when there is none.
+  /// The free cell of the layer, other than the chosen one, whose staging point no robot stands
+  /// near (for an Add task the nearest such, else the lowest, as in choose()); nullopt when there
+  /// is none.
   std::optional<int> clearCell() const {
     const auto cells = destination().occupancy();
     const auto [first, end] = layer();
+    const Vec2 pos = env_.caps.location->position();
+    std::optional<int> out;
+    double best = 1e18;
     for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
       if (i != cell_ && !cells[static_cast<std::size_t>(i)] &&
           !robotNear(stagingOf(i), kLaneClear) && !blockInLane(i)) {
-        return i;
+        if (!cfg_.gate) {
+          return i;
+        }
+        const double d = dist(pos, stagingOf(i));
+        if (d < best - 1e-9) {
+          best = d;
+          out = i;
+        }
       }
     }
-    return std::nullopt;
+    return out;
   }
 
   Vec2 stagingOf(int cell) const { return destination().cellCentre(cell) + normal() * 1.3; }
