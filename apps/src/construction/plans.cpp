@@ -1090,57 +1090,31 @@ class DeliverPlan final : public Plan {
     }
   }
 
-  /// The free cell of the destination's layer for this block: for an Add task (onto the
-  /// building) the one whose staging point is nearest the carrier, for a Push task (onto a
-  /// tower) the lowest. (The lowest for Add tasks too sent every carrier of a layer to the far
-  /// end of the layer first, through the others: 60 robots, the B carriers drove from their
-  /// tower past the free B cells to the A end, crowded there and were sent back east cell by
-  /// cell as the lanes filled; the B layer took 1150 turns. Generated r60 central seeds 1-3:
-  /// 5231 / 5247 / 5463 -> 4883 / 5007 / 5453 turns.)
+  /// The lowest free cell of the destination's layer for this block.
   void choose() {
     cell_.reset();
     const auto cells = destination().occupancy();
     const auto [first, end] = layer();
-    const Vec2 pos = env_.caps.location->position();
-    double best = 1e18;
     for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
       if (!cells[static_cast<std::size_t>(i)]) {
-        if (!cfg_.gate) {
-          cell_ = i;
-          return;
-        }
-        const double d = dist(pos, stagingOf(i));
-        if (d < best - 1e-9) {
-          best = d;
-          cell_ = i;
-        }
+        cell_ = i;
+        return;
       }
     }
   }
 
-  /// The free cell of the layer, other than the chosen one, whose staging point no robot stands
-  /// near (for an Add task the nearest such, else the lowest, as in choose()); nullopt when there
-  /// is none.
+  /// The lowest free cell of the layer, other than the chosen one, whose staging point no robot
+  /// stands near; nullopt when there is none.
   std::optional<int> clearCell() const {
     const auto cells = destination().occupancy();
     const auto [first, end] = layer();
-    const Vec2 pos = env_.caps.location->position();
-    std::optional<int> out;
-    double best = 1e18;
     for (int i = first; i < end && i < static_cast<int>(cells.size()); ++i) {
       if (i != cell_ && !cells[static_cast<std::size_t>(i)] &&
           !robotNear(stagingOf(i), kLaneClear) && !blockInLane(i)) {
-        if (!cfg_.gate) {
-          return i;
-        }
-        const double d = dist(pos, stagingOf(i));
-        if (d < best - 1e-9) {
-          best = d;
-          out = i;
-        }
+        return i;
       }
     }
-    return out;
+    return std::nullopt;
   }
 
   Vec2 stagingOf(int cell) const { return destination().cellCentre(cell) + normal() * 1.3; }
