@@ -22,7 +22,7 @@ plot 'summary.dat' index 0 using ($1+-0.036000000000000004):2:3 with yerrorlines
 unset label 1
 
 set output 'completion-rate.png'
-set title 'Runs that completed the tower (95% Wilson interval)'
+set title 'Runs that completed the mission (95% Wilson interval)'
 set ylabel 'completed runs (%)'
 set yrange [0:105]
 plot 'summary.dat' index 0 using ($1+-0.036000000000000004):5:6:7 with yerrorlines lw 2 pt 7 title "cbba, 0 failures", \
