@@ -264,7 +264,8 @@ TEST_CASE("bad experiment files are reported with their file and line") {
 TEST_CASE("the shipped experiment files load and their scenarios load for every seed") {
   for (const char* path :
        {"configs/experiments/seed-design.xml", "configs/experiments/random-placement.xml",
-        "configs/experiments/smoke.xml", "configs/experiments/scale.xml"}) {
+        "configs/experiments/smoke.xml", "configs/experiments/scale.xml",
+        "configs/experiments/scale-rows.xml"}) {
     CAPTURE(path);
     const auto load = loadExperiment(path);
     INFO(load.diagnostics.str());
