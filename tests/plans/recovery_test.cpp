@@ -355,3 +355,46 @@ TEST_CASE(
   CHECK(rig.world.block(placed).shoved < 0.02);
   CHECK(rig.world.cellOfBlock(StructureKind::Building, placed) == 0);
 }
+
+TEST_CASE(
+    "after a regrip a robot on the way to the block's open side does not make the carrier take "
+    "it from another side: it waits for the robot to give way and takes it straight") {
+  // Run r60 seed 3 of the middle layout, central (ac9@5100..5650): the regrip spot lies about
+  // 4 m out, where idle robots keep clear of the rows; each of three regrips found one on the
+  // way in to the open side, took the block from the row's end again, and docked it held by
+  // its side: the robot's body shoved the neighbouring cell's block behind the row.
+  Rig rig({6.0, 2.0});
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t placed = rig.world.addBlock(BlockType::A, {4.0, 10.5});  // cell 0
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {7.0, 5.0});
+  auto plan = startDeliver(rig, "Push-object-A", a, {7.0, 5.0});
+  bool slipped = false;
+  std::optional<std::uint32_t> idle;
+  int idle_turns = 0;
+  std::optional<Vec2> regrip_grip;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    if (!slipped && plan->phase() == "carry") {
+      rig.me().held_offset = {0.3, 0.36};  // slipped to the prod's side (askew)
+      slipped = true;
+    }
+    if (slipped && !idle && rig.prod.drops == 1) {
+      // Put down by the regrip: an idle robot stands on the way in to the open side, 0.6 m
+      // beyond the stand-off point, and steps away a little later.
+      idle = rig.world.addRobot(rig.world.block(a).pos + Vec2{0.0, -(0.25 + 0.2 + 0.04 + 0.6)});
+    }
+    if (idle && ++idle_turns == 40) {
+      rig.world.removeRobot(*idle);
+    }
+    if (idle && !regrip_grip && rig.prod.held()) {
+      regrip_grip = *rig.prod.heldBlockPosition() - rig.pos();
+    }
+    return false;
+  });
+  CHECK(s == PlanStatus::kAchieved);
+  REQUIRE(regrip_grip.has_value());
+  CHECK(std::abs(regrip_grip->x) < 0.06);  // taken from the open side: straight in front
+  CHECK(regrip_grip->y > 0.4);
+  CHECK(rig.prod.drops == 2);  // the regrip's and the dock's: no second regrip
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 1);
+  CHECK(rig.world.block(placed).shoved < 0.02);
+}

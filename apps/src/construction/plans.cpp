@@ -380,6 +380,7 @@ class DeliverPlan final : public Plan {
     grab_attempts_ = 0;
     regrips_ = 0;
     dock_regrips_ = 0;
+    regripped_ = false;
     pushes_ = 0;
     side_ = 0;
     cell_.reset();
@@ -706,9 +707,9 @@ class DeliverPlan final : public Plan {
 
   /// Whether a robot can stand at `p` to take the block from side(): on that side at the full
   /// distance and close enough across it for the prod, inside the arena, off the rows of cells
-  /// and not taken by another robot. From a diagonal, also: the pull along the row sweeps no
-  /// placed block, with the block or the robot.
-  bool standable(Vec2 p) const {
+  /// and not taken by another robot (unless `mind_robots` is false). From a diagonal, also: the
+  /// pull along the row sweeps no placed block, with the block or the robot.
+  bool standable(Vec2 p, bool mind_robots = true) const {
     const Vec2 o = p - estimate_;
     if (physics::dot(o, side()) < standDistance() - 0.05 ||
         std::abs(physics::dot(o, physics::perpendicular(side()))) > 0.15) {
@@ -728,7 +729,7 @@ class DeliverPlan final : public Plan {
     if (diagonal() && !liftDirection(p)) {
       return false;
     }
-    return !robotNear(p, env_.settings.robot_radius);
+    return !mind_robots || !robotNear(p, env_.settings.robot_radius);
   }
 
   static double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
@@ -753,7 +754,16 @@ class DeliverPlan final : public Plan {
       // The open side first; another only when its stand-off point is unusable. The choice
       // holds until the robot stalls, so that sensing noise cannot make it dither.
       side_chosen_ = true;
-      if (!standable(standPoint(0.0)) || !standable(standPoint(0.6))) {
+      // After a regrip only the open side will do: from any other the block is held by its
+      // side again. A robot on the way in (0.6 m out) does not make it give the open side up
+      // then: the regrip spot lies about 4 m out, where idle robots keep clear of the rows, and
+      // they give way to a robot coming through (r60 seed 3 of the middle layout, central,
+      // ac9@5100..5650: three regrips found one there each time, took the block from the end
+      // again, docked it held by its side and shoved the neighbouring cell's C block behind
+      // the row, where no task puts it back). A stall on the way still moves it on.
+      const bool keep_open =
+          regripped_ && standable(standPoint(0.0)) && standable(standPoint(0.6), false);
+      if (!keep_open && (!standable(standPoint(0.0)) || !standable(standPoint(0.6)))) {
         nextSide();
       }
     }
@@ -948,6 +958,7 @@ class DeliverPlan final : public Plan {
     nav_.stop();
     const auto got = env_.caps.prod->grabAt(estimate_);
     if (got && got->value == block_id_) {
+      regripped_ = false;
       lift_from_ = env_.caps.location->position();
       lift_dir_ = liftDirection(lift_from_).value_or(side());
       choose();
@@ -996,6 +1007,7 @@ class DeliverPlan final : public Plan {
       nav_.stop();
       env_.caps.prod->drop();
       side_ = 0;
+      regripped_ = true;
       to(Phase::kSeek);
     }
     return PlanStatus::kRunning;
@@ -1556,6 +1568,7 @@ class DeliverPlan final : public Plan {
   int side_ = 0;
   int regrips_ = 0;
   int dock_regrips_ = 0;
+  bool regripped_ = false;  ///< Put down by a regrip and not taken again yet (see seek()).
   double dock_best_ = 1e18;
   int dock_since_ = 0;
   int wait_turns_ = 0;
