@@ -264,7 +264,8 @@ TEST_CASE("bad experiment files are reported with their file and line") {
 TEST_CASE("the shipped experiment files load and their scenarios load for every seed") {
   for (const char* path :
        {"configs/experiments/seed-design.xml", "configs/experiments/random-placement.xml",
-        "configs/experiments/smoke.xml", "configs/experiments/scale.xml"}) {
+        "configs/experiments/smoke.xml", "configs/experiments/scale.xml",
+        "configs/experiments/layouts.xml"}) {
     CAPTURE(path);
     const auto load = loadExperiment(path);
     INFO(load.diagnostics.str());
@@ -296,6 +297,29 @@ TEST_CASE(
     robots.push_back(s.generate->robots);
   }
   CHECK(robots == std::vector<int>{6, 12, 30, 60});
+}
+
+TEST_CASE(
+    "the layouts sweep covers the middle and scattered layouts with four team sizes and three "
+    "allocators over ten seeds, random placement, no loss and no failures") {
+  const auto load = loadExperiment("configs/experiments/layouts.xml");
+  REQUIRE(load.sweep);
+  CHECK(expandSweep(*load.sweep).size() == 2 * 4 * 3 * 10);
+  CHECK(load.sweep->allocators == std::vector<std::string>{"central", "demircf", "cbba"});
+  CHECK_FALSE(load.sweep->max_turns.has_value());  // each scenario's default limit
+  std::vector<int> robots;
+  std::vector<StructureLayout> layouts;
+  for (const auto& s : load.sweep->scenarios) {
+    REQUIRE(s.generate);
+    CHECK(s.generate->placement == Placement::kRandom);
+    CHECK_FALSE(s.generate_seed);  // the run's seed generates the scenario
+    robots.push_back(s.generate->robots);
+    layouts.push_back(s.generate->layout);
+  }
+  CHECK(robots == std::vector<int>{6, 12, 30, 60, 6, 12, 30, 60});
+  const auto m = StructureLayout::kMiddle;
+  const auto c = StructureLayout::kScattered;
+  CHECK(layouts == std::vector<StructureLayout>{m, m, m, m, c, c, c, c});
 }
 
 TEST_CASE("a generated scenario takes the run's seed unless its <generate> fixes one") {
