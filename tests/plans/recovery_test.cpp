@@ -398,3 +398,42 @@ TEST_CASE(
   CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 1);
   CHECK(rig.world.block(placed).shoved < 0.02);
 }
+
+TEST_CASE(
+    "a regrip in front of a structure that faces a nearby wall puts the block down nearer the row, "
+    "with room to take it from the open side") {
+  // Run s12 seed 9 of the scattered layout: the building faced a wall 4.2 m away; put down
+  // 3.3 m out, the block's open side lay against the wall and it was taken from the row's end
+  // again. Here the building faces the south wall 3.5 m away.
+  Rig rig({6.0, 1.5});
+  StructureDef facing_wall = row({4.0, 3.5}, 4);
+  rig.world.setStructure(StructureKind::Building, facing_wall);
+  rig.knowledge.totals = {2, 0, 0};
+  const std::uint32_t placed = rig.world.addBlock(BlockType::A, {4.0, 3.5});  // cell 0
+  const std::uint32_t a = rig.world.addBlock(BlockType::A, {8.0, 1.6});
+  auto plan = startDeliver(rig, "Push-object-A", a, {8.0, 1.6});
+  bool slipped = false;
+  std::optional<double> put_down_out;
+  std::optional<Vec2> regrip_grip;
+  const PlanStatus s = rig.run(*plan, kLongEnough, [&] {
+    if (!slipped && plan->phase() == "carry") {
+      rig.me().held_offset = {0.3, 0.36};  // slipped to the prod's side (askew)
+      slipped = true;
+    }
+    if (slipped && !put_down_out && rig.prod.drops == 1) {
+      put_down_out = 3.5 - rig.pos().y;
+    }
+    if (put_down_out && !regrip_grip && rig.prod.held()) {
+      regrip_grip = *rig.prod.heldBlockPosition() - rig.pos();
+    }
+    return false;
+  });
+  CHECK(s == PlanStatus::kAchieved);
+  REQUIRE(put_down_out.has_value());
+  CHECK(std::abs(*put_down_out - 2.0) < 0.2);  // not 3.3 m out, where the wall is
+  REQUIRE(regrip_grip.has_value());
+  CHECK(std::abs(regrip_grip->x) < 0.06);  // taken again from the open side
+  CHECK(rig.prod.drops == 2);              // the regrip's and the dock's
+  CHECK(rig.world.cellOfBlock(StructureKind::Building, a) == 1);
+  CHECK(rig.world.block(placed).shoved < 0.02);
+}

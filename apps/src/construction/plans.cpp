@@ -992,7 +992,7 @@ class DeliverPlan final : public Plan {
         if (!cell_) {
           choose();
         }
-        regrip_spot_ = destination().cellCentre(cell_.value_or(0)) + normal() * 3.3;
+        regrip_spot_ = regripSpot(cell_.value_or(0));
         to(Phase::kRegrip);
         return PlanStatus::kRunning;
       }
@@ -1012,6 +1012,37 @@ class DeliverPlan final : public Plan {
     }
     return PlanStatus::kRunning;
   }
+
+  /// Where a regrip puts the block down: kRegripOut in front of `cell`, in the open; nearer the
+  /// row where a wall in front leaves less room than the way round the block to its open side
+  /// needs (its stand-off point 0.6 m further out, a robot and kRegripRoom beyond), but not
+  /// nearer than kRegripMinOut. (A structure facing a wall 4.2 m away, run s12 seed 9 of the
+  /// scattered layout: the block put down 3.3 m out lay with its open side against the wall,
+  /// the way there stalled among the idle robots squeezed into that strip, and the block was
+  /// taken from the row's end again.)
+  Vec2 regripSpot(int cell) const {
+    const Vec2 c = destination().cellCentre(cell);
+    const Vec2 n = normal();
+    const auto& a = env_.settings.arena;
+    double room = 1e18;  // from the cell centre along the normal to the arena's edge
+    if (n.x > 1e-9) {
+      room = std::min(room, (a.max.x - c.x) / n.x);
+    } else if (n.x < -1e-9) {
+      room = std::min(room, (a.min.x - c.x) / n.x);
+    }
+    if (n.y > 1e-9) {
+      room = std::min(room, (a.max.y - c.y) / n.y);
+    } else if (n.y < -1e-9) {
+      room = std::min(room, (a.min.y - c.y) / n.y);
+    }
+    const double need = standOff() + 0.6 + env_.settings.robot_radius + kRegripRoom;
+    const double out =
+        room - need >= kRegripOut ? kRegripOut : std::max(kRegripMinOut, room - need);
+    return c + n * out;
+  }
+  static constexpr double kRegripOut = 3.3;
+  static constexpr double kRegripMinOut = 2.0;
+  static constexpr double kRegripRoom = 0.6;
 
   /// Whether the held block sits straight in front of the robot as seen from the destination's
   /// open side (so the robot can push it into a cell without touching the neighbours).
@@ -1246,7 +1277,7 @@ class DeliverPlan final : public Plan {
         // sweep, CBBA, b1@1006 searcher3@1254: a B block pushed behind the building). Here,
         // in the open in front of the cell, the regrip can take it straight.
         ++dock_regrips_;
-        regrip_spot_ = destination().cellCentre(*cell_) + normal() * 3.3;
+        regrip_spot_ = regripSpot(*cell_);
         to(Phase::kRegrip);
         return PlanStatus::kRunning;
       }
