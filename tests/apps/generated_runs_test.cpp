@@ -14,7 +14,8 @@ using namespace collbing::app;
 namespace {
 
 RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& allocator, double loss,
-                        int obstacles = 0, std::vector<FailureSpec> failures = {}) {
+                        int obstacles = 0, std::vector<FailureSpec> failures = {},
+                        StructureLayout layout = StructureLayout::kRow) {
   auto load = loadScenario({});
   REQUIRE(load.scenario.has_value());
   GeneratorOptions o;
@@ -22,6 +23,7 @@ RunSummary runGenerated(int robots, std::uint64_t seed, const std::string& alloc
   o.placement = Placement::kRandom;
   o.seed = seed;
   o.obstacles = obstacles;
+  o.layout = layout;
   auto g = generateScenario(o);
   REQUIRE(g.scenario.has_value());
   load.scenario->environment = std::move(g.scenario->environment);
@@ -73,6 +75,18 @@ TEST_CASE("a generated 12-robot scenario (seed 8) completes with DEMiR-CF with a
 TEST_CASE("generated 12-robot scenarios complete with the central planner") {
   checkCompletes(12, 5, "central", 0.0);
   checkCompletes(12, 8, "central", 0.0);
+}
+
+TEST_CASE(
+    "generated 12-robot scattered seed 9 completes with the central planner: its building faces "
+    "a wall 4.2 m away, and the regrips there take the block from the open side") {
+  // Before: the regrips put the block down 3.3 m out, its open side against the wall, took it
+  // from the row's end again, and a dock held by the side shoved the last C block behind the
+  // row (stall at turn 6850, 13 of 14; configs/experiments/layouts.xml, docs/experiments.md).
+  const RunSummary s = runGenerated(12, 9, "central", 0.0, 0, {}, StructureLayout::kScattered);
+  INFO(s.turns << " turns; " << s.reason);
+  CHECK(s.completed);
+  CHECK(s.items_done == 14);
 }
 
 TEST_CASE("generated 6-robot scenarios with 4 obstacles complete with every allocator") {
