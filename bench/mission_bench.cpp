@@ -9,6 +9,11 @@
 //                        size that does not fit is reported with how far it got.
 //   mission_bench --robots 60 --range 5 --json   one size and range, one JSON line
 //   --threads N                  the robots' decide and act phases on N threads (same hashes)
+//   --threads 1 --threads 2      compare thread counts in this process: each size and range
+//                        (default 600 robots, 5 m) runs on every count in turn, --runs times
+//                        (default 1); prints the times, the phases' critical path in thread CPU
+//                        time, the estimated speed-up and whether the hashes match (exit 1 if
+//                        not)
 //   --schedule-tasks K --schedule-agents M   DEMiR-CF's DPTSS bounds (the agents file's
 //                        <allocator name="demircf" scheduleTasks scheduleAgents>; 0: none)
 //
@@ -59,10 +64,11 @@ struct Options {
   bool stretch = false;
   std::string trace;  // the first run's trace file (JSON lines), with --json
   bool robots_given = false;
-  double mem_limit_gib = 4.0;  // each child's address-space limit (0: none)
-  int threads = 1;             // RunOptions::threads: the robots' decide and act phases
-  int schedule_tasks = 0;      // DEMiR-CF's scheduleTasks setting (0: the seed's schedule)
-  int schedule_agents = 0;     // DEMiR-CF's scheduleAgents setting (0: the seed's schedule)
+  double mem_limit_gib = 4.0;      // each child's address-space limit (0: none)
+  int threads = 1;                 // RunOptions::threads: the robots' decide and act phases
+  std::vector<int> thread_counts;  // every --threads given; two or more: compare them
+  int schedule_tasks = 0;          // DEMiR-CF's scheduleTasks setting (0: the seed's schedule)
+  int schedule_agents = 0;         // DEMiR-CF's scheduleAgents setting (0: the seed's schedule)
 };
 
 // Without a range bound every robot knows every other, and DPTSS's rough schedule costs
@@ -74,7 +80,7 @@ constexpr int kUnlimitedUpTo = 60;
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr,
                "mission_bench: %s\nusage: mission_bench [--robots N]... [--range M]... "
-               "[--turns T] [--runs R] [--seed S] [--threads N] [--mem-limit-gib G] "
+               "[--turns T] [--runs R] [--seed S] [--threads N]... [--mem-limit-gib G] "
                "[--schedule-tasks K] [--schedule-agents M] [--json [--trace FILE]]\n",
                why);
   std::exit(2);
@@ -105,6 +111,7 @@ Options parse(int argc, char** argv) {
       if (o.threads < 1) {
         usage("--threads takes a count of at least 1");
       }
+      o.thread_counts.push_back(o.threads);
     } else if (a == "--schedule-tasks" || a == "--schedule-agents") {
       const int v = std::stoi(value());
       if (v < 0 || v > 1000000) {
@@ -124,6 +131,14 @@ Options parse(int argc, char** argv) {
     }
   }
   o.robots_given = !o.robots.empty();
+  if (o.thread_counts.size() > 1) {
+    if (o.robots.empty()) {
+      o.robots = {600};
+    }
+    if (o.ranges.empty()) {
+      o.ranges = {5.0};
+    }
+  }
   if (o.robots.empty()) {
     o.robots = {6, 60, 600, 6000};
   }
@@ -331,6 +346,21 @@ int runHere(const Options& o) {
   j["phases_s"] = {{"failures", phase(&P::failures)}, {"radio", phase(&P::radio)},
                    {"decide", phase(&P::decide)},     {"act", phase(&P::act)},
                    {"physics", phase(&P::physics)},   {"record", phase(&P::record)}};
+  {
+    // How the decide and act phases used their threads (the first run): thread CPU times, so
+    // ratios of them hold on a loaded machine.
+    const collbing::app::ThreadTimes& t = first.thread_times;
+    j["threads_s"] = {{"phases", t.phases},
+                      {"busy_cpu", t.busy_cpu_s},
+                      {"critical_cpu", t.critical_cpu_s},
+                      {"phase_wall", t.phase_wall_s},
+                      {"start_latency", t.start_latency_s},
+                      {"replay_cpu", t.replay_cpu_s},
+                      {"awaits", t.awaits},
+                      {"waits", t.waits},
+                      {"wait", t.wait_s},
+                      {"reports", t.reports}};
+  }
   j["bare_physics_s"] = bare_s;
   j["overhead_ratio"] = wall_s / bare_s;
   j["messages_sent"] = first.messages_sent;
@@ -342,6 +372,93 @@ int runHere(const Options& o) {
   j["deterministic"] = same;
   std::cout << j.dump() << std::endl;
   return same ? 0 : 1;
+}
+
+std::string rangeText(double m);
+
+/// --threads A --threads B ...: every size and range on every thread count, alternating, in
+/// this process. The phases' figures are thread CPU times (RunOptions::profile, ThreadTimes),
+/// which another process's load hardly changes: the estimate of a quiet machine's speed-up
+/// replaces the decide and act phases' CPU time by their critical path (each phase as long as
+/// its busiest thread), and leaves out waits and hand-overs (shown beside it).
+int runThreadsCompare(const Options& o) {
+  int status = 0;
+  std::printf(
+      "| robots | range m | threads | wall s | CPU s | decide+act wall s | busy CPU s (per thread) "
+      "| "
+      "critical CPU s | work vs first | waits / awaits | wait s | hand-over s | replay CPU s | "
+      "est. speed-up | wall ratio | world hash | trace hash | same |\n"
+      "|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---|\n");
+  for (const double range : o.ranges) {
+    for (const int robots : o.robots) {
+      const Scenario sc = scaledScenario(robots, o.seed);
+      const int runs = o.runs > 0 ? o.runs : 1;
+      struct Measured {
+        std::vector<double> wall, cpu;
+        collbing::app::RunSummary sum;  // the last run's
+      };
+      std::vector<Measured> m(o.thread_counts.size());
+      for (int r = 0; r < runs; ++r) {
+        for (std::size_t k = 0; k < o.thread_counts.size(); ++k) {
+          collbing::app::RunOptions ro;
+          ro.seed = o.seed;
+          ro.range = range;
+          ro.max_turns = o.turns;
+          ro.profile = true;
+          ro.threads = o.thread_counts[k];
+          std::fprintf(stderr, "running %d robots, range %s, %d threads...\n", robots,
+                       range > 0 ? std::to_string(range).c_str() : "unlimited", ro.threads);
+          collbing::app::Simulation sim(sc, ro);
+          const double c0 = cpuSeconds();
+          const auto t0 = Clock::now();
+          m[k].sum = sim.run();
+          m[k].wall.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+          m[k].cpu.push_back(cpuSeconds() - c0);
+        }
+      }
+      const auto sumOf = [](const std::vector<double>& v) {
+        double s = 0;
+        for (double x : v) {
+          s += x;
+        }
+        return s;
+      };
+      // Per run, from the last run of each count.
+      const auto& base = m.front();
+      const double base_cpu = median(base.cpu);
+      const double base_busy = sumOf(base.sum.thread_times.busy_cpu_s);
+      for (std::size_t k = 0; k < m.size(); ++k) {
+        const auto& s = m[k].sum;
+        const auto& t = s.thread_times;
+        const double busy = sumOf(t.busy_cpu_s);
+        const double cpu = median(m[k].cpu);
+        // The run on a quiet machine: what is not the phases' robot work (serial phases, the
+        // hand-over's system time, the replay) plus the phases' critical path.
+        const double estimate = (cpu - busy) + t.critical_cpu_s;
+        const bool same = s.world_hash == base.sum.world_hash &&
+                          s.trace_hash == base.sum.trace_hash && s.turns == base.sum.turns;
+        if (!same) {
+          status = 1;
+        }
+        std::string per;
+        for (double b : t.busy_cpu_s) {
+          char buf[24];
+          std::snprintf(buf, sizeof buf, "%s%.3f", per.empty() ? "" : " + ", b);
+          per += buf;
+        }
+        std::printf(
+            "| %d | %s | %d | %.3f | %.3f | %.3f | %s | %.3f | %.3f | %llu / %llu | %.3f | %.3f | "
+            "%.3f | %.2fx | %.2fx | `%s` | `%s` | %s |\n",
+            robots, rangeText(range).c_str(), o.thread_counts[k], median(m[k].wall), cpu,
+            s.phases.decide + s.phases.act, per.c_str(), t.critical_cpu_s, busy / base_busy,
+            static_cast<unsigned long long>(t.waits), static_cast<unsigned long long>(t.awaits),
+            t.wait_s, t.start_latency_s, t.replay_cpu_s, base_cpu / estimate,
+            median(base.wall) / median(m[k].wall), hex(s.world_hash).c_str(),
+            hex(s.trace_hash).c_str(), same ? "yes" : "**no**");
+      }
+    }
+  }
+  return status;
 }
 
 // ARGoS's foot-bot wander on one thread, real-time factor by team size (anchors.md section 6,
@@ -605,6 +722,9 @@ int runTable(const Options& o, const std::string& self) {
 
 int main(int argc, char** argv) {
   const Options o = parse(argc, argv);
+  if (o.thread_counts.size() > 1) {
+    return runThreadsCompare(o);
+  }
   if (o.json) {
     if (o.robots.size() != 1 || o.ranges.size() != 1) {
       usage("--json takes one --robots count and one --range");

@@ -1,8 +1,25 @@
 #include "robot_stepper.h"
 
+#include <time.h>
+
+#include <algorithm>
 #include <cassert>
 
 namespace collbing::app::detail {
+
+namespace {
+
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double seconds(std::chrono::steady_clock::duration d) {
+  return std::chrono::duration<double>(d).count();
+}
+
+}  // namespace
 
 // --- RobotChannel -------------------------------------------------------------------------
 
@@ -92,6 +109,10 @@ void RobotChannel::taskStateChanged(const core::AgentId& agent, const core::Task
   });
 }
 
+std::size_t RobotChannel::pending() const {
+  return pending_.size();
+}
+
 void RobotChannel::replay() {
   for (auto& p : pending_) {
     p(sink_);
@@ -101,8 +122,11 @@ void RobotChannel::replay() {
 
 // --- RobotStepper -------------------------------------------------------------------------
 
+thread_local RobotStepper::Slot* RobotStepper::t_slot = nullptr;
+
 RobotStepper::RobotStepper(int threads) : threads_(threads) {
   assert(threads >= 1);
+  slots_.resize(static_cast<std::size_t>(threads_));
   for (int t = 1; t < threads_; ++t) {
     workers_.emplace_back([this, t](const std::stop_token& stop) { workerLoop(stop, t); });
   }
@@ -127,11 +151,21 @@ RobotChannel& RobotStepper::join(ReportSink& sink) {
 void RobotStepper::run(const std::function<void(std::size_t)>& work, bool parallel) {
   const std::size_t n = channels_.size();
   if (threads_ == 1 || !parallel || n < 2) {
+    const double c0 = profiling_ ? threadCpuSeconds() : 0.0;
+    const auto w0 = profiling_ ? Clock::now() : Clock::time_point{};
     for (std::size_t i = 0; i < n; ++i) {
       work(i);
     }
+    if (profiling_) {
+      const double c = threadCpuSeconds() - c0;
+      slots_[0].busy_cpu += c;
+      totals_.critical_cpu_s += c;
+      totals_.phase_wall_s += seconds(Clock::now() - w0);
+      ++totals_.phases;
+    }
     return;
   }
+  const auto began = profiling_ ? Clock::now() : Clock::time_point{};
   {
     const std::lock_guard lock(mutex_);
     work_ = &work;
@@ -150,9 +184,43 @@ void RobotStepper::run(const std::function<void(std::size_t)>& work, bool parall
     parallel_ = false;
     work_ = nullptr;
   }
+  if (!profiling_) {
+    for (auto& c : channels_) {
+      c->replay();
+    }
+    return;
+  }
+  double critical = 0.0;
+  auto ended = began;
+  for (std::size_t t = 0; t < slots_.size(); ++t) {
+    Slot& s = slots_[t];
+    critical = std::max(critical, s.phase_cpu);
+    s.busy_cpu += s.phase_cpu;
+    ended = std::max(ended, s.ended);
+    if (t > 0) {
+      totals_.start_latency_s += seconds(s.began - began);
+    }
+  }
+  totals_.critical_cpu_s += critical;
+  totals_.phase_wall_s += seconds(ended - began);
+  ++totals_.phases;
+  const double r0 = threadCpuSeconds();
   for (auto& c : channels_) {
+    totals_.reports += c->pending();
     c->replay();
   }
+  totals_.replay_cpu_s += threadCpuSeconds() - r0;
+}
+
+ThreadTimes RobotStepper::times() const {
+  ThreadTimes t = totals_;
+  for (const Slot& s : slots_) {
+    t.busy_cpu_s.push_back(s.busy_cpu);
+    t.awaits += s.awaits;
+    t.waits += s.waits;
+    t.wait_s += s.wait_s;
+  }
+  return t;
 }
 
 void RobotStepper::workerLoop(const std::stop_token& stop, int thread) {
@@ -181,10 +249,22 @@ void RobotStepper::work(int thread) {
   // order, so the lowest unfinished robot is always running and never waits (awaitTurn).
   const auto& work = *work_;
   const auto step = static_cast<std::size_t>(threads_);
+  Slot* slot = profiling_ ? &slots_[static_cast<std::size_t>(thread)] : nullptr;
+  t_slot = slot;
+  double c0 = 0.0;
+  if (slot != nullptr) {
+    slot->began = Clock::now();
+    c0 = threadCpuSeconds();
+  }
   for (auto i = static_cast<std::size_t>(thread); i < count_; i += step) {
     work(i);
     finished(i);
   }
+  if (slot != nullptr) {
+    slot->phase_cpu = threadCpuSeconds() - c0;
+    slot->ended = Clock::now();
+  }
+  t_slot = nullptr;
 }
 
 void RobotStepper::finished(std::size_t index) {
@@ -208,13 +288,24 @@ void RobotStepper::finished(std::size_t index) {
 }
 
 void RobotStepper::awaitTurn(std::size_t index) const {
+  Slot* slot = t_slot;
+  if (slot != nullptr) {
+    ++slot->awaits;
+  }
   if (prefix_.load(std::memory_order_acquire) >= index) {
     return;
   }
-  std::unique_lock lock(mutex_);
-  ++waiting_;
-  turn_.wait(lock, [&] { return prefix_.load(std::memory_order_relaxed) >= index; });
-  --waiting_;
+  const auto w0 = slot != nullptr ? Clock::now() : Clock::time_point{};
+  {
+    std::unique_lock lock(mutex_);
+    ++waiting_;
+    turn_.wait(lock, [&] { return prefix_.load(std::memory_order_relaxed) >= index; });
+    --waiting_;
+  }
+  if (slot != nullptr) {
+    ++slot->waits;
+    slot->wait_s += seconds(Clock::now() - w0);
+  }
 }
 
 }  // namespace collbing::app::detail

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -26,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "collbing/app/simulation.h"
 #include "robot.h"
 
 namespace collbing::app::detail {
@@ -67,6 +69,8 @@ class RobotChannel final : public RobotEvents, public core::Observer {
 
   /// Passes on what was buffered, in report order, and forgets it.
   void replay();
+  /// Reports buffered.
+  std::size_t pending() const;
 
  private:
   bool buffering() const;
@@ -100,7 +104,22 @@ class RobotStepper {
   /// Returns once every robot before `index` has finished the running phase.
   void awaitTurn(std::size_t index) const;
 
+  /// Measure how the phases use their threads (RunOptions::profile): two thread-CPU clock reads
+  /// per thread per phase, two wall-clock reads per wait.
+  void setProfiling(bool on) { profiling_ = on; }
+  ThreadTimes times() const;
+
  private:
+  using Clock = std::chrono::steady_clock;
+  /// One thread's counters, on a cache line of its own.
+  struct alignas(64) Slot {
+    double phase_cpu = 0.0;                              // this phase
+    double busy_cpu = 0.0;                               // all phases
+    std::chrono::steady_clock::time_point began, ended;  // this phase
+    std::uint64_t awaits = 0;
+    std::uint64_t waits = 0;
+    double wait_s = 0.0;
+  };
   void workerLoop(const std::stop_token& stop, int thread);
   void work(int thread);
   void finished(std::size_t index);
@@ -119,7 +138,11 @@ class RobotStepper {
   std::uint64_t generation_ = 0;          // phases begun, under mutex_
   int busy_ = 0;                          // workers in the running phase, under mutex_
   mutable int waiting_ = 0;               // robots waiting in awaitTurn, under mutex_
-  std::vector<std::jthread> workers_;     // last: stopped and joined first
+  static thread_local Slot* t_slot;       // the running thread's, while profiling
+  bool profiling_ = false;
+  mutable std::vector<Slot> slots_;    // per thread
+  ThreadTimes totals_;                 // the phase-wide figures of times()
+  std::vector<std::jthread> workers_;  // last: stopped and joined first
 };
 
 }  // namespace collbing::app::detail

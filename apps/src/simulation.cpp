@@ -48,6 +48,7 @@ struct Simulation::Impl final : detail::ReportSink {
                    return app->objectPotential(w, b);
                  }) {
     trace.setListener(o.trace_listener);
+    stepper.setProfiling(o.profile);
     for (const auto& b : world.blocks()) {
       (void)b;
       ++items_total;
@@ -279,6 +280,9 @@ struct Simulation::Impl final : detail::ReportSink {
     s.world_hash = world.stateHash();
     s.reason = reason;
     s.phases = phases;
+    if (options.profile) {
+      s.thread_times = stepper.times();
+    }
     return s;
   }
 

@@ -79,6 +79,28 @@ struct PhaseTimes {
   double record = 0.0;   ///< Oracle, overlaps, trace, frame hook.
 };
 
+/// How the robots' decide and act phases used their threads (RunOptions::threads), when
+/// RunOptions::profile is set. CPU times are per thread (CLOCK_THREAD_CPUTIME_ID): time another
+/// process had the core is left out, so they are close to a quiet machine's wall times.
+struct ThreadTimes {
+  int phases = 0;  ///< Decide and act phases stepped (on one thread or several).
+  /// Per thread: CPU seconds running robots (waits in awaitWorld sleep, so they are not in it).
+  std::vector<double> busy_cpu_s;
+  /// Sum over phases of the busiest thread's CPU seconds: the phases' length on a quiet machine
+  /// with a core per thread, leaving out waits and hand-overs.
+  double critical_cpu_s = 0.0;
+  /// Sum over phases of the wall seconds from the phase's start to its last thread's end.
+  double phase_wall_s = 0.0;
+  /// Sum over phases and workers of the wall seconds from the phase's start until the worker ran.
+  double start_latency_s = 0.0;
+  /// Replaying the buffered reports after each phase (on the caller), CPU seconds.
+  double replay_cpu_s = 0.0;
+  std::uint64_t awaits = 0;   ///< awaitWorld calls while a phase ran on several threads.
+  std::uint64_t waits = 0;    ///< ... of which waited for an earlier robot.
+  double wait_s = 0.0;        ///< Wall seconds spent in those waits.
+  std::uint64_t reports = 0;  ///< Reports buffered and replayed.
+};
+
 struct RunSummary {
   bool completed = false;
   core::Turn turns = 0;
@@ -102,8 +124,9 @@ struct RunSummary {
   std::uint64_t seed = 0;
   std::uint64_t trace_hash = 0;
   std::uint64_t world_hash = 0;
-  std::string reason;  ///< Why the run ended without completing.
-  PhaseTimes phases;   ///< Filled when RunOptions::profile is set.
+  std::string reason;        ///< Why the run ended without completing.
+  PhaseTimes phases;         ///< Filled when RunOptions::profile is set.
+  ThreadTimes thread_times;  ///< Filled when RunOptions::profile is set.
 };
 
 /// What a frame needs to know about a robot (for renderers and tests).
