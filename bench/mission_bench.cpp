@@ -194,6 +194,12 @@ int defaultRuns(int robots) {
   return robots <= 60 ? 5 : (robots <= 600 ? 3 : 1);
 }
 
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double cpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
@@ -359,6 +365,7 @@ int runHere(const Options& o) {
                       {"awaits", t.awaits},
                       {"waits", t.waits},
                       {"wait", t.wait_s},
+                      {"wait_cpu", t.wait_cpu_s},
                       {"reports", t.reports}};
   }
   j["bare_physics_s"] = bare_s;
@@ -386,7 +393,8 @@ int runThreadsCompare(const Options& o) {
   std::printf(
       "| robots | range m | threads | wall s | CPU s | decide+act wall s | busy CPU s (per thread) "
       "| "
-      "critical CPU s | work vs first | waits / awaits | wait s | hand-over s | replay CPU s | "
+      "critical CPU s | work vs first | waits / awaits | wait s (CPU s) | hand-over s | "
+      "replay CPU s | "
       "est. speed-up | wall ratio | world hash | trace hash | same |\n"
       "|---:|---:|---:|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|---|---|\n");
   for (const double range : o.ranges) {
@@ -394,8 +402,8 @@ int runThreadsCompare(const Options& o) {
       const Scenario sc = scaledScenario(robots, o.seed);
       const int runs = o.runs > 0 ? o.runs : 1;
       struct Measured {
-        std::vector<double> wall, cpu;
-        collbing::app::RunSummary sum;  // the last run's
+        std::vector<double> wall, cpu, main_cpu;  // main_cpu: this thread's (the caller's)
+        collbing::app::RunSummary sum;            // the last run's
       };
       std::vector<Measured> m(o.thread_counts.size());
       for (int r = 0; r < runs; ++r) {
@@ -410,10 +418,12 @@ int runThreadsCompare(const Options& o) {
                        range > 0 ? std::to_string(range).c_str() : "unlimited", ro.threads);
           collbing::app::Simulation sim(sc, ro);
           const double c0 = cpuSeconds();
+          const double m0 = threadCpuSeconds();
           const auto t0 = Clock::now();
           m[k].sum = sim.run();
           m[k].wall.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
           m[k].cpu.push_back(cpuSeconds() - c0);
+          m[k].main_cpu.push_back(threadCpuSeconds() - m0);
         }
       }
       const auto sumOf = [](const std::vector<double>& v) {
@@ -425,16 +435,18 @@ int runThreadsCompare(const Options& o) {
       };
       // Per run, from the last run of each count.
       const auto& base = m.front();
-      const double base_cpu = median(base.cpu);
+      const double base_cpu = median(base.main_cpu);
       const double base_busy = sumOf(base.sum.thread_times.busy_cpu_s);
       for (std::size_t k = 0; k < m.size(); ++k) {
         const auto& s = m[k].sum;
         const auto& t = s.thread_times;
         const double busy = sumOf(t.busy_cpu_s);
         const double cpu = median(m[k].cpu);
-        // The run on a quiet machine: what is not the phases' robot work (serial phases, the
-        // hand-over's system time, the replay) plus the phases' critical path.
-        const double estimate = (cpu - busy) + t.critical_cpu_s;
+        // The run on a quiet machine: the caller's CPU time less its part of the phases (its
+        // robots, its waits for earlier robots and for the workers), plus the phases' critical
+        // path. Left out: the waits and hand-overs a quiet machine would still have.
+        const double estimate = median(m[k].main_cpu) - t.busy_cpu_s[0] - t.caller_wait_cpu_s -
+                                t.end_wait_cpu_s + t.critical_cpu_s;
         const bool same = s.world_hash == base.sum.world_hash &&
                           s.trace_hash == base.sum.trace_hash && s.turns == base.sum.turns;
         if (!same) {
@@ -447,12 +459,13 @@ int runThreadsCompare(const Options& o) {
           per += buf;
         }
         std::printf(
-            "| %d | %s | %d | %.3f | %.3f | %.3f | %s | %.3f | %.3f | %llu / %llu | %.3f | %.3f | "
+            "| %d | %s | %d | %.3f | %.3f | %.3f | %s | %.3f | %.3f | %llu / %llu | %.3f (%.3f) | "
+            "%.3f | "
             "%.3f | %.2fx | %.2fx | `%s` | `%s` | %s |\n",
             robots, rangeText(range).c_str(), o.thread_counts[k], median(m[k].wall), cpu,
             s.phases.decide + s.phases.act, per.c_str(), t.critical_cpu_s, busy / base_busy,
             static_cast<unsigned long long>(t.waits), static_cast<unsigned long long>(t.awaits),
-            t.wait_s, t.start_latency_s, t.replay_cpu_s, base_cpu / estimate,
+            t.wait_s, t.wait_cpu_s, t.start_latency_s, t.replay_cpu_s, base_cpu / estimate,
             median(base.wall) / median(m[k].wall), hex(s.world_hash).c_str(),
             hex(s.trace_hash).c_str(), same ? "yes" : "**no**");
       }

@@ -47,14 +47,18 @@ class TracedProd final : public caps::Prod {
   std::function<void(std::string_view, physics::BlockId)> report_;
 };
 
-/// A blob finder that waits for the robot's turn: identifying marks the block for everyone.
+/// A blob finder that waits for the robot's turn: identifying marks the block for everyone. It
+/// reads and marks only the block within its tolerance of `position`, which is within its range
+/// of the robot, and nothing else changes marks: it waits only for the earlier robots near
+/// enough to identify that block too.
 class OrderedBlobFinder final : public caps::BlobFinder {
  public:
-  OrderedBlobFinder(caps::BlobFinder& inner, RobotEvents& events)
-      : inner_(inner), events_(events) {}
+  OrderedBlobFinder(caps::BlobFinder& inner, RobotEvents& events) : inner_(inner), events_(events) {
+    events_.reachesWithin(inner_.range() + inner_.tolerance());
+  }
   std::optional<caps::Identification> identify(core::Vec2 position,
                                                physics::ObjectKind desired) override {
-    events_.awaitWorld();
+    events_.awaitWorldNear(position, inner_.tolerance());
     return inner_.identify(position, desired);
   }
   double range() const override { return inner_.range(); }

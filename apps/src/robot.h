@@ -49,6 +49,19 @@ class RobotEvents {
   /// phase may change (block holders, grabs and drops, identification, structure occupancy);
   /// returns when the robot may (robot_stepper.h).
   virtual void awaitWorld() {}
+  /// Declares that this robot's near accesses (awaitWorldNear) read or change world state only
+  /// within `reach` m of its position (its blob finder: range plus tolerance). Called once, when
+  /// the robot is made.
+  virtual void reachesWithin(double reach) { (void)reach; }
+  /// Called before the robot's capabilities read or change world state that only near accesses
+  /// change (which blocks are identified), of objects within `radius` m of `at`; returns when
+  /// the robot may: every earlier robot that could reach those objects has finished the phase
+  /// (robot_stepper.h).
+  virtual void awaitWorldNear(core::Vec2 at, double radius) {
+    (void)at;
+    (void)radius;
+    awaitWorld();
+  }
 };
 
 class Robot final : public org::ExecutionComponent,

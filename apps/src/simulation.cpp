@@ -193,13 +193,21 @@ struct Simulation::Impl final : detail::ReportSink {
     lap(phases.radio);
     // 3. Sense and decide (a team-wide allocator first, when it acts for the team).
     allocator->beginDecide(world.turn());
+    const bool parallel = allocator->independentMembers() && stepper.threads() > 1;
+    positions.clear();
+    if (parallel) {
+      // Nothing moves until physics: where near world accesses wait (robot_stepper.h).
+      for (const auto& r : robots) {
+        positions.push_back(world.robotPosition(r->id()));
+      }
+    }
     stepper.run(
         [&](std::size_t i) {
           if (!robots[i]->failed()) {
             robots[i]->decide(inbox[i]);
           }
         },
-        allocator->independentMembers());
+        parallel, positions);
     lap(phases.decide);
     // 4. Act.
     stepper.run(
@@ -208,7 +216,7 @@ struct Simulation::Impl final : detail::ReportSink {
             robots[i]->act();
           }
         },
-        allocator->independentMembers());
+        parallel, positions);
     lap(phases.act);
     // 5. Physics.
     world.step();
@@ -306,6 +314,7 @@ struct Simulation::Impl final : detail::ReportSink {
   std::chrono::steady_clock::time_point lap_start;
   std::chrono::steady_clock::time_point started;
   std::vector<DeliveryRecord> deliveries;
+  std::vector<core::Vec2> positions;  // the robots' this turn, when stepped on several threads
   std::vector<detail::SharedMessage> delivered;                 // this turn's messages
   std::vector<std::vector<const detail::RadioMessage*>> inbox;  // per robot, into `delivered`
   int items_total = 0;                                          // the world's objects

@@ -116,3 +116,23 @@ TEST_CASE(
   o.allocator = "central";
   checkSameOnEveryThreadCount(s, o);
 }
+
+TEST_CASE(
+    "a generated 60-robot scenario, whose searchers identify blocks near each other, runs the same "
+    "on 1, 2, 3 threads") {
+  // Identification waits only for the earlier robots within reach (robot_stepper.h): a team in
+  // rows starts with neighbours side by side, so many of them wait for each other here.
+  Scenario s = defaultScenario();
+  GeneratorOptions g;
+  g.robots = 60;
+  g.seed = 3;
+  auto gen = generateScenario(g);
+  REQUIRE(gen.scenario.has_value());
+  s.environment = std::move(gen.scenario->environment);
+  s.agents = std::move(gen.scenario->agents);
+  RunOptions o;
+  o.seed = 3;
+  o.range = 5.0;
+  o.max_turns = 400;
+  checkSameOnEveryThreadCount(s, o);
+}

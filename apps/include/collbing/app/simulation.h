@@ -84,7 +84,7 @@ struct PhaseTimes {
 /// process had the core is left out, so they are close to a quiet machine's wall times.
 struct ThreadTimes {
   int phases = 0;  ///< Decide and act phases stepped (on one thread or several).
-  /// Per thread: CPU seconds running robots (waits in awaitWorld sleep, so they are not in it).
+  /// Per thread: CPU seconds running robots, waits in awaitWorld left out.
   std::vector<double> busy_cpu_s;
   /// Sum over phases of the busiest thread's CPU seconds: the phases' length on a quiet machine
   /// with a core per thread, leaving out waits and hand-overs.
@@ -93,12 +93,16 @@ struct ThreadTimes {
   double phase_wall_s = 0.0;
   /// Sum over phases and workers of the wall seconds from the phase's start until the worker ran.
   double start_latency_s = 0.0;
+  /// The caller's CPU seconds waiting for the workers at the end of each phase (spinning).
+  double end_wait_cpu_s = 0.0;
   /// Replaying the buffered reports after each phase (on the caller), CPU seconds.
   double replay_cpu_s = 0.0;
-  std::uint64_t awaits = 0;   ///< awaitWorld calls while a phase ran on several threads.
-  std::uint64_t waits = 0;    ///< ... of which waited for an earlier robot.
-  double wait_s = 0.0;        ///< Wall seconds spent in those waits.
-  std::uint64_t reports = 0;  ///< Reports buffered and replayed.
+  std::uint64_t awaits = 0;        ///< awaitWorld calls while a phase ran on several threads.
+  std::uint64_t waits = 0;         ///< ... of which waited for an earlier robot.
+  double wait_s = 0.0;             ///< Wall seconds spent in those waits.
+  double wait_cpu_s = 0.0;         ///< CPU seconds spent in them (spinning), not in busy_cpu_s.
+  double caller_wait_cpu_s = 0.0;  ///< ... of which on the caller's thread.
+  std::uint64_t reports = 0;       ///< Reports buffered and replayed.
 };
 
 struct RunSummary {
