@@ -87,6 +87,29 @@ double RandomCost::getCost(const core::Task& task, const core::CostContext& c) c
   return r.uniform(0.0, 10.0) + busy;
 }
 
+void RandomCost::getCosts(std::span<const core::Task* const> tasks,
+                          std::span<const core::CostContext> contexts,
+                          std::span<double> out) const {
+  // getCost's arithmetic, with deriveSeed(h, agent) split into the agent's fnv1a (once per
+  // context) and the mix (once per pair).
+  thread_local std::vector<std::uint64_t> agent_fnv;
+  agent_fnv.resize(contexts.size());
+  for (std::size_t j = 0; j < contexts.size(); ++j) {
+    agent_fnv[j] = base::fnv1a(contexts[j].agent.value);
+  }
+  std::size_t k = 0;
+  for (const core::Task* task : tasks) {
+    const std::uint64_t ht = core::Rng::deriveSeed(s_.seed, task->id.value);
+    for (std::size_t j = 0; j < contexts.size(); ++j) {
+      const core::CostContext& c = contexts[j];
+      core::Rng r(core::Rng::deriveSeedHashed(ht, agent_fnv[j]));
+      const double busy =
+          c.current_task != nullptr && c.current_task->id != task->id ? s_.busy_penalty : 0.0;
+      out[k++] = r.uniform(0.0, 10.0) + busy;
+    }
+  }
+}
+
 const CostFunctionRegistry& CostFunctionRegistry::builtin() {
   static const CostFunctionRegistry r = [] {
     CostFunctionRegistry reg;
@@ -213,6 +236,27 @@ double TaskCostFunction::getCost(const core::Task& task, const core::CostContext
     last.fn = it->second;
   }
   return last.fn->getCost(task, c);
+}
+
+const core::CostFunction& TaskCostFunction::of(const std::string& kind) const {
+  auto it = by_goal_.find(kind);
+  assert(it != by_goal_.end() && "no cost function for this goal");
+  return *it->second;
+}
+
+void TaskCostFunction::getCosts(std::span<const core::Task* const> tasks,
+                                std::span<const core::CostContext> contexts,
+                                std::span<double> out) const {
+  const std::size_t n = contexts.size();
+  for (std::size_t i = 0; i < tasks.size();) {
+    const std::string& kind = tasks[i]->kind;
+    std::size_t end = i + 1;
+    while (end < tasks.size() && tasks[end]->kind == kind) {
+      ++end;
+    }
+    of(kind).getCosts(tasks.subspan(i, end - i), contexts, out.subspan(i * n, (end - i) * n));
+    i = end;
+  }
 }
 
 }  // namespace collbing::app

@@ -253,6 +253,29 @@ double Robot::getCost(const core::Task& task, const core::CostContext& context) 
   return costs_.getCost(about_it ? now : task, c);
 }
 
+void Robot::getCosts(std::span<const core::Task* const> tasks,
+                     std::span<const core::CostContext> contexts, std::span<double> out) const {
+  costs_.getCosts(tasks, contexts, out);
+  if (!task_ || !plan_) {
+    return;
+  }
+  // The pairs getCost does not hand to costs_ as they are: this robot's, about or while busy
+  // with the task it executes.
+  const std::size_t n = contexts.size();
+  for (std::size_t j = 0; j < n; ++j) {
+    const core::CostContext& c = contexts[j];
+    if (c.agent.value != def_.name) {
+      continue;
+    }
+    const bool busy_with_it = c.current_task != nullptr && c.current_task->id == task_->id;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      if (busy_with_it || tasks[i]->id == task_->id) {
+        out[i * n + j] = getCost(*tasks[i], c);
+      }
+    }
+  }
+}
+
 core::Turn Robot::estimate(const core::Task& task) {
   if (plan_ && task_ && task_->id == task.id) {
     return now() + plan_->estimateRemaining();

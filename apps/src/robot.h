@@ -116,6 +116,10 @@ class Robot final : public org::ExecutionComponent,
   // says it was found (a robot carrying a block away from that spot is not farther from its
   // work, and must not lose its task to a robot standing there).
   double getCost(const core::Task& task, const core::CostContext& context) const override;
+  /// The mission's getCosts, with getCost's own price for this robot's pairs about the task it
+  /// executes.
+  void getCosts(std::span<const core::Task* const> tasks,
+                std::span<const core::CostContext> contexts, std::span<double> out) const override;
 
  private:
   void endPlan(std::string_view why);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -106,10 +107,24 @@ struct Context {
     return costs.getCost(task, ctx);
   }
 
+  /// This agent's costs of `tasks` given `current` (one CostFunction::getCosts call):
+  /// out[i] == ownCost(*tasks[i], current, others).
+  void ownCosts(std::span<const Task* const> tasks, const Task* current,
+                const std::vector<AgentView>* others, std::span<double> out) const {
+    CostContext ctx;
+    ctx.agent = self;
+    ctx.location = location;
+    ctx.current_task = current;
+    ctx.others = others;
+    ctx.now = now();
+    costs.getCosts(tasks, std::span<const CostContext>(&ctx, 1), out);
+  }
+
   bool canExecute(const Task& task) const {
-    if (!capabilities.containsAll(task.required)) {
-      return false;
-    }
+    return capabilities.containsAll(task.required) && hasCapacityFor(task);
+  }
+  /// canExecute's resource part.
+  bool hasCapacityFor(const Task& task) const {
     return task.required_capacity <= 0.0 || task.required_capacity <= resource_capacity;
   }
 };

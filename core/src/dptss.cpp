@@ -27,11 +27,44 @@ Dptss::Dptss(const Context& ctx, const ModelManager& models, const AuctionManage
              DptssConfig config)
     : ctx_(ctx), models_(models), auctions_(auctions), config_(config) {}
 
+/// Whether a list of required capabilities passes a test, asked once per list: the tasks of one
+/// kind share one list (CapabilitySet is copy on write), and within one walk no list is freed,
+/// so the address of its items names one list. The last few lists are kept (the walks meet
+/// tasks in id order, so one kind's tasks mostly come together).
+template <class Test>
+class PerRequiredList {
+ public:
+  explicit PerRequiredList(Test test) : test_(std::move(test)) {}
+  bool operator()(const CapabilitySet& required) {
+    const void* key = &required.items();
+    for (const Entry& e : entries_) {
+      if (e.key == key) {
+        return e.result;
+      }
+    }
+    const bool result = test_(required);
+    entries_.push_back({key, result});
+    return result;
+  }
+
+ private:
+  struct Entry {
+    const void* key;
+    bool result;
+  };
+  Test test_;
+  std::vector<Entry> entries_;
+};
+
 std::vector<EligibleTask> Dptss::getEligibleTasks() const {
   std::vector<EligibleTask> out;
+  std::vector<const Task*> tasks;
   const auto& views = models_.agentViews();
+  PerRequiredList capable(
+      [&](const CapabilitySet& required) { return ctx_.capabilities.containsAll(required); });
   models_.forEachTask([&](const TaskModel& t) {
-    if (t.local || t.excluded || !ctx_.canExecute(t.task)) {
+    // ctx_.canExecute(t.task), its capability part once per required list.
+    if (t.local || t.excluded || !capable(t.task.required) || !ctx_.hasCapacityFor(t.task)) {
       return;
     }
     const bool own_auction = t.state == TaskState::kSelfAuctioned && auctions_.isOpen(t.task.id);
@@ -41,26 +74,35 @@ std::vector<EligibleTask> Dptss::getEligibleTasks() const {
     if (isFree(t.state) && models_.heldByRelay(t)) {
       return;  // a relayed claim on it may still stand (docs/demircf.md, relayed claims)
     }
-    out.push_back({&t, orderKey(ctx_.ownCost(t.task, nullptr, &views))});
+    out.push_back({&t, 0.0});
+    tasks.push_back(&t.task);
   });
+  // This agent's cost of each (ctx_.ownCost with no commitment), in one call.
+  std::vector<double> costs(tasks.size());
+  ctx_.ownCosts(tasks, nullptr, &views, costs);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].cost = orderKey(costs[i]);
+  }
   return out;
 }
 
 std::vector<CriticalTask> Dptss::generateCriticalTaskList(
     const std::vector<EligibleTask>& eligible) const {
   std::vector<CriticalTask> out;
+  // Whether another live agent can do it: the same answer for every task of one required list.
+  PerRequiredList someone_else([&](const CapabilitySet& required) {
+    for (const auto& a : models_.agents()) {
+      if (a.state != AgentState::kFailed && a.capabilities.containsAll(required)) {
+        return true;
+      }
+    }
+    return false;
+  });
   for (const auto& e : eligible) {
     if (!isFree(e.model->state)) {
       continue;
     }
-    bool someone_else = false;
-    for (const auto& a : models_.agents()) {
-      if (a.state != AgentState::kFailed && a.capabilities.containsAll(e.model->task.required)) {
-        someone_else = true;
-        break;
-      }
-    }
-    if (!someone_else) {
+    if (!someone_else(e.model->task.required)) {
       out.push_back({e.model, e.cost});
     }
   }
@@ -103,7 +145,6 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   // their costs are the same as building a context per pair.
   const Turn now = ctx_.now();
   std::vector<const AgentView*> idle;
-  std::vector<CostContext> contexts;
   for (const auto& v : views) {
     if (v.state == AgentState::kIdle) {
       idle.push_back(&v);
@@ -128,35 +169,41 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     const AgentView* last = *(cut - 1);  // the m-th nearest: the order is total
     std::erase_if(idle, [&](const AgentView* v) { return nearer(last, v); });
   }
-  for (const AgentView* v : idle) {
-    CostContext c;
-    c.agent = v->id;
-    c.location = v->location;
-    c.others = &views;
-    c.now = now;
-    contexts.push_back(std::move(c));
-  }
   // Which idle agents can do a task, per list of required capabilities: tasks of one kind
   // share one list (CapabilitySet is copy on write), so containsAll runs once per agent and
-  // distinct list, not once per pair.
-  struct Capable {
+  // distinct list, not once per pair. Each list's tasks are priced for its capable agents in
+  // one CostFunction::getCosts call (the same values as a getCost call per pair, in a context
+  // per agent). The pairs' order in `pairs` does not matter: the heap's order is total.
+  struct Group {
     const void* required;
-    std::vector<char> by_agent;
+    std::vector<const AgentView*> agents;
+    std::vector<CostContext> contexts;
+    std::vector<const Task*> tasks;
+    std::vector<const TaskModel*> models;
   };
-  std::vector<Capable> capable;
-  const auto capableOf = [&](const CapabilitySet& required) -> const std::vector<char>& {
+  std::vector<Group> groups;
+  const auto groupOf = [&](const CapabilitySet& required) -> Group& {
     const void* key = &required.items();
-    for (const Capable& c : capable) {
-      if (c.required == key) {
-        return c.by_agent;
+    for (Group& g : groups) {
+      if (g.required == key) {
+        return g;
       }
     }
-    Capable c{key, std::vector<char>(idle.size())};
-    for (std::size_t a = 0; a < idle.size(); ++a) {
-      c.by_agent[a] = idle[a]->capabilities.containsAll(required) ? 1 : 0;
+    Group g{key, {}, {}, {}, {}};
+    for (const AgentView* v : idle) {
+      if (!v->capabilities.containsAll(required)) {
+        continue;
+      }
+      g.agents.push_back(v);
+      CostContext c;
+      c.agent = v->id;
+      c.location = v->location;
+      c.others = &views;
+      c.now = now;
+      g.contexts.push_back(std::move(c));
     }
-    capable.push_back(std::move(c));
-    return capable.back().by_agent;
+    groups.push_back(std::move(g));
+    return groups.back();
   };
   // The free tasks the schedule pairs: with the task bound, this agent's k cheapest (by its
   // own cost, ties by id; the order is total, so the cut does not depend on eligible's order).
@@ -174,18 +221,28 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     std::nth_element(free.begin(), cut - 1, free.end(), cheaper);
     free.erase(cut, free.end());
   }
+  std::size_t npairs = self_busy ? 0 : free.size();
   for (const EligibleTask* f : free) {
     const EligibleTask& e = *f;
     if (!self_busy) {
       pairs.push_back({e.cost, &e.model->task.id, &ctx_.self, e.model});
     }
-    const std::vector<char>& can = capableOf(e.model->task.required);
-    for (std::size_t a = 0; a < idle.size(); ++a) {
-      if (can[a] == 0) {
-        continue;
+    Group& g = groupOf(e.model->task.required);
+    g.tasks.push_back(&e.model->task);
+    g.models.push_back(e.model);
+    npairs += g.agents.size();
+  }
+  pairs.reserve(npairs);
+  std::vector<double> costs;
+  for (const Group& g : groups) {
+    const std::size_t n = g.agents.size();
+    costs.resize(g.tasks.size() * n);
+    ctx_.costs.getCosts(g.tasks, g.contexts, costs);
+    for (std::size_t i = 0; i < g.tasks.size(); ++i) {
+      for (std::size_t a = 0; a < n; ++a) {
+        pairs.push_back(
+            {orderKey(costs[i * n + a]), &g.tasks[i]->id, &g.agents[a]->id, g.models[i]});
       }
-      pairs.push_back({orderKey(ctx_.costs.getCost(e.model->task, contexts[a])), &e.model->task.id,
-                       &idle[a]->id, e.model});
     }
   }
   // Cheapest first, lazily: a heap gives the pairs in order and lets the caller that only

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -64,6 +65,9 @@ class RandomCost final : public core::CostFunction {
  public:
   explicit RandomCost(CostSettings s) : s_(s) {}
   double getCost(const core::Task& task, const core::CostContext& c) const override;
+  /// getCost's values, each task's and each agent's name hashed once (not once per pair).
+  void getCosts(std::span<const core::Task* const> tasks,
+                std::span<const core::CostContext> contexts, std::span<double> out) const override;
 
  private:
   CostSettings s_;
@@ -110,8 +114,12 @@ class TaskCostFunction final : public core::CostFunction {
                    const CostSettings& settings);
   /// REQUIRES: task.kind is mapped (asserted; the loader checks every auctioned goal).
   double getCost(const core::Task& task, const core::CostContext& c) const override;
+  /// One look-up per run of tasks of one kind; each run priced by its function's getCosts.
+  void getCosts(std::span<const core::Task* const> tasks,
+                std::span<const core::CostContext> contexts, std::span<double> out) const override;
 
  private:
+  const core::CostFunction& of(const std::string& kind) const;
   std::unordered_map<std::string, const core::CostFunction*> by_goal_;
   /// Tells this instance's entry of the per-thread look-up cache from any other's (robots of
   /// one simulation may ask on several threads: RunOptions::threads).

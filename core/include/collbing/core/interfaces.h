@@ -2,7 +2,9 @@
 // message output, clock and cost functions; plus an optional observer for traces.
 #pragma once
 
+#include <cstddef>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "collbing/core/message.h"
@@ -75,6 +77,20 @@ class CostFunction {
  public:
   virtual ~CostFunction() = default;
   virtual double getCost(const Task& task, const CostContext& context) const = 0;
+  /// Many costs at once: out[i * contexts.size() + j] = getCost(*tasks[i], contexts[j]), for
+  /// callers that price many (task, agent) pairs (DPTSS: its own cost of every eligible task,
+  /// the rough schedule's pairs). An override may share work between the pairs (a task's or an
+  /// agent's part of a hash) but gives exactly getCost's values. The default calls getCost.
+  /// REQUIRES: out.size() == tasks.size() * contexts.size().
+  virtual void getCosts(std::span<const Task* const> tasks, std::span<const CostContext> contexts,
+                        std::span<double> out) const {
+    std::size_t k = 0;
+    for (const Task* t : tasks) {
+      for (const CostContext& c : contexts) {
+        out[k++] = getCost(*t, c);
+      }
+    }
+  }
 };
 
 /// Optional hooks for traces and metrics. Default implementations do nothing.

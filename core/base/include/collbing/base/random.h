@@ -37,7 +37,13 @@ class Rng {
   /// An independent stream for (seed, label, index): e.g. deriveSeed(seed, "radio", robot).
   static std::uint64_t deriveSeed(std::uint64_t seed, std::string_view label,
                                   std::uint64_t index = 0) {
-    Rng mix(seed ^ fnv1a(label));
+    return deriveSeedHashed(seed, fnv1a(label), index);
+  }
+  /// deriveSeed with the label given by its fnv1a (for callers that derive many seeds from one
+  /// label): deriveSeedHashed(seed, fnv1a(label), index) == deriveSeed(seed, label, index).
+  static std::uint64_t deriveSeedHashed(std::uint64_t seed, std::uint64_t label_fnv1a,
+                                        std::uint64_t index = 0) {
+    Rng mix(seed ^ label_fnv1a);
     mix.next();
     Rng mix2(mix.next() ^ (index * 0xD1B54A32D192ED03ull));
     return mix2.next();
