@@ -221,50 +221,84 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     std::nth_element(free.begin(), cut - 1, free.end(), cheaper);
     free.erase(cut, free.end());
   }
-  std::size_t npairs = self_busy ? 0 : free.size();
   for (const EligibleTask* f : free) {
-    const EligibleTask& e = *f;
-    if (!self_busy) {
-      pairs.push_back({e.cost, &e.model->task.id, &ctx_.self, e.model});
-    }
-    Group& g = groupOf(e.model->task.required);
-    g.tasks.push_back(&e.model->task);
-    g.models.push_back(e.model);
-    npairs += g.agents.size();
+    Group& g = groupOf(f->model->task.required);
+    g.tasks.push_back(&f->model->task);
+    g.models.push_back(f->model);
   }
-  pairs.reserve(npairs);
-  std::vector<double> costs;
-  for (const Group& g : groups) {
-    const std::size_t n = g.agents.size();
-    costs.resize(g.tasks.size() * n);
-    ctx_.costs.getCosts(g.tasks, g.contexts, costs);
-    for (std::size_t i = 0; i < g.tasks.size(); ++i) {
-      for (std::size_t a = 0; a < n; ++a) {
-        pairs.push_back(
-            {orderKey(costs[i * n + a]), &g.tasks[i]->id, &g.agents[a]->id, g.models[i]});
+  std::vector<std::vector<double>> costs(groups.size());
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    const Group& g = groups[k];
+    costs[k].resize(g.tasks.size() * g.agents.size());
+    ctx_.costs.getCosts(g.tasks, g.contexts, costs[k]);
+  }
+  // The pairs, cheapest first: a heap gives them in order and lets the caller that only wants
+  // this agent's share stop as soon as it has it. That caller's heap is filled in two stages:
+  // first the pairs that cost at most `bound`, this agent's kStage-th cheapest own cost (it is
+  // likely to have its task by then), then, if it has none yet, the rest. Every pair of the
+  // first stage comes before every pair of the second in the heap's order (by cost first), so
+  // the pops are those of one heap of all pairs.
+  constexpr std::size_t kStage = 8;
+  double bound = std::numeric_limits<double>::infinity();
+  if (until_self && !self_busy && free.size() > kStage) {
+    std::vector<double> own;
+    own.reserve(free.size());
+    for (const EligibleTask* f : free) {
+      own.push_back(f->cost);
+    }
+    std::nth_element(own.begin(), own.begin() + (kStage - 1), own.end());
+    bound = own[kStage - 1];
+  }
+  const auto fill = [&](bool first) {
+    pairs.clear();
+    const auto in = [&](double cost) { return first ? cost <= bound : !(cost <= bound); };
+    if (!self_busy) {
+      for (const EligibleTask* f : free) {
+        if (in(f->cost)) {
+          pairs.push_back({f->cost, &f->model->task.id, &ctx_.self, f->model});
+        }
       }
     }
-  }
-  // Cheapest first, lazily: a heap gives the pairs in order and lets the caller that only
-  // wants this agent's share stop as soon as it has it.
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const Group& g = groups[k];
+      const std::size_t n = g.agents.size();
+      for (std::size_t i = 0; i < g.tasks.size(); ++i) {
+        for (std::size_t a = 0; a < n; ++a) {
+          const double cost = orderKey(costs[k][i * n + a]);
+          if (in(cost)) {
+            pairs.push_back({cost, &g.tasks[i]->id, &g.agents[a]->id, g.models[i]});
+          }
+        }
+      }
+    }
+  };
   const auto later = [](const Pair& a, const Pair& b) { return b < a; };
-  std::make_heap(pairs.begin(), pairs.end(), later);
   std::set<const AgentId*> busy;
   if (self_busy) {
     busy.insert(&ctx_.self);
   }
-  for (auto end = pairs.end(); end != pairs.begin(); --end) {
-    std::pop_heap(pairs.begin(), end, later);
-    const Pair& p = *(end - 1);
-    if (taken.count(p.task) != 0 || busy.count(p.agent) != 0) {
-      continue;
+  // Pops `pairs` in order into the schedule; true once this agent has its task (until_self).
+  const auto run = [&] {
+    std::make_heap(pairs.begin(), pairs.end(), later);
+    for (auto end = pairs.end(); end != pairs.begin(); --end) {
+      std::pop_heap(pairs.begin(), end, later);
+      const Pair& p = *(end - 1);
+      if (taken.count(p.task) != 0 || busy.count(p.agent) != 0) {
+        continue;
+      }
+      schedule.push_back({p.model, *p.agent, p.cost, false});
+      if (until_self && p.agent == &ctx_.self) {
+        return true;
+      }
+      taken.insert(p.task);
+      busy.insert(p.agent);
     }
-    schedule.push_back({p.model, *p.agent, p.cost, false});
-    if (until_self && p.agent == &ctx_.self) {
-      break;
-    }
-    taken.insert(p.task);
-    busy.insert(p.agent);
+    return false;
+  };
+  fill(/*first=*/true);
+  if (!run() && bound != std::numeric_limits<double>::infinity()) {
+    fill(/*first=*/false);
+    run();
   }
   return schedule;
 }
