@@ -320,7 +320,9 @@ std::vector<ScheduledTask> Dptss::generatePriorityList(
     const std::vector<EligibleTask>& eligible, const std::vector<ScheduledTask>& schedule) const {
   std::vector<Ranked> ranked;
   ranked.reserve(eligible.size());
-  rank(eligible, schedule, [&](const Ranked& r) { ranked.push_back(r); });
+  rank(eligible, schedule, [&](int group, const EligibleTask& e) {
+    ranked.push_back(Ranked{group, {e.model, ctx_.self, e.cost, false}});
+  });
   std::sort(ranked.begin(), ranked.end());
   std::vector<ScheduledTask> out;
   out.reserve(ranked.size());
@@ -363,7 +365,7 @@ void Dptss::rank(const std::vector<EligibleTask>& eligible,
     } else if (mine.count(&e.model->task.id) != 0) {
       group = 2;
     }
-    f(Ranked{group, {e.model, ctx_.self, e.cost, false}});
+    f(group, e);
   }
 }
 
@@ -371,13 +373,18 @@ ScheduledTask Dptss::bestPriority(const std::vector<EligibleTask>& eligible,
                                   const std::vector<ScheduledTask>& schedule) const {
   // The head of generatePriorityList without sorting the rest: the order is total (task ids
   // are distinct), so the least entry is the sorted list's first.
-  std::optional<Ranked> best;
-  rank(eligible, schedule, [&](const Ranked& r) {
-    if (!best || r < *best) {
-      best = r;
+  // Ranked's order, compared on the eligible entries (no entry, with its agent id, is made per
+  // task).
+  int best_group = 0;
+  const EligibleTask* best = nullptr;
+  rank(eligible, schedule, [&](int group, const EligibleTask& e) {
+    if (best == nullptr || std::tie(group, e.cost, e.model->task.id) <
+                               std::tie(best_group, best->cost, best->model->task.id)) {
+      best_group = group;
+      best = &e;
     }
   });
-  return best->entry;
+  return {best->model, ctx_.self, best->cost, false};
 }
 
 Selection Dptss::selectTask() const {

@@ -75,7 +75,7 @@ class Dptss {
   Selection selectTask() const;
 
  private:
-  /// Calls f(Ranked) for every eligible task with its priority group (dptss.cpp).
+  /// Calls f(group, eligible task) for every eligible task with its priority group (dptss.cpp).
   template <class F>
   void rank(const std::vector<EligibleTask>& e, const std::vector<ScheduledTask>& schedule,
             F&& f) const;

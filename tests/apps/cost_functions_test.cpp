@@ -2,6 +2,8 @@
 
 #include <doctest/doctest.h>
 
+#include <vector>
+
 using namespace collbing;
 using namespace collbing::app;
 
@@ -98,4 +100,31 @@ TEST_CASE("a task moved to where its object is now keeps its id and prices the n
   core::Task no_pickup;
   no_pickup.params = {{"n", "1"}};
   CHECK(withPickupAt(no_pickup, {1, 2}).params == no_pickup.params);
+}
+
+TEST_CASE("getCosts gives every pair exactly the cost getCost gives it") {
+  CostMapping mapping;
+  mapping.by_goal = {{"Find-object-A", "RandomCost"}, {"Push-object-A", "DistanceToObjectCost"}};
+  const TaskCostFunction costs(mapping, CostFunctionRegistry::builtin(), {{0, 0}, 42, 10.0});
+  core::Task find_a = pushAt(0, 0, "Find-object-A(n=1)");
+  find_a.kind = "Find-object-A";
+  core::Task find_b = find_a;
+  find_b.id = core::TaskId{"Find-object-A(n=2)"};
+  const core::Task push = pushAt(3, 4);
+  const std::vector<const core::Task*> tasks = {&find_a, &find_b, &push, &find_a};
+  std::vector<core::CostContext> contexts = {at(0, 0, "ac1"), at(1, 2, "searcher2"),
+                                             at(-3, 0, "b1")};
+  contexts[2].current_task = &find_b;  // busy: RandomCost adds the penalty but for find_b
+  std::vector<double> out(tasks.size() * contexts.size());
+  costs.getCosts(tasks, contexts, out);
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    for (std::size_t j = 0; j < contexts.size(); ++j) {
+      CAPTURE(i);
+      CAPTURE(j);
+      CHECK(out[i * contexts.size() + j] == costs.getCost(*tasks[i], contexts[j]));
+    }
+  }
+  CHECK(out[0 * 3 + 2] == costs.getCost(find_a, at(0, 0, "b1")) + 10.0);
+  CHECK(out[1 * 3 + 2] == costs.getCost(find_b, at(0, 0, "b1")));
+  CHECK(out[2 * 3 + 0] == 5.0);
 }
