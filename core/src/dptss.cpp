@@ -27,11 +27,44 @@ Dptss::Dptss(const Context& ctx, const ModelManager& models, const AuctionManage
              DptssConfig config)
     : ctx_(ctx), models_(models), auctions_(auctions), config_(config) {}
 
+/// Whether a list of required capabilities passes a test, asked once per list: the tasks of one
+/// kind share one list (CapabilitySet is copy on write), and within one walk no list is freed,
+/// so the address of its items names one list. The last few lists are kept (the walks meet
+/// tasks in id order, so one kind's tasks mostly come together).
+template <class Test>
+class PerRequiredList {
+ public:
+  explicit PerRequiredList(Test test) : test_(std::move(test)) {}
+  bool operator()(const CapabilitySet& required) {
+    const void* key = &required.items();
+    for (const Entry& e : entries_) {
+      if (e.key == key) {
+        return e.result;
+      }
+    }
+    const bool result = test_(required);
+    entries_.push_back({key, result});
+    return result;
+  }
+
+ private:
+  struct Entry {
+    const void* key;
+    bool result;
+  };
+  Test test_;
+  std::vector<Entry> entries_;
+};
+
 std::vector<EligibleTask> Dptss::getEligibleTasks() const {
   std::vector<EligibleTask> out;
+  std::vector<const Task*> tasks;
   const auto& views = models_.agentViews();
+  PerRequiredList capable(
+      [&](const CapabilitySet& required) { return ctx_.capabilities.containsAll(required); });
   models_.forEachTask([&](const TaskModel& t) {
-    if (t.local || t.excluded || !ctx_.canExecute(t.task)) {
+    // ctx_.canExecute(t.task), its capability part once per required list.
+    if (t.local || t.excluded || !capable(t.task.required) || !ctx_.hasCapacityFor(t.task)) {
       return;
     }
     const bool own_auction = t.state == TaskState::kSelfAuctioned && auctions_.isOpen(t.task.id);
@@ -41,26 +74,35 @@ std::vector<EligibleTask> Dptss::getEligibleTasks() const {
     if (isFree(t.state) && models_.heldByRelay(t)) {
       return;  // a relayed claim on it may still stand (docs/demircf.md, relayed claims)
     }
-    out.push_back({&t, orderKey(ctx_.ownCost(t.task, nullptr, &views))});
+    out.push_back({&t, 0.0});
+    tasks.push_back(&t.task);
   });
+  // This agent's cost of each (ctx_.ownCost with no commitment), in one call.
+  std::vector<double> costs(tasks.size());
+  ctx_.ownCosts(tasks, nullptr, &views, costs);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].cost = orderKey(costs[i]);
+  }
   return out;
 }
 
 std::vector<CriticalTask> Dptss::generateCriticalTaskList(
     const std::vector<EligibleTask>& eligible) const {
   std::vector<CriticalTask> out;
+  // Whether another live agent can do it: the same answer for every task of one required list.
+  PerRequiredList someone_else([&](const CapabilitySet& required) {
+    for (const auto& a : models_.agents()) {
+      if (a.state != AgentState::kFailed && a.capabilities.containsAll(required)) {
+        return true;
+      }
+    }
+    return false;
+  });
   for (const auto& e : eligible) {
     if (!isFree(e.model->state)) {
       continue;
     }
-    bool someone_else = false;
-    for (const auto& a : models_.agents()) {
-      if (a.state != AgentState::kFailed && a.capabilities.containsAll(e.model->task.required)) {
-        someone_else = true;
-        break;
-      }
-    }
-    if (!someone_else) {
+    if (!someone_else(e.model->task.required)) {
       out.push_back({e.model, e.cost});
     }
   }
@@ -103,7 +145,6 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
   // their costs are the same as building a context per pair.
   const Turn now = ctx_.now();
   std::vector<const AgentView*> idle;
-  std::vector<CostContext> contexts;
   for (const auto& v : views) {
     if (v.state == AgentState::kIdle) {
       idle.push_back(&v);
@@ -128,35 +169,41 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     const AgentView* last = *(cut - 1);  // the m-th nearest: the order is total
     std::erase_if(idle, [&](const AgentView* v) { return nearer(last, v); });
   }
-  for (const AgentView* v : idle) {
-    CostContext c;
-    c.agent = v->id;
-    c.location = v->location;
-    c.others = &views;
-    c.now = now;
-    contexts.push_back(std::move(c));
-  }
   // Which idle agents can do a task, per list of required capabilities: tasks of one kind
   // share one list (CapabilitySet is copy on write), so containsAll runs once per agent and
-  // distinct list, not once per pair.
-  struct Capable {
+  // distinct list, not once per pair. Each list's tasks are priced for its capable agents in
+  // one CostFunction::getCosts call (the same values as a getCost call per pair, in a context
+  // per agent). The pairs' order in `pairs` does not matter: the heap's order is total.
+  struct Group {
     const void* required;
-    std::vector<char> by_agent;
+    std::vector<const AgentView*> agents;
+    std::vector<CostContext> contexts;
+    std::vector<const Task*> tasks;
+    std::vector<const TaskModel*> models;
   };
-  std::vector<Capable> capable;
-  const auto capableOf = [&](const CapabilitySet& required) -> const std::vector<char>& {
+  std::vector<Group> groups;
+  const auto groupOf = [&](const CapabilitySet& required) -> Group& {
     const void* key = &required.items();
-    for (const Capable& c : capable) {
-      if (c.required == key) {
-        return c.by_agent;
+    for (Group& g : groups) {
+      if (g.required == key) {
+        return g;
       }
     }
-    Capable c{key, std::vector<char>(idle.size())};
-    for (std::size_t a = 0; a < idle.size(); ++a) {
-      c.by_agent[a] = idle[a]->capabilities.containsAll(required) ? 1 : 0;
+    Group g{key, {}, {}, {}, {}};
+    for (const AgentView* v : idle) {
+      if (!v->capabilities.containsAll(required)) {
+        continue;
+      }
+      g.agents.push_back(v);
+      CostContext c;
+      c.agent = v->id;
+      c.location = v->location;
+      c.others = &views;
+      c.now = now;
+      g.contexts.push_back(std::move(c));
     }
-    capable.push_back(std::move(c));
-    return capable.back().by_agent;
+    groups.push_back(std::move(g));
+    return groups.back();
   };
   // The free tasks the schedule pairs: with the task bound, this agent's k cheapest (by its
   // own cost, ties by id; the order is total, so the cut does not depend on eligible's order).
@@ -175,39 +222,83 @@ std::vector<ScheduledTask> Dptss::generateRoughSchedule(const std::vector<Eligib
     free.erase(cut, free.end());
   }
   for (const EligibleTask* f : free) {
-    const EligibleTask& e = *f;
-    if (!self_busy) {
-      pairs.push_back({e.cost, &e.model->task.id, &ctx_.self, e.model});
-    }
-    const std::vector<char>& can = capableOf(e.model->task.required);
-    for (std::size_t a = 0; a < idle.size(); ++a) {
-      if (can[a] == 0) {
-        continue;
-      }
-      pairs.push_back({orderKey(ctx_.costs.getCost(e.model->task, contexts[a])), &e.model->task.id,
-                       &idle[a]->id, e.model});
-    }
+    Group& g = groupOf(f->model->task.required);
+    g.tasks.push_back(&f->model->task);
+    g.models.push_back(f->model);
   }
-  // Cheapest first, lazily: a heap gives the pairs in order and lets the caller that only
-  // wants this agent's share stop as soon as it has it.
+  std::vector<std::vector<double>> costs(groups.size());
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    const Group& g = groups[k];
+    costs[k].resize(g.tasks.size() * g.agents.size());
+    ctx_.costs.getCosts(g.tasks, g.contexts, costs[k]);
+  }
+  // The pairs, cheapest first: a heap gives them in order and lets the caller that only wants
+  // this agent's share stop as soon as it has it. That caller's heap is filled in two stages:
+  // first the pairs that cost at most `bound`, this agent's kStage-th cheapest own cost (it is
+  // likely to have its task by then), then, if it has none yet, the rest. Every pair of the
+  // first stage comes before every pair of the second in the heap's order (by cost first), so
+  // the pops are those of one heap of all pairs.
+  constexpr std::size_t kStage = 8;
+  double bound = std::numeric_limits<double>::infinity();
+  if (until_self && !self_busy && free.size() > kStage) {
+    std::vector<double> own;
+    own.reserve(free.size());
+    for (const EligibleTask* f : free) {
+      own.push_back(f->cost);
+    }
+    std::nth_element(own.begin(), own.begin() + (kStage - 1), own.end());
+    bound = own[kStage - 1];
+  }
+  const auto fill = [&](bool first) {
+    pairs.clear();
+    const auto in = [&](double cost) { return first ? cost <= bound : !(cost <= bound); };
+    if (!self_busy) {
+      for (const EligibleTask* f : free) {
+        if (in(f->cost)) {
+          pairs.push_back({f->cost, &f->model->task.id, &ctx_.self, f->model});
+        }
+      }
+    }
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      const Group& g = groups[k];
+      const std::size_t n = g.agents.size();
+      for (std::size_t i = 0; i < g.tasks.size(); ++i) {
+        for (std::size_t a = 0; a < n; ++a) {
+          const double cost = orderKey(costs[k][i * n + a]);
+          if (in(cost)) {
+            pairs.push_back({cost, &g.tasks[i]->id, &g.agents[a]->id, g.models[i]});
+          }
+        }
+      }
+    }
+  };
   const auto later = [](const Pair& a, const Pair& b) { return b < a; };
-  std::make_heap(pairs.begin(), pairs.end(), later);
   std::set<const AgentId*> busy;
   if (self_busy) {
     busy.insert(&ctx_.self);
   }
-  for (auto end = pairs.end(); end != pairs.begin(); --end) {
-    std::pop_heap(pairs.begin(), end, later);
-    const Pair& p = *(end - 1);
-    if (taken.count(p.task) != 0 || busy.count(p.agent) != 0) {
-      continue;
+  // Pops `pairs` in order into the schedule; true once this agent has its task (until_self).
+  const auto run = [&] {
+    std::make_heap(pairs.begin(), pairs.end(), later);
+    for (auto end = pairs.end(); end != pairs.begin(); --end) {
+      std::pop_heap(pairs.begin(), end, later);
+      const Pair& p = *(end - 1);
+      if (taken.count(p.task) != 0 || busy.count(p.agent) != 0) {
+        continue;
+      }
+      schedule.push_back({p.model, *p.agent, p.cost, false});
+      if (until_self && p.agent == &ctx_.self) {
+        return true;
+      }
+      taken.insert(p.task);
+      busy.insert(p.agent);
     }
-    schedule.push_back({p.model, *p.agent, p.cost, false});
-    if (until_self && p.agent == &ctx_.self) {
-      break;
-    }
-    taken.insert(p.task);
-    busy.insert(p.agent);
+    return false;
+  };
+  fill(/*first=*/true);
+  if (!run() && bound != std::numeric_limits<double>::infinity()) {
+    fill(/*first=*/false);
+    run();
   }
   return schedule;
 }
@@ -229,7 +320,9 @@ std::vector<ScheduledTask> Dptss::generatePriorityList(
     const std::vector<EligibleTask>& eligible, const std::vector<ScheduledTask>& schedule) const {
   std::vector<Ranked> ranked;
   ranked.reserve(eligible.size());
-  rank(eligible, schedule, [&](const Ranked& r) { ranked.push_back(r); });
+  rank(eligible, schedule, [&](int group, const EligibleTask& e) {
+    ranked.push_back(Ranked{group, {e.model, ctx_.self, e.cost, false}});
+  });
   std::sort(ranked.begin(), ranked.end());
   std::vector<ScheduledTask> out;
   out.reserve(ranked.size());
@@ -272,7 +365,7 @@ void Dptss::rank(const std::vector<EligibleTask>& eligible,
     } else if (mine.count(&e.model->task.id) != 0) {
       group = 2;
     }
-    f(Ranked{group, {e.model, ctx_.self, e.cost, false}});
+    f(group, e);
   }
 }
 
@@ -280,13 +373,18 @@ ScheduledTask Dptss::bestPriority(const std::vector<EligibleTask>& eligible,
                                   const std::vector<ScheduledTask>& schedule) const {
   // The head of generatePriorityList without sorting the rest: the order is total (task ids
   // are distinct), so the least entry is the sorted list's first.
-  std::optional<Ranked> best;
-  rank(eligible, schedule, [&](const Ranked& r) {
-    if (!best || r < *best) {
-      best = r;
+  // Ranked's order, compared on the eligible entries (no entry, with its agent id, is made per
+  // task).
+  int best_group = 0;
+  const EligibleTask* best = nullptr;
+  rank(eligible, schedule, [&](int group, const EligibleTask& e) {
+    if (best == nullptr || std::tie(group, e.cost, e.model->task.id) <
+                               std::tie(best_group, best->cost, best->model->task.id)) {
+      best_group = group;
+      best = &e;
     }
   });
-  return best->entry;
+  return {best->model, ctx_.self, best->cost, false};
 }
 
 Selection Dptss::selectTask() const {
