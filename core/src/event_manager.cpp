@@ -55,14 +55,19 @@ void EventManager::schedule(Turn at, EventType type, const std::string& key, Cal
   scheduleNamed(at, NameView{type, key}, key, std::move(fn));
 }
 
-void EventManager::schedule(Turn at, EventType type, const std::string& key, std::size_t key_hash,
+void EventManager::schedule(Turn at, EventType type, const std::string& key, std::uint64_t key_hash,
                             Callback fn) {
-  assert(key_hash == std::hash<std::string_view>{}(key));
+  assert(key_hash == idHash(key));
   scheduleNamed(at, HashedView{type, key, key_hash}, key, std::move(fn));
 }
 
 bool EventManager::postpone(Turn at, EventType type, std::string_view key) {
-  auto it = by_id_.find(NameView{type, key});
+  return postpone(at, type, key, idHash(key));
+}
+
+bool EventManager::postpone(Turn at, EventType type, std::string_view key, std::uint64_t key_hash) {
+  assert(key_hash == idHash(key));
+  auto it = by_id_.find(HashedView{type, key, key_hash});
   if (it == by_id_.end()) {
     return false;
   }
@@ -94,7 +99,12 @@ void EventManager::scheduleCyclic(Turn first, Turn period, EventType type, const
 }
 
 bool EventManager::cancel(EventType type, const std::string& key) {
-  auto it = by_id_.find(NameView{type, key});
+  return cancel(type, key, idHash(key));
+}
+
+bool EventManager::cancel(EventType type, std::string_view key, std::uint64_t key_hash) {
+  assert(key_hash == idHash(key));
+  auto it = by_id_.find(HashedView{type, key, key_hash});
   if (it == by_id_.end()) {
     return false;
   }

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "collbing/core/types.h"
+#include "id_index.h"
 
 namespace collbing::core::detail {
 
@@ -37,14 +38,17 @@ class EventManager {
 
   /// Schedules `fn` at turn `at`, replacing a pending event of the same (type, key).
   void schedule(Turn at, EventType type, const std::string& key, Callback fn);
-  /// The same, for a caller that has the key's std::hash<std::string_view> already (a task
-  /// model keeps its id's): the name index is searched without hashing the key again.
-  /// REQUIRES: key_hash == std::hash<std::string_view>{}(key).
-  void schedule(Turn at, EventType type, const std::string& key, std::size_t key_hash, Callback fn);
+  /// The same, for a caller that has the key's idHash already (a task model keeps its id's, an
+  /// agent model its name's): the name index is searched without hashing the key again.
+  /// REQUIRES: key_hash == idHash(key).
+  void schedule(Turn at, EventType type, const std::string& key, std::uint64_t key_hash,
+                Callback fn);
   /// Schedules `fn` at `first`, then every `period` turns until cancelled. REQUIRES: period > 0.
   void scheduleCyclic(Turn first, Turn period, EventType type, const std::string& key, Callback fn);
   /// Cancels the pending event (type, key). Returns whether there was one.
   bool cancel(EventType type, const std::string& key);
+  /// The same, given idHash(key).
+  bool cancel(EventType type, std::string_view key, std::uint64_t key_hash);
   void cancelAll();
   /// Moves the pending event (type, key) to turn `at`, keeping its callback: the same as
   /// scheduling that callback again (it takes the next sequence number, so it runs where a
@@ -53,6 +57,8 @@ class EventManager {
   /// (the comms timeout, moved for every sender heard). Returns false, and takes no sequence
   /// number, if no such event is pending.
   bool postpone(Turn at, EventType type, std::string_view key);
+  /// The same, given idHash(key).
+  bool postpone(Turn at, EventType type, std::string_view key, std::uint64_t key_hash);
   bool isScheduled(EventType type, const std::string& key) const;
   std::optional<Turn> dueAt(EventType type, const std::string& key) const;
   std::size_t size() const { return by_id_.size(); }
@@ -70,16 +76,17 @@ class EventManager {
   struct HashedView {
     EventType first;
     std::string_view second;
-    std::size_t key_hash;
+    std::uint64_t key_hash;
   };
-  static std::size_t mix(EventType type, std::size_t key_hash) {
-    return key_hash ^ (static_cast<std::size_t>(type) * 0x9e3779b97f4a7c15ull);
+  static std::size_t mix(EventType type, std::uint64_t key_hash) {
+    return static_cast<std::size_t>(key_hash ^
+                                    (static_cast<std::uint64_t>(type) * 0x9e3779b97f4a7c15ull));
   }
   struct NameHash {
     using is_transparent = void;
     template <class A>
     std::size_t operator()(const A& a) const {
-      return mix(a.first, std::hash<std::string_view>{}(std::string_view(a.second)));
+      return mix(a.first, idHash(std::string_view(a.second)));
     }
     std::size_t operator()(const HashedView& a) const { return mix(a.first, a.key_hash); }
   };
@@ -87,7 +94,7 @@ class EventManager {
     using is_transparent = void;
     template <class A, class B>
     bool operator()(const A& a, const B& b) const {
-      return a.first == b.first && std::string_view(a.second) == std::string_view(b.second);
+      return a.first == b.first && sameId(std::string_view(a.second), std::string_view(b.second));
     }
   };
   using NameView = std::pair<EventType, std::string_view>;

@@ -158,12 +158,12 @@ std::optional<TaskState> transition(TaskState from, TaskEvent event) {
 ModelManager::ModelManager(Context& ctx, EventManager& events) : ctx_(ctx), events_(events) {}
 
 TaskModel* ModelManager::find(const TaskId& id) {
-  auto it = by_id_.find(id.value);
-  if (it != by_id_.end()) {
-    return it->second;
+  const std::uint64_t h = idHash(id.value);  // once, for both indexes
+  if (TaskModel* own = by_id_.find(id.value, h)) {
+    return own;
   }
   if (common_) {
-    if (const TaskModel* shared = common_->base().find(id.value)) {
+    if (const TaskModel* shared = common_->base().find(id.value, h)) {
       return &materialize(*shared);  // a caller that may change it: copy it out first
     }
   }
@@ -171,19 +171,18 @@ TaskModel* ModelManager::find(const TaskId& id) {
 }
 
 const TaskModel* ModelManager::find(const TaskId& id) const {
-  auto it = by_id_.find(id.value);
-  if (it != by_id_.end()) {
-    return it->second;
+  const std::uint64_t h = idHash(id.value);
+  if (const TaskModel* own = by_id_.find(id.value, h)) {
+    return own;
   }
-  return common_ ? common_->base().find(id.value) : nullptr;
+  return common_ ? common_->base().find(id.value, h) : nullptr;
 }
 
 TaskModel& ModelManager::materialize(const TaskModel& shared) {
   auto [it, inserted] = tasks_.try_emplace(shared.task.id, shared);
   assert(inserted);
-  TaskModel& t = it->second;
-  t.id_hash = std::hash<std::string_view>{}(t.task.id.value);
-  by_id_.emplace(std::string_view(it->first.value), &t);
+  TaskModel& t = it->second;  // its id_hash is the shared model's
+  by_id_.insert(&t, t.id_hash);
   by_state_[static_cast<std::size_t>(t.state)].insert(&t);
   return t;
 }
@@ -192,7 +191,7 @@ std::size_t ModelManager::taskCount() const {
   std::size_t n = tasks_.size();
   if (common_) {
     for (const TaskModel& t : common_->base().models) {
-      n += by_id_.count(t.task.id.value) == 0 ? 1 : 0;
+      n += by_id_.find(t.task.id.value, t.id_hash) == nullptr ? 1 : 0;
     }
   }
   return n;
@@ -228,9 +227,9 @@ TaskModel& ModelManager::learn(const Task& task, bool discovered) {
   auto [it, inserted] = tasks_.try_emplace(task.id);
   assert(inserted);
   TaskModel& t = it->second;
-  by_id_.emplace(std::string_view(it->first.value), &t);
   t.task = task;
-  t.id_hash = std::hash<std::string_view>{}(t.task.id.value);
+  t.id_hash = idHash(t.task.id.value);
+  by_id_.insert(&t, t.id_hash);
   t.last_update = ctx_.now();
   by_state_[static_cast<std::size_t>(t.state)].insert(&t);
   CB_DEBUG(ctx_.log.model, "learned task '{}' ({})", task.id.value,
@@ -317,7 +316,7 @@ bool ModelManager::apply(TaskModel& model, TaskEvent event, const Claim& claim) 
     events_.schedule(ctx_.now() + ctx_.timing.auction_timeout, EventType::kAuctionTimeout, id.value,
                      t->id_hash, [this, id] { apply(id, TaskEvent::kAuctionTimeout); });
   } else if (from == TaskState::kOthersAuctioned) {
-    events_.cancel(EventType::kAuctionTimeout, id.value);
+    events_.cancel(EventType::kAuctionTimeout, id.value, t->id_hash);
   }
   if (*to == TaskState::kUncertain && !t->local && !t->introduced && !t->known_to_all) {
     // Its claimant went silent: this agent adopts the task and announces it like one it
@@ -328,7 +327,7 @@ bool ModelManager::apply(TaskModel& model, TaskEvent event, const Claim& claim) 
   if (*to == TaskState::kOthersInexec) {
     scheduleExecutionTimeout(*t);
   } else if (from == TaskState::kOthersInexec) {
-    events_.cancel(EventType::kExecutionTimeout, id.value);
+    events_.cancel(EventType::kExecutionTimeout, id.value, t->id_hash);
   }
   if (from != *to) {
     CB_DEBUG(ctx_.log.model, "task '{}': {} -> {} on {}{}", id.value, nameOf(from), nameOf(*to),
@@ -355,7 +354,7 @@ void ModelManager::holdForRelay(TaskModel& t, Turn claim_at) {
   t.relay_hold_until = until;
   // When the hold ends the task may be selected again: DPTSS must look.
   TaskModel* model = &t;
-  events_.schedule(until, EventType::kRelayHoldEnd, t.task.id.value, [this, model] {
+  events_.schedule(until, EventType::kRelayHoldEnd, t.task.id.value, t.id_hash, [this, model] {
     if (on_change_) {
       on_change_(*model, model->state);
     }
@@ -384,53 +383,60 @@ void ModelManager::scheduleExecutionTimeout(const TaskModel& t) {
     CB_INFO(ctx_.log.model, "task '{}': its executor's claim timed out", id->value);
     apply(TaskId(*id), TaskEvent::kExecutionSilent);
   };
-  if (t.id_hash != 0) {  // an own model: its id's hash is kept
-    events_.schedule(at, EventType::kExecutionTimeout, id->value, t.id_hash, fire);
-  } else {
-    events_.schedule(at, EventType::kExecutionTimeout, id->value, fire);
-  }
+  events_.schedule(at, EventType::kExecutionTimeout, id->value, t.id_hash, fire);
 }
 
 void ModelManager::scheduleCommsTimeout(AgentModel& a) {
-  // The callback names the agent by its key in index_, which stays put: small enough for
+  // The callback names the agent by its name record, which stays put: small enough for
   // std::function to hold without an allocation per message heard.
-  const std::string* name = &index_.find(a.id.value)->first;
-  events_.schedule(a.last_heard + ctx_.timing.comms_timeout, EventType::kCommsTimeout, a.id.value,
-                   [this, name] { agentSilent(AgentId{*name}); });
+  const AgentName* rec = findName(a.id);
+  assert(rec != nullptr);
+  const std::string* name = &rec->name;
+  events_.schedule(a.last_heard + ctx_.timing.comms_timeout, EventType::kCommsTimeout, *name,
+                   rec->hash, [this, name] { agentSilent(AgentId{*name}); });
+}
+
+const ModelManager::AgentName* ModelManager::findName(const AgentId& id) const {
+  // A sender's messages arrive one after another: the agent found last is checked first, a
+  // compare of two short names instead of hashing one.
+  if (last_agent_ != nullptr && sameId(last_agent_->name, id.value)) {
+    return last_agent_;
+  }
+  const AgentName* rec = index_.find(id.value);
+  if (rec != nullptr) {
+    last_agent_ = rec;
+  }
+  return rec;
 }
 
 AgentModel* ModelManager::findAgent(const AgentId& id) {
-  // A sender's messages arrive one after another: the agent found last is checked first, a
-  // compare of two short names instead of hashing one.
-  if (last_agent_ < agents_.size() && agents_[last_agent_].id.value == id.value) {
-    return &agents_[last_agent_];
-  }
-  auto it = index_.find(id.value);
-  if (it == index_.end()) {
-    return nullptr;
-  }
-  last_agent_ = it->second;
-  return &agents_[it->second];
+  const AgentName* rec = findName(id);
+  return rec == nullptr ? nullptr : &agents_[rec->pos];
 }
 
 AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps, Vec2 location) {
-  AgentModel* found = findAgent(id);
-  const bool inserted = found == nullptr;
+  const AgentName* rec = findName(id);
+  const bool inserted = rec == nullptr;
   if (inserted) {
     auto pos = std::lower_bound(agents_.begin(), agents_.end(), id,
                                 [](const AgentModel& a, const AgentId& key) { return a.id < key; });
     const auto at = static_cast<std::size_t>(pos - agents_.begin());
     pos = agents_.insert(pos, AgentModel{});
     pos->id = id;
-    for (auto& [name, i] : index_) {  // the entries after it moved one place
-      i += i >= at ? 1 : 0;
+    for (auto& other : agent_names_) {  // the models after it moved one place
+      other->pos += other->pos >= at ? 1 : 0;
     }
-    index_.emplace(id.value, at);  // existing keys keep their addresses (node-based map)
-    last_agent_ = at;              // the positions after it moved
-    found = &*pos;
+    auto fresh = std::make_unique<AgentName>();
+    fresh->name = id.value;
+    fresh->hash = idHash(fresh->name);
+    fresh->pos = at;
+    index_.insert(fresh.get(), fresh->hash);  // records stay put (each its own allocation)
+    rec = fresh.get();
+    last_agent_ = rec;
+    agent_names_.push_back(std::move(fresh));
     CB_DEBUG(ctx_.log.model, "discovered agent '{}'", id.value);
   }
-  AgentModel& a = *found;
+  AgentModel& a = agents_[rec->pos];
   if (!(a.capabilities == caps)) {
     a.capabilities = caps;  // compared first: most messages repeat what is known
   }
@@ -441,8 +447,8 @@ AgentModel& ModelManager::addAgent(const AgentId& id, const CapabilitySet& caps,
   const Turn now = ctx_.now();
   if (inserted || a.last_heard != now) {
     a.last_heard = now;
-    if (inserted ||
-        !events_.postpone(now + ctx_.timing.comms_timeout, EventType::kCommsTimeout, id.value)) {
+    if (inserted || !events_.postpone(now + ctx_.timing.comms_timeout, EventType::kCommsTimeout,
+                                      rec->name, rec->hash)) {
       scheduleCommsTimeout(a);
     }
   } else if (ctx_.timing.comms_timeout <= 0 &&
@@ -465,7 +471,9 @@ AgentModel& ModelManager::heard(const Message& m) {
   switch (m.type) {
     case MessageType::kExecution:
       a.state = AgentState::kExecuting;
-      a.task = m.task.id;
+      if (!sameId(a.task.value, m.task.id.value)) {
+        a.task = m.task.id;  // most Executions repeat the task: no copy then
+      }
       break;
     case MessageType::kMyLocation:
       a.state = AgentState::kIdle;
@@ -474,7 +482,7 @@ AgentModel& ModelManager::heard(const Message& m) {
       break;
     case MessageType::kAchievedTask:
     case MessageType::kCancelExec:
-      if (a.task == m.task.id) {
+      if (sameId(a.task.value, m.task.id.value)) {
         a.state = AgentState::kIdle;
         a.task = {};
       } else if (a.state == AgentState::kFailed) {
@@ -496,7 +504,7 @@ AgentModel& ModelManager::heard(const Message& m) {
 void ModelManager::releaseClaimsOf(const AgentId& id, Turn idle_since) {
   std::vector<TaskId> released;
   for (const TaskModel* t : inState(TaskState::kOthersInexec)) {
-    if (t->executor == id && t->claim_at < idle_since) {
+    if (t->claim_at < idle_since && sameId(t->executor.value, id.value)) {
       released.push_back(t->task.id);
     }
   }
@@ -535,8 +543,8 @@ void ModelManager::agentSilent(const AgentId& id) {
 }
 
 const AgentModel* ModelManager::agent(const AgentId& id) const {
-  auto it = index_.find(id.value);
-  return it == index_.end() ? nullptr : &agents_[it->second];
+  const AgentName* rec = findName(id);
+  return rec == nullptr ? nullptr : &agents_[rec->pos];
 }
 
 bool ModelManager::alive(const AgentId& id) const {
@@ -616,14 +624,17 @@ CommonTasks::CommonTasks(std::vector<Task> tasks) : tasks_(std::move(tasks)) {
   std::sort(
       base->models.begin(), base->models.end(),
       [](const detail::TaskModel& a, const detail::TaskModel& b) { return a.task.id < b.task.id; });
-  for (std::size_t k = 0; k < base->models.size(); ++k) {
-    const bool fresh = base->index.emplace(base->models[k].task.id.value, k).second;
-    assert(fresh && "CommonTasks: duplicate task id");
-    (void)fresh;
+  for (detail::TaskModel& t : base->models) {
+    t.id_hash = detail::idHash(t.task.id.value);
+    assert(base->index.find(t.task.id.value, t.id_hash) == nullptr &&
+           "CommonTasks: duplicate task id");
+    base->index.insert(&t, t.id_hash);  // models never move from here on
   }
   base->given.reserve(tasks_.size());
   for (const Task& task : tasks_) {
-    base->given.push_back(base->index.at(task.id.value));
+    const detail::TaskModel* t = base->find(task.id.value);
+    assert(t != nullptr);
+    base->given.push_back(static_cast<std::size_t>(t - base->models.data()));
   }
   base_ = std::move(base);
 }

@@ -5,16 +5,17 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "collbing/core/demircf.h"
 #include "context.h"
 #include "event_manager.h"
+#include "id_index.h"
 
 namespace collbing::core::detail {
 
@@ -79,20 +80,24 @@ struct TaskModel {
   bool excluded = false;
   /// Tasks this task's achievement created; carried by every AchievedTask message about it.
   std::vector<Task> created;
-  /// std::hash<std::string_view> of task.id, for the event look-ups of this agent's own
-  /// models (set when learn() or materialize() makes one; 0 in the shared snapshot).
-  std::size_t id_hash = 0;
+  /// idHash(task.id), for the model look-ups and the event look-ups (set when learn() or
+  /// CommonTasks makes the model; a copy keeps it).
+  std::uint64_t id_hash = 0;
+};
+
+/// What an IdIndex of task models reads as the key.
+struct TaskModelId {
+  std::string_view operator()(const TaskModel& t) const { return t.task.id.value; }
 };
 
 /// The models of tasks many agents share (CommonTasks): immutable, in id order.
 struct TaskBase {
-  std::vector<TaskModel> models;                            ///< In id order, all Available.
-  std::unordered_map<std::string_view, std::size_t> index;  ///< Id -> position in models.
-  std::vector<std::size_t> given;  ///< Position in models of CommonTasks::tasks()[k].
-  const TaskModel* find(std::string_view id) const {
-    auto it = index.find(id);
-    return it == index.end() ? nullptr : &models[it->second];
-  }
+  std::vector<TaskModel> models;                ///< In id order, all Available.
+  IdIndex<const TaskModel, TaskModelId> index;  ///< Id -> model in models.
+  std::vector<std::size_t> given;               ///< Position in models of CommonTasks::tasks()[k].
+  /// The model of the task whose id is `id`, whose idHash is `h`; nullptr if none.
+  const TaskModel* find(std::string_view id, std::uint64_t h) const { return index.find(id, h); }
+  const TaskModel* find(std::string_view id) const { return index.find(id); }
 };
 
 /// What this agent knows of another agent. It is the view cost functions get: the models are
@@ -203,15 +208,29 @@ class ModelManager {
   EventManager& events_;
   std::shared_ptr<const CommonTasks> common_;  ///< Shared models, read until changed here.
   std::map<TaskId, TaskModel> tasks_;          ///< This agent's own models (shadow common_'s).
-  /// Id -> model, for look-ups (the keys view the map's own ids, which never move).
-  std::unordered_map<std::string_view, TaskModel*> by_id_;
+  /// Id -> model in tasks_, for look-ups (map nodes never move).
+  IdIndex<TaskModel, TaskModelId> by_id_;
   std::array<TaskIndex, 8> by_state_;  ///< Indexed by TaskState.
   TaskIndex introduced_;
+  /// An agent's name where it stays put (agents_ moves its models on an insert), with its
+  /// idHash and the position of its model in agents_.
+  struct AgentName {
+    std::string name;
+    std::uint64_t hash = 0;
+    std::size_t pos = 0;
+  };
+  struct AgentNameId {
+    std::string_view operator()(const AgentName& a) const { return a.name; }
+  };
+  /// The name record of `id`; nullptr for an agent never heard of.
+  const AgentName* findName(const AgentId& id) const;
   AgentModel* findAgent(const AgentId& id);
-  std::vector<AgentModel> agents_;                      ///< In id order.
-  std::unordered_map<std::string, std::size_t> index_;  ///< Id -> position in agents_.
-  /// Position of the agent findAgent() found last (a cache; past the end: none).
-  std::size_t last_agent_ = static_cast<std::size_t>(-1);
+  std::vector<AgentModel> agents_;                       ///< In id order.
+  std::vector<std::unique_ptr<AgentName>> agent_names_;  ///< In discovery order.
+  IdIndex<AgentName, AgentNameId> index_;                ///< Id -> its name record.
+  /// The name record findName() found last (a cache: a sender's messages come one after
+  /// another); nullptr: none.
+  mutable const AgentName* last_agent_ = nullptr;
   TaskChangeHook on_change_;
 };
 

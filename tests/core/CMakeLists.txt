@@ -6,6 +6,7 @@ collbing_add_test_suite(core_tests
   consistency_test.cpp
   dptss_test.cpp
   event_manager_test.cpp
+  id_index_test.cpp
   model_test.cpp
   model_update_test.cpp
   multi_agent_test.cpp

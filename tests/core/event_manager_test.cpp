@@ -1,4 +1,5 @@
 #include "event_manager.h"
+#include "id_index.h"
 
 #include <doctest/doctest.h>
 
@@ -117,7 +118,7 @@ TEST_CASE("an event scheduled by a running event for the same turn runs in the s
 
 TEST_CASE("scheduling with the key's hash replaces and orders events as scheduling without it") {
   const std::string key = "a-task-id-longer-than-the-short-string-buffer";
-  const std::size_t h = std::hash<std::string_view>{}(key);
+  const std::uint64_t h = idHash(key);
   EventManager plain;
   EventManager hashed;
   std::vector<int> ran_plain;
@@ -137,4 +138,22 @@ TEST_CASE("scheduling with the key's hash replaces and orders events as scheduli
   hashed.runDue(10);
   CHECK(ran_plain == std::vector<int>{2, 3});
   CHECK(ran_hashed == std::vector<int>{2, 3});
+}
+
+TEST_CASE("cancelling and postponing with the key's hash act on the event named by the key") {
+  const std::string key = "a-task-id-longer-than-the-short-string-buffer";
+  EventManager events;
+  std::vector<int> ran;
+  events.schedule(4, EventType::kExecutionTimeout, key, [&] { ran.push_back(1); });
+  events.schedule(4, EventType::kAuctionTimeout, key, [&] { ran.push_back(2); });
+  events.schedule(5, EventType::kCommsTimeout, "r1", [&] { ran.push_back(3); });
+  CHECK(events.cancel(EventType::kExecutionTimeout, key, idHash(key)));
+  CHECK_FALSE(events.cancel(EventType::kExecutionTimeout, key, idHash(key)));
+  CHECK(events.postpone(7, EventType::kCommsTimeout, "r1", idHash("r1")));
+  CHECK_FALSE(events.postpone(7, EventType::kCommsTimeout, "r2", idHash("r2")));
+  CHECK(events.dueAt(EventType::kCommsTimeout, "r1") == std::optional<Turn>(7));
+  CHECK(events.runDue(6) == 1);
+  CHECK(ran == std::vector<int>{2});
+  CHECK(events.runDue(7) == 1);
+  CHECK(ran == std::vector<int>{2, 3});
 }
