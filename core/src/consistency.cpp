@@ -78,7 +78,7 @@ Verdict SystemConsistencyMgr::check(const Message& m, TaskModel& model) {
   TaskModel* t = &model;
   // References, not copies: task models are never erased, and `m` outlives the check.
   const TaskId& id = t->task.id;
-  const bool for_me = m.recipient.empty() || m.recipient == ctx_.self;
+  const bool for_me = m.recipient.empty() || sameId(m.recipient.value, ctx_.self.value);
 
   // C1: a message that treats an achieved task as open gets a Warning(achieved).
   if (t->state == TaskState::kAchieved) {

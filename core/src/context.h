@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "collbing/core/demircf.h"
+#include "id_index.h"
 
 namespace collbing::core::detail {
 
@@ -69,6 +70,7 @@ struct Context {
     m.sent_at = now();
     if (task != nullptr) {
       m.task = *task;
+      m.task_id_hash = idHash(task->id.value);  // once here, not at each receiver
     }
     return m;
   }

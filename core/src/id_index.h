@@ -98,9 +98,9 @@ inline bool sameId(std::string_view a, std::string_view b) {
 template <class T, class KeyOf>
 class IdIndex {
  public:
-  /// The entry with id `key`, whose idHash is `h`; nullptr if none.
+  /// The entry with id `key`, whose idHash is `h`; nullptr if none. (With an `h` that is not
+  /// idHash(key) the answer is nullptr or still the right entry: ids are compared.)
   T* find(std::string_view key, std::uint64_t h) const {
-    assert(h == idHash(key));
     if (slots_.empty()) {
       return nullptr;
     }

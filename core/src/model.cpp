@@ -157,17 +157,32 @@ std::optional<TaskState> transition(TaskState from, TaskEvent event) {
 
 ModelManager::ModelManager(Context& ctx, EventManager& events) : ctx_(ctx), events_(events) {}
 
-TaskModel* ModelManager::find(const TaskId& id) {
-  const std::uint64_t h = idHash(id.value);  // once, for both indexes
-  if (TaskModel* own = by_id_.find(id.value, h)) {
+TaskModel* ModelManager::findHashed(std::string_view id, std::uint64_t h) {
+  if (TaskModel* own = by_id_.find(id, h)) {  // one hash for both indexes
     return own;
   }
   if (common_) {
-    if (const TaskModel* shared = common_->base().find(id.value, h)) {
+    if (const TaskModel* shared = common_->base().find(id, h)) {
       return &materialize(*shared);  // a caller that may change it: copy it out first
     }
   }
   return nullptr;
+}
+
+TaskModel* ModelManager::find(const TaskId& id) {
+  return findHashed(id.value, idHash(id.value));
+}
+
+TaskModel* ModelManager::find(const TaskId& id, std::uint64_t hash_hint) {
+  if (hash_hint == 0) {
+    return find(id);
+  }
+  if (TaskModel* t = findHashed(id.value, hash_hint)) {
+    return t;  // the ids compared equal: the hint was right
+  }
+  // Unknown, or the hint does not fit the id: only a miss pays for the hash.
+  const std::uint64_t h = idHash(id.value);
+  return h == hash_hint ? nullptr : findHashed(id.value, h);
 }
 
 const TaskModel* ModelManager::find(const TaskId& id) const {
@@ -219,9 +234,9 @@ bool ModelManager::shareCommon(std::shared_ptr<const CommonTasks> common) {
   return true;
 }
 
-TaskModel& ModelManager::learn(const Task& task, bool discovered) {
+TaskModel& ModelManager::learn(const Task& task, bool discovered, std::uint64_t hash_hint) {
   assert(!task.id.empty());
-  if (TaskModel* known = find(task.id)) {
+  if (TaskModel* known = find(task.id, hash_hint)) {
     return *known;  // most messages are about known tasks: one hash look-up
   }
   auto [it, inserted] = tasks_.try_emplace(task.id);

@@ -80,6 +80,10 @@ struct TaskModel {
   bool excluded = false;
   /// Tasks this task's achievement created; carried by every AchievedTask message about it.
   std::vector<Task> created;
+  /// Every task in `created` is known to this agent: a message that carried the same list was
+  /// learned here. The bucket brigade repeats the list in every AchievedTask message, so this
+  /// spares the receiver a look-up per created task (ModelUpdateMgr::receive).
+  bool created_known = false;
   /// idHash(task.id), for the model look-ups and the event look-ups (set when learn() or
   /// CommonTasks makes the model; a copy keeps it).
   std::uint64_t id_hash = 0;
@@ -123,8 +127,12 @@ class ModelManager {
   // --- tasks -------------------------------------------------------------------------------
   TaskModel* find(const TaskId& id);
   const TaskModel* find(const TaskId& id) const;
+  /// The same, given what is probably idHash(id) (a message's task_id_hash; 0: not given): a
+  /// wrong value costs a second look-up, never a wrong answer.
+  TaskModel* find(const TaskId& id, std::uint64_t hash_hint);
   /// Adds `task` if unknown. `discovered`: learned from a message (the Agent is told).
-  TaskModel& learn(const Task& task, bool discovered);
+  /// `hash_hint` as for find().
+  TaskModel& learn(const Task& task, bool discovered, std::uint64_t hash_hint = 0);
   /// Applies `event` to the task's FSM. Returns whether the state changed or was refreshed.
   /// `who` and `cost` record the executor or auctioneer for the Others* states.
   bool apply(const TaskId& id, TaskEvent event, const AgentId& who = {}, double cost = 0.0);
@@ -204,6 +212,8 @@ class ModelManager {
   void releaseClaimsOf(const AgentId& id, Turn idle_since);
   /// The model of shared task `shared`, copied into tasks_ (its first change here).
   TaskModel& materialize(const TaskModel& shared);
+  /// find() given h = idHash(id.value) (or a guess of it: then a miss may be wrong).
+  TaskModel* findHashed(std::string_view id, std::uint64_t h);
   Context& ctx_;
   EventManager& events_;
   std::shared_ptr<const CommonTasks> common_;  ///< Shared models, read until changed here.

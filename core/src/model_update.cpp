@@ -2,6 +2,21 @@
 
 namespace collbing::core::detail {
 
+namespace {
+/// The same task ids in the same order.
+bool sameTasks(const std::vector<Task>& a, const std::vector<Task>& b) {
+  if (a.size() != b.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (!sameId(a[k].id.value, b[k].id.value)) {
+      return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
 ModelUpdateMgr::ModelUpdateMgr(Context& ctx, ModelManager& models, AuctionManager& auctions,
                                SystemConsistencyMgr& consistency, Hooks hooks)
     : ctx_(ctx),
@@ -11,7 +26,7 @@ ModelUpdateMgr::ModelUpdateMgr(Context& ctx, ModelManager& models, AuctionManage
       hooks_(std::move(hooks)) {}
 
 void ModelUpdateMgr::receive(const Message& m) {
-  if (ctx_.silenced || m.sender == ctx_.self) {
+  if (ctx_.silenced || sameId(m.sender.value, ctx_.self.value)) {
     return;
   }
   ++ctx_.counters.received;
@@ -24,14 +39,27 @@ void ModelUpdateMgr::receive(const Message& m) {
   const bool achieved_news =
       m.type == MessageType::kAchievedTask ||
       (m.type == MessageType::kWarning && m.warning == WarningKind::kAchieved);
-  if (achieved_news) {
+  // A task this agent knows whose created tasks it learned from the same list before needs no
+  // look-up of them: learn() of a known task changes nothing (and finding the task first
+  // changes no order: models are indexed, never iterated in the order they were copied out).
+  TaskModel* known = nullptr;
+  if (achieved_news && !m.created.empty()) {
+    known = models_.find(m.task.id, m.task_id_hash);
+  }
+  if (achieved_news &&
+      (known == nullptr || !known->created_known || !sameTasks(known->created, m.created))) {
     for (const Task& c : m.created) {
       models_.learn(c, /*discovered=*/true);
     }
   }
-  TaskModel& learned = models_.learn(m.task, /*discovered=*/true);
-  if (achieved_news && learned.created.empty() && !m.created.empty()) {
-    learned.created = m.created;  // so this agent's bucket brigade relays them too
+  TaskModel& learned =
+      known != nullptr ? *known : models_.learn(m.task, /*discovered=*/true, m.task_id_hash);
+  if (achieved_news && !m.created.empty() && !learned.created_known) {
+    if (learned.created.empty()) {
+      learned.created = m.created;  // so this agent's bucket brigade relays them too
+    }
+    // Every task of m.created was learned just above.
+    learned.created_known = sameTasks(learned.created, m.created);
   }
   if (consistency_.check(m, learned) == Verdict::kInconsistent) {
     CB_DEBUG(ctx_.log.modelupdate, "{} from '{}' about '{}' inconsistent: not applied",
@@ -134,7 +162,8 @@ void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& 
   // A bystander that hears two executors keeps the cheaper one (the two settle it themselves),
   // but only while that one's claim is fresh: it was made at most execMsgCycle turns before
   // this one, so it is still sending Execution messages.
-  if (t.state == TaskState::kOthersInexec && t.executor != executor && models_.alive(t.executor) &&
+  if (t.state == TaskState::kOthersInexec && !sameId(t.executor.value, executor.value) &&
+      models_.alive(t.executor) &&
       (m.type == MessageType::kWarning ? m.claim_at : m.sent_at) - t.claim_at <=
           ctx_.timing.exec_msg_cycle &&
       beats(t.executor_cost, t.executor, m.cost, executor)) {
@@ -143,7 +172,7 @@ void ModelUpdateMgr::onExecution(const Message& m, TaskModel& t, const AgentId& 
   const Turn claim_at = m.type == MessageType::kWarning ? m.claim_at : m.sent_at;
   models_.apply(t, TaskEvent::kExecutionReceived,
                 Claim{executor, m.cost, claim_at, m.estimated_achievement,
-                      /*relayed=*/executor != m.sender});
+                      /*relayed=*/!sameId(executor.value, m.sender.value)});
 }
 
 void ModelUpdateMgr::onAchieved(TaskModel& t) {

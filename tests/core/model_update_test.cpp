@@ -1,6 +1,7 @@
 // The Model Update module: what received messages do to this agent's models and outputs.
 #include <doctest/doctest.h>
 
+#include "id_index.h"
 #include "test_support.h"
 
 using namespace collbing::core;
@@ -391,4 +392,29 @@ TEST_CASE("a task whose execution the agent cancels is released and may be selec
   s.step();
   CHECK(s.state("t") == TaskState::kSelfAuctioned);
   CHECK(s.out.count(MessageType::kAuction, "t") == 1);
+}
+
+TEST_CASE("a message whose task hash does not fit its task id is applied to the right task") {
+  Single s;
+  const Task t = makeTask("a-task-id-longer-than-the-short-string-buffer", 3, 4);
+  s.framework.receive(message(MessageType::kAuction, "r2", t, 9.0));
+  Message wrong = message(MessageType::kExecution, "r2", t, 9.0);
+  wrong.task_id_hash = 12345;  // not the id's hash: the receiver looks again with its own
+  s.framework.receive(wrong);
+  CHECK(s.state(t.id.value) == TaskState::kOthersInexec);
+  Message fresh = message(MessageType::kAuction, "r3", makeTask("b", 1, 1), 9.0);
+  fresh.task_id_hash = 12345;  // an unknown task with a wrong hash is learned once
+  s.framework.receive(fresh);
+  s.framework.receive(message(MessageType::kExecution, "r3", makeTask("b", 1, 1), 9.0));
+  CHECK(s.state("b") == TaskState::kOthersInexec);
+  CHECK(s.framework.tasks().size() == 2);
+  CHECK(s.agent.discovered == std::vector<std::string>{t.id.value, "b"});
+}
+
+TEST_CASE("every message this agent sends about a task carries the hash of the task's id") {
+  Single s("r1", caps({"Move"}));
+  s.framework.receive(message(MessageType::kAuction, "r2", makeTask("a", 3, 4), 9.0));
+  const Message* b = s.out.last(MessageType::kBid);
+  REQUIRE(b != nullptr);
+  CHECK(b->task_id_hash == detail::idHash("a"));
 }

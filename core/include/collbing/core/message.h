@@ -2,6 +2,7 @@
 // radio copies or shares it, and every receiver sees the same fields.
 #pragma once
 
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -40,6 +41,11 @@ struct Message {
   Turn sent_at = 0;
   /// The task the message is about; empty id for MyLocation.
   Task task;
+  /// A hash of task.id that the sending DEMiR-CF fills in, so that the many receivers of one
+  /// broadcast look the task up without hashing its id each. 0: not given (a receiver hashes
+  /// the id). A receiver still compares the id itself, so a value that does not fit task.id
+  /// costs a second look-up, never a wrong one. Clients leave it alone.
+  std::uint64_t task_id_hash = 0;
   /// Auction: the auctioneer's own cost. Bid: the bid. Award: the winning cost.
   /// Execution: the executor's current cost. Warning kExecutedBy/kAuctionedBy: the subject's.
   double cost = 0.0;
