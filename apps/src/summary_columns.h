@@ -29,7 +29,7 @@ struct SummaryColumn {
   bool outcome = true;
   /// The column's name in results files written before it was renamed (read, never written;
   /// empty: none): items_done was blocks_placed, items_total blocks_total.
-  std::string_view former;
+  std::string_view former{};
 };
 
 /// Every summary column, in CSV order. The seed and the allocator are not among them: the CSV
