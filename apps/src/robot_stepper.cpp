@@ -369,7 +369,9 @@ void RobotStepper::awaitNear(std::size_t index, core::Vec2 at, double radius) co
   if (slot != nullptr) {
     ++slot->awaits;
   }
-  const double d = radius + reach_;
+  // A millimetre of slack: the bound is a triangle inequality over separately rounded
+  // distances, so a robot exactly at its limits must not be skipped by one ulp.
+  const double d = radius + reach_ + 1e-3;
   const double d2 = d * d;
   const auto near = [&](std::uint32_t i) {
     const double dx = positions_[i].x - at.x;
