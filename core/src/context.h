@@ -100,26 +100,26 @@ struct Context {
   /// This agent's cost for `task`, given what it is committed to.
   double ownCost(const Task& task, const Task* current,
                  const std::vector<AgentView>* others) const {
-    CostContext ctx;
-    ctx.agent = self;
-    ctx.location = location;
-    ctx.current_task = current;
-    ctx.others = others;
-    ctx.now = now();
-    return costs.getCost(task, ctx);
+    return costs.getCost(task, costContext(current, others));
   }
 
   /// This agent's costs of `tasks` given `current` (one CostFunction::getCosts call):
   /// out[i] == ownCost(*tasks[i], current, others).
   void ownCosts(std::span<const Task* const> tasks, const Task* current,
                 const std::vector<AgentView>* others, std::span<double> out) const {
+    const CostContext ctx = costContext(current, others);
+    costs.getCosts(tasks, std::span<const CostContext>(&ctx, 1), out);
+  }
+
+  /// What a cost function sees of this agent now, committed to `current`.
+  CostContext costContext(const Task* current, const std::vector<AgentView>* others) const {
     CostContext ctx;
     ctx.agent = self;
     ctx.location = location;
     ctx.current_task = current;
     ctx.others = others;
     ctx.now = now();
-    costs.getCosts(tasks, std::span<const CostContext>(&ctx, 1), out);
+    return ctx;
   }
 
   bool canExecute(const Task& task) const {
