@@ -10,5 +10,5 @@ collbing_add_test_suite(capabilities_tests
   test_agents_config.cpp
   test_capability_registry.cpp
   test_default_configs.cpp)
-target_link_libraries(capabilities_tests PRIVATE collbing::capabilities)
+target_link_libraries(capabilities_tests PRIVATE collbing::capabilities collbing::configio)
 target_include_directories(capabilities_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/include)

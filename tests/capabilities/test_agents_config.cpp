@@ -1,11 +1,14 @@
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "../physics/construction_env.h"
 #include "collbing/capabilities/agents_config.h"
+#include "collbing/configio/numbers.h"
+#include "collbing/physics/geometry.h"
 #include "seed_registry.h"
 
 using namespace collbing;
@@ -194,6 +197,64 @@ TEST_CASE("robots starting outside the arena or on a block are reported") {
   const core::Diagnostics d = checkAgainstEnvironment(*load.agents, *env.environment, "a.xml");
   CHECK(d.mentions("a.xml:3: <agent>: 's1' starts outside the arena"));
   CHECK(d.mentions("a.xml:4: <agent>: 's2' starts on a block A at (3, 6)"));
+}
+
+TEST_CASE(
+    "the start-pose check of a crowded team reports exactly the overlaps a check of every pair "
+    "finds") {
+  auto env = physics::loadEnvironment("configs/CollBingEnvironment.xml");
+  REQUIRE(env.environment.has_value());
+  physics::EnvironmentDef e = *env.environment;
+  e.blocks.clear();
+  // A fixed pseudo-random crowd: 400 robots and 60 blocks in the 20 x 20 m arena, dense enough
+  // that many start on a block or on each other, and some a little outside.
+  std::uint64_t state = 12345;
+  const auto next = [&state] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / static_cast<double>(1ULL << 53);
+  };
+  for (int k = 0; k < 60; ++k) {
+    e.blocks.push_back({physics::ObjectKind{static_cast<std::uint8_t>(k % 3)},
+                        {next() * 20.0, next() * 20.0},
+                        next() * 3.0});
+  }
+  AgentsConfig agents;
+  for (int i = 0; i < 400; ++i) {
+    AgentDef a;
+    a.name = "r" + std::to_string(i);
+    a.type = "BAgent";
+    a.position = {next() * 20.4 - 0.2, next() * 20.4 - 0.2};
+    a.line = i + 1;
+    agents.agents.push_back(a);
+  }
+  // The reference: every robot against the arena, every block and every robot before it.
+  core::Diagnostics reference;
+  const double r = e.robots.radius;
+  for (std::size_t i = 0; i < agents.agents.size(); ++i) {
+    const AgentDef& a = agents.agents[i];
+    const core::Vec2 p = a.position;
+    if (p.x - r < 0.0 || p.y - r < 0.0 || p.x + r > e.arena_width || p.y + r > e.arena_height) {
+      reference.add("a.xml", a.line, "<agent>: '" + a.name + "' starts outside the arena");
+    }
+    for (const physics::BlockDef& b : e.blocks) {
+      if (physics::distanceToSquare(p, {b.position, e.block_settings.size, b.angle}) < r) {
+        reference.add("a.xml", a.line,
+                      "<agent>: '" + a.name + "' starts on a block " +
+                          std::string(e.kindName(b.kind)) + " at (" +
+                          configio::formatNumber(b.position.x) + ", " +
+                          configio::formatNumber(b.position.y) + ")");
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (physics::dist(p, agents.agents[j].position) < 2.0 * r) {
+        reference.add("a.xml", a.line,
+                      "<agent>: '" + a.name + "' starts on '" + agents.agents[j].name + "'");
+      }
+    }
+  }
+  const core::Diagnostics d = checkAgainstEnvironment(agents, e, "a.xml");
+  REQUIRE(reference.size() == 204);  // the crowd really is crowded
+  CHECK(d.str() == reference.str());
 }
 
 // --- Hostile input: numbers the simulation cannot represent --------------------------------
