@@ -295,6 +295,7 @@ function clickAt(e) {
 
 // --- drawing -----------------------------------------------------------------------------
 let dirty = true;
+let labelBoxes = [];  // the labels drawn last, in screen pixels (window.collbingViewer.labels())
 const shown = { messages: true, sonar: false, labels: true };
 
 function draw() {
@@ -462,20 +463,40 @@ function draw() {
     ctx.font = 'bold 12px system-ui, sans-serif';
     ctx.fillText(slot === 0 ? 'L' : 'R', px + r + 5, py - r - 2);
   });
-  // Labels: name and stage, only when robots are big enough to tell apart.
+  // Labels: name and stage, only when robots are big enough to tell apart. Each label takes the
+  // first of six places round its robot that overlaps no label placed before it; the selected
+  // robots go first, and a label with no free place is left out (zoom in to see it).
+  labelBoxes = [];
   if (shown.labels && r >= 6) {
     ctx.font = '11px system-ui, sans-serif';
+    const order = [];
+    for (const name of sel) {
+      const i = T.index.get(name);
+      if (i !== undefined && screen[i]) order.push(i);
+    }
     for (let i = 0; i < T.names.length; ++i) {
-      if (!screen[i]) continue;
+      if (screen[i] && !sel.includes(T.names[i])) order.push(i);
+    }
+    const h = 13;
+    const free = (x, y, w) => labelBoxes.every((b) =>
+      x >= b.x + b.w || b.x >= x + w || y >= b.y + b.h || b.y >= y + h);
+    for (const i of order) {
       const [px, py] = screen[i];
       const m = M.robots[i];
       const text = m.failed ? `${T.names[i]} (failed)` :
         (m.task ? `${T.names[i]}: ${shortTask(m.task)}${m.stage ? ' / ' + m.stage : ''}` : T.names[i]);
-      const w = ctx.measureText(text).width;
+      const w = ctx.measureText(text).width + 4;
+      const places = [
+        [px + r + 2, py + 2], [px + r + 2, py - h - 2], [px - r - 2 - w, py + 2],
+        [px - r - 2 - w, py - h - 2], [px - w / 2, py + r + 2], [px - w / 2, py - r - h - 2],
+      ];
+      const at = places.find(([x, y]) => free(x, y, w));
+      if (!at) continue;
+      labelBoxes.push({ robot: T.names[i], x: at[0], y: at[1], w, h });
       ctx.fillStyle = 'rgba(255,255,255,0.75)';
-      ctx.fillRect(px + r + 2, py + 2, w + 4, 13);
+      ctx.fillRect(at[0], at[1], w, h);
       ctx.fillStyle = '#191919';
-      ctx.fillText(text, px + r + 4, py + 12);
+      ctx.fillText(text, at[0] + 2, at[1] + 10);
     }
   }
 }
@@ -768,6 +789,7 @@ function publish() {
     goals: (name) => { const r = robotOf(name); return r ? [...r.goals.values()].map((g) => ({ ...g })) : null; },
     tasks: (name) => { const r = robotOf(name); return r ? Object.fromEntries([...r.tasks].map(([k, v]) => [k, v.state])) : null; },
     seek: (t) => { P.playing = false; setTurn(t); },
+    labels: () => labelBoxes.map((b) => ({ ...b })),
   };
 }
 

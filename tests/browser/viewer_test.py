@@ -188,6 +188,29 @@ def click_robot(driver, name, records, turn):
           ("" if shown == want else f": page {shown} != trace {want}"))
 
 
+def labels_apart(driver, selected, what):
+    """The robot labels drawn do not overlap, the selected robot's comes first, and each sits
+    next to its robot."""
+    boxes = driver.execute_script("return window.collbingViewer.labels()")
+    v = viewer(driver)
+    overlaps = [(a["robot"], b["robot"]) for n, a in enumerate(boxes) for b in boxes[n + 1:]
+                if a["x"] < b["x"] + b["w"] and b["x"] < a["x"] + a["w"]
+                and a["y"] < b["y"] + b["h"] and b["y"] < a["y"] + a["h"]]
+    far = []
+    for b in boxes:
+        r = next(r for r in v["robots"] if r["name"] == b["robot"])
+        px, py = driver.execute_script(
+            "return window.collbingViewer.toScreen(arguments[0], arguments[1])", r["x"], r["y"])
+        gap_x = max(b["x"] - px, px - (b["x"] + b["w"]), 0)
+        gap_y = max(b["y"] - py, py - (b["y"] + b["h"]), 0)
+        if gap_x > 30 or gap_y > 30:
+            far.append(b["robot"])
+    check(len(boxes) == len(v["robots"]) and not overlaps and not far
+          and boxes[0]["robot"] == selected,
+          f"{what}: {len(boxes)} labels for {len(v['robots'])} robots, none overlapping "
+          f"({overlaps}), each next to its robot ({far}), {selected}'s first")
+
+
 def finish(driver):
     if driver is not None:
         driver.quit()
@@ -259,6 +282,7 @@ def main():
     robots_drawn_where_traced(driver, records, 200)
     click_robot(driver, "searcher1", records, 200)
     time.sleep(0.2)
+    labels_apart(driver, "searcher1", "replay at turn 200")
     driver.save_screenshot(os.path.join(WORK, "replay.png"))
 
     # --- a malformed trace ---
@@ -313,6 +337,7 @@ def main():
     robots_drawn_where_traced(driver, live_records, 300)
     click_robot(driver, "ac2", live_records, 300)
     time.sleep(0.2)
+    labels_apart(driver, "ac2", "live run at turn 300")
     driver.save_screenshot(os.path.join(WORK, "live.png"))
     return finish(driver)
 
