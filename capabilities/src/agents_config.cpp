@@ -1,16 +1,15 @@
 #include "collbing/capabilities/agents_config.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <map>
-#include <unordered_map>
 #include <vector>
 
 #include "collbing/capabilities/registry.h"
 #include "collbing/configio/files.h"
 #include "collbing/configio/text.h"
 #include "collbing/configio/xml_reader.h"
+#include "collbing/physics/grid_index.h"
 
 namespace collbing::caps {
 namespace {
@@ -19,8 +18,8 @@ using configio::Bounds;
 using configio::XmlReader;
 
 constexpr core::Turn kMaxTurns = 1'000'000;
-/// Agents in one file (the start-pose check compares every pair).
-constexpr std::size_t kMaxAgents = 1000;
+/// Agents in one file (as many as `collbing scenario --robots` writes).
+constexpr std::size_t kMaxAgents = 100000;
 /// Agent types in one file (each is compared with the ones before it).
 constexpr std::size_t kMaxAgentTypes = 1000;
 /// Sensor reaches, m: rays longer than this cost Box2D's float ray casts their precision.
@@ -340,66 +339,21 @@ AgentsLoad loadAgents(const std::string& path, const CapabilityRegistry& capabil
   return parseAgents(*text, path, capabilities, default_types);
 }
 
-namespace {
-
-/// Discs and squares binned by where their centres lie, in square cells of one reach, so that a
-/// start-pose check looks at the 3 x 3 cells round a robot instead of at every block and robot.
-/// Cell coordinates are clamped: a far-away centre shares an edge cell with others, which only
-/// adds candidates (the exact test follows), never loses one.
-class CellIndex {
- public:
-  explicit CellIndex(double cell) : cell_(cell) {}
-
-  void add(core::Vec2 p, std::uint32_t index) {
-    cells_[key(coord(p.x), coord(p.y))].push_back(index);
-  }
-
-  /// The indices added in the 3 x 3 cells round `p`, in increasing order.
-  void near(core::Vec2 p, std::vector<std::uint32_t>& out) const {
-    out.clear();
-    const std::int64_t cx = coord(p.x);
-    const std::int64_t cy = coord(p.y);
-    for (std::int64_t dx = -1; dx <= 1; ++dx) {
-      for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = cells_.find(key(cx + dx, cy + dy));
-        if (it != cells_.end()) {
-          out.insert(out.end(), it->second.begin(), it->second.end());
-        }
-      }
-    }
-    std::sort(out.begin(), out.end());
-  }
-
- private:
-  static constexpr double kLimit = 1 << 30;
-  std::int64_t coord(double v) const {
-    return static_cast<std::int64_t>(std::clamp(std::floor(v / cell_), -kLimit, kLimit));
-  }
-  static std::uint64_t key(std::int64_t cx, std::int64_t cy) {
-    return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
-  }
-  double cell_;
-  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> cells_;
-};
-
-}  // namespace
-
 core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,
                                           const physics::EnvironmentDef& env,
                                           std::string_view filename) {
   core::Diagnostics d;
   const double radius = env.robots.radius;
   const std::string file(filename);
-  // A block can touch a robot only if their centres are nearer than the robot's radius plus
-  // the block's half diagonal; two robots, nearer than two radii. One cell of the larger reach
-  // keeps every such pair within the 3 x 3 cells round the robot.
-  const double block_reach = radius + env.block_settings.size * std::sqrt(0.5);
-  const double cell = std::max({block_reach, 2.0 * radius, 1e-3});
-  CellIndex blocks(cell);
+  // Binned by bounding boxes, so each robot is compared with the blocks and robots near it.
+  const double cell = std::max({2.0 * radius, env.block_settings.size, 1e-3});
+  physics::GridIndex blocks(cell);
   for (std::size_t k = 0; k < env.blocks.size(); ++k) {
-    blocks.add(env.blocks[k].position, static_cast<std::uint32_t>(k));
+    const physics::BlockDef& b = env.blocks[k];
+    blocks.add(physics::GridIndex::around({b.position, env.block_settings.size, b.angle}),
+               static_cast<std::uint32_t>(k));
   }
-  CellIndex earlier(cell);  // the agents before the one checked
+  physics::GridIndex earlier(cell);  // the agents before the one checked
   std::vector<std::uint32_t> near;
   for (std::size_t i = 0; i < agents.agents.size(); ++i) {
     const AgentDef& a = agents.agents[i];
@@ -408,7 +362,8 @@ core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,
         p.y + radius > env.arena_height) {
       d.add(file, a.line, "<agent>: '" + a.name + "' starts outside the arena");
     }
-    blocks.near(p, near);
+    const physics::Rect disc = physics::GridIndex::around(p, radius);
+    blocks.near(disc, near);
     for (const std::uint32_t k : near) {
       const physics::BlockDef& b = env.blocks[k];
       const physics::Square sq{b.position, env.block_settings.size, b.angle};
@@ -419,14 +374,14 @@ core::Diagnostics checkAgainstEnvironment(const AgentsConfig& agents,
                   configio::formatNumber(b.position.y) + ")");
       }
     }
-    earlier.near(p, near);
+    earlier.near(disc, near);
     for (const std::uint32_t j : near) {
       const AgentDef& o = agents.agents[j];
       if (physics::dist(p, o.position) < 2.0 * radius) {
         d.add(file, a.line, "<agent>: '" + a.name + "' starts on '" + o.name + "'");
       }
     }
-    earlier.add(p, static_cast<std::uint32_t>(i));
+    earlier.add(disc, static_cast<std::uint32_t>(i));
   }
   return d;
 }

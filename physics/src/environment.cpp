@@ -1,12 +1,15 @@
 #include "collbing/physics/environment.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <utility>
 
 #include "collbing/base/random.h"
 #include "collbing/configio/files.h"
 #include "collbing/configio/xml_reader.h"
+#include "collbing/physics/grid_index.h"
 
 namespace collbing::physics {
 namespace {
@@ -188,14 +191,50 @@ bool overlapsBox(const Square& s, const Rect& box) {
   return !(apart({1.0, 0.0}) || apart({0.0, 1.0}) || apart(u) || apart(v));
 }
 
-bool overlapsObstacles(const Square& sq, const EnvironmentDef& env) {
-  for (const Rect& box : env.obstacles) {
-    if (overlapsBox(sq, box)) {
-      return true;
+/// The obstacles, binned so that a placement check looks only at the ones near a square.
+class ObstacleIndex {
+ public:
+  explicit ObstacleIndex(const std::vector<Rect>& boxes) : boxes_(&boxes), index_(1.0) {
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      index_.add(boxes[i], static_cast<std::uint32_t>(i));
     }
   }
-  return false;
-}
+  bool overlaps(const Square& sq) const {
+    index_.near(GridIndex::around(sq), near_);
+    return std::any_of(near_.begin(), near_.end(),
+                       [&](std::uint32_t i) { return overlapsBox(sq, (*boxes_)[i]); });
+  }
+
+ private:
+  const std::vector<Rect>* boxes_;
+  GridIndex index_;
+  mutable std::vector<std::uint32_t> near_;
+};
+
+/// Squares (blocks or cells) binned for overlap queries; `add` as they become known.
+class SquareIndex {
+ public:
+  explicit SquareIndex(double cell) : index_(std::max(cell, 1e-3)) {}
+  void add(const Square& sq) {
+    index_.add(GridIndex::around(sq), static_cast<std::uint32_t>(squares_.size()));
+    squares_.push_back(sq);
+  }
+  /// The first square added (in order) whose interior meets `sq`'s, if any.
+  std::optional<std::size_t> firstOverlap(const Square& sq) const {
+    index_.near(GridIndex::around(sq), near_);
+    for (const std::uint32_t i : near_) {
+      if (overlaps(sq, squares_[i])) {
+        return i;
+      }
+    }
+    return std::nullopt;
+  }
+
+ private:
+  GridIndex index_;
+  std::vector<Square> squares_;
+  mutable std::vector<std::uint32_t> near_;
+};
 
 /// Reads one structure; `default_cells` is used when the cells attribute is absent.
 bool readStructure(XmlReader& r, const pugi::xml_node& node, StructureDef& s) {
@@ -232,37 +271,6 @@ bool readStructure(XmlReader& r, const pugi::xml_node& node, StructureDef& s) {
   s.cell_size = r.real(node, "cellSize", s.cell_size, kBodySize);
   s.cell_count = static_cast<int>(r.integer(node, "cells", 0, 1, limits::kMaxCells));
   return ok;
-}
-
-/// Squares whose bounding circles are apart cannot overlap: a cheap test before the exact one
-/// (the loader compares up to kMaxBlocks blocks with 3 * kMaxCells cells).
-bool mayOverlap(const Square& a, const Square& b) {
-  const double reach = 0.7072 * (a.size + b.size);  // half diagonals, rounded up
-  const Vec2 d = a.centre - b.centre;
-  return d.x * d.x + d.y * d.y < reach * reach;
-}
-
-bool overlapsAny(const Square& sq, const std::vector<PlacedBlock>& blocks, double size,
-                 double clearance) {
-  for (const PlacedBlock& b : blocks) {
-    const Square other{b.def.position, size + 2.0 * clearance, b.def.angle};
-    if (mayOverlap(sq, other) && overlaps(sq, other)) {
-      return true;
-    }
-  }
-  return false;
-}
-
-bool overlapsStructures(const Square& sq, const EnvironmentDef& env) {
-  for (const Zone& z : env.zones) {
-    for (int i = 0; i < z.def.cell_count; ++i) {
-      const Square cell = z.def.cellSquare(i);
-      if (mayOverlap(sq, cell) && overlaps(sq, cell)) {
-        return true;
-      }
-    }
-  }
-  return false;
 }
 
 }  // namespace
@@ -420,7 +428,9 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   }
 
   // Fixed blocks: inside the arena, no overlap with an earlier block.
+  const ObstacleIndex obstacles(env.obstacles);
   std::vector<PlacedBlock> placed;
+  SquareIndex placed_squares(2.0 * (size + kRandomClearance));  // parallel to `placed`
   for (const PlacedBlock& b : fixed) {
     const Square sq{b.def.position, size, b.def.angle};
     bool ok = true;
@@ -431,24 +441,21 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
                               ") is not entirely inside the arena");
       ok = false;
     }
-    if (overlapsObstacles(sq, env)) {
+    if (obstacles.overlaps(sq)) {
       out.diagnostics.add(r.file(), b.line,
                           "<block>: block at (" + configio::formatNumber(b.def.position.x) + ", " +
                               configio::formatNumber(b.def.position.y) + ") overlaps an obstacle");
       ok = false;
     }
-    for (const PlacedBlock& other : placed) {
-      const Square osq{other.def.position, size, other.def.angle};
-      if (mayOverlap(sq, osq) && overlaps(sq, osq)) {
-        out.diagnostics.add(
-            r.file(), b.line,
-            "<block>: block overlaps the block at line " + std::to_string(other.line));
-        ok = false;
-        break;
-      }
+    if (const std::optional<std::size_t> other = placed_squares.firstOverlap(sq)) {
+      out.diagnostics.add(
+          r.file(), b.line,
+          "<block>: block overlaps the block at line " + std::to_string(placed[*other].line));
+      ok = false;
     }
     if (ok) {
       placed.push_back(b);
+      placed_squares.add(sq);
     }
   }
 
@@ -488,7 +495,7 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
         r.error(slot.node, "cell " + std::to_string(i) + " lies outside the arena");
         break;
       }
-      if (overlapsObstacles(slot.def->cellSquare(i), env)) {
+      if (obstacles.overlaps(slot.def->cellSquare(i))) {
         r.error(slot.node, "cell " + std::to_string(i) + " overlaps an obstacle");
         break;
       }
@@ -496,14 +503,14 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
   }
   if (structures_ok) {
     for (std::size_t a = 0; a < slots.size(); ++a) {
+      SquareIndex cells_a(slots[a].def->cell_size);
+      for (int i = 0; i < slots[a].def->cell_count; ++i) {
+        cells_a.add(slots[a].def->cellSquare(i));
+      }
       for (std::size_t b = a + 1; b < slots.size(); ++b) {
         bool hit = false;
-        for (int i = 0; i < slots[a].def->cell_count && !hit; ++i) {
-          for (int j = 0; j < slots[b].def->cell_count && !hit; ++j) {
-            const Square ca = slots[a].def->cellSquare(i);
-            const Square cb = slots[b].def->cellSquare(j);
-            hit = mayOverlap(ca, cb) && overlaps(ca, cb);
-          }
+        for (int j = 0; j < slots[b].def->cell_count && !hit; ++j) {
+          hit = cells_a.firstOverlap(slots[b].def->cellSquare(j)).has_value();
         }
         if (hit) {
           r.error(slots[b].node, std::string("cells overlap those of <") + slots[a].element + ">");
@@ -518,6 +525,16 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
     const Rect& area = env.search_area;
     const double h = 0.5 * size;
     int budget = kMaxTotalPlacementAttempts;
+    double widest_cell = 1e-3;
+    for (const Zone& z : env.zones) {
+      widest_cell = std::max(widest_cell, z.def.cell_size);
+    }
+    SquareIndex cells(widest_cell);
+    for (const Zone& z : env.zones) {
+      for (int i = 0; i < z.def.cell_count; ++i) {
+        cells.add(z.def.cellSquare(i));
+      }
+    }
     // Random blocks' centres are at least size + clearance apart: each needs that square.
     double needed_area = 0.0;
     const double footprint = (size + kRandomClearance) * (size + kRandomClearance);
@@ -542,9 +559,10 @@ EnvironmentLoad parseEnvironment(std::string_view xml, std::string_view filename
           const Vec2 p{rng.uniform(area.min.x + h, area.max.x - h),
                        rng.uniform(area.min.y + h, area.max.y - h)};
           const Square sq{p, size + 2.0 * kRandomClearance, 0.0};
-          if (!overlapsAny(sq, placed, size, 0.0) && !overlapsStructures(sq, env) &&
-              !overlapsObstacles(sq, env)) {
+          if (!placed_squares.firstOverlap(sq) && !cells.firstOverlap(sq) &&
+              !obstacles.overlaps(sq)) {
             placed.push_back({{q.type, p, 0.0}, q.line});
+            placed_squares.add({p, size, 0.0});
             done = true;
           }
         }

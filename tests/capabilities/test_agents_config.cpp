@@ -287,9 +287,9 @@ TEST_CASE("agent positions, headings and sensor reaches beyond the limits are re
       "a.xml:4: <agent>: attribute 'heading' = 1e+300 must be in [-1000, 1000]"));
 }
 
-TEST_CASE("more than 1000 agents are refused at the first one too many") {
+TEST_CASE("more than 100,000 agents are refused at the first one too many") {
   std::string xml = "<agents>\n";
-  for (int i = 0; i < 1002; ++i) {
+  for (int i = 0; i < 100002; ++i) {
     xml +=
         R"(<agent name="s)" + std::to_string(i) + R"(" type="SearcherAgent" x="1" y="1"/>)" + "\n";
   }
@@ -297,7 +297,7 @@ TEST_CASE("more than 1000 agents are refused at the first one too many") {
   const AgentsLoad load = testing::parseSeedAgents(xml, "many.xml");
   CHECK_FALSE(load.agents.has_value());
   CHECK(load.diagnostics.size() == 1);
-  CHECK(load.diagnostics.mentions("many.xml:1002: <agent>: more than 1000 agents"));
+  CHECK(load.diagnostics.mentions("many.xml:100002: <agent>: more than 100000 agents"));
 }
 
 TEST_CASE("allocator settings are kept as text per allocator, with their line") {

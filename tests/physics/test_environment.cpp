@@ -104,7 +104,7 @@ TEST_CASE("a negative arena size is reported") {
       "env.xml");
   CHECK_FALSE(load.environment.has_value());
   CHECK(load.diagnostics.mentions(
-      "env.xml:2: <arena>: attribute 'width' = -10 must be in [1, 1000]"));
+      "env.xml:2: <arena>: attribute 'width' = -10 must be in [1, 10000]"));
 }
 
 TEST_CASE("overlapping blocks are reported at the later block") {
@@ -245,9 +245,9 @@ TEST_CASE("an arena of 1e308 m is refused at its line instead of reaching Box2D"
       "env.xml");
   CHECK_FALSE(load.environment.has_value());
   CHECK(load.diagnostics.mentions(
-      "env.xml:2: <arena>: attribute 'width' = 1e+308 must be in [1, 1000]"));
+      "env.xml:2: <arena>: attribute 'width' = 1e+308 must be in [1, 10000]"));
   CHECK(load.diagnostics.mentions(
-      "env.xml:2: <arena>: attribute 'height' = 1e+308 must be in [1, 1000]"));
+      "env.xml:2: <arena>: attribute 'height' = 1e+308 must be in [1, 10000]"));
 }
 
 TEST_CASE("numbers outside the physics limits are refused, each at its element") {
@@ -268,7 +268,7 @@ TEST_CASE("numbers outside the physics limits are refused, each at its element")
        "<robots>: attribute 'density' = 1e+40 must be in [0.01, 100000]"},
       {R"(<robots friction="-1"/>)", "<robots>: attribute 'friction' = -1 must be in [0, 10]"},
       {R"(<searchArea x="0" y="0" width="1e300" height="2"/>)",
-       "<searchArea>: attribute 'width' = 1e+300 must be in (0, 1000]"},
+       "<searchArea>: attribute 'width' = 1e+300 must be in (0, 10000]"},
       {R"(<arena width="10" height="10" wallThickness="1e-30"/>)",
        "<arena>: attribute 'wallThickness' = 1e-30 must be in [0.05, 100]"},
   };
@@ -309,14 +309,14 @@ TEST_CASE("block and structure positions and angles beyond the limits are refuse
       "env.xml:7: <building>: attribute 'directionX' = 1e+308 must be in [-1e+06, 1e+06]"));
 }
 
-TEST_CASE("a structure with more than 1000 cells is refused") {
+TEST_CASE("a structure with more than 100,000 cells is refused") {
   std::string xml = smallEnvironment();
   const std::string building = R"(<building x="2" y="9" cells="4"/>)";
-  xml.replace(xml.find(building), building.size(), R"(<building x="2" y="9" cells="1001"/>)");
+  xml.replace(xml.find(building), building.size(), R"(<building x="2" y="9" cells="100001"/>)");
   const EnvironmentLoad load = parseEnvironment(xml, "env.xml");
   CHECK_FALSE(load.environment.has_value());
   CHECK(load.diagnostics.mentions(
-      "env.xml:7: <building>: attribute 'cells' = 1001 must be in [1, 1000]"));
+      "env.xml:7: <building>: attribute 'cells' = 100001 must be in [1, 100000]"));
 }
 
 TEST_CASE("a robot that would move more than 2 m in one physics step is refused") {
@@ -332,14 +332,15 @@ TEST_CASE("a robot that would move more than 2 m in one physics step is refused"
       "env.xml:2: <robots>: a robot at maxSpeed 50 m/s would move 50 m in one physics step"));
 }
 
-TEST_CASE("more than 1000 blocks in all are refused before any is placed") {
+TEST_CASE("more than 100,000 blocks in all are refused before any is placed") {
   const EnvironmentLoad load = parseEnvironment(
-      smallEnvironment(R"(<random type="A" count="600"/>)", R"(<random type="B" count="401"/>)",
+      smallEnvironment(R"(<random type="A" count="60000"/>)", R"(<random type="B" count="40001"/>)",
                        R"(<arena width="100" height="100"/>)"),
       "env.xml");
   CHECK_FALSE(load.environment.has_value());
   CHECK(load.diagnostics.size() == 1);
-  CHECK(load.diagnostics.mentions("env.xml:3: <blocks>: 1001 blocks; at most 1000 are allowed"));
+  CHECK(
+      load.diagnostics.mentions("env.xml:3: <blocks>: 100001 blocks; at most 100000 are allowed"));
 }
 
 TEST_CASE("random blocks with no free spot are reported once, not once per random element") {

@@ -22,7 +22,8 @@ namespace limits {
 inline constexpr double kMaxCoordinate = 1e6;  ///< |x|, |y| of any position or direction, m
 inline constexpr double kMaxAngle = 1000.0;    ///< |angle| or |heading|, rad
 inline constexpr double kMinArena = 1.0;       ///< arena width and height, m
-inline constexpr double kMaxArena = 1000.0;
+/// A 10 km side keeps Box2D's float positions within 1 mm (2^-24 of it: 0.6 mm).
+inline constexpr double kMaxArena = 10000.0;
 inline constexpr double kMinWall = 0.05;  ///< wall thickness, m
 inline constexpr double kMaxWall = 100.0;
 inline constexpr double kMinBodySize = 0.02;  ///< robot radius, block side, cell side, m
@@ -37,8 +38,8 @@ inline constexpr double kMaxSpeed = 100.0;  ///< robot maxSpeed, m/s
 /// Box2D's b2_maxTranslation: no body moves further in one step, whatever its velocity, so
 /// maxSpeed * turnSeconds / stepsPerTurn must stay below it.
 inline constexpr double kMaxStepTravel = 2.0;
-inline constexpr int kMaxBlocks = 1000;  ///< fixed plus random blocks in one environment
-inline constexpr int kMaxCells = 1000;   ///< cells of one structure
+inline constexpr int kMaxBlocks = 100000;  ///< fixed plus random blocks in one environment
+inline constexpr int kMaxCells = 100000;   ///< cells of one structure
 }  // namespace limits
 
 /// Box2D stepping. One turn lasts `turn_seconds` and is split into `steps_per_turn` steps.
