@@ -8,6 +8,9 @@
     <task name="Push-object-B"/>
     <task name="Add-object-B"/>
     <task name="Add-object-C"/>
+    <task name="Replace-object-A"/>
+    <task name="Replace-object-B"/>
+    <task name="Replace-object-C"/>
   </cost-function>
   <!-- Push-object-C competes with Push-object-A for the ACProd robots: 30 m more, so that the
        A layer, which gates the layers above it, is done first. -->

@@ -4,9 +4,24 @@
      its plan raises loadA(n) / loadB(n) / loadC(n) once per object of each type, creating one
      Find-object-X goal per object. Finders raise foundX(object, x, y); a B or C pushed next to
      the building raises adjacentX(object, x, y, cell). Parameter types are those the plans read
-     (collbing validate --list); the loader checks them. -->
+     (collbing validate --list); the loader checks them. A delivery plan that sees a block it
+     believes placed lying out of every building cell (knocked out by a later dock) raises
+     displacedX(object, x, y), declared on the root so that any plan may raise it; it creates a
+     Replace-object-X goal, a new task that puts the block back (docs/application.md). -->
 <goalModel name="Object construction" root="Construct-objects">
   <goal name="Construct-objects" type="and">
+    <trigger event="displacedA" target="Replace-object-A">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </trigger>
+    <trigger event="displacedB" target="Replace-object-B">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </trigger>
+    <trigger event="displacedC" target="Replace-object-C">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </trigger>
     <goal name="Load-scenario" auctioned="false">
       <trigger event="loadA" target="Find-object-A"><parameter name="n" type="integer"/></trigger>
       <trigger event="loadB" target="Find-object-B"><parameter name="n" type="integer"/></trigger>
@@ -81,6 +96,22 @@
         <parameter name="x" type="number"/><parameter name="y" type="number"/>
         <parameter name="cell" type="integer"/>
       </goal>
+    </goal>
+
+    <!-- Under the root, whose AND cannot be achieved while one is open: a layer's own subtree
+         may be achieved already when its block is knocked out, and a goal made under an achieved
+         parent is obviated. The plans' gate keeps the next layer waiting until it is back. -->
+    <goal name="Replace-object-A">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </goal>
+    <goal name="Replace-object-B">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </goal>
+    <goal name="Replace-object-C">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
     </goal>
   </goal>
 </goalModel>

@@ -38,18 +38,21 @@
     <requires capability="ACProd"/>
     <achieves goal="Find-object-A"/>
     <achieves goal="Push-object-A"/>
+    <achieves goal="Replace-object-A"/>
   </role>
   <role name="ConstructorObjectB" extends="BaseRole">
     <requires capability="BProd"/>
     <achieves goal="Find-object-B"/>
     <achieves goal="Push-object-B"/>
     <achieves goal="Add-object-B"/>
+    <achieves goal="Replace-object-B"/>
   </role>
   <role name="ConstructorObjectC" extends="BaseRole">
     <requires capability="ACProd"/>
     <achieves goal="Find-object-C"/>
     <achieves goal="Push-object-C"/>
     <achieves goal="Add-object-C"/>
+    <achieves goal="Replace-object-C"/>
   </role>
 
   <agent name="SearcherAgent">

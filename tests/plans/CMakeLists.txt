@@ -8,6 +8,7 @@ collbing_add_test_suite(plans_tests
   find_object_test.cpp
   deliver_test.cpp
   recovery_test.cpp
+  replace_test.cpp
   idle_test.cpp
   navigator_test.cpp
   plan_capabilities_test.cpp)

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -559,7 +560,7 @@ class FakeClock final : public caps::Clock {
   const FakeWorld& w_;
 };
 
-class FakeKnowledge final : public MissionKnowledge {
+class FakeKnowledge final : public construction::ConstructionKnowledge {
  public:
   int total(caps::ObjectKind t) const override { return totals[t.value]; }
   int found(caps::ObjectKind t) const override { return founds[t.value]; }
@@ -568,7 +569,13 @@ class FakeKnowledge final : public MissionKnowledge {
   }
   std::array<int, 3> totals{0, 0, 0};
   std::array<int, 3> founds{0, 0, 0};
+  std::optional<BlockType> placed(caps::BlockId block) const override {
+    const auto it = placed_blocks.find(block.value);
+    return it == placed_blocks.end() ? std::nullopt : std::optional(it->second);
+  }
   std::set<std::uint32_t> covered_blocks;  ///< Blocks a task the robot knows of is about.
+  /// Blocks the robot believes placed on the building (their delivery goals achieved).
+  std::map<std::uint32_t, BlockType> placed_blocks;
 };
 
 struct RaisedEvent {

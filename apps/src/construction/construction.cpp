@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "allocator.h"
 #include "application.h"
@@ -26,8 +29,8 @@ constexpr std::array<construction::BlockType, 3> kTypes = {
 /// The blocks of each type in the scenario (the seed's LoadScenarioPlan reads them from the
 /// environment), how many of a type the team has found (the Push-object-X goals the robot's
 /// allocator knows) and which blocks its goals are about (Push-object-X and Add-object-X by
-/// their object parameter).
-class ConstructionKnowledge final : public plans::MissionKnowledge {
+/// their object parameter), and which blocks it believes placed on the building (placed()).
+class ConstructionKnowledge final : public construction::ConstructionKnowledge {
  public:
   ConstructionKnowledge(const Scenario& scenario, std::function<const Allocator&()> allocator)
       : allocator_(std::move(allocator)) {
@@ -40,6 +43,13 @@ class ConstructionKnowledge final : public plans::MissionKnowledge {
       push_specs_[i] = spec("Push-object-", type);
       add_specs_[i] = spec("Add-object-", type);
       totals_[i] = scenario.environment.count(t);
+      for (const char* kind :
+           {t == construction::BlockType::A ? "Push-object-" : "Add-object-", "Replace-object-"}) {
+        // A user's goal model may have no Replace-object-X goals (or none of these).
+        if (const auto id = scenario.goals.find(std::string(kind) + type)) {
+          placing_specs_[i].push_back(*id);
+        }
+      }
     }
   }
   int total(physics::ObjectKind type) const override { return totals_[type.value]; }
@@ -65,9 +75,39 @@ class ConstructionKnowledge final : public plans::MissionKnowledge {
     return a.knowsInstance(push_specs_[i], "object", object) ||
            a.knowsInstance(add_specs_[i], "object", object);
   }
+  /// Every goal placing the block on the building that the allocator knows (Push-object-A or
+  /// Add-object-B/C, and Replace-object-X) is achieved, and there is at least one. Asked only
+  /// for blocks the sonar sees near the building and out of its cells (DeliverPlan).
+  std::optional<construction::BlockType> placed(physics::BlockId block) const override {
+    const std::string object = std::to_string(block.value);
+    const Allocator& a = allocator_();
+    for (construction::BlockType t : kTypes) {
+      bool known = false, all_achieved = true;
+      for (const org::SpecId spec : placing_specs_[static_cast<std::size_t>(t)]) {
+        a.forEachInstance(spec, [&](const org::InstanceGoal& g) {
+          const auto it = g.params.find("object");
+          if (it == g.params.end() || it->second != object || g.state == org::GoalState::kRemoved) {
+            return true;
+          }
+          known = true;
+          all_achieved = g.state == org::GoalState::kAchieved;
+          return all_achieved;
+        });
+        if (!all_achieved) {
+          break;
+        }
+      }
+      if (known) {
+        return all_achieved ? std::optional(t) : std::nullopt;  // a block has one type
+      }
+    }
+    return std::nullopt;
+  }
 
  private:
   std::function<const Allocator&()> allocator_;
+  /// The goals that place a block of each type on the building (placed()).
+  std::array<std::vector<org::SpecId>, 3> placing_specs_;
   std::array<org::SpecId, 3> push_specs_{};  // Push-object-A/B/C spec ids (found(), covered())
   std::array<org::SpecId, 3> add_specs_{};   // Add-object-A/B/C spec ids (covered()); none for A
   std::array<int, 3> totals_{};              // blocks of each type in the scenario (total())

@@ -360,6 +360,9 @@ class DeliverPlan final : public Plan {
     caps::ZoneId destination;
     const char* drop_event;  ///< Event raised on drop, or null.
     bool gate;               ///< Wait until every lower layer is complete on the building.
+    /// Replace-object-X: the block was knocked out of its building cell after it was placed;
+    /// (x, y) is where a sonar saw it, not a tower cell the block is known to lie in.
+    bool replace = false;
   };
 
   DeliverPlan(const PlanEnv& env, Config config) : env_(env), cfg_(config), nav_(env) {}
@@ -393,6 +396,7 @@ class DeliverPlan final : public Plan {
     give_up_ = false;
     front_searched_ = false;
     front_.clear();
+    displaced_.clear();
   }
 
   PlanStatus tick() override {
@@ -422,6 +426,7 @@ class DeliverPlan final : public Plan {
         return PlanStatus::kAchieved;
       }
     }
+    lookForDisplaced();
     if (phase_ != Phase::kCarry && phase_ != Phase::kDock && phase_ != Phase::kBackOff &&
         phase_ != Phase::kRegrip && phase_ != Phase::kLift && phase_ != Phase::kPushAside) {
       look();
@@ -603,7 +608,7 @@ class DeliverPlan final : public Plan {
       // A block waiting in a tower cell is where the cell is (Add plans know it exactly) while
       // the sonar agrees; anywhere else the sonar is the best guess.
       const Vec2 before = estimate_;
-      if (cfg_.gate && dist(seen, known_) <= 0.25) {
+      if (cfg_.gate && !cfg_.replace && dist(seen, known_) <= 0.25) {
         estimate_ = known_;
       } else {
         estimate_ = seen;
@@ -1122,6 +1127,57 @@ class DeliverPlan final : public Plan {
     return false;
   }
 
+  /// Raises displacedX(object, x, y) (a Replace-object-X goal: a new task that puts the block
+  /// back) for a block the sonar shows near the building and out of its cells that this robot
+  /// believes placed (ConstructionKnowledge::placed), once per plan run and time out of the
+  /// cells. "Out" is the oracle's judgement: the block's centre in no building cell, which the
+  /// building status confirms (a sonar estimate may be 0.3 m off). A block docked next to a
+  /// placed one can shove it out behind or beside the row; nothing else would put it back, and
+  /// the gate of the next layer would stay shut for good.
+  void lookForDisplaced() {
+    const auto* knowledge = dynamic_cast<const ConstructionKnowledge*>(env_.knowledge);
+    const caps::StructureStatus* building = env_.caps.zone(kBuilding);
+    if (knowledge == nullptr || building == nullptr || env_.caps.sonar == nullptr) {
+      return;
+    }
+    std::optional<std::vector<std::optional<caps::Occupant>>> cells;
+    const auto inCell = [&](std::uint32_t id) {
+      if (!cells) {
+        cells = building->occupancy();
+      }
+      return std::any_of(cells->begin(), cells->end(),
+                         [&](const auto& c) { return c && c->block.value == id; });
+    };
+    // A block reported before that lies in a cell again was put back: out once more, it is
+    // reported again.
+    std::erase_if(displaced_, inCell);
+    const physics::StructureDef& row = building->geometry();
+    for (const auto& r : readings()) {
+      if (r.kind != HitKind::Block || r.id == block_id_ ||
+          std::find(displaced_.begin(), displaced_.end(), r.id) != displaced_.end()) {
+        continue;
+      }
+      const Vec2 dir{std::cos(r.angle), std::sin(r.angle)};
+      const Vec2 centre = r.point + dir * (env_.settings.block_size * 0.5);
+      if (row.cellOf(centre) || row.distanceToRow(centre) > kDisplacedReach || inCell(r.id)) {
+        continue;
+      }
+      const std::optional<BlockType> type = knowledge->placed(physics::BlockId{r.id});
+      if (!type) {
+        continue;
+      }
+      displaced_.push_back(r.id);
+      env_.events->raise(std::string("displaced") + letter(*type),
+                         {{"object", std::to_string(r.id)},
+                          {"x", formatNumber(centre.x)},
+                          {"y", formatNumber(centre.y)}});
+    }
+  }
+  /// Only blocks within this distance (m) of the building's row are checked by
+  /// lookForDisplaced: a block shoved out of its cell lies behind or beside the row, and blocks
+  /// farther out (carried, waiting in a tower, in the field) are not placed ones.
+  static constexpr double kDisplacedReach = 2.0;
+
   /// Raises the drop event (adjacentB/C) for the block in cell_.
   void raiseDrop() {
     if (cfg_.drop_event != nullptr) {
@@ -1631,6 +1687,8 @@ class DeliverPlan final : public Plan {
   bool front_searched_ = false;  ///< The front was searched once in this plan.
   double seek_best_ = 1e18;      ///< Best distance to the stand-off point on this side (seekStuck).
   int seek_since_ = 0;
+  /// Blocks lookForDisplaced raised displacedX for since the building last showed them in a cell.
+  std::vector<std::uint32_t> displaced_;
 };
 
 std::unique_ptr<Plan> makeLoadScenarioPlan(const PlanEnv& env) {
@@ -1662,6 +1720,13 @@ std::unique_ptr<Plan> findObject(const PlanEnv& env) {
 template <BlockType T, caps::ZoneId Dest, bool Gate>
 std::unique_ptr<Plan> deliver(const PlanEnv& env) {
   return makeDeliverPlan(env, T, Dest, Gate);
+}
+
+/// Replace-object-X: the block back onto the building, once the layers below are complete (for
+/// an A there are none), into the free cell of its layer it was knocked out of.
+template <BlockType T>
+std::unique_ptr<Plan> replace(const PlanEnv& env) {
+  return std::make_unique<DeliverPlan>(env, DeliverPlan::Config{T, kBuilding, nullptr, true, true});
 }
 
 /// What every delivery plan reads: the block's id and where it was when the task was made.
@@ -1708,6 +1773,15 @@ const plans::PlanRegistry& planRegistry() {
     reg.add({"Add-object-C",
              "moves a C from its tower onto the building once every A and B is placed", blockAt(),
              &deliver<BlockType::C, kBuilding, true>});
+    reg.add({"Replace-object-A",
+             "puts an A knocked out of its building cell back (raised by displacedA)", blockAt(),
+             &replace<BlockType::A>});
+    reg.add({"Replace-object-B",
+             "puts a B knocked out of its building cell back once every A is placed", blockAt(),
+             &replace<BlockType::B>});
+    reg.add({"Replace-object-C",
+             "puts a C knocked out of its building cell back once every A and B is placed",
+             blockAt(), &replace<BlockType::C>});
     return reg;
   }();
   return r;
