@@ -128,7 +128,7 @@ collbing_cli_test("run refuses a goal parameter whose type cannot feed its plan"
                   "tests/apps/data/goals-text-coordinate.xml:40: parameter 'x' of goal 'Push-object-B' has type 'text', but its plan reads a number"
                   run --goals tests/apps/data/goals-text-coordinate.xml)
 collbing_cli_test("run refuses a leaf goal no plan achieves" 2
-                  "tests/apps/data/goals-leaf-without-plan.xml:55: no plan achieves leaf goal 'Spot-object-C' \\(plans: Load-scenario, Find-object-A, .*, Add-object-C\\)"
+                  "tests/apps/data/goals-leaf-without-plan.xml:55: no plan achieves leaf goal 'Spot-object-C' \\(plans: Load-scenario, Find-object-A, .*, Replace-object-C\\)"
                   run --goals tests/apps/data/goals-leaf-without-plan.xml)
 collbing_cli_test("validate summarizes goal and role model files" 0 "goal model"
                   validate configs/CollBingGoals.xml configs/CollBingRoles.xml)

@@ -15,7 +15,7 @@ add_test(NAME "organization_tool: validate accepts the application models"
          COMMAND collbing_org validate configs/CollBingGoals.xml configs/CollBingRoles.xml
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties("organization_tool: validate accepts the application models" PROPERTIES
-  PASS_REGULAR_EXPRESSION "13 goals \\(9 leaves\\), 8 triggers.*5 roles, 12 capabilities")
+  PASS_REGULAR_EXPRESSION "16 goals \\(12 leaves\\), 11 triggers.*5 roles, 12 capabilities")
 add_test(NAME "organization_tool: validate rejects a bad model with its line"
          COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:collbing_org>
                  -DARGS=validate\;tests/organization/data/bad-goals.xml

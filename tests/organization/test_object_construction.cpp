@@ -70,8 +70,8 @@ void checkOrdering(const GoalTree& tree) {
 TEST_CASE("the application goal model loads from configs with its goals, triggers and precedes") {
   GoalModel m = loadConfig();
   CHECK(m.goal(m.root()).name == "Construct-objects");
-  CHECK(m.size() == 13);
-  CHECK(m.positiveTriggerCount() == 8);
+  CHECK(m.size() == 16);
+  CHECK(m.positiveTriggerCount() == 11);
   CHECK(m.precedes().size() == 5);
   CHECK_FALSE(m.goal(*m.find("Load-scenario")).auctioned);
   CHECK(m.goal(*m.find("Push-object-A")).auctioned);
@@ -145,4 +145,41 @@ TEST_CASE(
                            "Find-object-A[2] Push-object-A[1] Push-object-A[2] Find-object-B[1] "
                            "Push-object-B[1] Add-object-B[1] Find-object-C[1] Push-object-C[1] "
                            "Add-object-C[1]"});
+}
+
+TEST_CASE(
+    "a placed A knocked out after its layer is achieved gets an active Replace-object-A, and the "
+    "mission is achieved only once it is put back") {
+  GoalTree tree(loadConfig());
+  tree.initialize();
+  raise(tree, "Load-scenario[1]", "loadA", {{"n", "1"}});
+  raise(tree, "Load-scenario[1]", "loadB", {{"n", "1"}});
+  achieve(tree, "Load-scenario[1]");
+  raise(tree, "Find-object-A[1]", "foundA", {{"object", "1"}, {"x", "1"}, {"y", "2"}});
+  achieve(tree, "Find-object-A[1]");
+  achieve(tree, "Push-object-A[1]");
+  CHECK(toString(tree.instance(id(tree, "Construct-A-objects[1]")).state) == "Achieved");
+  raise(tree, "Find-object-B[1]", "foundB", {{"object", "2"}, {"x", "4"}, {"y", "1"}});
+  achieve(tree, "Find-object-B[1]");
+  raise(tree, "Push-object-B[1]", "adjacentB",
+        {{"object", "2"}, {"x", "4"}, {"y", "1"}, {"cell", "0"}});
+  achieve(tree, "Push-object-B[1]");
+
+  // The B carrier, waiting at the gate, sees the A out of its cell: the root's trigger makes the
+  // re-placement, active at once although Construct-A-objects is achieved.
+  auto c = raise(tree, "Add-object-B[1]", "displacedA",
+                 {{"object", "1"}, {"x", "1.500"}, {"y", "9.600"}});
+  CHECK(labelsOf(tree, c.added) == "Replace-object-A[1]");
+  const auto& replace = tree.instance(id(tree, "Replace-object-A[1]"));
+  CHECK(replace.params == Params{{"object", "1"}, {"x", "1.500"}, {"y", "9.600"}});
+  CHECK(tree.instance(*replace.parent).spec == tree.model().root());
+
+  // The B is docked before the A is back (it could not be: the plans' gate), the mission waits.
+  c = achieve(tree, "Add-object-B[1]");
+  CHECK(c.added.empty());
+  CHECK_FALSE(tree.finished());
+  CHECK(toString(tree.instance(0).state) == "Active");
+  achieve(tree, "Replace-object-A[1]");
+  CHECK(tree.finished());
+  CHECK(toString(tree.instance(0).state) == "Achieved");
 }

@@ -12,14 +12,15 @@ using namespace collbing::plans::testing;
 TEST_CASE("the plan registry knows every leaf goal of the object construction application") {
   for (const char* goal :
        {"Load-scenario", "Find-object-A", "Find-object-B", "Find-object-C", "Push-object-A",
-        "Push-object-B", "Push-object-C", "Add-object-B", "Add-object-C"}) {
+        "Push-object-B", "Push-object-C", "Add-object-B", "Add-object-C", "Replace-object-A",
+        "Replace-object-B", "Replace-object-C"}) {
     CAPTURE(goal);
     const PlanEntry* info = construction::planRegistry().find(goal);
     REQUIRE(info != nullptr);
     CHECK(info->name == goal);
     CHECK_FALSE(info->description.empty());
   }
-  CHECK(construction::planRegistry().entries().size() == 9);
+  CHECK(construction::planRegistry().entries().size() == 12);
   CHECK(construction::planRegistry().find("Fly-away") == nullptr);
   Rig rig;
   CHECK(rig.make("Fly-away") == nullptr);

@@ -74,5 +74,30 @@
         <parameter name="cell" type="integer"/>
       </goal>
     </goal>
+    <!-- A placed block knocked out of its cell (as configs/CollBingGoals.xml). -->
+    <trigger event="displacedA" target="Replace-object-A">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </trigger>
+    <trigger event="displacedB" target="Replace-object-B">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </trigger>
+    <trigger event="displacedC" target="Replace-object-C">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </trigger>
+    <goal name="Replace-object-A">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </goal>
+    <goal name="Replace-object-B">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </goal>
+    <goal name="Replace-object-C">
+      <parameter name="object" type="integer"/>
+      <parameter name="x" type="number"/><parameter name="y" type="number"/>
+    </goal>
   </goal>
 </goalModel>
