@@ -10,6 +10,8 @@
 // docs/architecture.md, "Allocators", for adding one.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -89,6 +91,66 @@ class CoreRadioMessage final : public RadioMessage {
   core::Message message;
 };
 
+/// The messages one robot heard in a turn, in delivery order, as runs of the turn's shared
+/// message list rather than a pointer per copy: with unlimited range every robot hears nearly
+/// every message, and a run is broken only by the robot's own messages, lost copies and senders
+/// out of range (at 600 robots a turn can carry 10^5 messages, 600 times over).
+class Inbox {
+ public:
+  /// Messages [begin, end) of the turn's list.
+  struct Run {
+    std::uint32_t begin = 0;
+    std::uint32_t end = 0;
+  };
+  class iterator {
+   public:
+    using value_type = const RadioMessage*;
+    using difference_type = std::ptrdiff_t;
+    iterator() = default;
+    iterator(const Inbox* in, std::size_t run, std::uint32_t at) : in_(in), run_(run), at_(at) {}
+    const RadioMessage* operator*() const { return in_->messages_[at_].get(); }
+    iterator& operator++() {
+      if (++at_ == in_->runs_[run_].end && ++run_ < in_->runs_.size()) {
+        at_ = in_->runs_[run_].begin;
+      }
+      return *this;
+    }
+    iterator operator++(int) {
+      iterator old = *this;
+      ++*this;
+      return old;
+    }
+    bool operator==(const iterator& o) const { return run_ == o.run_ && at_ == o.at_; }
+
+   private:
+    const Inbox* in_ = nullptr;
+    std::size_t run_ = 0;
+    std::uint32_t at_ = 0;
+  };
+
+  Inbox() = default;
+  /// REQUIRES: the runs are non-empty, increasing and within `messages`.
+  Inbox(std::span<const std::shared_ptr<const RadioMessage>> messages, std::span<const Run> runs)
+      : messages_(messages), runs_(runs) {}
+
+  iterator begin() const { return runs_.empty() ? end() : iterator(this, 0, runs_[0].begin); }
+  iterator end() const {
+    return iterator(this, runs_.size(), runs_.empty() ? 0 : runs_.back().end);
+  }
+  bool empty() const { return runs_.empty(); }
+  std::size_t size() const {
+    std::size_t n = 0;
+    for (const Run& r : runs_) {
+      n += r.end - r.begin;
+    }
+    return n;
+  }
+
+ private:
+  std::span<const std::shared_ptr<const RadioMessage>> messages_;
+  std::span<const Run> runs_;
+};
+
 /// A snapshot of what a robot believes about its team, in the allocator's own words, for the
 /// viewer (the trace's "agents" record). Allocator-neutral: states are the allocator's names.
 struct Beliefs {
@@ -119,7 +181,7 @@ class Allocator {
   virtual void start() {}
   /// Decide phase of every turn the robot is alive: its sensed location and the messages it
   /// heard (sent last turn). Decisions go to the robot's ExecutionComponent.
-  virtual void decide(core::Vec2 location, std::span<const RadioMessage* const> inbox) = 0;
+  virtual void decide(core::Vec2 location, const Inbox& inbox) = 0;
   /// The robot's plan raised `event(params)` while executing `task`.
   virtual void raised(const core::TaskId& task, const std::string& event,
                       const core::TaskParams& params) = 0;

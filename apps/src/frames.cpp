@@ -186,6 +186,7 @@ std::unique_ptr<FrameRecorder> attachFrames(Simulation& sim, const Scenario& sce
   }
   auto frames = std::make_unique<OsMesaFrames>(scenario, o, std::move(renderer));
   OsMesaFrames* f = frames.get();
+  sim.recordDeliveries(true);  // the frames draw each turn's messages
   sim.setAfterTurn([f](const Simulation& s) { f->afterTurn(s); });
   f->afterTurn(sim);  // the first frame: the scene before turn 1
   return frames;

@@ -155,7 +155,7 @@ org::Possesses Robot::scores() const {
   return scoresOf(def_);
 }
 
-void Robot::decide(std::span<const RadioMessage* const> inbox) {
+void Robot::decide(const Inbox& inbox) {
   allocator_->decide(caps_.location->position(), inbox);
 }
 

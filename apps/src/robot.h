@@ -105,7 +105,7 @@ class Robot final : public org::ExecutionComponent,
   const Allocator& allocator() const { return *allocator_; }
 
   /// Sense and decide: the location and this turn's messages go to the allocator.
-  void decide(std::span<const RadioMessage* const> inbox);
+  void decide(const Inbox& inbox);
   /// Act: the plan ticks.
   void act();
   void fail();

@@ -55,7 +55,9 @@ struct Simulation::Impl final : detail::ReportSink {
     }
     radio.setObserver([this](physics::RobotId from, physics::RobotId to,
                              const detail::SharedMessage& shared, bool lost) {
-      deliveries.push_back({from, to, lost});
+      if (record_deliveries) {
+        deliveries.push_back({from, to, lost});
+      }
       if (lost) {
         record.lost(from, to, *shared);
       }
@@ -178,17 +180,27 @@ struct Simulation::Impl final : detail::ReportSink {
                  [&](const std::string& robot, bool fail) { setFailed(*by_name.at(robot), fail); });
     lap(phases.failures);
     // 2. Deliver last turn's messages.
-    // Each receiver's copies, as pointers to the shared messages (kept alive by `delivered`).
+    // Each receiver's copies, as runs of the turn's shared messages (kept alive by `delivered`).
     delivered.clear();
     for (auto& in : inbox) {
       in.clear();
     }
     inbox.resize(robots.size());
+    // One entry per queued message (the radio hands every copy of one the same payload object),
+    // so a message broadcast twice is heard twice.
+    const detail::SharedMessage* last = nullptr;
     radio.deliver([&](physics::RobotId to, physics::RobotId, const detail::SharedMessage& m) {
-      if (delivered.empty() || delivered.back() != m) {
+      if (&m != last) {
         delivered.push_back(m);
+        last = &m;
       }
-      inbox[to.value].push_back(m.get());
+      const auto k = static_cast<std::uint32_t>(delivered.size() - 1);
+      std::vector<detail::Inbox::Run>& runs = inbox[to.value];
+      if (!runs.empty() && runs.back().end == k) {
+        runs.back().end = k + 1;
+      } else {
+        runs.push_back({k, k + 1});
+      }
     });
     lap(phases.radio);
     // 3. Sense and decide (a team-wide allocator first, when it acts for the team).
@@ -204,7 +216,7 @@ struct Simulation::Impl final : detail::ReportSink {
     stepper.run(
         [&](std::size_t i) {
           if (!robots[i]->failed()) {
-            robots[i]->decide(inbox[i]);
+            robots[i]->decide(detail::Inbox(delivered, inbox[i]));
           }
         },
         parallel, positions);
@@ -313,11 +325,14 @@ struct Simulation::Impl final : detail::ReportSink {
   PhaseTimes phases;
   std::chrono::steady_clock::time_point lap_start;
   std::chrono::steady_clock::time_point started;
+  // Every copy of this turn (12 bytes each: at 600 robots and unlimited range several million a
+  // turn), kept only while something reads it (Simulation::recordDeliveries).
   std::vector<DeliveryRecord> deliveries;
+  bool record_deliveries = false;
   std::vector<core::Vec2> positions;  // the robots' this turn, when stepped on several threads
-  std::vector<detail::SharedMessage> delivered;                 // this turn's messages
-  std::vector<std::vector<const detail::RadioMessage*>> inbox;  // per robot, into `delivered`
-  int items_total = 0;                                          // the world's objects
+  std::vector<detail::SharedMessage> delivered;        // this turn's messages
+  std::vector<std::vector<detail::Inbox::Run>> inbox;  // per robot, runs of `delivered`
+  int items_total = 0;                                 // the world's objects
   detail::MissionState check;
   bool over = false;
   std::string reason;
@@ -371,6 +386,12 @@ const physics::World& Simulation::world() const {
 }
 const std::vector<DeliveryRecord>& Simulation::deliveries() const {
   return impl_->deliveries;
+}
+void Simulation::recordDeliveries(bool on) {
+  impl_->record_deliveries = on;
+  if (!on) {
+    impl_->deliveries = {};
+  }
 }
 core::Turn Simulation::turn() const {
   return impl_->world.turn();

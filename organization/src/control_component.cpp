@@ -624,11 +624,23 @@ void ControlComponent::step(core::Vec2 location, const std::vector<core::Message
 }
 
 void ControlComponent::step(core::Vec2 location, std::span<const core::Message* const> inbox) {
+  beginStep(location);
+  for (const core::Message* m : inbox) {
+    receive(*m);
+  }
+  endStep();
+}
+
+void ControlComponent::beginStep(core::Vec2 location) {
   assert(demircf_ != nullptr && "attach() the DEMiRCF instance first");
   demircf_->setLocation(location);
-  for (const core::Message* m : inbox) {
-    demircf_->receive(*m);
-  }
+}
+
+void ControlComponent::receive(const core::Message& m) {
+  demircf_->receive(m);
+}
+
+void ControlComponent::endStep() {
   flush();
   demircf_->tick();
   releaseHolds(true);

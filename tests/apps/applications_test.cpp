@@ -130,7 +130,7 @@ namespace {
 class TreeOnly final : public app::detail::Allocator {
  public:
   explicit TreeOnly(const org::GoalTree& tree) : tree_(tree) {}
-  void decide(core::Vec2, std::span<const app::detail::RadioMessage* const>) override {}
+  void decide(core::Vec2, const app::detail::Inbox&) override {}
   void raised(const core::TaskId&, const std::string&, const core::TaskParams&) override {}
   void achieved(const core::TaskId&) override {}
   void unachievable(const core::TaskId&) override {}

@@ -78,7 +78,7 @@ class CbbaMember final : public Allocator, public core::Cbba::Listener {
     loadScenario();
   }
 
-  void decide(core::Vec2 location, std::span<const RadioMessage* const> inbox) override {
+  void decide(core::Vec2 location, const Inbox& inbox) override {
     for (const core::TaskId& t : refusals_.expire(robot_.now())) {
       cbba_.retry(t);
     }

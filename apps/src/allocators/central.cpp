@@ -64,7 +64,7 @@ class CentralPlanner final : public TeamAllocator {
 class CentralMember final : public Allocator {
  public:
   CentralMember(CentralPlanner& planner, const Robot& robot) : planner_(planner), robot_(robot) {}
-  void decide(core::Vec2, std::span<const RadioMessage* const>) override {}
+  void decide(core::Vec2, const Inbox&) override {}
   void raised(const core::TaskId& task, const std::string& event,
               const core::TaskParams& params) override {
     planner_.raise(task, event, params);

@@ -28,17 +28,17 @@ class DemircfAllocator final : public Allocator {
   }
 
   void start() override { control_.initialize(); }
-  void decide(core::Vec2 location, std::span<const RadioMessage* const> inbox) override {
+  void decide(core::Vec2 location, const Inbox& inbox) override {
     for (const core::TaskId& t : refusals_.expire(robot_.now())) {
       demircf_.taskRetryable(t);
     }
-    messages_.clear();
+    control_.beginStep(location);
     for (const RadioMessage* m : inbox) {
       if (const core::Message* c = m->coreMessage()) {
-        messages_.push_back(c);
+        control_.receive(*c);
       }
     }
-    control_.step(location, messages_);
+    control_.endStep();
   }
   void raised(const core::TaskId& task, const std::string& event,
               const core::TaskParams& params) override {
@@ -82,7 +82,6 @@ class DemircfAllocator final : public Allocator {
   org::ControlComponent control_;
   core::DEMiRCF demircf_;
   Refusals refusals_;  ///< Tasks found unachievable, retryable after kRefusalRetryTurns.
-  std::vector<const core::Message*> messages_;  // this turn's, reused
 };
 
 class DemircfTeam final : public TeamAllocator {

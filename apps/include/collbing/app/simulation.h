@@ -187,7 +187,11 @@ class Simulation {
   RunSummary summary() const;
   const physics::World& world() const;
   std::vector<RobotState> robots() const;
+  /// This turn's message copies, delivered or lost; empty unless recordDeliveries(true) was
+  /// called (the frames draw them; nothing else needs them, and at unlimited range they are
+  /// robots x messages a turn).
   const std::vector<DeliveryRecord>& deliveries() const;
+  void recordDeliveries(bool on);
   core::Turn turn() const;
   int tasksAchieved() const;
   /// RunSummary::items_done and items_total so far.

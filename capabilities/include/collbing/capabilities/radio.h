@@ -58,7 +58,8 @@ class Radio {
   }
 
   /// Delivers every message queued in an earlier turn: calls
-  /// receive(receiver, sender, payload) for each copy that arrives, in the order above.
+  /// receive(receiver, sender, payload) for each copy that arrives, in the order above. Every
+  /// copy of one message gets the same `payload` object (the queued one).
   template <class Receive>
   void deliver(Receive&& receive) {
     const core::Turn now = world_->turn();

@@ -173,6 +173,11 @@ class ControlComponent final : public core::Agent {
   void step(core::Vec2 location, const std::vector<core::Message>& inbox);
   /// The same, with the messages passed by pointer (a radio that shares one copy of each).
   void step(core::Vec2 location, std::span<const core::Message* const> inbox);
+  /// step() in three calls, for an inbox kept in another form: beginStep(location), receive()
+  /// for each message in order, endStep().
+  void beginStep(core::Vec2 location);
+  void receive(const core::Message& m);
+  void endStep();
   /// Performs the DEMiR-CF calls deferred while DEMiR-CF was calling this object (new tasks
   /// learned while receiving, ready-for-execution reports). Call it after DEMiRCF::receive and
   /// DEMiRCF::tick when not using step().
