@@ -53,15 +53,7 @@ struct Simulation::Impl final : detail::ReportSink {
       (void)b;
       ++items_total;
     }
-    radio.setObserver([this](physics::RobotId from, physics::RobotId to,
-                             const detail::SharedMessage& shared, bool lost) {
-      if (record_deliveries) {
-        deliveries.push_back({from, to, lost});
-      }
-      if (lost) {
-        record.lost(from, to, *shared);
-      }
-    });
+    observeRadio();
     core::LogConfig log;
     if (!o.log_dir.empty()) {
       std::filesystem::create_directories(o.log_dir);
@@ -161,6 +153,25 @@ struct Simulation::Impl final : detail::ReportSink {
     const auto now = std::chrono::steady_clock::now();
     slot += std::chrono::duration<double>(now - lap_start).count();
     lap_start = now;
+  }
+
+  /// The radio's observer, set only when it has something to do (lost copies go to the trace,
+  /// recorded deliveries to the frames): a call per copy is 10^7 calls a turn at 600 robots
+  /// with unlimited range.
+  void observeRadio() {
+    if (!record_deliveries && radio.options().loss <= 0.0) {
+      radio.setObserver(nullptr);
+      return;
+    }
+    radio.setObserver([this](physics::RobotId from, physics::RobotId to,
+                             const detail::SharedMessage& shared, bool lost) {
+      if (record_deliveries) {
+        deliveries.push_back({from, to, lost});
+      }
+      if (lost) {
+        record.lost(from, to, *shared);
+      }
+    });
   }
 
   /// The turn, as Simulation::step() documents it (docs/architecture.md, "The turn").
@@ -389,6 +400,7 @@ const std::vector<DeliveryRecord>& Simulation::deliveries() const {
 }
 void Simulation::recordDeliveries(bool on) {
   impl_->record_deliveries = on;
+  impl_->observeRadio();
   if (!on) {
     impl_->deliveries = {};
   }
