@@ -30,6 +30,7 @@ collbing_add_test_suite(app_tests
   cost_functions_test.cpp
   generated_runs_test.cpp
   generator_test.cpp
+  inbox_test.cpp
   option_values_test.cpp
   oracle_test.cpp
   foraging_test.cpp

@@ -154,3 +154,39 @@ TEST_CASE("a run is not judged impossible on the turn a scheduled recovery takes
   CHECK(s.turns == 1000);
   CHECK(s.reason.rfind("the mission did not complete within 1000 turns", 0) == 0);
 }
+
+TEST_CASE("message copies are recorded only after recordDeliveries, one per other robot") {
+  const auto load = loadScenario({});
+  REQUIRE(load.scenario.has_value());
+  RunOptions o;
+  o.range = 0.0;  // unlimited: every other robot hears every message
+  o.loss = 0.0;
+  Simulation sim(*load.scenario, o);
+  const auto others = static_cast<std::uint64_t>(load.scenario->agents.agents.size()) - 1;
+  std::uint64_t sent = 0;       // messages sent up to the last step
+  std::uint64_t last_turn = 0;  // ... of which in the last step
+  for (int t = 0; t < 20; ++t) {
+    REQUIRE(sim.step());
+    CHECK(sim.deliveries().empty());
+    last_turn = sim.summary().messages_sent - sent;
+    sent += last_turn;
+  }
+  sim.recordDeliveries(true);
+  std::uint64_t recorded = 0;
+  for (int t = 0; t < 20; ++t) {
+    REQUIRE(sim.step());
+    // A step delivers the messages of the step before it, to every robot but the sender.
+    CHECK(sim.deliveries().size() == last_turn * others);
+    for (const auto& d : sim.deliveries()) {
+      CHECK_FALSE(d.lost);
+      CHECK(d.from.value != d.to.value);
+    }
+    recorded += sim.deliveries().size();
+    last_turn = sim.summary().messages_sent - sent;
+    sent += last_turn;
+  }
+  CHECK(recorded > 0);
+  sim.recordDeliveries(false);
+  REQUIRE(sim.step());
+  CHECK(sim.deliveries().empty());
+}
