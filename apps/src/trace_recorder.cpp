@@ -68,6 +68,9 @@ void TraceRecorder::sent(const std::string& robot, const core::Message& m) {
       m.type == core::MessageType::kAuction) {
     fields[n++] = {"cost", m.cost};
   }
+  if (!m.achieved.empty()) {
+    fields[n++] = {"tasks", static_cast<std::int64_t>(m.achieved.size())};  // a batched relay
+  }
   trace_.write(world_.turn(), std::span<const Trace::Field>(fields.data(), n));
 }
 

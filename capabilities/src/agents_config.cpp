@@ -109,13 +109,24 @@ struct TypeTable {
 
 void readTiming(XmlReader& r, const pugi::xml_node& node, core::TimingConfig& t) {
   r.onlyAttributes(node, {"auctionTimeout", "bidTimeout", "confirmTimeout", "achievedTaskCycle",
-                          "execMsgCycle", "commsTimeout"});
+                          "execMsgCycle", "commsTimeout", "achievedRelay"});
   t.auction_timeout = r.integer(node, "auctionTimeout", t.auction_timeout, 1, kMaxTurns);
   t.bid_timeout = r.integer(node, "bidTimeout", t.bid_timeout, 1, kMaxTurns);
   t.confirm_timeout = r.integer(node, "confirmTimeout", t.confirm_timeout, 1, kMaxTurns);
   t.achieved_task_cycle = r.integer(node, "achievedTaskCycle", t.achieved_task_cycle, 1, kMaxTurns);
   t.exec_msg_cycle = r.integer(node, "execMsgCycle", t.exec_msg_cycle, 1, kMaxTurns);
   t.comms_timeout = r.integer(node, "commsTimeout", t.comms_timeout, 1, kMaxTurns);
+  if (const pugi::xml_attribute relay = node.attribute("achievedRelay")) {
+    const std::string_view value = relay.value();
+    if (value == core::nameOf(core::AchievedRelay::kEach)) {
+      t.achieved_relay = core::AchievedRelay::kEach;
+    } else if (value == core::nameOf(core::AchievedRelay::kBatched)) {
+      t.achieved_relay = core::AchievedRelay::kBatched;
+    } else {
+      r.error(node, "attribute 'achievedRelay' = \"" + std::string(value) +
+                        "\" is not a relay (known: each, batched)");
+    }
+  }
   for (const std::string& problem : core::validate(t)) {
     r.error(node, problem);
   }

@@ -30,10 +30,43 @@ void ModelUpdateMgr::receive(const Message& m) {
     return;
   }
   ++ctx_.counters.received;
+  if (m.type == MessageType::kAchievedTask && !m.achieved.empty()) {
+    receiveBatch(m);
+    return;
+  }
   models_.heard(m);
   if (m.type == MessageType::kMyLocation || m.task.id.empty()) {
     return;
   }
+  receiveAbout(m, m.task, m.task_id_hash, m.created);
+}
+
+void ModelUpdateMgr::receiveBatch(const Message& m) {
+  // The single AchievedTask about each entry, but for the task itself, which receiveAbout
+  // reads from the entry: heard() and the consistency check read only the id of the message's
+  // task, so the entry's task, parameters and created tasks are not copied.
+  Message one;
+  one.type = MessageType::kAchievedTask;
+  one.sender = m.sender;
+  one.sender_capabilities = m.sender_capabilities;
+  one.sender_location = m.sender_location;
+  one.sent_at = m.sent_at;
+  one.recipient = m.recipient;
+  for (const AchievedEntry& e : m.achieved) {
+    if (ctx_.silenced) {
+      return;  // as receive() checks for each single message
+    }
+    one.task.id = e.task.id;
+    one.task_id_hash = e.task_id_hash;
+    models_.heard(one);
+    if (!e.task.id.empty()) {
+      receiveAbout(one, e.task, e.task_id_hash, e.created);
+    }
+  }
+}
+
+void ModelUpdateMgr::receiveAbout(const Message& m, const Task& task, std::uint64_t task_id_hash,
+                                  const std::vector<Task>& created) {
   // What an achievement created is learned first, then the task itself: any message that
   // carries a task teaches it.
   const bool achieved_news =
@@ -43,27 +76,27 @@ void ModelUpdateMgr::receive(const Message& m) {
   // look-up of them: learn() of a known task changes nothing (and finding the task first
   // changes no order: models are indexed, never iterated in the order they were copied out).
   TaskModel* known = nullptr;
-  if (achieved_news && !m.created.empty()) {
-    known = models_.find(m.task.id, m.task_id_hash);
+  if (achieved_news && !created.empty()) {
+    known = models_.find(task.id, task_id_hash);
   }
   if (achieved_news &&
-      (known == nullptr || !known->created_known || !sameTasks(known->created, m.created))) {
-    for (const Task& c : m.created) {
+      (known == nullptr || !known->created_known || !sameTasks(known->created, created))) {
+    for (const Task& c : created) {
       models_.learn(c, /*discovered=*/true);
     }
   }
   TaskModel& learned =
-      known != nullptr ? *known : models_.learn(m.task, /*discovered=*/true, m.task_id_hash);
-  if (achieved_news && !m.created.empty() && !learned.created_known) {
+      known != nullptr ? *known : models_.learn(task, /*discovered=*/true, task_id_hash);
+  if (achieved_news && !created.empty() && !learned.created_known) {
     if (learned.created.empty()) {
-      learned.created = m.created;  // so this agent's bucket brigade relays them too
+      learned.created = created;  // so this agent's bucket brigade relays them too
     }
-    // Every task of m.created was learned just above.
-    learned.created_known = sameTasks(learned.created, m.created);
+    // Every task of created was learned just above.
+    learned.created_known = sameTasks(learned.created, created);
   }
   if (consistency_.check(m, learned) == Verdict::kInconsistent) {
     CB_DEBUG(ctx_.log.modelupdate, "{} from '{}' about '{}' inconsistent: not applied",
-             nameOf(m.type), m.sender.value, m.task.id.value);
+             nameOf(m.type), m.sender.value, task.id.value);
     return;
   }
   TaskModel& t = learned;  // find(m.task.id): task models stay where they are
@@ -192,6 +225,18 @@ void ModelUpdateMgr::onAchieved(TaskModel& t) {
 }
 
 void ModelUpdateMgr::broadcastAchievedTasks() {
+  if (ctx_.timing.achieved_relay == AchievedRelay::kBatched) {
+    Message batch = ctx_.makeMessage(MessageType::kAchievedTask);
+    for (const TaskModel* t : models_.inState(TaskState::kAchieved)) {
+      if (!t->local) {
+        batch.achieved.push_back({t->task, idHash(t->task.id.value), t->created});
+      }
+    }
+    if (!batch.achieved.empty()) {
+      ctx_.send(std::move(batch));
+    }
+    return;
+  }
   for (const TaskModel* t : models_.inState(TaskState::kAchieved)) {
     if (!t->local) {
       Message m = ctx_.makeMessage(MessageType::kAchievedTask, &t->task);

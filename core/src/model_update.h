@@ -24,10 +24,17 @@ class ModelUpdateMgr {
                  SystemConsistencyMgr& consistency, Hooks hooks);
 
   void receive(const Message& m);
-  /// BroadcastAchievedTasksEvent: one AchievedTask message per achieved, non-local task.
+  /// BroadcastAchievedTasksEvent: one AchievedTask message per achieved, non-local task (the
+  /// seed's), or one listing them all (TimingConfig::achieved_relay kBatched).
   void broadcastAchievedTasks();
 
  private:
+  /// The task part of receive(): `m` about `task` (m.task, or an entry of a batched
+  /// AchievedTask, whose `m` then names that entry's id).
+  void receiveAbout(const Message& m, const Task& task, std::uint64_t task_id_hash,
+                    const std::vector<Task>& created);
+  /// A batched AchievedTask: each entry as the single AchievedTask the seed would have sent.
+  void receiveBatch(const Message& m);
   void onAuction(const Message& m, TaskModel& t);
   void onAward(const Message& m, TaskModel& t);
   void onExecution(const Message& m, TaskModel& t, const AgentId& executor);

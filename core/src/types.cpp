@@ -120,6 +120,16 @@ std::string_view nameOf(WarningKind kind) {
   return "?";
 }
 
+std::string_view nameOf(AchievedRelay relay) {
+  switch (relay) {
+    case AchievedRelay::kEach:
+      return "each";
+    case AchievedRelay::kBatched:
+      return "batched";
+  }
+  return "?";
+}
+
 std::string_view nameOf(TaskState s) {
   switch (s) {
     case TaskState::kAvailable:

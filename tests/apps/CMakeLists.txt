@@ -24,6 +24,7 @@ endforeach()
 # The application: cost functions, the scenario loader, the mission oracle, failure specs and
 # whole runs through the library.
 collbing_add_test_suite(app_tests
+  achieved_relay_run_test.cpp
   allocators_test.cpp
   application_capabilities_test.cpp
   applications_test.cpp

@@ -167,6 +167,31 @@ TEST_CASE("a non-positive timing value is reported") {
       "a.xml:2: <timing>: attribute 'confirmTimeout' = -1 must be in [1,"));
 }
 
+TEST_CASE("the achieved relay is the seed's one message per task unless the file says batched") {
+  const AgentsLoad seed = testing::parseSeedAgents(agentsFile(R"(<timing/>)"), "a.xml");
+  REQUIRE_MESSAGE(seed.agents.has_value(), seed.diagnostics.str());
+  CHECK(seed.agents->timing.achieved_relay == core::AchievedRelay::kEach);
+  const AgentsLoad each =
+      testing::parseSeedAgents(agentsFile(R"(<timing achievedRelay="each"/>)"), "a.xml");
+  REQUIRE_MESSAGE(each.agents.has_value(), each.diagnostics.str());
+  CHECK(each.agents->timing.achieved_relay == core::AchievedRelay::kEach);
+  const AgentsLoad batched =
+      testing::parseSeedAgents(agentsFile(R"(<timing achievedRelay="batched"/>)"), "a.xml");
+  REQUIRE_MESSAGE(batched.agents.has_value(), batched.diagnostics.str());
+  CHECK(batched.agents->timing.achieved_relay == core::AchievedRelay::kBatched);
+}
+
+TEST_CASE("an unknown achieved relay is reported at the timing line with the known ones") {
+  const AgentsLoad load = testing::parseSeedAgents(
+      agentsFile(R"(<timing achievedRelay="Batched" bidTimeout="ten"/>)"), "a.xml");
+  CHECK_FALSE(load.agents.has_value());
+  REQUIRE(load.diagnostics.size() == 2);
+  CHECK(load.diagnostics.mentions(
+      "a.xml:2: <timing>: attribute 'achievedRelay' = \"Batched\" is not a relay (known: each, "
+      "batched)"));
+  CHECK(load.diagnostics.mentions("a.xml:2: <timing>: attribute 'bidTimeout' = \"ten\""));
+}
+
 TEST_CASE("malformed agents XML is reported with its line") {
   const AgentsLoad load =
       testing::parseSeedAgents("<agents>\n  <agent name=\"a\" type=\"BAgent\n</agents>\n", "a.xml");

@@ -1,4 +1,5 @@
 collbing_add_test_suite(core_tests
+  achieved_relay_test.cpp
   allocation_test.cpp
   base_test.cpp
   cbba_test.cpp

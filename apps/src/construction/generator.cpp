@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "application.h"
+#include "collbing/app/construction/vocabulary.h"
 #include "collbing/capabilities/default_configs.h"
 #include "collbing/configio/numbers.h"
 #include "collbing/core/random.h"
-#include "collbing/app/construction/vocabulary.h"
 
 namespace collbing::app {
 
@@ -623,7 +623,11 @@ std::string agentsXml(const caps::AgentsConfig& a, std::string_view comment) {
   out << "<agents>\n  <timing auctionTimeout=\"" << t.auction_timeout << "\" bidTimeout=\""
       << t.bid_timeout << "\" confirmTimeout=\"" << t.confirm_timeout << "\" achievedTaskCycle=\""
       << t.achieved_task_cycle << "\" execMsgCycle=\"" << t.exec_msg_cycle << "\" commsTimeout=\""
-      << t.comms_timeout << "\"/>\n";
+      << t.comms_timeout << '"';
+  if (t.achieved_relay != core::AchievedRelay::kEach) {
+    out << " achievedRelay=\"" << core::nameOf(t.achieved_relay) << '"';
+  }
+  out << "/>\n";
   out << "  <communication";
   attr(out, "range", a.radio.range);
   attr(out, "loss", a.radio.loss);

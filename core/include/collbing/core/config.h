@@ -1,13 +1,22 @@
-// The six DEMiR-CF timing parameters (seed report 3.2.3), in turns.
+// The six DEMiR-CF timing parameters (seed report 3.2.3), in turns, and how the bucket brigade
+// relays achieved tasks.
 #pragma once
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "collbing/core/types.h"
 
 namespace collbing::core {
+
+/// How the bucket brigade relays the achieved tasks an agent knows every achieved_task_cycle
+/// turns (docs/demircf.md, "The bucket brigade").
+enum class AchievedRelay {
+  kEach,     ///< The seed's: one AchievedTask message per achieved task.
+  kBatched,  ///< One AchievedTask message listing them all (Message::achieved).
+};
 
 struct TimingConfig {
   /// Turns an auction opened by another agent has to produce a valid Execution message before
@@ -23,7 +32,12 @@ struct TimingConfig {
   Turn exec_msg_cycle = 5;
   /// Turns of silence after which another agent is taken as failed. Must exceed exec_msg_cycle.
   Turn comms_timeout = 10;
+  /// How each achievedTaskCycle's broadcast is sent; kEach is the seed's protocol.
+  AchievedRelay achieved_relay = AchievedRelay::kEach;
 };
+
+/// "each" or "batched", the agents file's names.
+std::string_view nameOf(AchievedRelay relay);
 
 /// Bounds on DPTSS's rough schedule (docs/performance.md, "Bounding DPTSS's rough schedule").
 /// The seed's schedule pairs every free eligible task with this agent and every idle agent it

@@ -17,7 +17,8 @@ enum class MessageType {
   kAwardCoalLeader,  ///< The auctioneer awards `task` to `recipient` at `cost`.
   kConfirm,          ///< The winner accepts `task`; addressed to `recipient` (the auctioneer).
   kExecution,        ///< The sender executes (or is committed to) `task` at `cost`.
-  kAchievedTask,     ///< `task` is achieved (sent by its executor and re-broadcast by others).
+  kAchievedTask,     ///< `task` is achieved (sent by its executor and re-broadcast by others);
+                     ///< a batched relay lists several in `achieved` instead.
   kCancelExec,       ///< The sender stops executing, or cancels its auction of, `task`.
   kWarning,          ///< The sender's model contradicts a message it received; see `warning`.
   kMyLocation,       ///< Heartbeat of an agent that is not executing; carries no task.
@@ -29,6 +30,14 @@ enum class WarningKind {
   kAchieved,     ///< The task is already achieved.
   kExecutedBy,   ///< The task is executed by `subject` at `cost`.
   kAuctionedBy,  ///< The task is under auction by `subject`, who knows `known_agents` agents.
+};
+
+/// One achieved task of a batched AchievedTask message: what a single AchievedTask about it
+/// would carry in `task`, `task_id_hash` and `created`.
+struct AchievedEntry {
+  Task task;
+  std::uint64_t task_id_hash = 0;
+  std::vector<Task> created;
 };
 
 struct Message {
@@ -66,6 +75,11 @@ struct Message {
   /// models: the goals its events triggered). A receiver learns them before it applies the
   /// achievement, so no agent can hear that a task is achieved without hearing what it created.
   std::vector<Task> created;
+  /// AchievedTask of the batched bucket brigade (TimingConfig::achieved_relay kBatched): every
+  /// achieved task the sender relays this cycle, in the order the seed's brigade would send
+  /// them one message each; `task` and `created` are then empty. A receiver applies each entry
+  /// as it would apply a single AchievedTask about that task from the same sender.
+  std::vector<AchievedEntry> achieved;
 };
 
 std::string_view nameOf(MessageType type);
