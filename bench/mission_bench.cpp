@@ -16,6 +16,8 @@
 //                        not)
 //   --schedule-tasks K --schedule-agents M   DEMiR-CF's DPTSS bounds (the agents file's
 //                        <allocator name="demircf" scheduleTasks scheduleAgents>; 0: none)
+//   --achieved-relay each|batched   the bucket brigade (the agents file's <timing
+//                        achievedRelay>; each: the seed's, the default)
 //
 // Scaling (robots = 6s, s = 1, 10, 100, 1000): 2s searchers, 2s A/C and 2s B constructors; 7s
 // blocks (3s A, 2s B, 2s C) placed uniformly in the search area; arena area 400s m^2 (the default's
@@ -69,6 +71,7 @@ struct Options {
   std::vector<int> thread_counts;  // every --threads given; two or more: compare them
   int schedule_tasks = 0;          // DEMiR-CF's scheduleTasks setting (0: the seed's schedule)
   int schedule_agents = 0;         // DEMiR-CF's scheduleAgents setting (0: the seed's schedule)
+  std::string achieved_relay = "each";  // <timing achievedRelay>: each (the seed's) or batched
 };
 
 // Without a range bound every robot knows every other, and DPTSS's rough schedule costs
@@ -81,7 +84,8 @@ constexpr int kUnlimitedUpTo = 60;
   std::fprintf(stderr,
                "mission_bench: %s\nusage: mission_bench [--robots N]... [--range M]... "
                "[--turns T] [--runs R] [--seed S] [--threads N]... [--mem-limit-gib G] "
-               "[--schedule-tasks K] [--schedule-agents M] [--json [--trace FILE]]\n",
+               "[--schedule-tasks K] [--schedule-agents M] [--achieved-relay each|batched] "
+               "[--json [--trace FILE]]\n",
                why);
   std::exit(2);
 }
@@ -118,6 +122,11 @@ Options parse(int argc, char** argv) {
         usage((a + " takes a count in [0, 1000000]").c_str());
       }
       (a == "--schedule-tasks" ? o.schedule_tasks : o.schedule_agents) = v;
+    } else if (a == "--achieved-relay") {
+      o.achieved_relay = value();
+      if (o.achieved_relay != "each" && o.achieved_relay != "batched") {
+        usage("--achieved-relay takes each or batched");
+      }
     } else if (a == "--json") {
       o.json = true;
     } else if (a == "--stretch") {
@@ -240,6 +249,9 @@ int runHere(const Options& o) {
                                      {"scheduleAgents", std::to_string(o.schedule_agents)}},
                                     0});
   }
+  if (o.achieved_relay == "batched") {
+    sc.agents.timing.achieved_relay = collbing::core::AchievedRelay::kBatched;
+  }
   const double scenario_s = std::chrono::duration<double>(Clock::now() - t_setup).count();
 
   collbing::app::RunOptions ro;
@@ -336,6 +348,7 @@ int runHere(const Options& o) {
   j["threads"] = o.threads;
   j["schedule_tasks"] = o.schedule_tasks;
   j["schedule_agents"] = o.schedule_agents;
+  j["achieved_relay"] = o.achieved_relay;
   j["wall_s"] = wall_s;
   j["wall_s_all"] = wall;
   // The process's CPU time over the run: on a loaded machine closer to a quiet machine's wall
@@ -555,7 +568,7 @@ void runRow(Row& row, const Options& o, const std::string& self) {
          std::to_string(row.range) + " --turns " + std::to_string(o.turns) + " --seed " +
          std::to_string(o.seed) + " --threads " + std::to_string(o.threads) + " --schedule-tasks " +
          std::to_string(o.schedule_tasks) + " --schedule-agents " +
-         std::to_string(o.schedule_agents);
+         std::to_string(o.schedule_agents) + " --achieved-relay " + o.achieved_relay;
   if (row.runs > 0) {
     cmd += " --runs " + std::to_string(row.runs);
   }
