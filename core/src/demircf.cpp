@@ -55,7 +55,8 @@ struct DEMiRCF::Impl {
         update(
             ctx, models, auctions, consistency,
             {[this](const TaskId& id) { stopExecution(id); }, [this] { return canAcceptMore(); }}),
-        dptss(ctx, models, auctions, dptss_config) {
+        dptss(ctx, models, auctions, dptss_config),
+        queue_awards(dptss_config.queue_awards) {
     models.setChangeHook([this](const TaskModel&, TaskState) { selection_needed = true; });
     startCycles();
   }
@@ -67,6 +68,7 @@ struct DEMiRCF::Impl {
   SystemConsistencyMgr consistency;
   ModelUpdateMgr update;
   Dptss dptss;
+  bool queue_awards;
   bool selection_needed = true;
   bool listening = false;
   std::deque<TaskId> local_queue;  ///< addTask tasks waiting for this agent to be free
@@ -98,8 +100,12 @@ struct DEMiRCF::Impl {
     return auctions.hasSelectedAuction() ? SelfState::kAuctioning : SelfState::kIdle;
   }
 
-  /// At most one task waits in Awarded: an agent that has one bids on nothing more.
+  /// At most one task waits in Awarded: an agent that has one bids on nothing more. Without
+  /// queue_awards, a committed agent takes on nothing more at all.
   bool canAcceptMore() const {
+    if (!queue_awards && models.current) {
+      return false;
+    }
     for (const TaskModel* t : models.inState(TaskState::kAwarded)) {
       if (models.current != t->task.id) {
         return false;

@@ -123,6 +123,7 @@ void ModelUpdateMgr::bidIfCapable(const TaskModel& t) {
   Message bid = ctx_.makeMessage(MessageType::kBid, &t.task);
   bid.recipient = t.executor;
   bid.cost = models_.commitmentCost(t.task);
+  bid_basis_[t.task.id] = models_.current;
   ctx_.send(std::move(bid));
 }
 
@@ -142,7 +143,15 @@ void ModelUpdateMgr::onAward(const Message& m, TaskModel& t) {
   }
   const bool already = t.state == TaskState::kAwarded || t.state == TaskState::kSelfInexec;
   if (!already) {
-    if (t.excluded || !ctx_.canExecute(t.task) || !hooks_.can_accept_more() ||
+    // A bid holds only for the commitment it was costed with: an agent that bid while idle and
+    // has started another task since would queue the award behind it, at a cost it never bid.
+    // It declines; the auctioneer's confirm timeout frees the task for an agent that is free.
+    const auto basis = bid_basis_.find(t.task.id);
+    const bool stale = basis != bid_basis_.end() && basis->second != models_.current;
+    if (basis != bid_basis_.end()) {
+      bid_basis_.erase(basis);
+    }
+    if (stale || t.excluded || !ctx_.canExecute(t.task) || !hooks_.can_accept_more() ||
         !transition(t.state, TaskEvent::kAwardedToSelf)) {
       CB_DEBUG(ctx_.log.modelupdate, "award of '{}' declined", t.task.id.value);
       return;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <functional>
+#include <map>
+#include <optional>
 
 #include "allocation.h"
 #include "consistency.h"
@@ -38,6 +40,9 @@ class ModelUpdateMgr {
   AuctionManager& auctions_;
   SystemConsistencyMgr& consistency_;
   Hooks hooks_;
+  /// For each task this agent bid on: the task it executed when it bid (none: it was idle). An
+  /// award is accepted only on that basis (onAward).
+  std::map<TaskId, std::optional<TaskId>> bid_basis_;
 };
 
 }  // namespace collbing::core::detail

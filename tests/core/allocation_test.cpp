@@ -199,7 +199,7 @@ TEST_CASE("a bystander frees a task at once when its auctioneer ends the auction
 }
 
 TEST_CASE("an auctioneer that holds a queued award does not award its own auction to itself") {
-  Single s;
+  Single s("r1", caps({"Move"}), {}, {.queue_awards = true});
   s.agent.auto_ready = false;
   const Task t = makeTask("t", 3, 4);
   s.framework.newTask(t, TaskOrigin::kKnownToAll);  // never announced

@@ -214,7 +214,12 @@ struct BusyWithQueuedAward {
   RecordingOutput out;
   FakeAgent agent;
   CommitmentCost cost;
-  DEMiRCF framework{AgentId{"r1"}, caps({"Move"}), TimingConfig{}, {agent, out, clock, cost}};
+  DEMiRCF framework{AgentId{"r1"},
+                    caps({"Move"}),
+                    TimingConfig{},
+                    {agent, out, clock, cost},
+                    {},
+                    DptssConfig{.queue_awards = true}};
   Task c = makeTask("c", 10, 0);
   Task t = makeTask("t", 1, 0);
   BusyWithQueuedAward() {

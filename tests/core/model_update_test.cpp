@@ -39,7 +39,7 @@ TEST_CASE("an award to this agent is confirmed to the auctioneer") {
 }
 
 TEST_CASE("an agent that already holds an awarded task declines another award") {
-  Single s;
+  Single s("r1", caps({"Move"}), {}, {.queue_awards = true});
   s.agent.auto_ready = false;
   for (const char* id : {"t1", "t2", "t3"}) {
     Message award = message(MessageType::kAwardCoalLeader, "r2", makeTask(id, 1, 0), 1.0);
@@ -328,7 +328,7 @@ TEST_CASE("a recovered agent that resumes its task keeps it and reports it at on
 }
 
 TEST_CASE("a recovered agent drops every commitment it does not resume, each with a CancelExec") {
-  Single s;
+  Single s("r1", caps({"Move"}), {}, {.queue_awards = true});
   s.agent.auto_ready = false;
   const Task a = makeTask("a", 1, 1);
   const Task b = makeTask("b", 2, 2);
@@ -417,4 +417,49 @@ TEST_CASE("every message this agent sends about a task carries the hash of the t
   const Message* b = s.out.last(MessageType::kBid);
   REQUIRE(b != nullptr);
   CHECK(b->task_id_hash == detail::idHash("a"));
+}
+
+TEST_CASE("a committed agent neither bids on nor accepts another task when awards do not queue") {
+  Single s;  // queue_awards off, the default
+  Message award_u = message(MessageType::kAwardCoalLeader, "r2", makeTask("u", 1, 0), 1.0);
+  award_u.recipient = AgentId{"r1"};
+  s.framework.receive(award_u);
+  s.step();
+  REQUIRE(s.framework.currentTask() == TaskId{"u"});
+  const Task t = makeTask("t", 2, 0);
+  s.framework.receive(message(MessageType::kAuction, "r3", t, 4.0, 1));
+  CHECK(s.state("t") == TaskState::kOthersAuctioned);
+  CHECK(s.out.count(MessageType::kBid, "t") == 0);
+  Message award_t = message(MessageType::kAwardCoalLeader, "r3", t, 4.0, 1);
+  award_t.recipient = AgentId{"r1"};
+  s.framework.receive(award_t);
+  CHECK(s.state("t") == TaskState::kOthersAuctioned);
+  CHECK(s.out.count(MessageType::kConfirm, "t") == 0);
+  CHECK(s.out.count(MessageType::kConfirm, "u") == 1);
+}
+
+TEST_CASE("an award won with a bid made while idle is declined once the agent executes another") {
+  Single s("r1", caps({"Move"}), {}, {.queue_awards = true});
+  const Task t = makeTask("t", 2, 0);
+  s.framework.receive(message(MessageType::kAuction, "r3", t, 4.0, 0));
+  REQUIRE(s.out.count(MessageType::kBid, "t") == 1);  // bid while idle: 2 m from here
+  Message award_u = message(MessageType::kAwardCoalLeader, "r2", makeTask("u", 1, 0), 1.0);
+  award_u.recipient = AgentId{"r1"};
+  s.framework.receive(award_u);
+  s.step();
+  REQUIRE(s.framework.currentTask() == TaskId{"u"});
+  Message award_t = message(MessageType::kAwardCoalLeader, "r3", t, 2.0, 1);
+  award_t.recipient = AgentId{"r1"};
+  s.framework.receive(award_t);
+  CHECK(s.state("t") == TaskState::kOthersAuctioned);
+  CHECK(s.out.count(MessageType::kConfirm, "t") == 0);
+  // A bid made while executing u is costed on that basis: its award queues behind u.
+  const Task v = makeTask("v", 3, 0);
+  s.framework.receive(message(MessageType::kAuction, "r3", v, 9.0, 1));
+  REQUIRE(s.out.count(MessageType::kBid, "v") == 1);
+  Message award_v = message(MessageType::kAwardCoalLeader, "r3", v, 5.0, 1);
+  award_v.recipient = AgentId{"r1"};
+  s.framework.receive(award_v);
+  CHECK(s.state("v") == TaskState::kAwarded);
+  CHECK(s.out.count(MessageType::kConfirm, "v") == 1);
 }

@@ -135,8 +135,9 @@ struct Single {
   TransitionLog log;
   DEMiRCF framework;
   explicit Single(const std::string& name = "r1", CapabilitySet c = caps({"Move"}),
-                  TimingConfig timing = {})
-      : framework(AgentId{name}, std::move(c), timing, {agent, out, clock, cost, &log}) {
+                  TimingConfig timing = {}, DptssConfig options = {})
+      : framework(AgentId{name}, std::move(c), timing, {agent, out, clock, cost, &log}, {},
+                  options) {
     agent.framework = &framework;
     agent.clock = &clock;
   }

@@ -100,7 +100,9 @@ class DemircfTeam final : public TeamAllocator {
     const auto value = [&](const char* s) {
       return static_cast<std::size_t>(AllocatorRegistry::value(entry, scenario.agents, s));
     };
-    return {.schedule_tasks = value("scheduleTasks"), .schedule_agents = value("scheduleAgents")};
+    return {.schedule_tasks = value("scheduleTasks"),
+            .schedule_agents = value("scheduleAgents"),
+            .queue_awards = value("queueAwards") != 0};
   }
   const Scenario& scenario_;
   core::DptssConfig dptss_;
@@ -121,7 +123,11 @@ AllocatorRegistry::Entry demircfAllocator() {
         "DPTSS's rough schedule pairs only the robot's k cheapest free tasks (0: all)", 0, 0, 1e6,
         true},
        {"scheduleAgents", "DPTSS's rough schedule pairs only the m nearest idle robots (0: all)", 0,
-        0, 1e6, true}}};
+        0, 1e6, true},
+       {"queueAwards",
+        "1: a busy robot bids on and accepts one more task, queued behind its current one (the "
+        "seed's 2.2.3); 0: it takes on nothing until it is free",
+        0, 0, 1, true}}};
 }
 
 }  // namespace collbing::app::detail

@@ -37,6 +37,11 @@ struct DptssConfig {
   /// Only the `schedule_agents` idle agents nearest to this agent (by their reported location,
   /// ties by agent id) compete with it in the rough schedule.
   std::size_t schedule_agents = 0;
+  /// Whether a committed agent bids on and accepts one more task, queued in Awarded behind the
+  /// one it executes (seed 2.2.3). Off by default: a queued task waits for the whole rest of the
+  /// current one (a search, a delivery across the arena) while other capable agents go idle,
+  /// and nothing moves it to them (docs/demircf.md, "Queued awards").
+  bool queue_awards = false;
 };
 
 /// Every violated constraint, one sentence each ("commsTimeout (5) must be greater than
