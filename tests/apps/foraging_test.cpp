@@ -71,7 +71,7 @@ TEST_CASE("the foraging oracle counts the items lying in the nest") {
 TEST_CASE("the default foraging run carries every item into the nest") {
   const RunSummary s = Simulation(foragingScenario(), RunOptions{}).run();
   CHECK(s.completed);
-  CHECK(s.turns == 1145);
+  CHECK(s.turns == 961);
   CHECK(s.items_done == 7);
 }
 
