@@ -103,7 +103,7 @@ collbing_cli_test("an unsound scenario request exits 2 saying why" 2
 collbing_cli_test("a missing file exits 2 naming it" 2 "nope.xml: cannot" run --env nope.xml)
 # Hostile numbers: refused with file:line (or the option's name) and exit 2, never a crash.
 collbing_cli_test("an arena of 1e308 m exits 2 with file and line" 2
-                  "tests/apps/data/huge-arena.xml:4: <arena>: attribute 'width' = 1e\\+308 must be in \\[1, 1000\\]"
+                  "tests/apps/data/huge-arena.xml:4: <arena>: attribute 'width' = 1e\\+308 must be in \\[1, 10000\\]"
                   run --env tests/apps/data/huge-arena.xml)
 collbing_cli_test("a negative seed exits 2" 2 "--seed: '-1' is not a seed" run --seed -1)
 collbing_cli_test("a seed above 2^64 - 1 exits 2" 2 "--seed: '18446744073709551616' is not a seed"

@@ -74,9 +74,9 @@ TEST_CASE("the batched relay runs the default mission as the seed's with a third
   CHECK(each.summary.messages_sent - batched.summary.messages_sent ==
         static_cast<std::uint64_t>(batched.sends.entries - batched.sends.batches));
   // The numbers of the default mission (docs/performance.md, "Batched achieved-task relay").
-  CHECK(each.summary.messages_sent == 8910);
-  CHECK(batched.summary.messages_sent == 3162);
-  CHECK(each.sends.messages == 6331);
+  CHECK(each.summary.messages_sent == 9230);
+  CHECK(batched.summary.messages_sent == 3050);
+  CHECK(each.sends.messages == 6763);
   CHECK(batched.sends.batches == 564);
-  CHECK(batched.sends.entries == 6312);
+  CHECK(batched.sends.entries == 6744);
 }

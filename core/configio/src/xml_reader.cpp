@@ -1,5 +1,6 @@
 #include "collbing/configio/xml_reader.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace collbing::configio {
@@ -46,7 +47,22 @@ bool XmlReader::load(pugi::xml_document& doc) {
 }
 
 int XmlReader::line(const pugi::xml_node& node) const {
-  return base::lineOfOffset(text_, node.offset_debug());
+  const std::ptrdiff_t offset = node.offset_debug();
+  if (offset < 0) {
+    return 0;
+  }
+  if (!lines_known_) {
+    for (std::size_t i = 0; i < text_.size(); ++i) {
+      if (text_[i] == '\n') {
+        line_starts_.push_back(i + 1);
+      }
+    }
+    lines_known_ = true;
+  }
+  // As base::lineOfOffset: 1 + the newlines before `offset`.
+  const auto end = std::min<std::size_t>(static_cast<std::size_t>(offset), text_.size());
+  return 1 + static_cast<int>(std::upper_bound(line_starts_.begin(), line_starts_.end(), end) -
+                              line_starts_.begin());
 }
 
 void XmlReader::error(const pugi::xml_node& node, const std::string& message) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <pugixml.hpp>
 
@@ -53,7 +54,8 @@ class XmlReader {
   /// Parses the text into `doc`; on malformed XML reports it (with its line) and returns false.
   bool load(pugi::xml_document& doc);
 
-  /// The 1-based line of `node` in the text.
+  /// The 1-based line of `node` in the text (a binary search in the text's line starts, which
+  /// the first call collects: a file of n elements costs n log n, not n squared).
   int line(const pugi::xml_node& node) const;
   /// Adds "file:line: <name>: message" at `node`.
   void error(const pugi::xml_node& node, const std::string& message);
@@ -96,6 +98,8 @@ class XmlReader {
   std::string_view text_;
   std::string file_;
   base::Diagnostics& diagnostics_;
+  mutable std::vector<std::size_t> line_starts_;  ///< offsets where lines 2, 3, ... begin
+  mutable bool lines_known_ = false;
 };
 
 }  // namespace collbing::configio
