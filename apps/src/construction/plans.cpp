@@ -89,6 +89,8 @@ class FindObjectPlan final : public Plan {
     cols_ = std::max(1, static_cast<int>(std::ceil((a.max.x - a.min.x) / kCoverCell)));
     rows_ = std::max(1, static_cast<int>(std::ceil((a.max.y - a.min.y) / kCoverCell)));
     visited_.assign(static_cast<std::size_t>(cols_ * rows_), false);
+    stalls_.assign(visited_.size(), 0);
+    aside_.reset();
     const auto n = args.integer("n");
     sector_ = n ? sectorOf(static_cast<int>(*n), env_.knowledge->total(type_)) : std::nullopt;
     found_any_ = false;
@@ -166,10 +168,28 @@ class FindObjectPlan final : public Plan {
     if (const auto c = squareOf(pos); c && dist(pos, squareCentre(*c)) < kSeenFromCentre) {
       visited_[static_cast<std::size_t>(*c)] = true;
     }
+    if (aside_) {
+      // Stepping aside after a stalled leg; then the same square again.
+      if (dist(pos, *aside_) < 0.3 || nav_.stalled()) {
+        aside_.reset();
+        nav_.reset();
+      } else {
+        nav_.drive(*aside_, env_.settings.cruise_speed, true);
+        return PlanStatus::kRunning;
+      }
+    }
     if (!target_ || dist(pos, *target_) < 0.3 || nav_.stalled()) {
       if (target_) {
         if (const auto c = squareOf(*target_)) {
-          visited_[static_cast<std::size_t>(*c)] = true;  // reached, or cannot be reached
+          const auto i = static_cast<std::size_t>(*c);
+          if (nav_.stalled() && ++stalls_[i] < kMaxStalls) {
+            // The way is blocked (an obstacle, robots): not swept yet. Step aside, try again.
+            aside_ = detail::clampInto(stepAside(pos, *target_), env_.settings.arena, 1.0);
+            nav_.reset();
+            nav_.drive(*aside_, env_.settings.cruise_speed, true);
+            return PlanStatus::kRunning;
+          }
+          visited_[i] = true;  // reached, or cannot be reached
         }
       }
       target_ = detail::clampInto(nextSquare(pos), env_.settings.arena, 1.0);
@@ -196,6 +216,11 @@ class FindObjectPlan final : public Plan {
   /// within kSeenFromCentre of the centre, the whole square is within that.
   static constexpr double kCoverCell = 4.0;
   static constexpr double kSeenFromCentre = 0.7;
+  /// A square is passed over (counted as swept) once kMaxStalls legs to it stalled in one pass;
+  /// after each earlier one the robot steps kStepAside across the way (kStepBack back) first.
+  static constexpr int kMaxStalls = 3;
+  static constexpr double kStepAside = 2.5;
+  static constexpr double kStepBack = 0.5;
   /// A block this close outside the sector (its centre as the sonar estimates it, which can be
   /// 0.29 m off) still counts as inside, so that a block on a border is claimed by either side.
   static constexpr double kSectorMargin = 0.5;
@@ -292,6 +317,7 @@ class FindObjectPlan final : public Plan {
     }
     if (std::find(visited_.begin(), visited_.end(), false) == visited_.end()) {
       std::fill(visited_.begin(), visited_.end(), false);
+      std::fill(stalls_.begin(), stalls_.end(), 0);
     }
     int best = 0;
     double best_cost = 1e18;
@@ -307,6 +333,28 @@ class FindObjectPlan final : public Plan {
       }
     }
     return squareCentre(best);
+  }
+
+  /// Where to step aside to when the leg from `pos` to `target` stalled: kStepAside across the
+  /// way (and a little back), to the side where the sonar sees more free room (the summed
+  /// distances of the rays on that side; a ray that hits nothing reads its range).
+  Vec2 stepAside(Vec2 pos, Vec2 target) const {
+    const Vec2 d = target - pos;
+    const double len = std::hypot(d.x, d.y);
+    const Vec2 dir = len > 1e-9 ? d * (1.0 / len) : Vec2{1.0, 0.0};
+    const Vec2 left{-dir.y, dir.x};
+    double room_left = 0.0;
+    double room_right = 0.0;
+    for (const auto& r : env_.caps.sonar->scan()) {
+      const double side = std::cos(r.angle) * left.x + std::sin(r.angle) * left.y;
+      if (side > 1e-9) {
+        room_left += r.distance;
+      } else if (side < -1e-9) {
+        room_right += r.distance;
+      }
+    }
+    const Vec2 across = room_right > room_left ? left * -1.0 : left;
+    return pos + across * kStepAside - dir * kStepBack;
   }
 
   /// How many of square `c`'s four neighbours in the grid are unvisited.
@@ -334,6 +382,10 @@ class FindObjectPlan final : public Plan {
   int cols_ = 1;
   int rows_ = 1;
   std::vector<bool> visited_;
+  /// Stalled legs to each square in this pass over the area (see kMaxStalls).
+  std::vector<int> stalls_;
+  /// While set: the point the robot steps aside to after a stalled leg, before trying again.
+  std::optional<Vec2> aside_;
   /// While set: the part of the search area this task sweeps first, and where it claims blocks.
   std::optional<physics::Rect> sector_;
   bool found_any_ = false;  ///< This task has reported a block.
