@@ -89,6 +89,9 @@ class FakeWorld {
     blocks_.push_back({type, p, false, std::nullopt, 0.0});
     return static_cast<std::uint32_t>(blocks_.size() - 1);
   }
+  /// A static box (an obstacle of the generated scenarios): the sonar sees it as a wall (id 4 on),
+  /// robots cannot enter it.
+  void addObstacle(Rect box) { obstacles_.push_back(box); }
   void setStructure(StructureKind kind, const StructureDef& def) { structures_[index(kind)] = def; }
   const StructureDef& structure(StructureKind kind) const { return structures_[index(kind)]; }
 
@@ -211,6 +214,9 @@ class FakeWorld {
     if (d.y > 1e-12) {
       consider((arena_.max.y - o.y) / d.y, HitKind::Wall, 3);
     }
+    for (std::uint32_t i = 0; i < obstacles_.size(); ++i) {
+      consider(rayRect(o, d, obstacles_[i]), HitKind::Wall, 4 + i);
+    }
     for (std::uint32_t i = 0; i < robots_.size(); ++i) {
       if (i != robot_id) {
         consider(rayCircle(o, d, robots_[i].pos, robot_radius), HitKind::Robot, i);
@@ -249,6 +255,17 @@ class FakeWorld {
         keepIn(r.pos + r.held_offset, block_size * 0.5);
       }
       r.pos = r.pos + fix;
+      // Out of the obstacles, along the normal of the nearest face (so a robot slides along one
+      // it meets at a slant, and stops at one it meets square on).
+      for (const Rect& ob : obstacles_) {
+        const Vec2 c{std::clamp(r.pos.x, ob.min.x, ob.max.x),
+                     std::clamp(r.pos.y, ob.min.y, ob.max.y)};
+        const Vec2 out = r.pos - c;
+        const double d = length(out);
+        if (d < robot_radius && d > 1e-9) {
+          r.pos = r.pos + out * ((robot_radius - d) / d);
+        }
+      }
       // Out of other robots (they do not budge).
       for (std::uint32_t j = 0; j < robots_.size(); ++j) {
         if (j == i) {
@@ -338,6 +355,34 @@ class FakeWorld {
     }
     return t0;
   }
+  /// Distance along the unit ray o + t d to the first face of `r` it meets (slab test).
+  static std::optional<double> rayRect(Vec2 o, Vec2 d, const Rect& r) {
+    double t0 = 0.0;
+    double t1 = 1e18;
+    const double os[2] = {o.x, o.y};
+    const double ds[2] = {d.x, d.y};
+    const double lo[2] = {r.min.x, r.min.y};
+    const double hi[2] = {r.max.x, r.max.y};
+    for (int k = 0; k < 2; ++k) {
+      if (std::abs(ds[k]) < 1e-12) {
+        if (os[k] < lo[k] || os[k] > hi[k]) {
+          return std::nullopt;
+        }
+        continue;
+      }
+      double a = (lo[k] - os[k]) / ds[k];
+      double b = (hi[k] - os[k]) / ds[k];
+      if (a > b) {
+        std::swap(a, b);
+      }
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    }
+    if (t0 > t1) {
+      return std::nullopt;
+    }
+    return t0;
+  }
   static std::optional<double> rayCircle(Vec2 o, Vec2 d, Vec2 c, double r) {
     const Vec2 oc = o - c;
     const double b = physics::dot(oc, d);
@@ -358,6 +403,7 @@ class FakeWorld {
   core::Turn turn_ = 0;
   std::vector<Robot> robots_;
   std::vector<Block> blocks_;
+  std::vector<Rect> obstacles_;
   std::array<StructureDef, 3> structures_{};
 };
 

@@ -243,6 +243,33 @@ TEST_CASE("one searcher finds the last block anywhere in a 12-robot arena within
   }
 }
 
+TEST_CASE(
+    "find-object-B(n) steps round an obstacle in its way instead of passing the square over") {
+  // Generated scenario r12, 8 obstacles, middle layout, random placement, seed 1: B block 8 at
+  // (11.6, 2.7) lies between two obstacles in sector 1 of 4. The searcher heading west for that
+  // square's centre (11, 3) met the tall box square on and stalled, and a stalled leg used to
+  // count as the square's sweep: every pass gave the square up so and the block was never seen
+  // (stalled at turn 9228). A stalled leg now steps aside and tries again.
+  const Rect arena{{0.0, 0.0}, {28.3, 28.3}};
+  const Rect area{{1.0, 1.0}, {27.3, 27.3}};
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    CAPTURE(seed);
+    Rig rig({19.06, 3.99}, seed, arena, area);
+    rig.world.addObstacle({{13.98, 2.30}, {15.31, 4.71}});
+    rig.world.addObstacle({{8.61, 2.07}, {9.87, 3.77}});
+    rig.knowledge.totals = {0, 4, 0};
+    const std::uint32_t b = rig.world.addBlock(BlockType::B, {11.58, 2.71});
+    auto plan = rig.make("Find-object-B");
+    plan->start(task("Find-object-B", {{"n", "1"}}));
+    rig.run(*plan, 1500, [&] { return !rig.events.events.empty(); });
+    REQUIRE(rig.events.events.size() == 1);
+    CHECK(rig.events.events[0].name == "foundB");
+    CHECK(rig.events.events[0].params.at("object") == std::to_string(b));
+    CHECK(dist(reported(rig.events.events[0]), {11.58, 2.71}) < 0.3);
+    CHECK(rig.world.block(b).shoved == 0.0);  // seen, not bumped into
+  }
+}
+
 TEST_CASE("halting find-object-A stops the robot") {
   Rig rig({6.0, 4.0});
   rig.knowledge.totals = {1, 0, 0};

@@ -182,8 +182,9 @@ class FindObjectPlan final : public Plan {
       if (target_) {
         if (const auto c = squareOf(*target_)) {
           const auto i = static_cast<std::size_t>(*c);
-          if (nav_.stalled() && ++stalls_[i] < kMaxStalls) {
-            // The way is blocked (an obstacle, robots): not swept yet. Step aside, try again.
+          if (nav_.stalled() && dist(pos, *target_) > kStallSeen && ++stalls_[i] < kMaxStalls) {
+            // The way is blocked (an obstacle, robots) short of the square: not swept yet.
+            // Step aside, try again.
             aside_ = detail::clampInto(stepAside(pos, *target_), env_.settings.arena, 1.0);
             nav_.reset();
             nav_.drive(*aside_, env_.settings.cruise_speed, true);
@@ -216,9 +217,13 @@ class FindObjectPlan final : public Plan {
   /// within kSeenFromCentre of the centre, the whole square is within that.
   static constexpr double kCoverCell = 4.0;
   static constexpr double kSeenFromCentre = 0.7;
-  /// A square is passed over (counted as swept) once kMaxStalls legs to it stalled in one pass;
+  /// A square is passed over (counted as swept) once kMaxStalls legs to it stalled in one pass
+  /// (farther than kStallSeen from its centre);
   /// after each earlier one the robot steps kStepAside across the way (kStepBack back) first.
   static constexpr int kMaxStalls = 3;
+  /// A leg that stalls within this distance of its square's centre counts as the square's sweep
+  /// at once: the robot's sonar covers most of the square from there.
+  static constexpr double kStallSeen = 2.0;
   static constexpr double kStepAside = 2.5;
   static constexpr double kStepBack = 0.5;
   /// A block this close outside the sector (its centre as the sonar estimates it, which can be
