@@ -68,8 +68,8 @@ class LoadScenarioPlan final : public Plan {
 /// achieved at its first report. Also achieved as soon as this robot knows that every object of
 /// type X has been found (by anyone), since no more can be. The sweep covers the area in squares of
 /// kCoverCell: the robot heads for the centre of an unvisited square, marks a square visited
-/// once it passes within kSeenFromCentre of its centre (or gives up reaching it), and starts
-/// over once every square is visited. The next square is the nearest unvisited one, counting
+/// once it passes within kSeenFromCentre of its centre (or gives up reaching it, kMaxStalls), and
+/// starts over once every square is visited. The next square is the nearest unvisited one, counting
 /// each of its unvisited neighbours as kCoverCell / 2 further (so the sweep runs along the edge
 /// of what is left, a spiral, rather than leaving pockets to come back for), give or take a
 /// random metre and a half (so that searchers spread). One pass over a 28 m square takes about
