@@ -126,9 +126,7 @@ TEST_CASE("the batched relay sends nothing while this agent knows no achieved ta
 TEST_CASE("an agent's own achievement is still one AchievedTask about that task") {
   Single s("r1", caps({"Move"}), relay(AchievedRelay::kBatched));
   const Task t = makeTask("find", 1, 1);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 1.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 1.0));
   s.step();
   s.framework.taskAchieved(t.id, {makeTask("push", 2, 2)});
   REQUIRE(s.out.count(MessageType::kAchievedTask) == 1);

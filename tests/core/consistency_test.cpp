@@ -12,9 +12,7 @@ namespace {
 struct Executing : Single {
   Task t = makeTask("t", 3, 4);
   Executing() {
-    Message award = message(MessageType::kAwardCoalLeader, "r9", t, 5.0, 0);
-    award.recipient = AgentId{"r1"};
-    framework.receive(award);
+    framework.receive(award("r9", t, 5.0, 0));
     step();
     REQUIRE(state("t") == TaskState::kSelfInexec);
     out.clear();
@@ -226,9 +224,7 @@ struct BusyWithQueuedAward {
     agent.framework = &framework;
     agent.clock = &clock;
     for (const Task* task : {&c, &t}) {
-      Message award = message(MessageType::kAwardCoalLeader, "r9", *task, 1.0);
-      award.recipient = AgentId{"r1"};
-      framework.receive(award);
+      framework.receive(award("r9", *task, 1.0));
       if (task == &c) {
         ++clock.t;
         framework.tick();

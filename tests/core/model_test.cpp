@@ -203,9 +203,7 @@ TEST_CASE("this agent broadcasts Execution for its task while executing and MyLo
   CHECK(s.out.count(MessageType::kExecution) == 0);
   // Award a task to this agent directly; it executes it and reports it every execMsgCycle.
   const Task t = makeTask("t", 2, 0);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 2.0, s.clock.t);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 2.0, s.clock.t));
   s.step(1);
   CHECK(s.agent.changed == std::vector<std::string>{"t"});
   CHECK(s.state("t") == TaskState::kSelfInexec);

@@ -28,9 +28,7 @@ TEST_CASE("an award to this agent is confirmed to the auctioneer") {
   Single s;
   const Task t = makeTask("t", 3, 4);
   s.framework.receive(message(MessageType::kAuction, "r2", t, 9.0));
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 5.0));
   const Message* c = s.out.last(MessageType::kConfirm);
   REQUIRE(c != nullptr);
   CHECK(c->recipient == AgentId{"r2"});
@@ -42,9 +40,7 @@ TEST_CASE("an agent that already holds an awarded task declines another award") 
   Single s("r1", caps({"Move"}), {}, {.queue_awards = true});
   s.agent.auto_ready = false;
   for (const char* id : {"t1", "t2", "t3"}) {
-    Message award = message(MessageType::kAwardCoalLeader, "r2", makeTask(id, 1, 0), 1.0);
-    award.recipient = AgentId{"r1"};
-    s.framework.receive(award);
+    s.framework.receive(award("r2", makeTask(id, 1, 0), 1.0));
     if (std::string(id) == "t1") {
       s.step();  // t1 goes to execution (not ready yet), t2 may still wait as awarded
     }
@@ -81,9 +77,7 @@ TEST_CASE("achieved tasks are re-broadcast every achievedTaskCycle turns") {
 TEST_CASE("an achieved message for this agent's executing task cancels its execution") {
   Single s;
   const Task t = makeTask("t", 3, 4);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 5.0));
   s.step();
   REQUIRE(s.state("t") == TaskState::kSelfInexec);
   s.out.clear();
@@ -143,9 +137,7 @@ TEST_CASE("a failed agent sends nothing and ignores messages until it recovers")
 TEST_CASE("an unachievable task is given up for good and the others are told") {
   Single s;
   const Task t = makeTask("t", 1, 1);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 5.0));
   s.step();
   s.framework.taskUnachievable(t.id);
   CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
@@ -159,9 +151,7 @@ TEST_CASE("an unachievable task is given up for good and the others are told") {
 TEST_CASE("an unachievable task made retryable is bid on again") {
   Single s;
   const Task t = makeTask("t", 1, 1);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 5.0));
   s.step();
   s.framework.taskUnachievable(t.id);
   s.step(30);
@@ -192,9 +182,7 @@ TEST_CASE("an achieved message teaches the tasks the achievement created before 
 TEST_CASE("an agent's own achievement carries the tasks it created") {
   Single s;
   const Task t = makeTask("find", 1, 1);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 1.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 1.0));
   s.step();
   s.framework.taskAchieved(t.id, {makeTask("push", 2, 2)});
   const Message* a = s.out.last(MessageType::kAchievedTask);
@@ -293,9 +281,7 @@ TEST_CASE("a cancellation older than the executor's latest claim is ignored") {
 TEST_CASE("a task given up is cancelled again with every status broadcast for commsTimeout turns") {
   Single s;
   const Task t = makeTask("t", 1, 1);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 5.0));
   s.step();  // turn 1: executing
   s.framework.taskUnachievable(t.id);
   CHECK(s.out.count(MessageType::kCancelExec, "t") == 1);
@@ -310,9 +296,7 @@ TEST_CASE("a task given up is cancelled again with every status broadcast for co
 TEST_CASE("a recovered agent that resumes its task keeps it and reports it at once") {
   Single s;
   const Task t = makeTask("t", 1, 1);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 5.0));
   s.step();
   REQUIRE(s.state("t") == TaskState::kSelfInexec);
   s.framework.agentFailed();
@@ -377,9 +361,7 @@ TEST_CASE("a recovered agent asked to resume a task it no longer holds drops eve
 TEST_CASE("a task whose execution the agent cancels is released and may be selected again") {
   Single s;
   const Task t = makeTask("t", 3, 4);
-  Message award = message(MessageType::kAwardCoalLeader, "r2", t, 5.0);
-  award.recipient = AgentId{"r1"};
-  s.framework.receive(award);
+  s.framework.receive(award("r2", t, 5.0));
   s.step();
   REQUIRE(s.state("t") == TaskState::kSelfInexec);
   s.out.clear();
@@ -421,18 +403,14 @@ TEST_CASE("every message this agent sends about a task carries the hash of the t
 
 TEST_CASE("a committed agent neither bids on nor accepts another task when awards do not queue") {
   Single s;  // queue_awards off, the default
-  Message award_u = message(MessageType::kAwardCoalLeader, "r2", makeTask("u", 1, 0), 1.0);
-  award_u.recipient = AgentId{"r1"};
-  s.framework.receive(award_u);
+  s.framework.receive(award("r2", makeTask("u", 1, 0), 1.0));
   s.step();
   REQUIRE(s.framework.currentTask() == TaskId{"u"});
   const Task t = makeTask("t", 2, 0);
   s.framework.receive(message(MessageType::kAuction, "r3", t, 4.0, 1));
   CHECK(s.state("t") == TaskState::kOthersAuctioned);
   CHECK(s.out.count(MessageType::kBid, "t") == 0);
-  Message award_t = message(MessageType::kAwardCoalLeader, "r3", t, 4.0, 1);
-  award_t.recipient = AgentId{"r1"};
-  s.framework.receive(award_t);
+  s.framework.receive(award("r3", t, 4.0, 1));
   CHECK(s.state("t") == TaskState::kOthersAuctioned);
   CHECK(s.out.count(MessageType::kConfirm, "t") == 0);
   CHECK(s.out.count(MessageType::kConfirm, "u") == 1);
@@ -443,23 +421,17 @@ TEST_CASE("an award won with a bid made while idle is declined once the agent ex
   const Task t = makeTask("t", 2, 0);
   s.framework.receive(message(MessageType::kAuction, "r3", t, 4.0, 0));
   REQUIRE(s.out.count(MessageType::kBid, "t") == 1);  // bid while idle: 2 m from here
-  Message award_u = message(MessageType::kAwardCoalLeader, "r2", makeTask("u", 1, 0), 1.0);
-  award_u.recipient = AgentId{"r1"};
-  s.framework.receive(award_u);
+  s.framework.receive(award("r2", makeTask("u", 1, 0), 1.0));
   s.step();
   REQUIRE(s.framework.currentTask() == TaskId{"u"});
-  Message award_t = message(MessageType::kAwardCoalLeader, "r3", t, 2.0, 1);
-  award_t.recipient = AgentId{"r1"};
-  s.framework.receive(award_t);
+  s.framework.receive(award("r3", t, 2.0, 1));
   CHECK(s.state("t") == TaskState::kOthersAuctioned);
   CHECK(s.out.count(MessageType::kConfirm, "t") == 0);
   // A bid made while executing u is costed on that basis: its award queues behind u.
   const Task v = makeTask("v", 3, 0);
   s.framework.receive(message(MessageType::kAuction, "r3", v, 9.0, 1));
   REQUIRE(s.out.count(MessageType::kBid, "v") == 1);
-  Message award_v = message(MessageType::kAwardCoalLeader, "r3", v, 5.0, 1);
-  award_v.recipient = AgentId{"r1"};
-  s.framework.receive(award_v);
+  s.framework.receive(award("r3", v, 5.0, 1));
   CHECK(s.state("v") == TaskState::kAwarded);
   CHECK(s.out.count(MessageType::kConfirm, "v") == 1);
 }

@@ -103,6 +103,14 @@ inline Message message(MessageType type, const std::string& sender, const Task& 
   return m;
 }
 
+/// An AwardCoalLeader from `sender` for `task`, addressed to `recipient`.
+inline Message award(const std::string& sender, const Task& task, double cost = 0.0, Turn at = 0,
+                     const std::string& recipient = "r1") {
+  Message m = message(MessageType::kAwardCoalLeader, sender, task, cost, at);
+  m.recipient = AgentId{recipient};
+  return m;
+}
+
 /// Every task state change, with its turn.
 struct TransitionLog : Observer {
   struct Change {
